@@ -1,0 +1,16 @@
+set(PRELUDE_CPP ${CMAKE_CURRENT_BINARY_DIR}/prelude_sources.cpp)
+add_custom_command(
+  OUTPUT ${PRELUDE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DGLSL=${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
+          -DSL=${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl -DOUT=${PRELUDE_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding glsl_prelude")
+
+add_library(slc STATIC
+  source.cpp lexer.cpp preprocessor.cpp parser.cpp types.cpp globals.cpp builtins.cpp
+  string_table.cpp sema.cpp glsl_emit.cpp compiler.cpp spirv.cpp shader_info.cpp ${PRELUDE_CPP})
+target_include_directories(slc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slc PUBLIC glslang::glslang glslang::SPIRV
+  glslang::glslang-default-resource-limits SPIRV-Tools-static)

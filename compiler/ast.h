@@ -1,0 +1,118 @@
+#pragma once
+// The typed syntax tree of RSL: expressions, statements, functions and shaders.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "source.h"
+#include "types.h"
+
+namespace slc {
+
+struct Symbol;
+struct Builtin;
+struct Function;
+
+enum class ShaderClass { None, Surface, Light, Displacement, Volume, Imager, Transformation };
+const char* className(ShaderClass c);
+
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+
+enum class ExprKind {
+  Number,
+  String,
+  Ident,
+  Index,    // kids[0][kids[1]]
+  Call,     // name(kids...)
+  Unary,    // op kids[0]
+  Binary,   // kids[0] op kids[1]
+  Ternary,  // kids[0] ? kids[1] : kids[2]
+  Assign,   // kids[0] op kids[1]; op is = += -= *= /=
+  Tuple,    // (a, b, c) or 16 values
+  Cast,     // castType [space] kids[0]; space is kids[1] when present
+  ArrayInit // {a, b, c}
+};
+
+struct Expr {
+  ExprKind kind;
+  SourceLoc loc;
+  std::string name;  // identifier, call name, operator, string value
+  double number = 0;
+  std::vector<ExprPtr> kids;
+  Type castType;
+  bool hasSpace = false;
+  // Filled by the checker.
+  Type type;
+  bool varying = false;
+  Symbol* sym = nullptr;
+  const Builtin* builtin = nullptr;
+  Function* func = nullptr;
+  int overload = -1;  // which signature of a builtin matched
+};
+
+struct Stmt;
+using StmtPtr = std::unique_ptr<Stmt>;
+
+enum class Storage { Default, Uniform, Varying };
+
+struct VarDecl {
+  std::string name;
+  SourceLoc loc;
+  Type type;
+  Storage storage = Storage::Default;
+  bool output = false;
+  bool isExtern = false;
+  ExprPtr init;
+  Symbol* sym = nullptr;
+};
+
+enum class StmtKind {
+  Block,
+  Expr,
+  Decl,
+  If,
+  While,
+  For,
+  Break,
+  Continue,
+  Return,
+  Illuminance,
+  Illuminate,
+  Solar,
+  FuncDef,
+  Empty
+};
+
+struct Stmt {
+  StmtKind kind;
+  SourceLoc loc;
+  std::vector<StmtPtr> body;     // block statements; [0] then, [1] else; loop body
+  std::vector<ExprPtr> exprs;    // conditions, for-parts, light statement arguments
+  std::vector<VarDecl> decls;    // declarations
+  int level = 1;                 // break n / continue n
+  std::shared_ptr<Function> func;  // nested function definitions
+};
+
+struct Function {
+  std::string name;
+  SourceLoc loc;
+  Type ret;
+  ShaderClass shaderClass = ShaderClass::None;  // None: a function, else a shader
+  std::vector<VarDecl> params;
+  StmtPtr body;
+  bool fromBuiltinLibrary = false;
+  // Filled by the checker.
+  bool checked = false;
+  bool usesIlluminance = false;
+  bool usesLightStatement = false;
+  bool readsVarying = false;  // reads a varying global (directly or through calls)
+  std::string glslName;
+};
+
+struct Program {
+  std::vector<std::shared_ptr<Function>> functions;  // in source order
+  std::shared_ptr<Function> shader;                  // the one shader definition
+};
+
+}  // namespace slc

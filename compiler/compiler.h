@@ -1,0 +1,42 @@
+#pragma once
+// The compiler's front door: RSL source to a checked shader, GLSL and SPIR-V.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "glsl_emit.h"
+#include "shader.h"
+#include "string_table.h"
+
+namespace slc {
+
+struct CompileOptions {
+  std::vector<std::string> includeDirs;
+  std::vector<std::pair<std::string, std::string>> defines;
+};
+
+struct CompileResult {
+  std::shared_ptr<CompiledShader> shader;  // null when there were errors
+  std::string diagnostics;                 // formatted errors, warnings and notes
+  int errors = 0;
+  int warnings = 0;
+};
+
+// Preprocesses, parses and checks one shader file (or source text).
+CompileResult compileFile(const std::string& path, const CompileOptions& opts, StringTable& st);
+CompileResult compileSource(const std::string& name, const std::string& text,
+                            const CompileOptions& opts, StringTable& st);
+
+// GLSL to SPIR-V through glslang (initialised once per process).
+bool glslToSpirv(const std::string& glsl, std::vector<uint32_t>& spirv, std::string& log);
+// spirv-val's checks, in process.
+bool validateSpirv(const std::vector<uint32_t>& spirv, std::string& log);
+
+// The shader info as JSON (name, class, parameters, globals, strings, entry point).
+std::string shaderInfoJson(const CompiledShader& s, StringTable& st);
+
+constexpr const char* kCompilerVersion = "slvk-slc 0.1";
+
+}  // namespace slc

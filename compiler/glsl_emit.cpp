@@ -1,0 +1,683 @@
+#include "glsl_emit.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "builtins.h"
+#include "globals.h"
+#include "layout.h"
+#include "prelude_sources.h"
+
+namespace slc {
+
+int lightKernelLPlane() { return globalInfo(Global::I).plane; }
+
+namespace {
+
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "(1.0/0.0)" : "(-1.0/0.0)";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+// Emits the GLSL of one program (the shader and its functions) with a name prefix,
+// so that a surface and the lights compiled into its kernel do not collide.
+class Emitter {
+ public:
+  Emitter(const CompiledShader& cs, std::string prefix, std::string ibase, StringTable& st,
+          const std::vector<const CompiledShader*>* lights, std::vector<int> lightTypes)
+      : cs_(cs), pre_(std::move(prefix)), ibase_(std::move(ibase)), st_(st), lights_(lights),
+        lightTypes_(std::move(lightTypes)) {}
+
+  std::string globalName(int g) const { return pre_ + globalInfo(Global(g)).name; }
+  std::string symName(const Symbol* s) const {
+    if (s->kind == SymKind::Global) return globalName(s->global);
+    if (s->kind == SymKind::Constant) return s->glsl;
+    return pre_ + s->glsl;
+  }
+
+  // Module-scope declarations of globals and parameters.
+  std::string declarations() const {
+    std::ostringstream o;
+    for (int g = 0; g < kGlobalCount; ++g)
+      o << glslType(T(globalInfo(Global(g)).type)) << " " << globalName(g) << ";\n";
+    for (const auto& p : cs_.params) o << decl(p.type, symName(p.sym)) << ";\n";
+    return o.str();
+  }
+  static std::string decl(const Type& t, const std::string& name) {
+    std::string s = glslType(t) + " " + name;
+    if (t.arrayLen > 0) s += "[" + std::to_string(t.arrayLen) + "]";
+    return s;
+  }
+
+  // Loads every parameter of the instance at `base`, with its default when not given.
+  std::string loadParams(const std::string& base) {
+    std::ostringstream o;
+    for (size_t i = 0; i < cs_.params.size(); ++i) {
+      const ParamInfo& p = cs_.params[i];
+      std::string name = symName(p.sym);
+      o << "  if (slvk_given(" << base << ", " << i << "u)) {\n";
+      int per = componentCount(p.type.base);
+      int n = std::max(1, p.type.arrayLen);
+      for (int k = 0; k < n; ++k) {
+        std::string w = base + " + " + std::to_string(p.offset + k * per) + "u";
+        std::string v = p.type.base == Base::Float    ? "slvk_pf(" + w + ")"
+                        : p.type.base == Base::String ? "slvk_ps(" + w + ")"
+                        : p.type.base == Base::Matrix ? "slvk_pm(" + w + ")"
+                                                      : "slvk_pv(" + w + ")";
+        o << "    " << name << (p.type.isArray() ? "[" + std::to_string(k) + "]" : "")
+          << " = " << v << ";\n";
+      }
+      o << "  } else {\n";
+      const Expr* init = p.decl->init.get();
+      if (init) {
+        std::string body;
+        indent_ = 2;
+        out_ = &body;
+        if (init->kind == ExprKind::ArrayInit) {
+          for (size_t k = 0; k < init->kids.size(); ++k)
+            line(name + "[" + std::to_string(k) + "] = " +
+                 conv(*init->kids[k], p.type.element()) + ";");
+        } else {
+          line(name + " = " + conv(*init, p.type) + ";");
+        }
+        o << body;
+      }
+      o << "  }\n";
+    }
+    return o.str();
+  }
+
+  // GLSL functions for every user/library function the shader uses (callees first).
+  std::string functions() {
+    std::string all;
+    for (Function* f : cs_.usedFunctions) {
+      std::string text;
+      out_ = &text;
+      indent_ = 0;
+      std::string sig = glslType(f->ret) + " " + pre_ + f->glslName + "(";
+      for (size_t i = 0; i < f->params.size(); ++i) {
+        const VarDecl& p = f->params[i];
+        sig += (i ? ", " : "") + std::string(p.output ? "inout " : "") +
+               decl(p.type, symName(p.sym));
+      }
+      sig += ")";
+      line(sig + " {");
+      ++indent_;
+      fn_ = f;
+      stmt(*f->body);
+      fn_ = nullptr;
+      if (f->ret.base != Base::Void) line("return " + zero(f->ret) + ";");
+      --indent_;
+      line("}");
+      all += text + "\n";
+    }
+    return all;
+  }
+
+  std::string shaderBody(const std::string& name) {
+    std::string text;
+    out_ = &text;
+    indent_ = 0;
+    line("void " + name + "() {");
+    ++indent_;
+    stmt(*cs_.program.shader->body);
+    --indent_;
+    line("}");
+    return text;
+  }
+
+  std::vector<std::string> warnings;
+
+ private:
+  void line(const std::string& s) {
+    *out_ += std::string(static_cast<size_t>(indent_) * 2, ' ') + s + "\n";
+  }
+  std::string tmp(const char* what) { return pre_ + "t" + std::to_string(counter_++) + "_" + what; }
+
+  static std::string zero(const Type& t) {
+    switch (t.base) {
+      case Base::Float: return "0.0";
+      case Base::String: return "0u";
+      case Base::Bool: return "false";
+      case Base::Matrix: return "mat4(0.0)";
+      default: return "vec3(0.0)";
+    }
+  }
+
+  // ---- statements
+  void stmt(const Stmt& s) {
+    switch (s.kind) {
+      case StmtKind::Block:
+        line("{");
+        ++indent_;
+        for (auto& b : s.body) stmt(*b);
+        --indent_;
+        line("}");
+        break;
+      case StmtKind::Expr: line(expr(*s.exprs[0]) + ";"); break;
+      case StmtKind::Decl:
+        for (const auto& v : s.decls) {
+          if (v.isExtern) continue;
+          std::string name = symName(v.sym);
+          if (!v.init) {
+            if (v.type.isArray())
+              line(decl(v.type, name) + ";");
+            else
+              line(decl(v.type, name) + " = " + zero(v.type) + ";");
+          } else if (v.init->kind == ExprKind::ArrayInit) {
+            std::string list;
+            for (size_t k = 0; k < v.init->kids.size(); ++k)
+              list += (k ? ", " : "") + conv(*v.init->kids[k], v.type.element());
+            line(decl(v.type, name) + " = " + glslType(v.type) + "[" +
+                 std::to_string(v.type.arrayLen) + "](" + list + ");");
+          } else {
+            line(decl(v.type, name) + " = " + conv(*v.init, v.type) + ";");
+          }
+        }
+        break;
+      case StmtKind::If:
+        line("if (" + cond(*s.exprs[0]) + ")");
+        branch(*s.body[0]);
+        if (s.body.size() > 1) {
+          line("else");
+          branch(*s.body[1]);
+        }
+        break;
+      case StmtKind::While:
+        line("while (" + cond(*s.exprs[0]) + ")");
+        ++loopDepth_;
+        branch(*s.body[0]);
+        --loopDepth_;
+        break;
+      case StmtKind::For: {
+        std::string init = s.exprs[0] ? expr(*s.exprs[0]) : "";
+        std::string c = s.exprs[1] ? cond(*s.exprs[1]) : "true";
+        std::string inc = s.exprs[2] ? expr(*s.exprs[2]) : "";
+        line("for (" + init + "; " + c + "; " + inc + ")");
+        ++loopDepth_;
+        branch(*s.body[0]);
+        --loopDepth_;
+        break;
+      }
+      case StmtKind::Break:
+        if (loopDepth_ == 0 && !illumBreak_.empty())
+          line("{ " + illumBreak_ + " = true; break; }");
+        else
+          line("break;");
+        break;
+      case StmtKind::Continue: line("continue;"); break;
+      case StmtKind::Return:
+        if (s.exprs.empty() || !fn_)
+          line("return;");
+        else
+          line("return " + conv(*s.exprs[0], fn_->ret) + ";");
+        break;
+      case StmtKind::Illuminance: illuminance(s); break;
+      case StmtKind::Illuminate:
+      case StmtKind::Solar: lightStatement(s); break;
+      case StmtKind::FuncDef:
+      case StmtKind::Empty: break;
+    }
+  }
+  void branch(const Stmt& s) {
+    if (s.kind == StmtKind::Block) {
+      stmt(s);
+    } else {
+      line("{");
+      ++indent_;
+      stmt(s);
+      --indent_;
+      line("}");
+    }
+  }
+
+  // illuminance: the body runs once per non-ambient light, unrolled in light order.
+  void illuminance(const Stmt& s) {
+    size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
+    std::string pos = tmp("ipos"), axis = tmp("iaxis"), cosA = tmp("icos"), brk = tmp("ibrk");
+    line("{");
+    ++indent_;
+    line("vec3 " + pos + " = " + conv(*s.exprs[first], T(Base::Point)) + ";");
+    bool cone = s.exprs.size() == first + 3;
+    if (cone) {
+      line("vec3 " + axis + " = " + conv(*s.exprs[first + 1], T(Base::Vector)) + ";");
+      line("float " + cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
+    }
+    line("bool " + brk + " = false;");
+    // Emit the body once, then paste it per light.
+    std::string body;
+    std::string* saved = out_;
+    int savedIndent = indent_, savedLoop = loopDepth_;
+    std::string savedBrk = illumBreak_;
+    out_ = &body;
+    indent_ = 2;
+    loopDepth_ = 0;
+    illumBreak_ = brk;
+    branch(*s.body[0]);
+    out_ = saved;
+    indent_ = savedIndent;
+    loopDepth_ = savedLoop;
+    illumBreak_ = savedBrk;
+    std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
+    int n = lights_ ? static_cast<int>(lights_->size()) : 0;
+    for (int j = 0; j < n; ++j) {
+      if ((*lights_)[j]->ambientLight) continue;
+      std::string lt = "slvk_light_" + std::to_string(lightTypes_[j]);
+      line("if (!" + brk + " && " + lt + "(slvk_light_base(" + std::to_string(j) + "u), " + pos +
+           ", " + L + ", " + Cl + ", " + Ol + ")) do {");
+      line("  " + L + " = -" + L + ";");
+      if (cone) line("  if (!slvk_in_cone(" + L + ", " + axis + ", " + cosA + ")) break;");
+      *out_ += body;
+      line("} while (false);");
+    }
+    --indent_;
+    line("}");
+  }
+
+  // illuminate/solar in a light: set L and mark the point lit inside the cone.
+  void lightStatement(const Stmt& s) {
+    std::string L = pre_ + "L", Ps = pre_ + "Ps";
+    line("{");
+    ++indent_;
+    if (s.kind == StmtKind::Illuminate) {
+      std::string from = tmp("from");
+      line("vec3 " + from + " = " + conv(*s.exprs[0], T(Base::Point)) + ";");
+      line(L + " = " + Ps + " - " + from + ";");
+      std::string test = "true";
+      if (s.exprs.size() == 3)
+        test = "slvk_in_cone(" + L + ", " + conv(*s.exprs[1], T(Base::Vector)) + ", cos(" +
+               conv(*s.exprs[2], T(Base::Float)) + "))";
+      line("if (" + test + ") {");
+    } else {
+      if (s.exprs.size() == 2)
+        line(L + " = " + conv(*s.exprs[0], T(Base::Vector)) + ";");
+      else
+        line(L + " = vec3(0.0);");
+      line("{");
+    }
+    line("  " + pre_ + "lit = true;");
+    ++indent_;
+    branch(*s.body[0]);
+    --indent_;
+    line("}");
+    --indent_;
+    line("}");
+  }
+
+  // ---- expressions
+  std::string cond(const Expr& e) {
+    std::string s = expr(e);
+    if (e.type.base == Base::Float) return "(" + s + " != 0.0)";
+    return s;
+  }
+  std::string conv(const Expr& e, const Type& to) { return convert(expr(e), e.type, to); }
+  static std::string convert(const std::string& s, const Type& from, const Type& to) {
+    Base f = from.base, t = to.base;
+    if (f == t || from.isArray()) return s;
+    if (f == Base::Float && isTriple(t)) return "vec3(" + s + ")";
+    if (f == Base::Float && t == Base::Matrix) return "mat4(" + s + ")";
+    if (f == Base::Bool && t == Base::Float) return "float(" + s + ")";
+    if (f == Base::Float && t == Base::Bool) return "(" + s + " != 0.0)";
+    return s;
+  }
+
+  // A space name as a matrix expression to or from "current".
+  std::string spaceMatrix(const Expr& space, bool toCurrent) {
+    if (space.kind == ExprKind::String) {
+      const std::string& n = space.name;
+      if (n == "current" || n == "camera") return "";
+      if (n == "world") return toCurrent ? "slvk_pm(0u)" : "slvk_pm(16u)";
+      if (n == "object") return toCurrent ? "slvk_pm(slvk_obase)" : "slvk_pm(slvk_obase + 16u)";
+      if (n == "shader") return toCurrent ? "slvk_pm(" + ibase_ + ")" : "slvk_pm(" + ibase_ + " + 16u)";
+      if (n == "screen") return toCurrent ? "slvk_pm(48u)" : "slvk_pm(32u)";
+      if (n == "raster") return toCurrent ? "slvk_pm(80u)" : "slvk_pm(64u)";
+      if (n == "NDC") return toCurrent ? "slvk_pm(112u)" : "slvk_pm(96u)";
+      return std::string(toCurrent ? "slvk_to_cur(" : "slvk_from_cur(") +
+             std::to_string(st_.intern(n)) + "u, " + ibase_ + ")";
+    }
+    return std::string(toCurrent ? "slvk_to_cur(" : "slvk_from_cur(") + expr(space) + ", " +
+           ibase_ + ")";
+  }
+  static std::string applyMatrix(const std::string& m, const std::string& v, Base kind) {
+    if (m.empty()) return v;
+    if (kind == Base::Point) return "slvk_xpt(" + m + ", " + v + ")";
+    if (kind == Base::Normal) return "slvk_xnrm(" + m + ", " + v + ")";
+    return "slvk_xvec(" + m + ", " + v + ")";
+  }
+  static std::string combine(const std::string& a, const std::string& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return "(" + a + " * " + b + ")";
+  }
+
+  std::string expr(const Expr& e) {
+    switch (e.kind) {
+      case ExprKind::Number: return num(e.number);
+      case ExprKind::String: return std::to_string(st_.intern(e.name)) + "u";
+      case ExprKind::Ident: return symName(e.sym);
+      case ExprKind::Index: {
+        int len = e.kids[0]->type.arrayLen;
+        return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, " +
+               std::to_string(len - 1) + ")]";
+      }
+      case ExprKind::Unary:
+        if (e.name == "!") return "(!" + cond(*e.kids[0]) + ")";
+        return "(-" + expr(*e.kids[0]) + ")";
+      case ExprKind::Binary: return binary(e);
+      case ExprKind::Ternary:
+        return "(" + cond(*e.kids[0]) + " ? " + conv(*e.kids[1], e.type) + " : " +
+               conv(*e.kids[2], e.type) + ")";
+      case ExprKind::Assign: {
+        std::string lhs = expr(*e.kids[0]);
+        const Type& lt = e.kids[0]->type;
+        if (e.name == "=") return "(" + lhs + " = " + conv(*e.kids[1], lt) + ")";
+        std::string op = e.name.substr(0, 1);
+        std::string rhs = expr(*e.kids[1]);
+        if (lt.base == Base::Matrix && op == "/")
+          return "(" + lhs + " = " + lhs + " * inverse(" + convert(rhs, e.kids[1]->type, lt) + "))";
+        return "(" + lhs + " " + e.name + " " + rhs + ")";
+      }
+      case ExprKind::Tuple: {
+        std::string s = e.kids.size() == 16 ? "mat4(" : "vec3(";
+        for (size_t i = 0; i < e.kids.size(); ++i) s += (i ? ", " : "") + expr(*e.kids[i]);
+        return s + ")";
+      }
+      case ExprKind::Cast: return cast(e);
+      case ExprKind::Call: return call(e);
+      case ExprKind::ArrayInit: return "0.0";
+    }
+    return "0.0";
+  }
+
+  std::string cast(const Expr& e) {
+    const Expr& x = *e.kids[0];
+    std::string v = conv(x, e.castType);
+    if (x.type.base == Base::Bool && e.castType.base == Base::Float) return "float(" + expr(x) + ")";
+    if (!e.hasSpace) return v;
+    Base to = e.castType.base;
+    if (to == Base::Color) return v;  // "rgb"
+    if (to == Base::Matrix) {
+      std::string m = spaceMatrix(*e.kids[1], false);
+      // matrix "space" m: m interpreted in that space, returned relative to current.
+      return m.empty() ? v : "(" + v + " * " + m + ")";
+    }
+    return applyMatrix(spaceMatrix(*e.kids[1], true), v, to);
+  }
+
+  std::string binary(const Expr& e) {
+    const Expr& a = *e.kids[0];
+    const Expr& b = *e.kids[1];
+    const std::string& op = e.name;
+    if (op == "&&" || op == "||") return "(" + cond(a) + " " + op + " " + cond(b) + ")";
+    if (op == ".") return "dot(" + expr(a) + ", " + expr(b) + ")";
+    if (op == "^") return "cross(" + expr(a) + ", " + expr(b) + ")";
+    if (op == "==" || op == "!=") {
+      Type t = a.type.base == Base::Float ? b.type : a.type;
+      return "(" + conv(a, t) + " " + op + " " + conv(b, t) + ")";
+    }
+    if (a.type.base == Base::Matrix && b.type.base == Base::Matrix && op == "/")
+      return "(" + expr(a) + " * inverse(" + expr(b) + "))";
+    if (b.type.base == Base::Matrix && a.type.base == Base::Float && op == "/")
+      return "(" + expr(a) + " * inverse(" + expr(b) + "))";
+    if (a.type.base == Base::Matrix && b.type.base == Base::Matrix && op == "*")
+      return "(" + expr(b) + " * " + expr(a) + ")";  // row-vector order of RSL
+    if ((a.type.base == Base::Matrix) != (b.type.base == Base::Matrix))
+      return "(" + expr(a) + " " + op + " " + expr(b) + ")";
+    // Componentwise arithmetic; GLSL broadcasts a float against a vec3.
+    return "(" + expr(a) + " " + op + " " + expr(b) + ")";
+  }
+
+  std::string args(const Expr& e, size_t from = 0) {
+    std::string s;
+    for (size_t i = from; i < e.kids.size(); ++i) s += (i > from ? ", " : "") + expr(*e.kids[i]);
+    return s;
+  }
+
+  std::string call(const Expr& e) {
+    if (e.func) {
+      std::string s = pre_ + e.func->glslName + "(";
+      for (size_t i = 0; i < e.kids.size(); ++i)
+        s += (i ? ", " : "") + (e.func->params[i].output ? expr(*e.kids[i])
+                                                        : conv(*e.kids[i], e.func->params[i].type));
+      return s + ")";
+    }
+    const Builtin& b = *e.builtin;
+    const Signature& sig = b.sigs[static_cast<size_t>(e.overload)];
+    const std::string& n = b.name;
+    auto argAs = [&](size_t i, const Type& t) { return conv(*e.kids[i], t); };
+    // Generic arguments take the call's type (floats promote).
+    auto genericArgs = [&](Type t) {
+      std::vector<std::string> v;
+      for (size_t i = 0; i < e.kids.size(); ++i) {
+        const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
+        if (l == "T" || l == "P")
+          v.push_back(argAs(i, t));
+        else if (l == "f")
+          v.push_back(argAs(i, T(Base::Float)));
+        else
+          v.push_back(expr(*e.kids[i]));
+      }
+      return v;
+    };
+    if (n == "xcomp" || n == "ycomp" || n == "zcomp")
+      return expr(*e.kids[0]) + "." + std::string(1, n[0] == 'x' ? 'x' : n[0] == 'y' ? 'y' : 'z');
+    if (n == "comp") {
+      if (e.kids[0]->type.base == Base::Matrix)
+        return expr(*e.kids[0]) + "[int(" + expr(*e.kids[2]) + ")][int(" + expr(*e.kids[1]) + ")]";
+      return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 2)]";
+    }
+    if (n == "faceforward") {
+      std::string nref = e.kids.size() == 3 ? expr(*e.kids[2]) : pre_ + "Ng";
+      return "faceforward(" + expr(*e.kids[0]) + ", " + expr(*e.kids[1]) + ", " + nref + ")";
+    }
+    if (n == "ambient") return "slvk_ambient()";
+    if (n == "depth") {
+      return "((" + expr(*e.kids[0]) + ".z - slvk_pf(" + std::to_string(kFrameNear) +
+             "u)) / (slvk_pf(" + std::to_string(kFrameFar) + "u) - slvk_pf(" +
+             std::to_string(kFrameNear) + "u)))";
+    }
+    if (n == "transform" || n == "vtransform" || n == "ntransform") {
+      Base kind = n == "transform" ? Base::Point : n == "vtransform" ? Base::Vector : Base::Normal;
+      std::string v = expr(*e.kids.back());
+      std::string m;
+      const Expr& a0 = *e.kids[0];
+      if (e.kids.size() == 2) {
+        m = a0.type.base == Base::Matrix ? expr(a0) : spaceMatrix(a0, false);
+      } else {
+        const Expr& a1 = *e.kids[1];
+        std::string second = a1.type.base == Base::Matrix ? expr(a1) : spaceMatrix(a1, false);
+        m = combine(second, spaceMatrix(a0, true));
+      }
+      return applyMatrix(m, v, kind);
+    }
+    if (n == "min" || n == "max") {
+      auto v = genericArgs(e.type);
+      std::string s = v[0];
+      for (size_t i = 1; i < v.size(); ++i) s = n + "(" + s + ", " + v[i] + ")";
+      return s;
+    }
+    if (n == "mix" || n == "clamp" || n == "abs" || n == "normalize") {
+      auto v = genericArgs(e.type);
+      std::string s = b.glsl + "(";
+      for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+      return s + ")";
+    }
+    // Plain GLSL calls with arguments converted to the signature's types.
+    std::string s = b.glsl + "(";
+    for (size_t i = 0; i < e.kids.size(); ++i) {
+      const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
+      std::string a;
+      if (l == "f") a = argAs(i, T(Base::Float));
+      else if (l == "T" || l == "P") a = argAs(i, e.type.base == Base::Float ? T(Base::Float) : T(Base::Vector));
+      else a = expr(*e.kids[i]);
+      s += (i ? ", " : "") + a;
+    }
+    return s + ")";
+  }
+
+  static constexpr uint32_t kFrameNear = layout::kNear;
+  static constexpr uint32_t kFrameFar = layout::kFar;
+
+  const CompiledShader& cs_;
+  std::string pre_;
+  std::string ibase_;
+  StringTable& st_;
+  const std::vector<const CompiledShader*>* lights_;
+  std::vector<int> lightTypes_;
+  std::string* out_ = nullptr;
+  int indent_ = 0;
+  int counter_ = 0;
+  int loopDepth_ = 0;
+  std::string illumBreak_;
+  const Function* fn_ = nullptr;
+};
+
+std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
+  std::ostringstream o;
+  uint32_t need = cs.globalsRead | cs.globalsWritten;
+  // I is P - E with the eye at the origin of current (camera) space.
+  if (need & globalBit(Global::I)) need |= globalBit(Global::P);
+  for (int g = 0; g < kGlobalCount; ++g) {
+    const GlobalInfo& gi = globalInfo(Global(g));
+    std::string name = pre + gi.name;
+    bool read = (cs.globalsRead >> g) & 1u;
+    if (!((need >> g) & 1u)) continue;
+    Global G = Global(g);
+    if (G == Global::E) {
+      o << "  " << name << " = vec3(0.0);\n";
+    } else if (G == Global::I) {
+      o << "  " << name << " = " << pre << "P;\n";
+    } else if (G == Global::ncomps) {
+      o << "  " << name << " = 3.0;\n";
+    } else if (G == Global::time || G == Global::dtime) {
+      o << "  " << name << " = 0.0;\n";
+    } else if (G == Global::L || G == Global::Cl || G == Global::Ol || G == Global::Ps) {
+      o << "  " << name << " = vec3(0.0);\n";
+    } else if (!read && (G == Global::Ci)) {
+      o << "  " << name << " = vec3(0.0);\n";
+    } else if (!read && (G == Global::Oi)) {
+      o << "  " << name << " = vec3(1.0);\n";
+    } else if (gi.plane >= 0) {
+      o << "  " << name << " = slvk_load" << (componentCount(gi.type) == 3 ? "3" : "1") << "("
+        << gi.plane << "u);\n";
+    }
+  }
+  // I depends on P and E: make sure they come first.
+  return o.str();
+}
+
+}  // namespace
+
+KernelSource emitKernel(const CompiledShader& shader,
+                        const std::vector<const CompiledShader*>& lights, StringTable& strings) {
+  KernelSource ks;
+  std::ostringstream o;
+  o << "#version 450\n";
+  o << "// slvk kernel for " << className(shader.cls) << " '" << shader.name << "'";
+  if (!lights.empty()) {
+    o << " with lights";
+    for (auto* l : lights) o << " " << l->name;
+  }
+  o << "\nlayout(local_size_x = " << kGridMaxPoints << ") in;\n";
+  o << prelude::glsl() << "\n";
+
+  // Distinct light shaders, each compiled once as a function.
+  std::vector<const CompiledShader*> types;
+  std::vector<int> typeOf;
+  std::vector<const CompiledShader*> bound = lights;
+  if (shader.cls == ShaderClass::Light) bound = {&shader};
+  for (auto* l : bound) {
+    int k = -1;
+    for (size_t i = 0; i < types.size(); ++i)
+      if (types[i] == l) k = static_cast<int>(i);
+    if (k < 0) {
+      k = static_cast<int>(types.size());
+      types.push_back(l);
+    }
+    typeOf.push_back(k);
+  }
+  for (size_t k = 0; k < types.size(); ++k) {
+    const CompiledShader& l = *types[k];
+    std::string pre = "l" + std::to_string(k) + "_";
+    Emitter em(l, pre, "slvk_lbase", strings, nullptr, {});
+    o << "// light shader '" << l.name << "'\n";
+    o << em.declarations() << "bool " << pre << "lit;\n";
+    o << em.functions();
+    o << em.shaderBody(pre + "body");
+    o << "bool slvk_light_" << k << "(uint base, vec3 Ps, out vec3 L, out vec3 Cl, out vec3 Ol) {\n";
+    o << "  slvk_lbase = base;\n";
+    for (int g = 0; g < kGlobalCount; ++g) {
+      Base gt = globalInfo(Global(g)).type;
+      o << "  " << pre << globalInfo(Global(g)).name << " = "
+        << (gt == Base::Float ? "0.0" : "vec3(0.0)") << ";\n";
+    }
+    o << "  " << pre << "Ps = Ps;\n  " << pre << "L = vec3(0.0);\n  " << pre
+      << "Cl = vec3(0.0);\n  " << pre << "Ol = vec3(1.0);\n  " << pre << "lit = "
+      << (l.ambientLight ? "true" : "false") << ";\n";
+    o << "  " << pre << "P = slvk_xpt(slvk_pm(base), vec3(0.0));\n  " << pre
+      << "N = vec3(0.0);\n  " << pre << "E = vec3(0.0);\n";
+    o << em.loadParams("base");
+    o << "  " << pre << "body();\n";
+    o << "  L = " << pre << "L;\n  Cl = " << pre << "Cl;\n  Ol = " << pre << "Ol;\n";
+    o << "  return " << pre << "lit;\n}\n\n";
+  }
+
+  bool isLight = shader.cls == ShaderClass::Light;
+  std::string pre = isLight ? "l0_" : "g_";
+  if (isLight) {
+    // The light alone: evaluate it at each point's P.
+    o << "void main() {\n  slvk_begin();\n";
+    o << "  vec3 L, Cl, Ol;\n";
+    o << "  bool lit = slvk_light_0(slvk_sbase, slvk_load3(" << globalInfo(Global::P).plane
+      << "u), L, Cl, Ol);\n";
+    o << "  if (!lit) Cl = vec3(0.0);\n";
+    o << "  slvk_store3(" << globalInfo(Global::Ci).plane << "u, Cl);\n";
+    o << "  slvk_store3(" << globalInfo(Global::Oi).plane << "u, Ol);\n";
+    o << "  slvk_store3(" << lightKernelLPlane() << "u, L);\n}\n";
+    ks.glsl = o.str();
+    return ks;
+  }
+  // The emission of a light function needs its parameters' types; reuse that path.
+  Emitter em(shader, pre, "slvk_sbase", strings, &lights, typeOf);
+  o << "// " << className(shader.cls) << " shader '" << shader.name << "'\n";
+  o << em.declarations();
+  // ambient(): the sum of the ambient lights' Cl.
+  o << "vec3 slvk_ambient() {\n  vec3 C = vec3(0.0);\n";
+  for (size_t j = 0; j < lights.size(); ++j)
+    if (lights[j]->ambientLight)
+      o << "  { vec3 L, Cl, Ol; slvk_light_" << typeOf[j] << "(slvk_light_base(" << j
+        << "u), g_P, L, Cl, Ol); C += Cl; }\n";
+  o << "  return C;\n}\n";
+  o << em.functions();
+  o << em.shaderBody("slvk_body");
+  o << "void main() {\n  slvk_begin();\n";
+  o << loadGlobals(shader, pre);
+  o << em.loadParams("slvk_sbase");
+  o << "  slvk_body();\n";
+  for (int g = 0; g < kGlobalCount; ++g) {
+    const GlobalInfo& gi = globalInfo(Global(g));
+    bool out = (shader.globalsWritten >> g) & 1u;
+    Global G = Global(g);
+    // Surfaces always produce Ci and Oi, even when they leave them untouched.
+    if ((shader.cls == ShaderClass::Surface || shader.cls == ShaderClass::Volume) &&
+        (G == Global::Ci || G == Global::Oi))
+      out = true;
+    if (!out || gi.plane < 0) continue;
+    o << "  slvk_store" << (componentCount(gi.type) == 3 ? "3" : "1") << "(" << gi.plane << "u, "
+      << pre << gi.name << ");\n";
+  }
+  o << "}\n";
+  for (auto& w : em.warnings) ks.warnings.push_back(w);
+  ks.glsl = o.str();
+  return ks;
+}
+
+}  // namespace slc

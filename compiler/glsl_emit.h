@@ -1,0 +1,30 @@
+#pragma once
+// GLSL compute kernels from checked shaders. One workgroup shades one grid; the
+// lights bound to a surface are compiled into its kernel, the light loop unrolled.
+#include <string>
+#include <vector>
+
+#include "shader.h"
+#include "string_table.h"
+
+namespace slc {
+
+constexpr int kGridMaxPoints = 256;  // points per grid and workgroup size
+constexpr int kGridRecordHeader = 8; // words before the light bases in a grid record
+
+struct KernelSource {
+  std::string glsl;
+  std::vector<std::string> warnings;
+};
+
+// The kernel of `shader`; for surfaces and volumes `lights` are the light shaders in
+// the order their instances appear in each grid record (a light shader may repeat).
+// A light shader alone compiles to a kernel that evaluates it at P (Cl to Ci, Ol to
+// Oi, L to I's planes), for tests and offline use.
+KernelSource emitKernel(const CompiledShader& shader,
+                        const std::vector<const CompiledShader*>& lights, StringTable& strings);
+
+// Plane layout of the light-alone kernel's outputs.
+int lightKernelLPlane();
+
+}  // namespace slc

@@ -1,0 +1,591 @@
+#include "parser.h"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace slc {
+
+const char* className(ShaderClass c) {
+  switch (c) {
+    case ShaderClass::Surface: return "surface";
+    case ShaderClass::Light: return "light";
+    case ShaderClass::Displacement: return "displacement";
+    case ShaderClass::Volume: return "volume";
+    case ShaderClass::Imager: return "imager";
+    case ShaderClass::Transformation: return "transformation";
+    default: return "function";
+  }
+}
+
+namespace {
+
+struct ParseError {};
+
+bool typeKeyword(const Token& t, Base& b) {
+  if (t.kind != Tok::Ident) return false;
+  static const std::pair<const char*, Base> kw[] = {
+      {"float", Base::Float},   {"string", Base::String}, {"color", Base::Color},
+      {"point", Base::Point},   {"vector", Base::Vector}, {"normal", Base::Normal},
+      {"matrix", Base::Matrix}, {"void", Base::Void}};
+  for (auto& [s, base] : kw)
+    if (t.text == s) {
+      b = base;
+      return true;
+    }
+  return false;
+}
+
+bool shaderKeyword(const Token& t, ShaderClass& c) {
+  if (t.kind != Tok::Ident) return false;
+  static const std::pair<const char*, ShaderClass> kw[] = {
+      {"surface", ShaderClass::Surface},
+      {"light", ShaderClass::Light},
+      {"displacement", ShaderClass::Displacement},
+      {"volume", ShaderClass::Volume},
+      {"imager", ShaderClass::Imager},
+      {"transformation", ShaderClass::Transformation}};
+  for (auto& [s, cls] : kw)
+    if (t.text == s) {
+      c = cls;
+      return true;
+    }
+  return false;
+}
+
+bool reserved(const std::string& s) {
+  static const char* words[] = {"if",       "else",         "while",       "for",    "break",
+                                "continue", "return",       "illuminance", "illuminate",
+                                "solar",    "uniform",      "varying",     "output", "extern",
+                                "float",    "string",       "color",       "point",  "vector",
+                                "normal",   "matrix",       "void",        "surface", "light",
+                                "volume",   "displacement", "imager",      "transformation"};
+  for (const char* w : words)
+    if (s == w) return true;
+  return false;
+}
+
+class Parser {
+ public:
+  Parser(const std::vector<Token>& t, Diagnostics& d, bool lib) : t_(t), d_(d), lib_(lib) {}
+
+  Program program() {
+    Program p;
+    while (cur().kind != Tok::Eof) {
+      size_t start = i_;
+      try {
+        auto f = definition();
+        if (f->shaderClass != ShaderClass::None) {
+          if (p.shader) {
+            d_.error(f->loc, "only one shader may be defined per file (first was '" +
+                                 p.shader->name + "')");
+          } else {
+            p.shader = f;
+          }
+        }
+        p.functions.push_back(std::move(f));
+      } catch (ParseError&) {
+        // Skip to the end of the broken definition: a closing brace at depth 0.
+        if (i_ == start) ++i_;
+        syncDefinition();
+      }
+    }
+    return p;
+  }
+
+ private:
+  const Token& cur() const { return t_[i_]; }
+  const Token& at(size_t k) const { return t_[std::min(i_ + k, t_.size() - 1)]; }
+  bool is(const char* p) const { return cur().is(p); }
+  bool accept(const char* p) {
+    if (is(p)) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  [[noreturn]] void fail(const std::string& msg) { fail(cur().loc, msg); }
+  [[noreturn]] void fail(SourceLoc loc, const std::string& msg) {
+    d_.error(loc, msg);
+    throw ParseError{};
+  }
+  std::string describe(const Token& t) const {
+    if (t.kind == Tok::Eof) return "end of file";
+    return "'" + spell(t) + "'";
+  }
+  void expect(const char* p) {
+    if (!accept(p)) fail("expected '" + std::string(p) + "' before " + describe(cur()));
+  }
+  std::string identifier(const char* what) {
+    if (cur().kind != Tok::Ident || reserved(cur().text))
+      fail(std::string("expected ") + what + " before " + describe(cur()));
+    return t_[i_++].text;
+  }
+
+  void syncDefinition() {
+    int depth = 0;
+    while (cur().kind != Tok::Eof) {
+      if (is("{")) ++depth;
+      if (is("}")) {
+        --depth;
+        if (depth <= 0) {
+          ++i_;
+          return;
+        }
+      }
+      ++i_;
+    }
+  }
+  void syncStatement() {
+    int depth = 0;
+    while (cur().kind != Tok::Eof) {
+      if (is("{")) ++depth;
+      if (is("}")) {
+        if (depth == 0) return;
+        --depth;
+        if (depth == 0) {
+          ++i_;
+          return;
+        }
+      }
+      if (is(";") && depth == 0) {
+        ++i_;
+        return;
+      }
+      ++i_;
+    }
+  }
+
+  std::shared_ptr<Function> definition() {
+    auto f = std::make_shared<Function>();
+    f->loc = cur().loc;
+    f->fromBuiltinLibrary = lib_;
+    ShaderClass cls;
+    Base b;
+    if (shaderKeyword(cur(), cls) && at(1).kind == Tok::Ident && at(2).is("(")) {
+      f->shaderClass = cls;
+      f->ret = T(Base::Void);
+      ++i_;
+    } else if (typeKeyword(cur(), b)) {
+      f->ret = T(b);
+      ++i_;
+    } else {
+      f->ret = T(Base::Void);
+    }
+    f->loc = cur().loc;
+    f->name = identifier(f->shaderClass != ShaderClass::None ? "a shader name" : "a function name");
+    expect("(");
+    formals(*f);
+    expect(")");
+    f->body = block();
+    return f;
+  }
+
+  void formals(Function& f) {
+    while (!is(")") && cur().kind != Tok::Eof) {
+      bool output = false;
+      Storage storage = Storage::Default;
+      for (;;) {
+        if (cur().isIdent("output")) {
+          output = true;
+          ++i_;
+        } else if (cur().isIdent("uniform")) {
+          storage = Storage::Uniform;
+          ++i_;
+        } else if (cur().isIdent("varying")) {
+          storage = Storage::Varying;
+          ++i_;
+        } else {
+          break;
+        }
+      }
+      Base b;
+      if (!typeKeyword(cur(), b) || b == Base::Void)
+        fail("expected a parameter type before " + describe(cur()));
+      ++i_;
+      do {
+        VarDecl v;
+        v.loc = cur().loc;
+        v.name = identifier("a parameter name");
+        v.type = T(b);
+        v.storage = storage;
+        v.output = output;
+        if (accept("[")) {
+          if (cur().kind == Tok::Number) {
+            v.type.arrayLen = std::atoi(cur().text.c_str());
+            ++i_;
+          } else {
+            v.type.arrayLen = -1;
+          }
+          expect("]");
+        }
+        if (accept("=")) v.init = initializer();
+        f.params.push_back(std::move(v));
+      } while (accept(","));
+      if (!accept(";") && !is(")")) fail("expected ';' or ')' after parameter, not " + describe(cur()));
+    }
+  }
+
+  ExprPtr initializer() {
+    if (is("{")) {
+      auto e = std::make_unique<Expr>();
+      e->kind = ExprKind::ArrayInit;
+      e->loc = cur().loc;
+      ++i_;
+      if (!is("}")) {
+        do e->kids.push_back(expression());
+        while (accept(","));
+      }
+      expect("}");
+      return e;
+    }
+    return expression();
+  }
+
+  StmtPtr block() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Block;
+    s->loc = cur().loc;
+    expect("{");
+    while (!is("}") && cur().kind != Tok::Eof) {
+      size_t start = i_;
+      try {
+        s->body.push_back(statement());
+      } catch (ParseError&) {
+        if (i_ == start) ++i_;
+        syncStatement();
+      }
+    }
+    expect("}");
+    return s;
+  }
+
+  // A declaration starts with a storage word, output, extern, or a type followed by a name.
+  bool startsDeclaration() const {
+    const Token& t = cur();
+    if (t.isIdent("uniform") || t.isIdent("varying") || t.isIdent("extern") ||
+        t.isIdent("output"))
+      return true;
+    Base b;
+    return typeKeyword(t, b) && at(1).kind == Tok::Ident && !reserved(at(1).text);
+  }
+  bool startsNestedFunction() const {
+    Base b;
+    size_t k = 0;
+    if (typeKeyword(cur(), b)) k = 1;
+    return at(k).kind == Tok::Ident && !reserved(at(k).text) && at(k + 1).is("(") &&
+           (k == 1 || false);
+  }
+
+  StmtPtr statement() {
+    auto s = std::make_unique<Stmt>();
+    s->loc = cur().loc;
+    if (is("{")) return block();
+    if (accept(";")) {
+      s->kind = StmtKind::Empty;
+      return s;
+    }
+    const Token& t = cur();
+    if (t.isIdent("if")) {
+      ++i_;
+      s->kind = StmtKind::If;
+      expect("(");
+      s->exprs.push_back(expression());
+      expect(")");
+      s->body.push_back(statement());
+      if (cur().isIdent("else")) {
+        ++i_;
+        s->body.push_back(statement());
+      }
+      return s;
+    }
+    if (t.isIdent("while")) {
+      ++i_;
+      s->kind = StmtKind::While;
+      expect("(");
+      s->exprs.push_back(expression());
+      expect(")");
+      s->body.push_back(statement());
+      return s;
+    }
+    if (t.isIdent("for")) {
+      ++i_;
+      s->kind = StmtKind::For;
+      expect("(");
+      for (int part = 0; part < 3; ++part) {
+        const char* end = part < 2 ? ";" : ")";
+        if (is(end))
+          s->exprs.push_back(nullptr);
+        else
+          s->exprs.push_back(expression());
+        expect(end);
+      }
+      s->body.push_back(statement());
+      return s;
+    }
+    if (t.isIdent("break") || t.isIdent("continue")) {
+      s->kind = t.text == "break" ? StmtKind::Break : StmtKind::Continue;
+      ++i_;
+      if (cur().kind == Tok::Number) {
+        s->level = std::atoi(cur().text.c_str());
+        if (s->level < 1) fail("a loop level must be at least 1");
+        ++i_;
+      }
+      expect(";");
+      return s;
+    }
+    if (t.isIdent("return")) {
+      ++i_;
+      s->kind = StmtKind::Return;
+      if (!is(";")) s->exprs.push_back(expression());
+      expect(";");
+      return s;
+    }
+    if (t.isIdent("illuminance") || t.isIdent("illuminate") || t.isIdent("solar")) {
+      s->kind = t.text == "illuminance"  ? StmtKind::Illuminance
+                : t.text == "illuminate" ? StmtKind::Illuminate
+                                         : StmtKind::Solar;
+      ++i_;
+      expect("(");
+      if (!is(")")) {
+        do s->exprs.push_back(expression());
+        while (accept(","));
+      }
+      expect(")");
+      s->body.push_back(statement());
+      return s;
+    }
+    if (startsNestedFunction() || (cur().kind == Tok::Ident && !reserved(cur().text) &&
+                                   at(1).is("(") && lookaheadFunctionBody())) {
+      s->kind = StmtKind::FuncDef;
+      s->func = definition();
+      return s;
+    }
+    if (startsDeclaration()) {
+      s->kind = StmtKind::Decl;
+      declaration(*s);
+      expect(";");
+      return s;
+    }
+    s->kind = StmtKind::Expr;
+    s->exprs.push_back(expression());
+    expect(";");
+    return s;
+  }
+
+  // name ( ... ) { : a nested function without a return type.
+  bool lookaheadFunctionBody() const {
+    size_t k = 1;
+    int depth = 0;
+    for (; i_ + k < t_.size(); ++k) {
+      const Token& x = at(k);
+      if (x.kind == Tok::Eof) return false;
+      if (x.is("(")) ++depth;
+      if (x.is(")") && --depth == 0) break;
+    }
+    return at(k + 1).is("{");
+  }
+
+  void declaration(Stmt& s) {
+    bool isExtern = false, output = false;
+    Storage storage = Storage::Default;
+    for (;;) {
+      if (cur().isIdent("extern")) isExtern = true;
+      else if (cur().isIdent("output")) output = true;
+      else if (cur().isIdent("uniform")) storage = Storage::Uniform;
+      else if (cur().isIdent("varying")) storage = Storage::Varying;
+      else break;
+      ++i_;
+    }
+    Base b;
+    if (!typeKeyword(cur(), b) || b == Base::Void)
+      fail("expected a type in declaration before " + describe(cur()));
+    ++i_;
+    do {
+      VarDecl v;
+      v.loc = cur().loc;
+      v.name = identifier("a variable name");
+      v.type = T(b);
+      v.storage = storage;
+      v.isExtern = isExtern;
+      v.output = output;
+      if (accept("[")) {
+        if (cur().kind != Tok::Number) fail("array length must be a number");
+        v.type.arrayLen = std::atoi(cur().text.c_str());
+        if (v.type.arrayLen <= 0) fail("array length must be positive");
+        ++i_;
+        expect("]");
+      }
+      if (accept("=")) v.init = initializer();
+      s.decls.push_back(std::move(v));
+    } while (accept(","));
+  }
+
+  ExprPtr make(ExprKind k, SourceLoc loc, std::string name = {}) {
+    auto e = std::make_unique<Expr>();
+    e->kind = k;
+    e->loc = loc;
+    e->name = std::move(name);
+    return e;
+  }
+
+  ExprPtr expression() { return assignment(); }
+
+  ExprPtr assignment() {
+    ExprPtr lhs = ternary();
+    static const char* ops[] = {"=", "+=", "-=", "*=", "/="};
+    for (const char* op : ops)
+      if (is(op)) {
+        SourceLoc loc = cur().loc;
+        ++i_;
+        if (lhs->kind != ExprKind::Ident && lhs->kind != ExprKind::Index)
+          fail(loc, "the left side of '" + std::string(op) + "' must be a variable");
+        auto e = make(ExprKind::Assign, loc, op);
+        e->kids.push_back(std::move(lhs));
+        e->kids.push_back(assignment());
+        return e;
+      }
+    return lhs;
+  }
+
+  ExprPtr ternary() {
+    ExprPtr c = logicalOr();
+    if (is("?")) {
+      auto e = make(ExprKind::Ternary, cur().loc, "?");
+      ++i_;
+      e->kids.push_back(std::move(c));
+      e->kids.push_back(assignment());
+      expect(":");
+      e->kids.push_back(assignment());
+      return e;
+    }
+    return c;
+  }
+
+  using Next = ExprPtr (Parser::*)();
+  ExprPtr binaryLevel(Next next, std::initializer_list<const char*> ops) {
+    ExprPtr lhs = (this->*next)();
+    for (;;) {
+      const char* found = nullptr;
+      for (const char* op : ops)
+        if (is(op)) found = op;
+      if (!found) return lhs;
+      auto e = make(ExprKind::Binary, cur().loc, found);
+      ++i_;
+      e->kids.push_back(std::move(lhs));
+      e->kids.push_back((this->*next)());
+      lhs = std::move(e);
+    }
+  }
+  ExprPtr logicalOr() { return binaryLevel(&Parser::logicalAnd, {"||"}); }
+  ExprPtr logicalAnd() { return binaryLevel(&Parser::equality, {"&&"}); }
+  ExprPtr equality() { return binaryLevel(&Parser::relation, {"==", "!="}); }
+  ExprPtr relation() { return binaryLevel(&Parser::additive, {"<", ">", "<=", ">="}); }
+  ExprPtr additive() { return binaryLevel(&Parser::cross, {"+", "-"}); }
+  ExprPtr cross() { return binaryLevel(&Parser::multiplicative, {"^"}); }
+  ExprPtr multiplicative() { return binaryLevel(&Parser::dot, {"*", "/"}); }
+  ExprPtr dot() { return binaryLevel(&Parser::unary, {"."}); }
+
+  ExprPtr unary() {
+    if (is("-") || is("!") || is("+")) {
+      auto e = make(ExprKind::Unary, cur().loc, cur().text);
+      ++i_;
+      e->kids.push_back(unary());
+      if (e->name == "+") return std::move(e->kids[0]);
+      return e;
+    }
+    Base b;
+    if (typeKeyword(cur(), b) && b != Base::Void) {
+      // Casts and spaced literals: color "hsv" (h,s,v), point noise(P), float x.
+      auto e = make(ExprKind::Cast, cur().loc);
+      e->castType = T(b);
+      ++i_;
+      ExprPtr space;
+      if (cur().kind == Tok::String) {
+        space = make(ExprKind::String, cur().loc, cur().text);
+        ++i_;
+      }
+      e->kids.push_back(unary());
+      if (space) {
+        e->hasSpace = true;
+        e->kids.push_back(std::move(space));
+      }
+      return e;
+    }
+    return postfix();
+  }
+
+  ExprPtr postfix() {
+    ExprPtr e = primary();
+    while (is("[")) {
+      auto ix = make(ExprKind::Index, cur().loc);
+      ++i_;
+      ix->kids.push_back(std::move(e));
+      ix->kids.push_back(expression());
+      expect("]");
+      e = std::move(ix);
+    }
+    return e;
+  }
+
+  ExprPtr primary() {
+    const Token& t = cur();
+    if (t.kind == Tok::Number) {
+      auto e = make(ExprKind::Number, t.loc, t.text);
+      e->number = t.text.size() > 1 && (t.text[1] == 'x' || t.text[1] == 'X')
+                      ? static_cast<double>(std::strtoll(t.text.c_str(), nullptr, 16))
+                      : std::strtod(t.text.c_str(), nullptr);
+      ++i_;
+      return e;
+    }
+    if (t.kind == Tok::String) {
+      auto e = make(ExprKind::String, t.loc, t.text);
+      ++i_;
+      // Adjacent string literals concatenate.
+      while (cur().kind == Tok::String) e->name += t_[i_++].text;
+      return e;
+    }
+    if (t.kind == Tok::Ident) {
+      if (reserved(t.text)) fail("expected an expression before '" + t.text + "'");
+      ++i_;
+      if (is("(")) {
+        auto e = make(ExprKind::Call, t.loc, t.text);
+        ++i_;
+        if (!is(")")) {
+          do e->kids.push_back(expression());
+          while (accept(","));
+        }
+        expect(")");
+        return e;
+      }
+      return make(ExprKind::Ident, t.loc, t.text);
+    }
+    if (t.is("(")) {
+      SourceLoc loc = t.loc;
+      ++i_;
+      ExprPtr first = expression();
+      if (accept(")")) return first;
+      auto e = make(ExprKind::Tuple, loc);
+      e->kids.push_back(std::move(first));
+      while (accept(",")) e->kids.push_back(expression());
+      expect(")");
+      if (e->kids.size() != 3 && e->kids.size() != 16)
+        fail(loc, "a tuple needs 3 components (a point or colour) or 16 (a matrix), not " +
+                      std::to_string(e->kids.size()));
+      return e;
+    }
+    fail("expected an expression before " + describe(t));
+  }
+
+  const std::vector<Token>& t_;
+  Diagnostics& d_;
+  bool lib_;
+  size_t i_ = 0;
+};
+
+}  // namespace
+
+Program parse(const std::vector<Token>& tokens, Diagnostics& diags, bool builtinLibrary) {
+  return Parser(tokens, diags, builtinLibrary).program();
+}
+
+}  // namespace slc

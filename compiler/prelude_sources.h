@@ -1,0 +1,7 @@
+#pragma once
+// The GLSL prelude and the RSL standard library, embedded at build time
+// (generated from glsl_prelude/ by cmake/embed.cmake).
+namespace slc::prelude {
+const char* glsl();
+const char* stdlibSl();
+}  // namespace slc::prelude

@@ -1,0 +1,70 @@
+#pragma once
+// A checked shader: its syntax tree, symbols and the facts the code generator and the
+// runtime need (parameters and their record layout, globals read and written).
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ast.h"
+#include "source.h"
+
+namespace slc {
+
+enum class SymKind { Global, ShaderParam, FuncParam, Local, Constant };
+
+struct Symbol {
+  std::string name;
+  Type type;
+  bool varying = true;
+  SymKind kind = SymKind::Local;
+  bool output = false;
+  int global = -1;  // slc::Global for globals
+  std::string glsl;  // GLSL name (shader parameters get a per-shader prefix at emission)
+  SourceLoc loc;
+  int paramIndex = -1;
+};
+
+// Words of an instance record before its parameters: shader->current, current->shader.
+constexpr uint32_t kInstanceMatrixWords = 32;
+
+struct ParamInfo {
+  std::string name;
+  Type type;
+  bool varying = false;
+  bool output = false;
+  uint32_t offset = 0;  // word offset in the instance record
+  // The default when it is a constant (numbers, tuples, strings); else the source text.
+  std::optional<std::vector<float>> constDefault;
+  std::optional<std::string> stringDefault;
+  std::string defaultText;
+  const VarDecl* decl = nullptr;
+  Symbol* sym = nullptr;
+};
+
+struct CompiledShader {
+  std::string name;
+  ShaderClass cls = ShaderClass::None;
+  std::shared_ptr<SourceManager> sources;
+  Program program;                 // the shader's file
+  std::shared_ptr<Program> library;  // stdlib.sl, shared
+  std::deque<Symbol> symbols;
+  std::vector<Function*> usedFunctions;  // callees before callers
+  std::vector<ParamInfo> params;
+  uint32_t recordWords = 0;  // size of one instance record
+  uint32_t maskWords = 0;    // words of the "parameter given" bit mask after the matrices
+  uint32_t globalsRead = 0;
+  uint32_t globalsWritten = 0;
+  bool ambientLight = false;  // a light with neither illuminate nor solar
+  bool usesIlluminance = false;
+  std::vector<std::string> strings;  // string constants used
+  int paramIndex(const std::string& n) const {
+    for (size_t i = 0; i < params.size(); ++i)
+      if (params[i].name == n) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace slc

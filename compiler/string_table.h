@@ -1,0 +1,39 @@
+#pragma once
+// Strings are uint ids in kernels. Space names have fixed ids known to the prelude;
+// other strings are interned in a table the host shares with the compiler.
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace slc {
+
+enum KnownString : uint32_t {
+  kStrEmpty = 0,
+  kStrCurrent,
+  kStrObject,
+  kStrShader,
+  kStrWorld,
+  kStrCamera,
+  kStrScreen,
+  kStrRaster,
+  kStrNDC,
+  kStrRgb,
+  kStrKnownCount
+};
+
+class StringTable {
+ public:
+  StringTable();
+  uint32_t intern(const std::string& s);
+  std::string lookup(uint32_t id) const;
+  size_t size() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, uint32_t> ids_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace slc

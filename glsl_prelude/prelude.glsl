@@ -1,0 +1,138 @@
+// slvk GLSL prelude: the grid and parameter buffers every kernel reads, and the
+// builtins that are GLSL rather than RSL. Pasted after the kernel's #version line.
+//
+// Buffers (set 0):
+//   0 grid records (uint words): [0] first point, [1] point count, [2] nu, [3] nv,
+//     [4] surface instance base, [5] object record base, [6] light count, [7] unused,
+//     [8 + j] instance base of light j.
+//   1 parameter words: the frame record at 0 (space matrices), object records,
+//     instance records (shader->current, current->shader, "given" bits, values).
+//   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
+
+const float SLVK_PI = 3.14159265358979323846;
+
+layout(std430, set = 0, binding = 0) readonly buffer SlvkGrids { uint slvk_grids[]; };
+layout(std430, set = 0, binding = 1) readonly buffer SlvkParams { uint slvk_params[]; };
+layout(std430, set = 0, binding = 2) buffer SlvkVarying { float slvk_var[]; };
+layout(push_constant) uniform SlvkPush {
+  uint stride;     // floats per plane
+  uint gridWords;  // words per grid record
+  uint gridCount;  // grids in this dispatch
+  uint firstGrid;  // record index of workgroup 0
+} slvk_pc;
+
+uint slvk_rec;    // this grid's record
+uint slvk_pt;     // this point's slot
+uint slvk_npts;   // points in this grid
+uint slvk_sbase;  // the shaded instance's record
+uint slvk_obase;  // the primitive's object record
+uint slvk_lbase;  // the light instance being evaluated
+
+void slvk_begin() {
+  uint g = min(gl_WorkGroupID.x, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
+  slvk_rec = g * slvk_pc.gridWords;
+  slvk_npts = max(slvk_grids[slvk_rec + 1u], 1u);
+  // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
+  slvk_pt = slvk_grids[slvk_rec] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
+  slvk_sbase = slvk_grids[slvk_rec + 4u];
+  slvk_obase = slvk_grids[slvk_rec + 5u];
+  slvk_lbase = 0u;
+}
+
+float slvk_load1(uint plane) { return slvk_var[plane * slvk_pc.stride + slvk_pt]; }
+vec3 slvk_load3(uint plane) {
+  return vec3(slvk_load1(plane), slvk_load1(plane + 1u), slvk_load1(plane + 2u));
+}
+void slvk_store1(uint plane, float x) { slvk_var[plane * slvk_pc.stride + slvk_pt] = x; }
+void slvk_store3(uint plane, vec3 x) {
+  slvk_store1(plane, x.x);
+  slvk_store1(plane + 1u, x.y);
+  slvk_store1(plane + 2u, x.z);
+}
+
+float slvk_pf(uint w) { return uintBitsToFloat(slvk_params[w]); }
+vec3 slvk_pv(uint w) { return vec3(slvk_pf(w), slvk_pf(w + 1u), slvk_pf(w + 2u)); }
+uint slvk_ps(uint w) { return slvk_params[w]; }
+mat4 slvk_pm(uint w) {
+  return mat4(slvk_pf(w), slvk_pf(w + 1u), slvk_pf(w + 2u), slvk_pf(w + 3u),
+              slvk_pf(w + 4u), slvk_pf(w + 5u), slvk_pf(w + 6u), slvk_pf(w + 7u),
+              slvk_pf(w + 8u), slvk_pf(w + 9u), slvk_pf(w + 10u), slvk_pf(w + 11u),
+              slvk_pf(w + 12u), slvk_pf(w + 13u), slvk_pf(w + 14u), slvk_pf(w + 15u));
+}
+// Was parameter `index` given for the instance at `base` (else its default applies)?
+bool slvk_given(uint base, uint index) {
+  return (slvk_params[base + 32u + index / 32u] & (1u << (index % 32u))) != 0u;
+}
+uint slvk_light_base(uint j) { return slvk_grids[slvk_rec + 8u + j]; }
+
+// Spaces. The frame record: 0 world->current, 16 current->world, 32 current->screen,
+// 48 screen->current, 64 current->raster, 80 raster->current, 96 current->NDC,
+// 112 NDC->current, 128 near clip, 129 far clip, 132 count of named coordinate
+// systems, then per system (id, system->current, current->system). See layout.h.
+const uint SLVK_COORDSYS = 132u;
+mat4 slvk_named_space(uint id, bool toCurrent) {
+  uint n = slvk_params[SLVK_COORDSYS];
+  for (uint k = 0u; k < n; ++k) {
+    uint e = SLVK_COORDSYS + 1u + k * 33u;
+    if (slvk_params[e] == id) return slvk_pm(e + (toCurrent ? 1u : 17u));
+  }
+  return mat4(1.0);
+}
+// Space ids 1..8: current object shader world camera screen raster NDC.
+mat4 slvk_to_cur(uint id, uint ibase) {
+  switch (id) {
+    case 1u: case 5u: return mat4(1.0);
+    case 2u: return slvk_pm(slvk_obase);
+    case 3u: return slvk_pm(ibase);
+    case 4u: return slvk_pm(0u);
+    case 6u: return slvk_pm(48u);
+    case 7u: return slvk_pm(80u);
+    case 8u: return slvk_pm(112u);
+    default: return slvk_named_space(id, true);
+  }
+}
+mat4 slvk_from_cur(uint id, uint ibase) {
+  switch (id) {
+    case 1u: case 5u: return mat4(1.0);
+    case 2u: return slvk_pm(slvk_obase + 16u);
+    case 3u: return slvk_pm(ibase + 16u);
+    case 4u: return slvk_pm(16u);
+    case 6u: return slvk_pm(32u);
+    case 7u: return slvk_pm(64u);
+    case 8u: return slvk_pm(96u);
+    default: return slvk_named_space(id, false);
+  }
+}
+vec3 slvk_xpt(mat4 m, vec3 p) {
+  vec4 r = m * vec4(p, 1.0);
+  return r.w == 1.0 || r.w == 0.0 ? r.xyz : r.xyz / r.w;
+}
+vec3 slvk_xvec(mat4 m, vec3 v) { return mat3(m) * v; }
+vec3 slvk_xnrm(mat4 m, vec3 n) { return transpose(inverse(mat3(m))) * n; }
+
+// Math with RSL's definitions where GLSL leaves a case undefined.
+float slvk_pow(float x, float y) {
+  if (x > 0.0) return pow(x, y);
+  if (x == 0.0) return y == 0.0 ? 1.0 : (y > 0.0 ? 0.0 : 1.0 / 0.0);
+  float r = pow(-x, y);
+  return mod(y, 2.0) == 1.0 ? -r : (y == floor(y) ? r : 0.0);
+}
+float slvk_log(float x) { return log(x); }
+float slvk_log(float x, float b) { return log(x) / log(b); }
+float slvk_round(float x) { return sign(x) * floor(abs(x) + 0.5); }
+vec3 slvk_normalize(vec3 v) {
+  float l2 = dot(v, v);
+  return l2 > 0.0 ? v * inversesqrt(l2) : vec3(0.0);
+}
+float slvk_ptlined(vec3 a, vec3 b, vec3 p) {
+  vec3 d = b - a;
+  float l2 = dot(d, d);
+  float t = l2 > 0.0 ? clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + t * d);
+}
+// Is L inside the cone around axis with the given cosine of its half angle?
+bool slvk_in_cone(vec3 L, vec3 axis, float cosAngle) {
+  if (cosAngle <= -1.0) return true;
+  float l = length(L) * length(axis);
+  return l > 0.0 ? dot(L, axis) >= cosAngle * l : true;
+}

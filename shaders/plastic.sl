@@ -1,0 +1,10 @@
+/* plastic: diffuse colour plus a white highlight (RI spec 3.2, appendix A). */
+surface plastic(float Ka = 1; float Kd = .5; float Ks = .5; float roughness = .1;
+                color specularcolor = 1;)
+{
+    normal Nf = faceforward(normalize(N), I);
+    vector V = -normalize(I);
+    Oi = Os;
+    Ci = Os * (Cs * (Ka * ambient() + Kd * diffuse(Nf)) +
+               specularcolor * Ks * specular(Nf, V, roughness));
+}

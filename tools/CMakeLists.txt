@@ -1,0 +1,2 @@
+add_executable(sl2spv sl2spv.cpp)
+target_link_libraries(sl2spv PRIVATE slc)
