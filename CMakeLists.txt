@@ -23,7 +23,11 @@ endif()
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO CMake config names an OpenCV include folder that may be absent,
+# so the library is found directly.
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(compiler)

@@ -1,11 +1,14 @@
 set(PRELUDE_CPP ${CMAKE_CURRENT_BINARY_DIR}/prelude_sources.cpp)
 add_custom_command(
   OUTPUT ${PRELUDE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DGLSL=${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
-          -DSL=${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl -DOUT=${PRELUDE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/glsl_prelude -DOUT=${PRELUDE_CPP}
+          -DHEADER=prelude_sources.h -DNAMESPACE=slc::prelude
+          "-DITEMS=glsl=prelude.glsl\;stdlibSl=stdlib.sl\;hideKernel=hide.comp\;filterKernel=filter.comp"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
-          ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/glsl_prelude/hide.comp
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/filter.comp
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_pattern.glsl ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding glsl_prelude")
 
 add_library(slc STATIC

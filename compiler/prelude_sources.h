@@ -4,4 +4,7 @@
 namespace slc::prelude {
 const char* glsl();
 const char* stdlibSl();
+// The hider and pixel-filter kernels of the runtime.
+const char* hideKernel();
+const char* filterKernel();
 }  // namespace slc::prelude

@@ -1,1 +1,12 @@
-
+add_library(slvk_runtime STATIC
+  vk/context.cpp
+  geom/surface.cpp geom/dicer.cpp
+  shade/shader_library.cpp
+  render/params.cpp render/scene.cpp render/renderer.cpp render/demo_scene.cpp
+  image/write_image.cpp
+  ri/rib_reader.cpp
+  scene/teapot_data.cpp)
+target_include_directories(slvk_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(slvk_runtime PRIVATE
+  SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(slvk_runtime PUBLIC slc Vulkan::Vulkan ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY} Threads::Threads)

@@ -1,0 +1,183 @@
+#include "geom/dicer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "globals.h"
+
+namespace slvk::geom {
+
+namespace {
+
+glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
+  glm::vec4 h = m * glm::vec4(p, 1.f);
+  return {h.x / h.w, h.y / h.w, h.w};
+}
+
+int plane(slc::Global g) { return slc::globalInfo(g).plane; }
+
+}  // namespace
+
+bool culled(const Bound& b, const glm::mat4& objToCamera, const View& view, float margin) {
+  int left = 0, right = 0, top = 0, bottom = 0, nearC = 0, farC = 0;
+  for (int k = 0; k < 8; ++k) {
+    glm::vec3 c{(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
+    glm::vec3 p = glm::vec3(objToCamera * glm::vec4(c, 1.f));
+    if (p.z < view.near) {
+      ++nearC;
+      continue;
+    }
+    if (p.z > view.far) ++farC;
+    glm::vec3 r = project(view.toRaster, p);
+    left += r.x < -margin;
+    right += r.x > view.width + margin;
+    top += r.y < -margin;
+    bottom += r.y > view.height + margin;
+  }
+  if (nearC == 8 || farC == 8) return true;
+  if (nearC > 0) return false;  // straddles the eye plane: cannot judge by projection
+  return left == 8 || right == 8 || top == 8 || bottom == 8;
+}
+
+namespace {
+
+// Longest projected extent, in pixels, of the sampled u and v lines of the surface.
+// Segments with an end in front of the near plane are skipped.
+glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const View& view,
+                       const GridSpec& g, bool& offscreen) {
+  constexpr int kSamples = 9;
+  glm::vec3 r[kSamples][kSamples];
+  bool ok[kSamples][kSamples];
+  for (int j = 0; j < kSamples; ++j)
+    for (int i = 0; i < kSamples; ++i) {
+      float u = g.u0 + (g.u1 - g.u0) * static_cast<float>(i) / (kSamples - 1);
+      float v = g.v0 + (g.v1 - g.v0) * static_cast<float>(j) / (kSamples - 1);
+      glm::vec3 p = glm::vec3(objToCamera * glm::vec4(s.evaluate(u, v).P, 1.f));
+      ok[j][i] = p.z >= view.near;
+      r[j][i] = project(view.toRaster, p);
+    }
+  // Off screen when every sample is off one side, with a margin of a quarter of the
+  // samples' extent for the bulge between them.
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  bool anyBehind = false;
+  for (int j = 0; j < kSamples; ++j)
+    for (int i = 0; i < kSamples; ++i) {
+      if (!ok[j][i]) {
+        anyBehind = true;
+        continue;
+      }
+      lo = glm::min(lo, glm::vec2(r[j][i]));
+      hi = glm::max(hi, glm::vec2(r[j][i]));
+    }
+  glm::vec2 pad = 0.25f * (hi - lo) + 4.f;
+  offscreen = !anyBehind && (hi.x + pad.x < 0 || hi.y + pad.y < 0 ||
+                             lo.x - pad.x > static_cast<float>(view.width) ||
+                             lo.y - pad.y > static_cast<float>(view.height));
+  glm::vec2 len(0.f);
+  for (int j = 0; j < kSamples; ++j) {
+    float lu = 0, lv = 0;
+    for (int i = 1; i < kSamples; ++i) {
+      if (ok[j][i] && ok[j][i - 1]) lu += glm::length(glm::vec2(r[j][i]) - glm::vec2(r[j][i - 1]));
+      if (ok[i][j] && ok[i - 1][j]) lv += glm::length(glm::vec2(r[i][j]) - glm::vec2(r[i - 1][j]));
+    }
+    len = glm::max(len, glm::vec2(lu, lv));
+  }
+  return len;
+}
+
+}  // namespace
+
+namespace {
+
+void splitRect(const Surface& s, const glm::mat4& objToCamera, const View& view, float side,
+               int maxPoints, const GridSpec& rect, int depth, std::vector<GridSpec>& out) {
+  // Large rectangles are halved first so that each part is diced at its own rate
+  // (a ground plane seen in perspective needs far fewer points far away). Within a
+  // part one lattice is cut into grids that share their edge vertices, so there are
+  // no cracks inside a part; between parts the lattices meet in T-junctions, which
+  // leave no gap on flat parts and sub-pixel ones on curved parts.
+  constexpr int kMaxPart = 60;
+  constexpr int kMaxLattice = 8192;
+  bool offscreen = false;
+  glm::vec2 len = rasterExtent(s, objToCamera, view, rect, offscreen);
+  if (offscreen) return;
+  int nu = std::clamp(static_cast<int>(std::ceil(len.x / side)), 1, kMaxLattice);
+  int nv = std::clamp(static_cast<int>(std::ceil(len.y / side)), 1, kMaxLattice);
+  if ((nu > kMaxPart || nv > kMaxPart) && depth < 16) {
+    GridSpec a = rect, b = rect;
+    if (nu >= nv) {
+      a.u1 = b.u0 = 0.5f * (rect.u0 + rect.u1);
+    } else {
+      a.v1 = b.v0 = 0.5f * (rect.v0 + rect.v1);
+    }
+    splitRect(s, objToCamera, view, side, maxPoints, a, depth + 1, out);
+    splitRect(s, objToCamera, view, side, maxPoints, b, depth + 1, out);
+    return;
+  }
+  int edge = static_cast<int>(std::sqrt(static_cast<float>(maxPoints))) - 1;  // 15 for 256
+  float du = (rect.u1 - rect.u0) / static_cast<float>(nu);
+  float dv = (rect.v1 - rect.v0) / static_cast<float>(nv);
+  for (int j0 = 0; j0 < nv; j0 += edge)
+    for (int i0 = 0; i0 < nu; i0 += edge) {
+      int i1 = std::min(nu, i0 + edge), j1 = std::min(nv, j0 + edge);
+      GridSpec g;
+      g.u0 = rect.u0 + du * static_cast<float>(i0);
+      g.u1 = i1 == nu ? rect.u1 : rect.u0 + du * static_cast<float>(i1);
+      g.v0 = rect.v0 + dv * static_cast<float>(j0);
+      g.v1 = j1 == nv ? rect.v1 : rect.v0 + dv * static_cast<float>(j1);
+      g.nu = i1 - i0 + 1;
+      g.nv = j1 - j0 + 1;
+      out.push_back(g);
+    }
+}
+
+}  // namespace
+
+void split(const Surface& s, const glm::mat4& objToCamera, const View& view, float shadingRate,
+           int maxPoints, std::vector<GridSpec>& out) {
+  float side = std::sqrt(std::max(shadingRate, 1e-3f));
+  splitRect(s, objToCamera, view, side, maxPoints, GridSpec{0, 1, 0, 1, 0, 0}, 0, out);
+}
+
+void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
+          const DiceAttributes& attrs, const PlaneWriter& out) {
+  glm::mat3 m3(objToCamera);
+  glm::mat3 nm = glm::transpose(glm::inverse(m3));
+  glm::vec3 fixedN;
+  bool hasFixedN = s.constantNormal(fixedN);
+  float du = (g.u1 - g.u0) / static_cast<float>(g.nu - 1);
+  float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
+  using G = slc::Global;
+  for (int j = 0; j < g.nv; ++j)
+    for (int i = 0; i < g.nu; ++i) {
+      uint32_t k = static_cast<uint32_t>(j * g.nu + i);
+      float u = g.u0 + du * i, v = g.v0 + dv * j;
+      SurfacePoint sp = s.evaluate(u, v);
+      glm::vec3 n = hasFixedN ? fixedN : glm::cross(sp.dPdu, sp.dPdv);
+      if (!hasFixedN && glm::dot(n, n) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) + glm::dot(sp.dPdv, sp.dPdv) + 1e-30f)) {
+        // A collapsed edge (a pole): take the normal from just inside the surface.
+        float eu = u < 0.5f ? 1e-3f : -1e-3f, ev = v < 0.5f ? 1e-3f : -1e-3f;
+        SurfacePoint q = s.evaluate(u + eu, v + ev);
+        n = glm::cross(q.dPdu, q.dPdv);
+      }
+      if (attrs.flipNormals) n = -n;
+      glm::vec3 P = glm::vec3(objToCamera * glm::vec4(sp.P, 1.f));
+      glm::vec3 N = nm * n;
+      out.set3(plane(G::P), k, P);
+      out.set3(plane(G::N), k, N);
+      out.set3(plane(G::Ng), k, N);
+      out.set3(plane(G::dPdu), k, m3 * sp.dPdu);
+      out.set3(plane(G::dPdv), k, m3 * sp.dPdv);
+      out.set(plane(G::u), k, u);
+      out.set(plane(G::v), k, v);
+      out.set(plane(G::du), k, du);
+      out.set(plane(G::dv), k, dv);
+      glm::vec2 st = s.st(u, v);
+      out.set(plane(G::s), k, st.x);
+      out.set(plane(G::t), k, st.y);
+      out.set3(plane(G::Cs), k, attrs.Cs);
+      out.set3(plane(G::Os), k, attrs.Os);
+    }
+}
+
+}  // namespace slvk::geom

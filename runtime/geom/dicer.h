@@ -1,0 +1,57 @@
+#pragma once
+// Split and dice: a surface's parameter rectangle is split until a grid of
+// micropolygons about `shadingRate` pixels in area fits kGridMaxPoints points.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "geom/surface.h"
+
+namespace slvk::geom {
+
+struct View {
+  glm::mat4 toRaster;  // camera -> raster (projective)
+  float near = 1e-4f;
+  float far = 1e30f;
+  int width = 0;
+  int height = 0;
+};
+
+struct GridSpec {
+  float u0, u1, v0, v1;
+  int nu, nv;  // points along u and v (micropolygons + 1)
+};
+
+// Is the bound (in object space, placed by objToCamera) entirely outside the view?
+bool culled(const Bound& b, const glm::mat4& objToCamera, const View& view, float margin);
+
+// Splits [0,1]^2 of the surface into grids sized by the shading rate.
+void split(const Surface& s, const glm::mat4& objToCamera, const View& view, float shadingRate,
+           int maxPoints, std::vector<GridSpec>& out);
+
+// Per-point values written by dice(), in the kernel's plane layout.
+struct PlaneWriter {
+  float* base;      // the varying buffer
+  uint32_t stride;  // floats per plane
+  uint32_t slot;    // first point of this grid
+  void set(int plane, uint32_t i, float v) const {
+    base[static_cast<size_t>(plane) * stride + slot + i] = v;
+  }
+  void set3(int plane, uint32_t i, const glm::vec3& v) const {
+    set(plane, i, v.x);
+    set(plane + 1, i, v.y);
+    set(plane + 2, i, v.z);
+  }
+};
+
+struct DiceAttributes {
+  glm::vec3 Cs{1.f};
+  glm::vec3 Os{1.f};
+  bool flipNormals = false;
+};
+
+// Dices one grid: P, N, Ng, dPdu, dPdv (camera space), u, v, du, dv, s, t, Cs, Os.
+void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
+          const DiceAttributes& attrs, const PlaneWriter& out);
+
+}  // namespace slvk::geom

@@ -1,0 +1,144 @@
+#include "geom/surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slvk::geom {
+
+namespace {
+constexpr float kPi = 3.14159265358979323846f;
+float radians(float d) { return d * kPi / 180.f; }
+}  // namespace
+
+Sphere::Sphere(float radius, float zmin, float zmax, float thetamaxDeg)
+    : r_(radius), thetaMax_(radians(thetamaxDeg)) {
+  float r = std::abs(radius);
+  zmin = std::clamp(zmin, -r, r);
+  zmax = std::clamp(zmax, -r, r);
+  phiMin_ = r > 0 ? std::asin(zmin / r) : 0.f;
+  phiMax_ = r > 0 ? std::asin(zmax / r) : 0.f;
+}
+
+SurfacePoint Sphere::evaluate(float u, float v) const {
+  float theta = u * thetaMax_;
+  float phi = phiMin_ + v * (phiMax_ - phiMin_);
+  float ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+  SurfacePoint s;
+  s.P = {r_ * ct * cp, r_ * st * cp, r_ * sp};
+  s.dPdu = thetaMax_ * glm::vec3(-r_ * st * cp, r_ * ct * cp, 0.f);
+  s.dPdv = (phiMax_ - phiMin_) * glm::vec3(-r_ * ct * sp, -r_ * st * sp, r_ * cp);
+  return s;
+}
+
+Bound Sphere::bound() const {
+  Bound b;
+  float r = std::abs(r_);
+  b.add({-r, -r, r * std::sin(phiMin_)});
+  b.add({r, r, r * std::sin(phiMax_)});
+  return b;
+}
+
+SurfacePoint BilinearPatch::evaluate(float u, float v) const {
+  SurfacePoint s;
+  glm::vec3 a = glm::mix(p_[0], p_[1], u), b = glm::mix(p_[2], p_[3], u);
+  s.P = glm::mix(a, b, v);
+  s.dPdu = glm::mix(p_[1] - p_[0], p_[3] - p_[2], v);
+  s.dPdv = b - a;
+  return s;
+}
+
+Bound BilinearPatch::bound() const {
+  Bound b;
+  for (auto& p : p_) b.add(p);
+  return b;
+}
+
+const BasisMatrix& bezierBasis() {
+  static const BasisMatrix m = {-1, 3, -3, 1, 3, -6, 3, 0, -3, 3, 0, 0, 1, 0, 0, 0};
+  return m;
+}
+const BasisMatrix& bsplineBasis() {
+  static const BasisMatrix m = {-1 / 6.f, 3 / 6.f,  -3 / 6.f, 1 / 6.f, 3 / 6.f, -6 / 6.f,
+                                3 / 6.f,  0,        -3 / 6.f, 0,       3 / 6.f, 0,
+                                1 / 6.f,  4 / 6.f,  1 / 6.f,  0};
+  return m;
+}
+const BasisMatrix& catmullRomBasis() {
+  static const BasisMatrix m = {-0.5f, 1.5f, -1.5f, 0.5f, 1, -2.5f, 2, -0.5f,
+                                -0.5f, 0,    0.5f,  0,    0, 1,     0, 0};
+  return m;
+}
+const BasisMatrix& hermiteBasis() {
+  static const BasisMatrix m = {2, 1, -2, 1, -3, -2, 3, -1, 0, 1, 0, 0, 1, 0, 0, 0};
+  return m;
+}
+const BasisMatrix& powerBasis() {
+  static const BasisMatrix m = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  return m;
+}
+
+BicubicPatch::BicubicPatch(const std::array<glm::vec3, 16>& p, const BasisMatrix& ubasis,
+                           const BasisMatrix& vbasis)
+    : p_(p), ub_(ubasis), vb_(vbasis) {}
+
+namespace {
+// Weights w[i] of control point i for parameter t: [t^3 t^2 t 1] B, and their derivative.
+void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
+  float T[4] = {t * t * t, t * t, t, 1}, dT[4] = {3 * t * t, 2 * t, 1, 0};
+  for (int i = 0; i < 4; ++i) {
+    w[i] = dw[i] = 0;
+    for (int k = 0; k < 4; ++k) {
+      w[i] += T[k] * b[k * 4 + i];
+      dw[i] += dT[k] * b[k * 4 + i];
+    }
+  }
+}
+}  // namespace
+
+SurfacePoint BicubicPatch::evaluate(float u, float v) const {
+  float wu[4], dwu[4], wv[4], dwv[4];
+  weights(ub_, u, wu, dwu);
+  weights(vb_, v, wv, dwv);
+  SurfacePoint s{glm::vec3(0), glm::vec3(0), glm::vec3(0)};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const glm::vec3& p = p_[j * 4 + i];
+      s.P += wu[i] * wv[j] * p;
+      s.dPdu += dwu[i] * wv[j] * p;
+      s.dPdv += wu[i] * dwv[j] * p;
+    }
+  return s;
+}
+
+Bound BicubicPatch::bound() const {
+  // Bezier and B-spline patches lie in their control points' hull; Catmull-Rom and
+  // Hermite patches need not, so dense samples join the hull, padded by 5%.
+  Bound b;
+  for (auto& p : p_) b.add(p);
+  for (int j = 0; j <= 8; ++j)
+    for (int i = 0; i <= 8; ++i) b.add(evaluate(i / 8.f, j / 8.f).P);
+  glm::vec3 pad = (b.hi - b.lo) * 0.05f;
+  b.lo -= pad;
+  b.hi += pad;
+  return b;
+}
+
+SurfacePoint PolygonTriangle::evaluate(float u, float v) const {
+  // Corners (0,0)=a, (1,0)=b, (0,1)=a, (1,1)=c: the v=1 edge runs from a to c.
+  glm::vec3 e0 = glm::mix(a_, b_, u), e1 = glm::mix(a_, c_, u);
+  SurfacePoint s;
+  s.P = glm::mix(e0, e1, v);
+  s.dPdu = glm::mix(b_ - a_, c_ - a_, v);
+  s.dPdv = e1 - e0;
+  return s;
+}
+
+Bound PolygonTriangle::bound() const {
+  Bound b;
+  b.add(a_);
+  b.add(b_);
+  b.add(c_);
+  return b;
+}
+
+}  // namespace slvk::geom

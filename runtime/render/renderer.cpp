@@ -1,0 +1,339 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "geom/dicer.h"
+#include "globals.h"
+#include "layout.h"
+#include "prelude_sources.h"
+#include "shade/shader_library.h"
+
+namespace slvk {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+constexpr uint32_t kBatchGrids = 1024;
+constexpr uint32_t kGridPoints = slc::kGridMaxPoints;
+
+struct ShadePush {
+  uint32_t stride, gridWords, gridCount, firstGrid;
+};
+struct HidePush {
+  float toRaster[16];
+  uint32_t stride, gridWords, gridCount, width, height, sx, sy, seed;
+  float near;
+};
+struct FilterPush {
+  uint32_t width, height, sx, sy, seed, filter;
+  float xwidth, ywidth;
+};
+
+std::vector<uint32_t> compileGlsl(const std::string& glsl, const std::string& what) {
+  std::vector<uint32_t> spv;
+  std::string log;
+  if (!slc::glslToSpirv(glsl, spv, log))
+    throw std::runtime_error("internal: " + what + " kernel does not compile:\n" + log);
+  return spv;
+}
+
+void putMatrix(std::vector<uint32_t>& w, uint32_t at, const glm::mat4& m) {
+  if (w.size() < at + 16) w.resize(at + 16, 0u);
+  std::memcpy(&w[at], &m[0][0], 64);
+}
+
+// Camera -> screen and screen -> raster for the options.
+void cameraMatrices(const Options& o, glm::mat4& toScreen, glm::mat4& toRaster) {
+  float frame = static_cast<float>(o.xres) * o.pixelAspect / static_cast<float>(o.yres);
+  float l, r, b, t;
+  if (o.screenWindowSet) {
+    l = o.screen[0], r = o.screen[1], b = o.screen[2], t = o.screen[3];
+  } else if (frame >= 1) {
+    l = -frame, r = frame, b = -1, t = 1;
+  } else {
+    l = -1, r = 1, b = -1 / frame, t = 1 / frame;
+  }
+  toScreen = glm::mat4(1.f);
+  if (o.perspective) {
+    float f = 1.f / std::tan(glm::radians(o.fov) * 0.5f);
+    // Screen (x, y) = f * (x, y) / z; w = z. Depth (z) is kept in raster .z by the hider.
+    toScreen = glm::mat4(0.f);
+    toScreen[0][0] = f;
+    toScreen[1][1] = f;
+    toScreen[2][2] = 1.f;
+    toScreen[2][3] = 1.f;
+  }
+  glm::mat4 sr(1.f);
+  sr[0][0] = static_cast<float>(o.xres) / (r - l);
+  sr[3][0] = -l * sr[0][0];
+  sr[1][1] = -static_cast<float>(o.yres) / (t - b);
+  sr[3][1] = t * static_cast<float>(o.yres) / (t - b);
+  toRaster = sr * toScreen;
+}
+
+}  // namespace
+
+struct Renderer::Kernel {
+  std::unique_ptr<vk::ComputePipeline> pipeline;
+};
+
+Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders) : ctx_(ctx), shaders_(shaders) {}
+Renderer::~Renderer() = default;
+
+Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
+                                   const std::vector<const slc::CompiledShader*>& lights) {
+  // Pipelines are specialised by the surface and the ordered light shaders only, so
+  // new instances and parameter values never need a new kernel.
+  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surface));
+  for (auto* l : lights) key += "," + std::to_string(reinterpret_cast<uintptr_t>(l));
+  ++stats_.kernelProbes;
+  auto it = kernels_.find(key);
+  if (it != kernels_.end()) return *it->second;
+  auto t0 = Clock::now();
+  slc::KernelSource src = slc::emitKernel(surface, lights, shaders_.strings());
+  auto k = std::make_unique<Kernel>();
+  k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, compileGlsl(src.glsl, surface.name), 3,
+                                                      sizeof(ShadePush));
+  stats_.compileSeconds += since(t0);
+  ++stats_.kernelsBuilt;
+  return *(kernels_[key] = std::move(k));
+}
+
+vk::ComputePipeline& Renderer::utilityPipeline(int which) {
+  if (which == 0) {
+    if (!hide_)
+      hide_ = std::make_unique<vk::ComputePipeline>(
+          ctx_, compileGlsl(slc::prelude::hideKernel(), "hider"), 3, sizeof(HidePush));
+    return *hide_;
+  }
+  if (!filter_)
+    filter_ = std::make_unique<vk::ComputePipeline>(
+        ctx_, compileGlsl(slc::prelude::filterKernel(), "filter"), 2, sizeof(FilterPush));
+  return *filter_;
+}
+
+RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath) {
+  auto tStart = Clock::now();
+  stats_ = {};
+  messages.clear();
+  const Options& opt = scene.options;
+  glm::mat4 toScreen, toRaster;
+  cameraMatrices(opt, toScreen, toRaster);
+  geom::View view;
+  view.toRaster = toRaster;
+  view.near = opt.near;
+  view.far = opt.far;
+  view.width = opt.xres;
+  view.height = opt.yres;
+
+  // The parameter buffer: the frame record, then object and instance records.
+  std::vector<uint32_t> words(slc::layout::kCoordSysCount + 1, 0u);
+  glm::mat4 w2c = scene.worldToCamera();
+  glm::mat4 screenToRaster = toRaster * glm::inverse(toScreen);
+  glm::mat4 ndc(1.f);  // raster -> NDC
+  ndc[0][0] = 1.f / static_cast<float>(opt.xres);
+  ndc[1][1] = 1.f / static_cast<float>(opt.yres);
+  (void)screenToRaster;
+  putMatrix(words, slc::layout::kWorldToCurrent, w2c);
+  putMatrix(words, slc::layout::kCurrentToWorld, glm::inverse(w2c));
+  putMatrix(words, slc::layout::kCurrentToScreen, toScreen);
+  putMatrix(words, slc::layout::kScreenToCurrent, glm::inverse(toScreen));
+  putMatrix(words, slc::layout::kCurrentToRaster, toRaster);
+  putMatrix(words, slc::layout::kRasterToCurrent, glm::inverse(toRaster));
+  putMatrix(words, slc::layout::kCurrentToNdc, ndc * toRaster);
+  putMatrix(words, slc::layout::kNdcToCurrent, glm::inverse(ndc * toRaster));
+  std::memcpy(&words[slc::layout::kNear], &opt.near, 4);
+  std::memcpy(&words[slc::layout::kFar], &opt.far, 4);
+  const auto& systems = scene.coordinateSystems();
+  words[slc::layout::kCoordSysCount] = static_cast<uint32_t>(systems.size());
+  for (const auto& [name, m] : systems) {
+    uint32_t at = static_cast<uint32_t>(words.size());
+    words.push_back(shaders_.strings().intern(name));
+    putMatrix(words, at + 1, m);
+    putMatrix(words, at + 17, glm::inverse(m));
+  }
+  std::map<const Instance*, uint32_t> instanceBase;
+  auto placeInstance = [&](const Instance* inst) {
+    auto it = instanceBase.find(inst);
+    if (it != instanceBase.end()) return it->second;
+    uint32_t base = static_cast<uint32_t>(words.size());
+    words.insert(words.end(), inst->record.begin(), inst->record.end());
+    return instanceBase[inst] = base;
+  };
+
+  // Group primitives by kernel: (surface shader, light shaders in handle order).
+  std::string err;
+  auto fallback = shaders_.find("defaultsurface", err);
+  if (!fallback) throw std::runtime_error("the default surface shader is missing: " + err);
+  auto defaultInst = std::make_shared<Instance>();
+  defaultInst->shader = fallback;
+  defaultInst->record.assign(fallback->recordWords, 0u);
+  putMatrix(defaultInst->record, 0, glm::mat4(1.f));
+  putMatrix(defaultInst->record, 16, glm::mat4(1.f));
+  struct Job {
+    const Primitive* prim;
+    const Instance* surface;
+    std::vector<const Instance*> lights;
+    uint32_t objectBase;
+  };
+  std::map<std::string, std::vector<Job>> groups;
+  size_t maxLights = 0;
+  for (const auto& p : scene.primitives()) {
+    Job j;
+    j.prim = &p;
+    j.surface = p.attrs->surface ? p.attrs->surface.get() : defaultInst.get();
+    std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get()));
+    if (j.surface->shader->usesIlluminance || true) {
+      for (int h : p.attrs->lightsOn) {
+        const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
+        if (!li) continue;
+        j.lights.push_back(li);
+        key += "," + std::to_string(reinterpret_cast<uintptr_t>(li->shader.get()));
+      }
+    }
+    maxLights = std::max(maxLights, j.lights.size());
+    j.objectBase = static_cast<uint32_t>(words.size());
+    putMatrix(words, j.objectBase, p.objectToCamera);
+    putMatrix(words, j.objectBase + 16, glm::inverse(p.objectToCamera));
+    placeInstance(j.surface);
+    for (auto* l : j.lights) placeInstance(l);
+    groups[key].push_back(std::move(j));
+  }
+
+  uint32_t gridWords = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
+  uint32_t stride = kBatchGrids * kGridPoints;
+  int planes = slc::globalPlaneCount();
+  vk::Buffer paramBuf(ctx_, std::max<size_t>(words.size(), 1) * 4);
+  std::memcpy(paramBuf.data(), words.data(), words.size() * 4);
+  vk::Buffer gridBuf(ctx_, static_cast<VkDeviceSize>(kBatchGrids) * gridWords * 4);
+  vk::Buffer varBuf(ctx_, static_cast<VkDeviceSize>(planes) * stride * 4);
+  uint32_t spp = static_cast<uint32_t>(opt.samplesX * opt.samplesY);
+  VkDeviceSize sampleBytes = static_cast<VkDeviceSize>(opt.xres) * opt.yres * spp * 8;
+  vk::Buffer sampleBuf(ctx_, sampleBytes);
+  vk::Buffer pixelBuf(ctx_, static_cast<VkDeviceSize>(opt.xres) * opt.yres * 16);
+  ctx_.run([&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, sampleBuf.handle(), 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
+  });
+
+  vk::ComputePipeline& hide = utilityPipeline(0);
+  uint32_t* grid = gridBuf.as<uint32_t>();
+  float* var = varBuf.as<float>();
+  struct Range {
+    vk::ComputePipeline* pipeline;
+    uint32_t first, count;
+  };
+  std::vector<Range> ranges;
+  uint32_t used = 0;
+  auto flush = [&] {
+    if (used == 0) return;
+    auto t0 = Clock::now();
+    ctx_.run([&](VkCommandBuffer cmd) {
+      for (const Range& r : ranges) {
+        ShadePush sp{stride, gridWords, r.count, r.first};
+        r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf}, &sp, r.count);
+      }
+      vk::Context::computeBarrier(cmd);
+      HidePush hp{};
+      std::memcpy(hp.toRaster, &toRaster[0][0], 64);
+      hp.stride = stride;
+      hp.gridWords = gridWords;
+      hp.gridCount = used;
+      hp.width = static_cast<uint32_t>(opt.xres);
+      hp.height = static_cast<uint32_t>(opt.yres);
+      hp.sx = static_cast<uint32_t>(opt.samplesX);
+      hp.sy = static_cast<uint32_t>(opt.samplesY);
+      hp.seed = 0x5eed;
+      hp.near = opt.near;
+      hide.dispatch(cmd, {&gridBuf, &varBuf, &sampleBuf}, &hp, used);
+    });
+    for (const Range& r : ranges) r.pipeline->resetDescriptors();
+    hide.resetDescriptors();
+    stats_.shadeSeconds += since(t0);
+    ranges.clear();
+    used = 0;
+  };
+
+  std::vector<geom::GridSpec> specs;
+  for (auto& [key, jobs] : groups) {
+    const slc::CompiledShader& surf = *jobs.front().surface->shader;
+    std::vector<const slc::CompiledShader*> lightShaders;
+    for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
+    vk::ComputePipeline* pipe = kernel(surf, lightShaders).pipeline.get();
+    for (const Job& j : jobs) {
+      auto t0 = Clock::now();
+      const geom::Surface& s = *j.prim->surface;
+      if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0])) continue;
+      specs.clear();
+      geom::split(s, j.prim->objectToCamera, view, j.prim->attrs->shadingRate,
+                  static_cast<int>(kGridPoints), specs);
+      geom::DiceAttributes da;
+      da.Cs = j.prim->attrs->color;
+      da.Os = j.prim->attrs->opacity;
+      da.flipNormals = j.prim->attrs->flipOrientation;
+      for (const auto& g : specs) {
+        if (used == kBatchGrids) {
+          stats_.diceSeconds += since(t0);
+          flush();
+          t0 = Clock::now();
+        }
+        if (ranges.empty() || ranges.back().pipeline != pipe)
+          ranges.push_back({pipe, used, 0});
+        ++ranges.back().count;
+        uint32_t slot = used * kGridPoints;
+        geom::dice(s, g, j.prim->objectToCamera, da, geom::PlaneWriter{var, stride, slot});
+        uint32_t* rec = grid + static_cast<size_t>(used) * gridWords;
+        rec[slc::layout::kGridFirstPoint] = slot;
+        rec[slc::layout::kGridPointCount] = static_cast<uint32_t>(g.nu * g.nv);
+        rec[slc::layout::kGridNu] = static_cast<uint32_t>(g.nu);
+        rec[slc::layout::kGridNv] = static_cast<uint32_t>(g.nv);
+        rec[slc::layout::kGridSurfaceBase] = instanceBase[j.surface];
+        rec[slc::layout::kGridObjectBase] = j.objectBase;
+        rec[slc::layout::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
+        for (size_t l = 0; l < j.lights.size(); ++l)
+          rec[slc::layout::kGridLightBases + l] = instanceBase[j.lights[l]];
+        ++used;
+        ++stats_.grids;
+        stats_.points += g.nu * g.nv;
+        stats_.micropolygons += (g.nu - 1) * (g.nv - 1);
+      }
+      stats_.diceSeconds += since(t0);
+    }
+    flush();
+  }
+
+  // Filter the samples into pixels.
+  auto tf = Clock::now();
+  vk::ComputePipeline& filt = utilityPipeline(1);
+  static const char* filters[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
+  uint32_t filterIndex = 3;
+  for (uint32_t i = 0; i < 5; ++i)
+    if (opt.filter == filters[i]) filterIndex = i;
+  FilterPush fp{static_cast<uint32_t>(opt.xres), static_cast<uint32_t>(opt.yres),
+                static_cast<uint32_t>(opt.samplesX), static_cast<uint32_t>(opt.samplesY),
+                0x5eed, filterIndex, opt.filterWidth[0], opt.filterWidth[1]};
+  ctx_.run([&](VkCommandBuffer cmd) {
+    filt.dispatch(cmd, {&sampleBuf, &pixelBuf}, &fp, (fp.width + 7) / 8, (fp.height + 7) / 8);
+  });
+  filt.resetDescriptors();
+  RenderedImage img;
+  img.width = opt.xres;
+  img.height = opt.yres;
+  img.rgba.assign(pixelBuf.as<float>(), pixelBuf.as<float>() + static_cast<size_t>(opt.xres) * opt.yres * 4);
+  stats_.filterSeconds = since(tf);
+  if (!outputPath.empty()) {
+    std::string e = writeImage(img, opt, outputPath);
+    if (!e.empty()) messages.push_back(e);
+  }
+  stats_.totalSeconds = since(tStart);
+  return img;
+}
+
+}  // namespace slvk

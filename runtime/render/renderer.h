@@ -1,0 +1,53 @@
+#pragma once
+// Renders a Scene on a Vulkan context: dice grids in batches, shade them with the
+// compiled kernels (lights unrolled), hide the micropolygons into a jittered sample
+// buffer, filter to pixels, expose, quantise and write the image.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+#include "vk/context.h"
+
+namespace slvk {
+
+struct FrameStats {
+  double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0,
+         totalSeconds = 0;
+  long long grids = 0, points = 0, micropolygons = 0;
+  int kernelsBuilt = 0, kernelProbes = 0;
+};
+
+struct RenderedImage {
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // filtered, before exposure and quantisation
+};
+
+class Renderer {
+ public:
+  Renderer(vk::Context& ctx, ShaderLibrary& shaders);
+  ~Renderer();
+  // Renders and returns the filtered image; writes it when `outputPath` is not empty.
+  RenderedImage render(const Scene& scene, const std::string& outputPath);
+  const FrameStats& stats() const { return stats_; }
+  // Messages (warnings) from the last frame.
+  std::vector<std::string> messages;
+
+ private:
+  struct Kernel;
+  Kernel& kernel(const slc::CompiledShader& surface,
+                 const std::vector<const slc::CompiledShader*>& lights);
+  vk::ComputePipeline& utilityPipeline(int which);
+
+  vk::Context& ctx_;
+  ShaderLibrary& shaders_;
+  std::map<std::string, std::unique_ptr<Kernel>> kernels_;
+  std::unique_ptr<vk::ComputePipeline> hide_, filter_;
+  FrameStats stats_;
+};
+
+// Exposure, quantisation with dither, and OpenImageIO output. Returns an error or "".
+std::string writeImage(const RenderedImage& img, const Options& opt, const std::string& path);
+
+}  // namespace slvk

@@ -1,0 +1,377 @@
+#include "render/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "shade/shader_library.h"
+
+namespace slvk {
+
+Scene::Scene(ShaderLibrary& shaders, MessageSink warn) : shaders_(shaders), warn_(std::move(warn)) {
+  attrStack_.push_back(std::make_shared<Attributes>());
+}
+
+void Scene::warn(const std::string& msg) const {
+  if (warn_) warn_((where.empty() ? "" : where + ": ") + "warning: " + msg);
+}
+
+Attributes& Scene::attr() {
+  // Primitives keep the attributes they were made with: copy before a change.
+  auto& top = attrStack_.back();
+  if (top.use_count() > 1) top = std::make_shared<Attributes>(*top);
+  return *top;
+}
+
+void Scene::format(int x, int y, float aspect) {
+  if (x <= 0 || y <= 0) {
+    warn("Format needs a positive resolution");
+    return;
+  }
+  options.xres = x;
+  options.yres = y;
+  options.pixelAspect = aspect > 0 ? aspect : 1.f;
+}
+
+void Scene::projection(const std::string& name, const ParamList& params) {
+  if (name == "perspective") {
+    options.perspective = true;
+    if (auto* fov = findParam(params, "fov"); fov && !fov->floats.empty())
+      options.fov = fov->floats[0];
+  } else if (name == "orthographic") {
+    options.perspective = false;
+  } else {
+    warn("unknown projection '" + name + "', using orthographic");
+    options.perspective = false;
+  }
+  // The camera transform starts after the projection.
+  ctm_ = glm::mat4(1.f);
+}
+
+void Scene::clipping(float n, float f) {
+  if (n <= 0 || f <= n) {
+    warn("Clipping needs 0 < near < far");
+    return;
+  }
+  options.near = n;
+  options.far = f;
+}
+
+void Scene::screenWindow(float l, float r, float b, float t) {
+  options.screenWindowSet = true;
+  options.screen[0] = l;
+  options.screen[1] = r;
+  options.screen[2] = b;
+  options.screen[3] = t;
+}
+
+void Scene::pixelSamples(float x, float y) {
+  options.samplesX = std::clamp(static_cast<int>(std::lround(x)), 1, 16);
+  options.samplesY = std::clamp(static_cast<int>(std::lround(y)), 1, 16);
+}
+
+void Scene::pixelFilter(const std::string& name, float xw, float yw) {
+  static const char* known[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
+  if (std::find(std::begin(known), std::end(known), name) == std::end(known)) {
+    warn("unknown pixel filter '" + name + "', using gaussian");
+    options.filter = "gaussian";
+  } else {
+    options.filter = name;
+  }
+  options.filterWidth[0] = std::max(xw, 0.01f);
+  options.filterWidth[1] = std::max(yw, 0.01f);
+}
+
+void Scene::display(const std::string& name, const std::string& type, const std::string& mode) {
+  options.displayName = name;
+  if (mode != "rgb" && mode != "rgba") {
+    warn("display mode '" + mode + "' is not supported yet, using rgba");
+    options.displayMode = "rgba";
+  } else {
+    options.displayMode = mode;
+  }
+  (void)type;
+}
+
+void Scene::exposure(float gain, float gamma) {
+  options.gain = gain;
+  options.gamma = gamma > 0 ? gamma : 1.f;
+}
+
+void Scene::quantize(const std::string& type, float one, float mn, float mx, float dither) {
+  if (type != "rgba") return;  // "z" quantisation comes with depth output
+  options.quantOne = one;
+  options.quantMin = mn;
+  options.quantMax = mx;
+  options.dither = dither;
+}
+
+void Scene::worldBegin() {
+  if (inWorld_) {
+    warn("WorldBegin inside a world block ignored");
+    return;
+  }
+  inWorld_ = true;
+  worldToCamera_ = ctm_;
+  coordSys_["world"] = worldToCamera_;
+  prims_.clear();
+}
+
+void Scene::worldEnd() {
+  if (!inWorld_) {
+    warn("WorldEnd without WorldBegin");
+    return;
+  }
+  inWorld_ = false;
+  if (render_) render_(*this);
+  prims_.clear();
+  lights_.clear();
+  attrStack_.resize(1);
+  xformStack_.clear();
+}
+
+void Scene::attributeBegin() {
+  attrStack_.push_back(std::make_shared<Attributes>(*attrStack_.back()));
+  xformStack_.push_back(ctm_);
+}
+
+void Scene::attributeEnd() {
+  if (attrStack_.size() <= 1) {
+    warn("AttributeEnd without AttributeBegin");
+    return;
+  }
+  attrStack_.pop_back();
+  if (!xformStack_.empty()) {
+    ctm_ = xformStack_.back();
+    xformStack_.pop_back();
+  }
+}
+
+void Scene::transformBegin() { xformStack_.push_back(ctm_); }
+void Scene::transformEnd() {
+  if (xformStack_.empty()) {
+    warn("TransformEnd without TransformBegin");
+    return;
+  }
+  ctm_ = xformStack_.back();
+  xformStack_.pop_back();
+}
+
+void Scene::identity() { ctm_ = inWorld_ ? worldToCamera_ : glm::mat4(1.f); }
+void Scene::transform(const glm::mat4& m) { ctm_ = (inWorld_ ? worldToCamera_ : glm::mat4(1.f)) * m; }
+void Scene::concatTransform(const glm::mat4& m) { ctm_ = ctm_ * m; }
+void Scene::translate(float x, float y, float z) { ctm_ = glm::translate(ctm_, {x, y, z}); }
+void Scene::rotate(float a, float x, float y, float z) {
+  if (x == 0 && y == 0 && z == 0) {
+    warn("Rotate about a zero axis ignored");
+    return;
+  }
+  ctm_ = glm::rotate(ctm_, glm::radians(a), glm::vec3(x, y, z));
+}
+void Scene::scale(float x, float y, float z) { ctm_ = glm::scale(ctm_, {x, y, z}); }
+void Scene::coordinateSystem(const std::string& name) { coordSys_[name] = ctm_; }
+
+std::shared_ptr<const Instance> Scene::makeInstance(const std::string& name, slc::ShaderClass cls,
+                                                    const ParamList& params) {
+  std::string error;
+  auto shader = shaders_.find(name, error);
+  if (!shader) {
+    warn(error);
+    return nullptr;
+  }
+  if (shader->cls != cls) {
+    warn("shader '" + name + "' is a " + slc::className(shader->cls) + " shader, not a " +
+         slc::className(cls) + " shader");
+    return nullptr;
+  }
+  auto inst = std::make_shared<Instance>();
+  inst->shader = shader;
+  inst->record.assign(shader->recordWords, 0u);
+  auto putMatrix = [&](uint32_t at, const glm::mat4& m) {
+    const float* f = &m[0][0];
+    for (int i = 0; i < 16; ++i) std::memcpy(&inst->record[at + i], &f[i], 4);
+  };
+  putMatrix(0, ctm_);
+  putMatrix(16, glm::inverse(ctm_));
+  glm::mat3 m3(ctm_);
+  glm::mat3 nm = glm::transpose(glm::inverse(m3));
+  for (const auto& p : params) {
+    int idx = shader->paramIndex(p.name);
+    if (idx < 0) {
+      warn("shader '" + name + "' has no parameter '" + p.name + "'");
+      continue;
+    }
+    const slc::ParamInfo& info = shader->params[static_cast<size_t>(idx)];
+    int per = slc::componentCount(info.type.base);
+    size_t n = static_cast<size_t>(per * std::max(1, info.type.arrayLen));
+    if (info.type.base == slc::Base::String) {
+      if (p.strings.size() != n) {
+        warn("parameter '" + p.name + "' of '" + name + "' needs " + std::to_string(n) + " string(s)");
+        continue;
+      }
+      for (size_t k = 0; k < n; ++k)
+        inst->record[info.offset + k] = shaders_.strings().intern(p.strings[k]);
+    } else {
+      if (p.floats.size() != n) {
+        warn("parameter '" + p.name + "' of '" + name + "' is " + slc::typeName(info.type) +
+             " and needs " + std::to_string(n) + " number(s), not " +
+             std::to_string(p.floats.size()));
+        continue;
+      }
+      std::vector<float> v = p.floats;
+      // Points, vectors and normals are given in shader space; kernels work in current.
+      for (size_t k = 0; k + 2 < n + 2 && per == 3 && k < n; k += 3) {
+        glm::vec3 x(v[k], v[k + 1], v[k + 2]);
+        if (info.type.base == slc::Base::Point) x = glm::vec3(ctm_ * glm::vec4(x, 1.f));
+        if (info.type.base == slc::Base::Vector) x = m3 * x;
+        if (info.type.base == slc::Base::Normal) x = nm * x;
+        v[k] = x.x;
+        v[k + 1] = x.y;
+        v[k + 2] = x.z;
+      }
+      for (size_t k = 0; k < n; ++k) std::memcpy(&inst->record[info.offset + k], &v[k], 4);
+    }
+    inst->record[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+  }
+  return inst;
+}
+
+void Scene::surface(const std::string& name, const ParamList& params) {
+  attr().surface = makeInstance(name, slc::ShaderClass::Surface, params);
+}
+
+int Scene::lightSource(const std::string& name, const ParamList& params) {
+  auto inst = makeInstance(name, slc::ShaderClass::Light, params);
+  int handle = static_cast<int>(lights_.size());
+  lights_.push_back({inst});
+  illuminate(handle, inst != nullptr);
+  return handle;
+}
+
+void Scene::illuminate(int light, bool on) {
+  if (light < 0 || light >= static_cast<int>(lights_.size())) {
+    warn("Illuminate: no light " + std::to_string(light));
+    return;
+  }
+  auto& v = attr().lightsOn;
+  auto it = std::lower_bound(v.begin(), v.end(), light);
+  bool present = it != v.end() && *it == light;
+  if (on && !present && lights_[static_cast<size_t>(light)].instance) v.insert(it, light);
+  if (!on && present) v.erase(it);
+}
+
+void Scene::basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep) {
+  Attributes& a = attr();
+  a.ubasis = u;
+  a.vbasis = v;
+  a.ustep = std::max(1, ustep);
+  a.vstep = std::max(1, vstep);
+}
+
+void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s) {
+  if (!inWorld_) {
+    warn("geometry outside WorldBegin/WorldEnd ignored");
+    return;
+  }
+  prims_.push_back({std::move(s), ctm_, attrStack_.back()});
+}
+
+void Scene::sphere(float radius, float zmin, float zmax, float thetamax) {
+  addPrimitive(std::make_shared<geom::Sphere>(radius, zmin, zmax, thetamax));
+}
+
+namespace {
+std::vector<glm::vec3> points(const ParamValue* p) {
+  std::vector<glm::vec3> v;
+  if (!p) return v;
+  for (size_t i = 0; i + 2 < p->floats.size(); i += 3)
+    v.emplace_back(p->floats[i], p->floats[i + 1], p->floats[i + 2]);
+  return v;
+}
+}  // namespace
+
+void Scene::polygon(const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  if (P.size() < 3) {
+    warn("Polygon needs \"P\" with at least 3 points");
+    return;
+  }
+  if (P.size() == 4) {
+    // A quad dices best as a bilinear patch: corners 0 1 3 2 in patch order.
+    addPrimitive(std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}));
+    return;
+  }
+  glm::vec3 n(0.f);  // Newell's normal of the (planar, convex) polygon
+  for (size_t i = 0; i < P.size(); ++i) {
+    const glm::vec3 &a = P[i], &b = P[(i + 1) % P.size()];
+    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  for (size_t i = 1; i + 1 < P.size(); ++i)
+    addPrimitive(std::make_shared<geom::PolygonTriangle>(P[0], P[i], P[i + 1], n));
+}
+
+void Scene::patch(const std::string& type, const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  if (type == "bilinear") {
+    if (P.size() != 4) {
+      warn("bilinear Patch needs 4 points in \"P\", not " + std::to_string(P.size()));
+      return;
+    }
+    addPrimitive(std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[2], P[3]}));
+  } else if (type == "bicubic") {
+    if (P.size() != 16) {
+      warn("bicubic Patch needs 16 points in \"P\", not " + std::to_string(P.size()));
+      return;
+    }
+    std::array<glm::vec3, 16> cp;
+    std::copy(P.begin(), P.end(), cp.begin());
+    addPrimitive(std::make_shared<geom::BicubicPatch>(cp, attrStack_.back()->ubasis,
+                                                      attrStack_.back()->vbasis));
+  } else {
+    warn("unknown patch type '" + type + "'");
+  }
+}
+
+void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
+                      const std::string& vwrap, const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  if (nu <= 0 || nv <= 0 || P.size() != static_cast<size_t>(nu) * static_cast<size_t>(nv)) {
+    warn("PatchMesh needs nu*nv = " + std::to_string(nu * nv) + " points in \"P\", got " +
+         std::to_string(P.size()));
+    return;
+  }
+  bool uper = uwrap == "periodic", vper = vwrap == "periodic";
+  auto at = [&](int i, int j) -> const glm::vec3& {
+    return P[static_cast<size_t>(((j % nv + nv) % nv) * nu + ((i % nu) + nu) % nu)];
+  };
+  if (type == "bilinear") {
+    int pu = uper ? nu : nu - 1, pv = vper ? nv : nv - 1;
+    for (int j = 0; j < pv; ++j)
+      for (int i = 0; i < pu; ++i)
+        addPrimitive(std::make_shared<geom::BilinearPatch>(
+            std::array<glm::vec3, 4>{at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)}));
+    return;
+  }
+  if (type != "bicubic") {
+    warn("unknown patch type '" + type + "'");
+    return;
+  }
+  const Attributes& a = *attrStack_.back();
+  int pu = uper ? nu / a.ustep : (nu - 4) / a.ustep + 1;
+  int pv = vper ? nv / a.vstep : (nv - 4) / a.vstep + 1;
+  if (pu <= 0 || pv <= 0 || (!uper && (nu - 4) % a.ustep) || (!vper && (nv - 4) % a.vstep)) {
+    warn("PatchMesh: " + std::to_string(nu) + "x" + std::to_string(nv) +
+         " points do not fit the basis steps");
+    return;
+  }
+  for (int j = 0; j < pv; ++j)
+    for (int i = 0; i < pu; ++i) {
+      std::array<glm::vec3, 16> cp;
+      for (int b = 0; b < 4; ++b)
+        for (int c = 0; c < 4; ++c) cp[static_cast<size_t>(b * 4 + c)] = at(i * a.ustep + c, j * a.vstep + b);
+      addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis));
+    }
+}
+
+}  // namespace slvk

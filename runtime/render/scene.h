@@ -1,0 +1,145 @@
+#pragma once
+// The scene as the Ri calls build it: options, the attribute and transform stacks,
+// shader instances, lights and primitives, rendered at WorldEnd.
+#include <functional>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geom/surface.h"
+#include "render/params.h"
+#include "shader.h"
+#include "string_table.h"
+
+namespace slvk {
+
+class ShaderLibrary;
+class Renderer;
+
+struct Options {
+  int xres = 640, yres = 480;
+  float pixelAspect = 1.f;
+  bool perspective = false;
+  float fov = 90.f;
+  float near = 1e-4f, far = 1e30f;
+  bool screenWindowSet = false;
+  float screen[4] = {-1, 1, -1, 1};  // left right bottom top
+  int samplesX = 2, samplesY = 2;
+  std::string filter = "gaussian";
+  float filterWidth[2] = {2, 2};
+  float gain = 1.f, gamma = 1.f;
+  float quantOne = 255, quantMin = 0, quantMax = 255, dither = 0.5f;
+  std::string displayName = "slvk.tif";
+  std::string displayMode = "rgba";
+};
+
+// A shader with its parameter values: the paper's "instance".
+struct Instance {
+  std::shared_ptr<const slc::CompiledShader> shader;
+  std::vector<uint32_t> record;  // the instance record the kernels read
+};
+
+struct Attributes {
+  glm::vec3 color{1.f};
+  glm::vec3 opacity{1.f};
+  std::shared_ptr<const Instance> surface;
+  std::vector<int> lightsOn;  // light handles, ascending
+  float shadingRate = 1.f;
+  geom::BasisMatrix ubasis = geom::bezierBasis(), vbasis = geom::bezierBasis();
+  int ustep = 3, vstep = 3;
+  bool flipOrientation = false;
+};
+
+struct Primitive {
+  std::shared_ptr<const geom::Surface> surface;
+  glm::mat4 objectToCamera;
+  std::shared_ptr<const Attributes> attrs;
+};
+
+struct Light {
+  std::shared_ptr<const Instance> instance;
+};
+
+// Reports of the renderer: warnings name where they came from.
+using MessageSink = std::function<void(const std::string&)>;
+
+class Scene {
+ public:
+  Scene(ShaderLibrary& shaders, MessageSink warn);
+
+  Options options;
+  // Where the current call comes from ("scene.rib:12"), for messages.
+  std::string where;
+
+  // Options.
+  void format(int x, int y, float aspect);
+  void projection(const std::string& name, const ParamList& params);
+  void clipping(float n, float f);
+  void screenWindow(float l, float r, float b, float t);
+  void pixelSamples(float x, float y);
+  void pixelFilter(const std::string& name, float xw, float yw);
+  void shadingRate(float r) { attr().shadingRate = r; }
+  void display(const std::string& name, const std::string& type, const std::string& mode);
+  void exposure(float gain, float gamma);
+  void quantize(const std::string& type, float one, float mn, float mx, float dither);
+  // Structure.
+  void worldBegin();
+  void worldEnd();
+  void attributeBegin();
+  void attributeEnd();
+  void transformBegin();
+  void transformEnd();
+  // Transforms (column-vector matrices; RenderMan's row-vector arrays are transposed).
+  void identity();
+  void transform(const glm::mat4& m);
+  void concatTransform(const glm::mat4& m);
+  void translate(float x, float y, float z);
+  void rotate(float angleDeg, float x, float y, float z);
+  void scale(float x, float y, float z);
+  void coordinateSystem(const std::string& name);
+  // Attributes.
+  void color(const glm::vec3& c) { attr().color = c; }
+  void opacity(const glm::vec3& c) { attr().opacity = c; }
+  void surface(const std::string& name, const ParamList& params);
+  int lightSource(const std::string& name, const ParamList& params);
+  void illuminate(int light, bool on);
+  void basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep);
+  void reverseOrientation() { attr().flipOrientation = !attr().flipOrientation; }
+  // Geometry.
+  void sphere(float radius, float zmin, float zmax, float thetamax);
+  void polygon(const ParamList& params);
+  void patch(const std::string& type, const ParamList& params);
+  void patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
+                 const std::string& vwrap, const ParamList& params);
+
+  // What WorldEnd renders; the renderer is set by the host (slrender, tests).
+  void setRenderer(std::function<void(const Scene&)> r) { render_ = std::move(r); }
+  const std::vector<Primitive>& primitives() const { return prims_; }
+  const std::vector<Light>& lights() const { return lights_; }
+  const glm::mat4& worldToCamera() const { return worldToCamera_; }
+  const std::map<std::string, glm::mat4>& coordinateSystems() const { return coordSys_; }
+  void warn(const std::string& msg) const;
+  bool inWorld() const { return inWorld_; }
+
+ private:
+  Attributes& attr();
+  void addPrimitive(std::shared_ptr<const geom::Surface> s);
+  std::shared_ptr<const Instance> makeInstance(const std::string& name, slc::ShaderClass cls,
+                                               const ParamList& params);
+
+  ShaderLibrary& shaders_;
+  MessageSink warn_;
+  std::vector<std::shared_ptr<Attributes>> attrStack_;
+  std::vector<glm::mat4> xformStack_;
+  glm::mat4 ctm_{1.f};
+  glm::mat4 worldToCamera_{1.f};
+  bool inWorld_ = false;
+  std::vector<Primitive> prims_;
+  std::vector<Light> lights_;
+  std::map<std::string, glm::mat4> coordSys_;  // system -> camera
+  std::function<void(const Scene&)> render_;
+};
+
+}  // namespace slvk

@@ -1,0 +1,63 @@
+#include "shade/shader_library.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#ifndef SLVK_BUILTIN_SHADER_DIR
+#define SLVK_BUILTIN_SHADER_DIR "shaders"
+#endif
+
+namespace slvk {
+
+namespace fs = std::filesystem;
+
+ShaderLibrary::ShaderLibrary(std::vector<std::string> searchPath) : path_(std::move(searchPath)) {
+  if (const char* env = std::getenv("SLVK_SHADERPATH")) {
+    std::stringstream ss(env);
+    std::string dir;
+    while (std::getline(ss, dir, ':'))
+      if (!dir.empty()) path_.push_back(dir);
+  }
+  path_.push_back(SLVK_BUILTIN_SHADER_DIR);
+}
+
+std::shared_ptr<const slc::CompiledShader> ShaderLibrary::find(const std::string& name,
+                                                               std::string& error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++probes_;
+  auto it = cache_.find(name);
+  if (it != cache_.end()) return it->second;
+  auto f = failures_.find(name);
+  if (f != failures_.end()) {
+    error = f->second;
+    return nullptr;
+  }
+  ++misses_;
+  std::string file = name;
+  if (fs::path(file).extension() != ".sl") file += ".sl";
+  std::string found;
+  if (fs::path(file).is_absolute() && fs::exists(file)) found = file;
+  for (const auto& dir : path_) {
+    if (!found.empty()) break;
+    fs::path p = fs::path(dir) / file;
+    if (fs::exists(p)) found = p.string();
+  }
+  if (found.empty()) {
+    error = "shader '" + name + "' not found on the search path";
+    failures_[name] = error;
+    return nullptr;
+  }
+  slc::CompileOptions opts;
+  opts.includeDirs = path_;
+  slc::CompileResult r = slc::compileFile(found, opts, strings_);
+  if (!r.shader) {
+    error = "shader '" + name + "' does not compile:\n" + r.diagnostics;
+    failures_[name] = error;
+    return nullptr;
+  }
+  cache_[name] = r.shader;
+  return r.shader;
+}
+
+}  // namespace slvk

@@ -1,0 +1,35 @@
+#pragma once
+// The shader cache of the paper: a shader is found on the search path by name,
+// compiled once, and kept for the life of the library.
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "compiler.h"
+
+namespace slvk {
+
+class ShaderLibrary {
+ public:
+  // Search path: the given dirs, then SLVK_SHADERPATH (':'-separated), then the
+  // built-in shaders/ folder.
+  explicit ShaderLibrary(std::vector<std::string> searchPath = {});
+  // Null (and a message in `error`) when the shader is missing or does not compile.
+  std::shared_ptr<const slc::CompiledShader> find(const std::string& name, std::string& error);
+  slc::StringTable& strings() { return strings_; }
+  void addSearchDir(const std::string& dir) { path_.insert(path_.begin(), dir); }
+  int probes() const { return probes_; }
+  int misses() const { return misses_; }
+
+ private:
+  std::vector<std::string> path_;
+  slc::StringTable strings_;
+  std::map<std::string, std::shared_ptr<const slc::CompiledShader>> cache_;
+  std::map<std::string, std::string> failures_;
+  std::mutex mutex_;
+  int probes_ = 0, misses_ = 0;
+};
+
+}  // namespace slvk

@@ -1,0 +1,317 @@
+#include "vk/context.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace slvk::vk {
+
+namespace {
+
+void check(VkResult r, const char* what) {
+  if (r != VK_SUCCESS)
+    throw std::runtime_error(std::string("Vulkan: ") + what + " failed (" + std::to_string(r) + ")");
+}
+
+bool envOn(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v && std::strcmp(v, "0") != 0;
+}
+
+bool hasLayer(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> props(n);
+  vkEnumerateInstanceLayerProperties(&n, props.data());
+  for (auto& p : props)
+    if (std::strcmp(p.layerName, name) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                             VkDebugUtilsMessageTypeFlagsEXT,
+                                             const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                             void* user) {
+  auto* ctx = static_cast<Context*>(user);
+  if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+    ctx->validationErrors_++;
+    std::fprintf(stderr, "slvk: validation error: %s\n", data->pMessage);
+  } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    std::fprintf(stderr, "slvk: validation warning: %s\n", data->pMessage);
+  }
+  return VK_FALSE;
+}
+
+Context::Context(const ContextOptions& opts) {
+  validation_ = (opts.validation || envOn("SLVK_VALIDATION")) &&
+                hasLayer("VK_LAYER_KHRONOS_validation");
+  if ((opts.validation || envOn("SLVK_VALIDATION")) && !validation_)
+    std::fprintf(stderr, "slvk: warning: validation layers requested but not installed\n");
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "slvk";
+  app.apiVersion = VK_API_VERSION_1_2;
+  std::vector<const char*> layers, exts;
+  if (validation_) {
+    layers.push_back("VK_LAYER_KHRONOS_validation");
+    exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  ici.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  ici.ppEnabledLayerNames = layers.data();
+  ici.enabledExtensionCount = static_cast<uint32_t>(exts.size());
+  ici.ppEnabledExtensionNames = exts.data();
+  VkDebugUtilsMessengerCreateInfoEXT dci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  dci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT |
+                        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
+  dci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                    VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  dci.pfnUserCallback = debugCallback;
+  dci.pUserData = this;
+  if (validation_) ici.pNext = &dci;
+  check(vkCreateInstance(&ici, nullptr, &instance_), "vkCreateInstance");
+  if (validation_) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (create) create(instance_, &dci, nullptr, &messenger_);
+  }
+
+  uint32_t n = 0;
+  vkEnumeratePhysicalDevices(instance_, &n, nullptr);
+  if (n == 0) throw std::runtime_error("Vulkan: no physical device (is mesa-vulkan-drivers installed?)");
+  std::vector<VkPhysicalDevice> devs(n);
+  vkEnumeratePhysicalDevices(instance_, &n, devs.data());
+  bool preferCpu = opts.preferCpu || (std::getenv("SLVK_DEVICE") &&
+                                      std::strcmp(std::getenv("SLVK_DEVICE"), "cpu") == 0);
+  int best = -1, bestScore = -1;
+  for (uint32_t i = 0; i < n; ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devs[i], &p);
+    int score = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU     ? 4
+                : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU ? 3
+                : p.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU            ? 1
+                                                                         : 0;
+    if (preferCpu && p.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) score = 10;
+    VkPhysicalDeviceFeatures f;
+    vkGetPhysicalDeviceFeatures(devs[i], &f);
+    if (!f.shaderInt64) continue;
+    if (score > bestScore) {
+      bestScore = score;
+      best = static_cast<int>(i);
+    }
+  }
+  if (best < 0) throw std::runtime_error("Vulkan: no device supports 64-bit integers in shaders");
+  physical_ = devs[static_cast<size_t>(best)];
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  deviceName_ = props.deviceName;
+  isCpu_ = props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memProps_);
+
+  uint32_t qn = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qn, nullptr);
+  std::vector<VkQueueFamilyProperties> qprops(qn);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qn, qprops.data());
+  bool found = false;
+  for (uint32_t i = 0; i < qn; ++i)
+    if (qprops[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
+      queueFamily_ = i;
+      found = true;
+      break;
+    }
+  if (!found) throw std::runtime_error("Vulkan: no compute queue");
+
+  float prio = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = queueFamily_;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &prio;
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  f12.shaderBufferInt64Atomics = VK_TRUE;
+  VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  f2.pNext = &f12;
+  f2.features.shaderInt64 = VK_TRUE;
+  VkDeviceCreateInfo dci2{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  dci2.pNext = &f2;
+  dci2.queueCreateInfoCount = 1;
+  dci2.pQueueCreateInfos = &qci;
+  check(vkCreateDevice(physical_, &dci2, nullptr, &device_), "vkCreateDevice");
+  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queueFamily_;
+  check(vkCreateCommandPool(device_, &pci, nullptr, &cmdPool_), "vkCreateCommandPool");
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  check(vkCreateFence(device_, &fci, nullptr, &fence_), "vkCreateFence");
+}
+
+Context::~Context() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    vkDestroyFence(device_, fence_, nullptr);
+    vkDestroyCommandPool(device_, cmdPool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+uint32_t Context::findMemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
+  for (uint32_t i = 0; i < memProps_.memoryTypeCount; ++i)
+    if ((bits & (1u << i)) && (memProps_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  throw std::runtime_error("Vulkan: no suitable memory type");
+}
+
+VkCommandBuffer Context::begin() {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = cmdPool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  check(vkAllocateCommandBuffers(device_, &ai, &cmd), "vkAllocateCommandBuffers");
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkBeginCommandBuffer(cmd, &bi);
+  return cmd;
+}
+
+void Context::submitAndWait(VkCommandBuffer cmd) {
+  vkEndCommandBuffer(cmd);
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  check(vkQueueSubmit(queue_, 1, &si, fence_), "vkQueueSubmit");
+  check(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  vkResetFences(device_, 1, &fence_);
+  vkFreeCommandBuffers(device_, cmdPool_, 1, &cmd);
+}
+
+void Context::computeBarrier(VkCommandBuffer cmd) {
+  VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+  mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &mb, 0, nullptr, 0, nullptr);
+}
+
+Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = size;
+  bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+              VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  check(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer_), "vkCreateBuffer");
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device(), buffer_, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = ctx.findMemoryType(
+      req.memoryTypeBits,
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  check(vkAllocateMemory(ctx.device(), &ai, nullptr, &memory_), "vkAllocateMemory");
+  vkBindBufferMemory(ctx.device(), buffer_, memory_, 0);
+  check(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+}
+
+Buffer::~Buffer() {
+  vkUnmapMemory(ctx_.device(), memory_);
+  vkDestroyBuffer(ctx_.device(), buffer_, nullptr);
+  vkFreeMemory(ctx_.device(), memory_, nullptr);
+}
+
+ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
+                                 uint32_t bufferCount, uint32_t pushBytes)
+    : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes) {
+  VkDevice dev = ctx.device();
+  std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
+  for (uint32_t i = 0; i < bufferCount; ++i) {
+    bindings[i] = {};
+    bindings[i].binding = i;
+    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorCount = 1;
+    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  }
+  VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  lci.bindingCount = bufferCount;
+  lci.pBindings = bindings.data();
+  check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &setLayout_), "descriptor set layout");
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  plci.setLayoutCount = 1;
+  plci.pSetLayouts = &setLayout_;
+  plci.pushConstantRangeCount = pushBytes ? 1 : 0;
+  plci.pPushConstantRanges = &range;
+  check(vkCreatePipelineLayout(dev, &plci, nullptr, &layout_), "pipeline layout");
+  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  smci.codeSize = spirv.size() * 4;
+  smci.pCode = spirv.data();
+  VkShaderModule module;
+  check(vkCreateShaderModule(dev, &smci, nullptr, &module), "shader module");
+  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  cpci.stage.module = module;
+  cpci.stage.pName = "main";
+  cpci.layout = layout_;
+  VkResult r = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_);
+  vkDestroyShaderModule(dev, module, nullptr);
+  check(r, "compute pipeline");
+  VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount};
+  VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpci.maxSets = 256;
+  dpci.poolSizeCount = 1;
+  dpci.pPoolSizes = &ps;
+  check(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool_), "descriptor pool");
+}
+
+ComputePipeline::~ComputePipeline() {
+  VkDevice dev = ctx_.device();
+  vkDestroyDescriptorPool(dev, pool_, nullptr);
+  vkDestroyPipeline(dev, pipeline_, nullptr);
+  vkDestroyPipelineLayout(dev, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
+}
+
+void ComputePipeline::resetDescriptors() { vkResetDescriptorPool(ctx_.device(), pool_, 0); }
+
+void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
+                               const void* push, uint32_t groupsX, uint32_t groupsY) {
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = pool_;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &setLayout_;
+  VkDescriptorSet set;
+  if (vkAllocateDescriptorSets(ctx_.device(), &ai, &set) != VK_SUCCESS) {
+    // The pool is full: the caller waits on every submit, so earlier sets are free.
+    resetDescriptors();
+    check(vkAllocateDescriptorSets(ctx_.device(), &ai, &set), "descriptor set");
+  }
+  std::vector<VkDescriptorBufferInfo> infos(bufferCount_);
+  std::vector<VkWriteDescriptorSet> writes(bufferCount_);
+  for (uint32_t i = 0; i < bufferCount_; ++i) {
+    infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set;
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(ctx_.device(), bufferCount_, writes.data(), 0, nullptr);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
+  if (pushBytes_) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
+  vkCmdDispatch(cmd, groupsX, groupsY, 1);
+}
+
+}  // namespace slvk::vk

@@ -1,0 +1,115 @@
+#pragma once
+// A headless Vulkan compute context: instance (validation layers on request), the
+// best physical device (a GPU, else lavapipe), one compute queue, buffers, pipelines.
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slvk::vk {
+
+struct ContextOptions {
+  bool validation = false;  // also enabled by SLVK_VALIDATION=1
+  bool preferCpu = false;   // force lavapipe (SLVK_DEVICE=cpu)
+};
+
+class Context;
+
+// A host-visible, persistently mapped storage buffer.
+class Buffer {
+ public:
+  Buffer(Context& ctx, VkDeviceSize size);
+  ~Buffer();
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* data() const { return mapped_; }
+  template <class T>
+  T* as() const {
+    return static_cast<T*>(mapped_);
+  }
+
+ private:
+  Context& ctx_;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+};
+
+// A compute pipeline over N storage buffers (bindings 0..N-1) with push constants.
+class ComputePipeline {
+ public:
+  ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
+                  uint32_t pushBytes);
+  ~ComputePipeline();
+  ComputePipeline(const ComputePipeline&) = delete;
+  ComputePipeline& operator=(const ComputePipeline&) = delete;
+  // Records a dispatch with the given buffers bound (descriptor sets are pooled per pipeline).
+  void dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers, const void* push,
+                uint32_t groupsX, uint32_t groupsY = 1);
+  void resetDescriptors();
+
+ private:
+  Context& ctx_;
+  uint32_t bufferCount_;
+  uint32_t pushBytes_;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& opts = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkDevice device() const { return device_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  const std::string& deviceName() const { return deviceName_; }
+  bool isCpu() const { return isCpu_; }
+  uint32_t findMemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;
+
+  // Records commands into a fresh command buffer, submits and waits.
+  template <class F>
+  void run(F&& record) {
+    VkCommandBuffer cmd = begin();
+    record(cmd);
+    submitAndWait(cmd);
+  }
+  VkCommandBuffer begin();
+  void submitAndWait(VkCommandBuffer cmd);
+  static void computeBarrier(VkCommandBuffer cmd);
+
+  // Messages of severity error reported by the validation layers so far.
+  int validationErrors() const { return validationErrors_.load(); }
+  bool validationEnabled() const { return validation_; }
+
+ private:
+  friend VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                      VkDebugUtilsMessageTypeFlagsEXT,
+                                                      const VkDebugUtilsMessengerCallbackDataEXT*,
+                                                      void*);
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  VkCommandPool cmdPool_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceMemoryProperties memProps_{};
+  std::string deviceName_;
+  bool isCpu_ = false;
+  bool validation_ = false;
+  std::atomic<int> validationErrors_{0};
+};
+
+}  // namespace slvk::vk

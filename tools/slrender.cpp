@@ -1,0 +1,101 @@
+// slrender: renders a RIB file (or the built-in demo) headless through Vulkan.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "render/demo_scene.h"
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "shade/shader_library.h"
+#include "vk/context.h"
+
+namespace {
+void usage() {
+  std::cerr << "usage: slrender [scene.rib | --demo] [-o image] [--res WxH] [-s shaderdir]\n"
+               "                [--stats] [--progress]\n";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string rib, output;
+  bool demo = false, stats = false;
+  int resX = 0, resY = 0;
+  std::vector<std::string> shaderDirs;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "slrender: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--demo") demo = true;
+    else if (a == "-o") output = next();
+    else if (a == "--res") {
+      std::string r = next();
+      if (std::sscanf(r.c_str(), "%dx%d", &resX, &resY) != 2 || resX <= 0 || resY <= 0) {
+        std::cerr << "slrender: --res wants WxH, e.g. 640x480\n";
+        return 2;
+      }
+    } else if (a == "-s") shaderDirs.push_back(next());
+    else if (a == "--stats") stats = true;
+    else if (a == "--progress") {
+    } else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "slrender: unknown option " << a << "\n";
+      usage();
+      return 2;
+    } else rib = a;
+  }
+  if (!demo && rib.empty()) {
+    usage();
+    return 2;
+  }
+  try {
+    slvk::vk::Context ctx;
+    slvk::ShaderLibrary shaders(shaderDirs);
+    slvk::Renderer renderer(ctx, shaders);
+    slvk::Scene scene(shaders, [](const std::string& m) { std::cerr << m << "\n"; });
+    int frames = 0;
+    std::string written;
+    scene.setRenderer([&](const slvk::Scene& s) {
+      slvk::Scene& mut = const_cast<slvk::Scene&>(s);
+      if (resX) mut.options.xres = resX, mut.options.yres = resY;
+      std::string path = output.empty() ? s.options.displayName : output;
+      renderer.render(s, path);
+      for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
+      written = path;
+      ++frames;
+      if (stats) {
+        const auto& st = renderer.stats();
+        std::printf("{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, "
+                    "\"micropolygons\": %lld, \"kernels\": %d, \"compile_s\": %.4f, "
+                    "\"dice_s\": %.4f, \"shade_hide_s\": %.4f, \"filter_s\": %.4f, "
+                    "\"frame_s\": %.4f}\n",
+                    ctx.deviceName().c_str(), st.grids, st.points, st.micropolygons,
+                    st.kernelsBuilt, st.compileSeconds, st.diceSeconds, st.shadeSeconds,
+                    st.filterSeconds, st.totalSeconds);
+      }
+    });
+    if (demo)
+      slvk::buildDemoScene(scene, output.empty() ? "slvk_demo.png" : output);
+    else
+      slvk::readRib(scene, rib);
+    if (frames == 0) {
+      std::cerr << "slrender: the scene has no WorldEnd: nothing rendered\n";
+      return 1;
+    }
+    std::cerr << "slrender: wrote " << written << " (" << ctx.deviceName() << ")\n";
+    if (ctx.validationErrors() > 0) {
+      std::cerr << "slrender: " << ctx.validationErrors() << " Vulkan validation error(s)\n";
+      return 3;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "slrender: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
