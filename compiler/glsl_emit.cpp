@@ -554,7 +554,9 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
     if (G == Global::E) {
       o << "  " << name << " = vec3(0.0);\n";
     } else if (G == Global::I) {
-      o << "  " << name << " = " << pre << "P;\n";
+      // Perspective: from the eye at the origin; orthographic: along the view axis.
+      o << "  " << name << " = slvk_params[" << layout::kPerspective << "u] != 0u ? " << pre
+        << "P : vec3(0.0, 0.0, " << pre << "P.z);\n";
     } else if (G == Global::ncomps) {
       o << "  " << name << " = 3.0;\n";
     } else if (G == Global::time || G == Global::dtime) {

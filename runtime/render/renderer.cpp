@@ -152,6 +152,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   putMatrix(words, slc::layout::kNdcToCurrent, glm::inverse(ndc * toRaster));
   std::memcpy(&words[slc::layout::kNear], &opt.near, 4);
   std::memcpy(&words[slc::layout::kFar], &opt.far, 4);
+  words[slc::layout::kPerspective] = opt.perspective ? 1u : 0u;
   const auto& systems = scene.coordinateSystems();
   words[slc::layout::kCoordSysCount] = static_cast<uint32_t>(systems.size());
   for (const auto& [name, m] : systems) {

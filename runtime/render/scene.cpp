@@ -5,6 +5,7 @@
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "shade/instance_record.h"
 #include "shade/shader_library.h"
 
 namespace slvk {
@@ -187,53 +188,8 @@ std::shared_ptr<const Instance> Scene::makeInstance(const std::string& name, slc
   }
   auto inst = std::make_shared<Instance>();
   inst->shader = shader;
-  inst->record.assign(shader->recordWords, 0u);
-  auto putMatrix = [&](uint32_t at, const glm::mat4& m) {
-    const float* f = &m[0][0];
-    for (int i = 0; i < 16; ++i) std::memcpy(&inst->record[at + i], &f[i], 4);
-  };
-  putMatrix(0, ctm_);
-  putMatrix(16, glm::inverse(ctm_));
-  glm::mat3 m3(ctm_);
-  glm::mat3 nm = glm::transpose(glm::inverse(m3));
-  for (const auto& p : params) {
-    int idx = shader->paramIndex(p.name);
-    if (idx < 0) {
-      warn("shader '" + name + "' has no parameter '" + p.name + "'");
-      continue;
-    }
-    const slc::ParamInfo& info = shader->params[static_cast<size_t>(idx)];
-    int per = slc::componentCount(info.type.base);
-    size_t n = static_cast<size_t>(per * std::max(1, info.type.arrayLen));
-    if (info.type.base == slc::Base::String) {
-      if (p.strings.size() != n) {
-        warn("parameter '" + p.name + "' of '" + name + "' needs " + std::to_string(n) + " string(s)");
-        continue;
-      }
-      for (size_t k = 0; k < n; ++k)
-        inst->record[info.offset + k] = shaders_.strings().intern(p.strings[k]);
-    } else {
-      if (p.floats.size() != n) {
-        warn("parameter '" + p.name + "' of '" + name + "' is " + slc::typeName(info.type) +
-             " and needs " + std::to_string(n) + " number(s), not " +
-             std::to_string(p.floats.size()));
-        continue;
-      }
-      std::vector<float> v = p.floats;
-      // Points, vectors and normals are given in shader space; kernels work in current.
-      for (size_t k = 0; k + 2 < n + 2 && per == 3 && k < n; k += 3) {
-        glm::vec3 x(v[k], v[k + 1], v[k + 2]);
-        if (info.type.base == slc::Base::Point) x = glm::vec3(ctm_ * glm::vec4(x, 1.f));
-        if (info.type.base == slc::Base::Vector) x = m3 * x;
-        if (info.type.base == slc::Base::Normal) x = nm * x;
-        v[k] = x.x;
-        v[k + 1] = x.y;
-        v[k + 2] = x.z;
-      }
-      for (size_t k = 0; k < n; ++k) std::memcpy(&inst->record[info.offset + k], &v[k], 4);
-    }
-    inst->record[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
-  }
+  inst->record = buildInstanceRecord(*shader, params, ctm_, shaders_.strings(),
+                                     [&](const std::string& m) { warn(m); });
   return inst;
 }
 

@@ -1,0 +1,60 @@
+#include "shade/instance_record.h"
+
+#include <cstring>
+
+namespace slvk {
+
+std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
+                                          const ParamList& params,
+                                          const glm::mat4& shaderToCurrent,
+                                          slc::StringTable& strings,
+                                          const std::function<void(const std::string&)>& warn) {
+  std::vector<uint32_t> rec(shader.recordWords, 0u);
+  auto putMatrix = [&](uint32_t at, const glm::mat4& m) { std::memcpy(&rec[at], &m[0][0], 64); };
+  putMatrix(0, shaderToCurrent);
+  putMatrix(16, glm::inverse(shaderToCurrent));
+  glm::mat3 m3(shaderToCurrent);
+  glm::mat3 nm = glm::transpose(glm::inverse(m3));
+  const std::string& name = shader.name;
+  for (const auto& p : params) {
+    int idx = shader.paramIndex(p.name);
+    if (idx < 0) {
+      warn("shader '" + name + "' has no parameter '" + p.name + "'");
+      continue;
+    }
+    const slc::ParamInfo& info = shader.params[static_cast<size_t>(idx)];
+    int per = slc::componentCount(info.type.base);
+    size_t n = static_cast<size_t>(per * std::max(1, info.type.arrayLen));
+    if (info.type.base == slc::Base::String) {
+      if (p.strings.size() != n) {
+        warn("parameter '" + p.name + "' of '" + name + "' needs " + std::to_string(n) +
+             " string(s)");
+        continue;
+      }
+      for (size_t k = 0; k < n; ++k) rec[info.offset + k] = strings.intern(p.strings[k]);
+    } else {
+      if (p.floats.size() != n) {
+        warn("parameter '" + p.name + "' of '" + name + "' is " + slc::typeName(info.type) +
+             " and needs " + std::to_string(n) + " number(s), not " +
+             std::to_string(p.floats.size()));
+        continue;
+      }
+      std::vector<float> v = p.floats;
+      if (per == 3 && info.type.base != slc::Base::Color)
+        for (size_t k = 0; k + 2 < n + 1; k += 3) {
+          glm::vec3 x(v[k], v[k + 1], v[k + 2]);
+          if (info.type.base == slc::Base::Point) x = glm::vec3(shaderToCurrent * glm::vec4(x, 1.f));
+          if (info.type.base == slc::Base::Vector) x = m3 * x;
+          if (info.type.base == slc::Base::Normal) x = nm * x;
+          v[k] = x.x;
+          v[k + 1] = x.y;
+          v[k + 2] = x.z;
+        }
+      std::memcpy(&rec[info.offset], v.data(), n * 4);
+    }
+    rec[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+  }
+  return rec;
+}
+
+}  // namespace slvk

@@ -1,0 +1,88 @@
+#include "shade/kernel_runner.h"
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+#include "compiler.h"
+#include "globals.h"
+#include "layout.h"
+#include "shade/instance_record.h"
+
+namespace slvk {
+
+KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
+                           const slc::CompiledShader& shader,
+                           const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
+                           bool perspective)
+    : ctx_(ctx), strings_(strings), shader_(shader), lights_(lights), grids_(grids),
+      perspective_(perspective) {
+  glsl_ = slc::emitKernel(shader, lights, strings).glsl;
+  std::vector<uint32_t> spv;
+  std::string log;
+  if (!slc::glslToSpirv(glsl_, spv, log)) throw std::runtime_error("kernel does not compile:\n" + log);
+  pipe_ = std::make_unique<vk::ComputePipeline>(ctx, spv, 3, 16);
+  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
+  grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
+  var_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(slc::globalPlaneCount()) * points() * 4);
+  std::memset(var_->data(), 0, var_->size());
+  setInstances({}, std::vector<ParamList>(lights.size()));
+}
+
+KernelRunner::~KernelRunner() = default;
+
+float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
+
+void KernelRunner::setInstances(const ParamList& shader, const std::vector<ParamList>& lights) {
+  std::vector<uint32_t> w(slc::layout::kCoordSysCount + 1, 0u);
+  glm::mat4 id(1.f);
+  for (uint32_t at = 0; at < 128; at += 16) std::memcpy(&w[at], &id[0][0], 64);
+  w[slc::layout::kPerspective] = perspective_ ? 1u : 0u;
+  auto warn = [](const std::string& m) { throw std::runtime_error(m); };
+  uint32_t objectBase = static_cast<uint32_t>(w.size());
+  w.resize(w.size() + 32);
+  std::memcpy(&w[objectBase], &id[0][0], 64);
+  std::memcpy(&w[objectBase + 16], &id[0][0], 64);
+  auto place = [&](const slc::CompiledShader& s, const ParamList& p) {
+    uint32_t base = static_cast<uint32_t>(w.size());
+    auto rec = buildInstanceRecord(s, p, id, strings_, warn);
+    w.insert(w.end(), rec.begin(), rec.end());
+    return base;
+  };
+  uint32_t surfaceBase = place(shader_, shader);
+  std::vector<uint32_t> lightBases;
+  for (size_t i = 0; i < lights_.size(); ++i)
+    lightBases.push_back(place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}));
+  params_ = std::make_unique<vk::Buffer>(ctx_, w.size() * 4);
+  std::memcpy(params_->data(), w.data(), w.size() * 4);
+  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  uint32_t* g = grid_->as<uint32_t>();
+  for (uint32_t i = 0; i < grids_; ++i) {
+    uint32_t* r = g + static_cast<size_t>(i) * words;
+    std::memset(r, 0, words * 4);
+    r[slc::layout::kGridFirstPoint] = i * 256;
+    r[slc::layout::kGridPointCount] = 256;
+    r[slc::layout::kGridNu] = 16;
+    r[slc::layout::kGridNv] = 16;
+    r[slc::layout::kGridSurfaceBase] = surfaceBase;
+    r[slc::layout::kGridObjectBase] = objectBase;
+    r[slc::layout::kGridLightCount] = static_cast<uint32_t>(lights_.size());
+    for (size_t l = 0; l < lightBases.size(); ++l) r[slc::layout::kGridLightBases + l] = lightBases[l];
+  }
+}
+
+double KernelRunner::run(int reps) {
+  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  uint32_t push[4] = {points(), words, grids_, 0};
+  auto t0 = std::chrono::steady_clock::now();
+  ctx_.run([&](VkCommandBuffer cmd) {
+    for (int r = 0; r < reps; ++r) {
+      pipe_->dispatch(cmd, {grid_.get(), params_.get(), var_.get()}, push, grids_);
+      vk::Context::computeBarrier(cmd);
+    }
+  });
+  pipe_->resetDescriptors();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace slvk

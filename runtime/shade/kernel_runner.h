@@ -1,0 +1,43 @@
+#pragma once
+// Runs one compiled kernel over full grids of caller-filled points, outside a scene:
+// the harness of the builtin tests and of the shading benchmarks.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/params.h"
+#include "shader.h"
+#include "string_table.h"
+#include "vk/context.h"
+
+namespace slvk {
+
+class KernelRunner {
+ public:
+  // Grids of 256 points; the frame record has identity spaces (camera = world).
+  KernelRunner(vk::Context& ctx, slc::StringTable& strings, const slc::CompiledShader& shader,
+               const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
+               bool perspective = true);
+  ~KernelRunner();
+  uint32_t points() const { return grids_ * 256; }
+  float* plane(int p);  // points() floats
+  // Instances: the shader's, then one per light (in the order given above).
+  void setInstances(const ParamList& shader, const std::vector<ParamList>& lights);
+  // Dispatches `reps` times in one submit; returns the seconds the submit took.
+  double run(int reps = 1);
+  const std::string& glsl() const { return glsl_; }
+
+ private:
+  vk::Context& ctx_;
+  slc::StringTable& strings_;
+  const slc::CompiledShader& shader_;
+  std::vector<const slc::CompiledShader*> lights_;
+  uint32_t grids_;
+  bool perspective_;
+  std::string glsl_;
+  std::unique_ptr<vk::ComputePipeline> pipe_;
+  std::unique_ptr<vk::Buffer> grid_, params_, var_;
+};
+
+}  // namespace slvk

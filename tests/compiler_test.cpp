@@ -1,0 +1,123 @@
+// The compiler front end and back end: preprocessing, parsing real-style code,
+// and every standard shader through GLSL and SPIR-V validation.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "compiler.h"
+#include "test_util.h"
+
+namespace {
+
+slc::CompileResult compile(const std::string& text, slc::CompileOptions opts = {}) {
+  static slc::StringTable st;
+  return slc::compileSource("test.sl", text, opts, st);
+}
+
+TEST(Compiler, EveryStandardShaderCompilesAndValidates) {
+  slc::StringTable st;
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SLVK_SOURCE_DIR) + "/shaders")) {
+    if (e.path().extension() != ".sl") continue;
+    ++count;
+    auto r = slc::compileFile(e.path().string(), {}, st);
+    ASSERT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
+    auto k = slc::emitKernel(*r.shader, {}, st);
+    std::vector<uint32_t> spv;
+    std::string log;
+    ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log << k.glsl;
+    EXPECT_TRUE(slc::validateSpirv(spv, log)) << e.path() << "\n" << log;
+  }
+  EXPECT_GE(count, 9);
+}
+
+TEST(Compiler, SurfaceWithLightsValidates) {
+  slc::StringTable st;
+  auto plastic = slvk::test::standardShader("plastic", st);
+  auto amb = slvk::test::standardShader("ambientlight", st);
+  auto spot = slvk::test::standardShader("spotlight", st);
+  auto dist = slvk::test::standardShader("distantlight", st);
+  auto k = slc::emitKernel(*plastic, {amb.get(), spot.get(), dist.get(), spot.get()}, st);
+  std::vector<uint32_t> spv;
+  std::string log;
+  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;
+  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+}
+
+TEST(Preprocessor, MacrosWithArgumentsIncludesAndConditions) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "slvk_pp_test";
+  fs::create_directories(dir);
+  {
+    std::ofstream h(dir / "filterwidth.h");
+    h << "#ifndef FW_H\n#define FW_H\n#define MINFILTWIDTH 1.0e-6\n"
+         "#define filterwidth(x) max(abs(x), MINFILTWIDTH)\n#endif\n";
+  }
+  slc::CompileOptions opts;
+  opts.includeDirs.push_back(dir.string());
+  opts.defines.push_back({"USE_SPEC", "1"});
+  auto r = compile(
+      "#include \"filterwidth.h\"\r\n"
+      "#include <filterwidth.h>\r\n"
+      "#define SQR(a) ((a) * (a))\r\n"
+      "#define CAT(a, b) a##b\r\n"
+      "surface t(float Kd = SQR(0.5);)\r\n"
+      "{\r\n"
+      "  float CAT(my, var) = filterwidth(s) /* comment */ + SQR(t);\r\n"
+      "#if defined(USE_SPEC) && USE_SPEC > 0\r\n"
+      "  Ci = myvar * Kd;\r\n"
+      "#else\r\n"
+      "  Ci = undefined_thing;\r\n"
+      "#endif\r\n"
+      "  Oi = \\\r\n Os;\r\n"
+      "}\r\n",
+      opts);
+  EXPECT_TRUE(r.shader) << r.diagnostics;
+  EXPECT_EQ(r.errors, 0);
+}
+
+TEST(Parser, ClassicStyleCodeParses) {
+  // 1990-style code: point for vectors, nested expressions, old-style function.
+  auto r = compile(R"(
+    float sqr(float x) { return x * x; }
+    color blend(color a; color b; float t) { return mix(a, b, t); }
+    surface classic(float Ka = 1, Kd = .5; color tint = color "rgb" (1, .5, .25);
+                    point origin = point "shader" (0, 0, 0); string sp = "world";)
+    {
+      point Nf = faceforward(normalize(N), I);
+      point V = -normalize(I);
+      float d = 0, i;
+      for (i = 0; i < 4; i += 1) {
+        if (d > 2) break; else d += sqr(i) * 0.1;
+      }
+      while (d > 1) d -= 0.5;
+      point Pw = transform(sp, P);
+      vector dir = vtransform("shader", "world", vector (1, 0, 0));
+      float dd = depth(P) + ptlined(origin, Pw, P) + xcomp(dir);
+      Oi = Os;
+      Ci = Os * blend(Cs, tint, clamp(d, 0, 1)) * (Ka * ambient() + Kd * diffuse(Nf))
+           + (dd > 100 ? color 0 : color (0, 0, 0)) + (Nf . V) * 0;
+    }
+  )");
+  ASSERT_TRUE(r.shader) << r.diagnostics;
+  slc::StringTable st;
+  auto k = slc::emitKernel(*r.shader, {}, st);
+  std::vector<uint32_t> spv;
+  std::string log;
+  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log << k.glsl;
+  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+}
+
+TEST(ShaderInfo, ParametersAndGlobals) {
+  slc::StringTable st;
+  auto s = slvk::test::standardShader("plastic", st);
+  ASSERT_TRUE(s);
+  std::string json = slc::shaderInfoJson(*s, st);
+  EXPECT_NE(json.find("\"class\": \"surface\""), std::string::npos);
+  EXPECT_NE(json.find("{\"name\": \"roughness\", \"type\": \"float\""), std::string::npos);
+  EXPECT_NE(json.find("\"default\": [0.1]"), std::string::npos);
+  EXPECT_NE(json.find("\"globalsWritten\": [\"Ci\", \"Oi\"]"), std::string::npos) << json;
+}
+
+}  // namespace

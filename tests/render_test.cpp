@@ -1,0 +1,124 @@
+// Whole renders against analytic results, and the RIB reader's error handling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/demo_scene.h"
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "shade/shader_library.h"
+#include "test_util.h"
+
+namespace {
+
+struct Render {
+  slvk::ShaderLibrary shaders;
+  std::vector<std::string> messages;
+  slvk::RenderedImage image;
+  int frames = 0;
+  int ribErrors = 0;
+  slvk::FrameStats stats;
+  void rib(const std::string& file) {
+    slvk::Renderer r(slvk::test::context(), shaders);
+    slvk::Scene scene(shaders, [&](const std::string& m) { messages.push_back(m); });
+    scene.setRenderer([&](const slvk::Scene& s) {
+      image = r.render(s, "");
+      stats = r.stats();
+      ++frames;
+    });
+    ribErrors = slvk::readRib(scene, std::string(SLVK_SOURCE_DIR) + "/tests/scenes/" + file);
+  }
+  std::string allMessages() const {
+    std::string s;
+    for (auto& m : messages) s += m + "\n";
+    return s;
+  }
+};
+
+TEST(Render, MatteSphereFollowsLambertsLaw) {
+  auto& ctx = slvk::test::context();
+  int before = ctx.validationErrors();
+  Render r;
+  r.rib("matte_sphere.rib");
+  ASSERT_EQ(r.frames, 1) << r.allMessages();
+  EXPECT_TRUE(r.messages.empty()) << r.allMessages();
+  ASSERT_EQ(r.image.width, 200);
+  int inside = 0;
+  double worst = 0;
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) {
+      double sx = -1.25 + 2.5 * (x + 0.5) / 200, sy = 1.25 - 2.5 * (y + 0.5) / 200;
+      double rr = std::sqrt(sx * sx + sy * sy);
+      const float* px = &r.image.rgba[(static_cast<size_t>(y) * 200 + x) * 4];
+      if (rr < 0.97) {
+        double want = 0.9 * std::sqrt(1 - rr * rr);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want));
+        EXPECT_NEAR(px[3], 1.0, 1e-6);
+        ++inside;
+      } else if (rr > 1.02) {
+        EXPECT_EQ(px[3], 0.f) << x << "," << y;
+        EXPECT_EQ(px[0], 0.f);
+      }
+    }
+  EXPECT_GT(inside, 18500);
+  EXPECT_LT(worst, 2.0 / 255) << "worst error " << worst * 255 << "/255";
+  EXPECT_EQ(ctx.validationErrors(), before);
+}
+
+TEST(Render, RibErrorsAreNamedAndTheRestRenders) {
+  Render r;
+  r.rib("errors.rib");
+  ASSERT_EQ(r.frames, 1);
+  std::string m = r.allMessages();
+  EXPECT_NE(m.find("errors.rib:4: warning: unknown RIB request 'Bogus'"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:7: warning: shader 'no_such_shader' not found"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:9: warning: Color expects 3 numbers"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:10: warning: parameter 'Kd' of 'plastic' is float and needs 1"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find("has no parameter 'nonexistent'"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:8: warning: Sphere expects a number as argument 4"),
+            std::string::npos) << m;
+  // The well-formed sphere still renders, with plastic.
+  float centre = r.image.rgba[(24 * 64 + 32) * 4 + 3];
+  EXPECT_EQ(centre, 1.f);
+  EXPECT_EQ(r.stats.kernelsBuilt, 1);
+}
+
+TEST(Render, TruncatedRibStillRendersWhatItHas) {
+  slvk::ShaderLibrary shaders;
+  std::vector<std::string> msgs;
+  slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
+  int frames = 0;
+  scene.setRenderer([&](const slvk::Scene&) { ++frames; });
+  int errors = slvk::readRibText(scene, "cut.rib", "WorldBegin\nSphere 1 -1 1 360\nSurface \"pla");
+  EXPECT_GE(errors, 1);
+  EXPECT_EQ(frames, 0);
+  ASSERT_FALSE(msgs.empty());
+  EXPECT_NE(msgs[0].find("cut.rib:3: warning: unterminated string"), std::string::npos) << msgs[0];
+}
+
+TEST(Render, DemoSceneRendersTheTeapot) {
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  slvk::Scene scene(shaders, nullptr);
+  slvk::RenderedImage img;
+  scene.setRenderer([&](const slvk::Scene& s) {
+    slvk::Scene& m = const_cast<slvk::Scene&>(s);
+    m.options.xres = 160;
+    m.options.yres = 120;
+    m.options.samplesX = m.options.samplesY = 2;
+    img = renderer.render(s, "");
+  });
+  slvk::buildDemoScene(scene, "");
+  ASSERT_EQ(img.width, 160);
+  // The teapot's body (centre) is red-orange; the lit ground is grey; the sky is empty.
+  const float* body = &img.rgba[(60 * 160 + 75) * 4];
+  EXPECT_GT(body[0], body[1] * 1.5f);
+  EXPECT_GT(body[0], 0.05f);
+  const float* sky = &img.rgba[(3 * 160 + 150) * 4];
+  EXPECT_EQ(sky[3], 0.f);
+  EXPECT_EQ(renderer.stats().kernelsBuilt, 2);
+  EXPECT_GT(renderer.stats().micropolygons, 10000);
+}
+
+}  // namespace
