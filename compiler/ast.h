@@ -23,15 +23,15 @@ enum class ExprKind {
   Number,
   String,
   Ident,
-  Index,    // kids[0][kids[1]]
-  Call,     // name(kids...)
-  Unary,    // op kids[0]
-  Binary,   // kids[0] op kids[1]
-  Ternary,  // kids[0] ? kids[1] : kids[2]
-  Assign,   // kids[0] op kids[1]; op is = += -= *= /=
-  Tuple,    // (a, b, c) or 16 values
-  Cast,     // castType [space] kids[0]; space is kids[1] when present
-  ArrayInit // {a, b, c}
+  Index,     // kids[0][kids[1]]
+  Call,      // name(kids...)
+  Unary,     // op kids[0]
+  Binary,    // kids[0] op kids[1]
+  Ternary,   // kids[0] ? kids[1] : kids[2]
+  Assign,    // kids[0] op kids[1]; op is = += -= *= /=
+  Tuple,     // (a, b, c) or 16 values
+  Cast,      // castType [space] kids[0]; space is kids[1] when present
+  ArrayInit  // {a, b, c}
 };
 
 struct Expr {
@@ -87,10 +87,10 @@ enum class StmtKind {
 struct Stmt {
   StmtKind kind;
   SourceLoc loc;
-  std::vector<StmtPtr> body;     // block statements; [0] then, [1] else; loop body
-  std::vector<ExprPtr> exprs;    // conditions, for-parts, light statement arguments
-  std::vector<VarDecl> decls;    // declarations
-  int level = 1;                 // break n / continue n
+  std::vector<StmtPtr> body;       // block statements; [0] then, [1] else; loop body
+  std::vector<ExprPtr> exprs;      // conditions, for-parts, light statement arguments
+  std::vector<VarDecl> decls;      // declarations
+  int level = 1;                   // break n / continue n
   std::shared_ptr<Function> func;  // nested function definitions
 };
 

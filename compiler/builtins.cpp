@@ -37,8 +37,8 @@ std::vector<Builtin> makeTable() {
   };
   auto G = [](Global g) { return globalBit(g); };
   // Math.
-  for (const char* f : {"sin", "cos", "tan", "asin", "acos", "exp", "sqrt", "inversesqrt",
-                        "floor", "ceil", "sign", "radians", "degrees"})
+  for (const char* f : {"sin", "cos", "tan", "asin", "acos", "exp", "sqrt", "inversesqrt", "floor",
+                        "ceil", "sign", "radians", "degrees"})
     add(f, {"f x(f)"}, f);
   add("abs", {"f x(f)", "T x(T)"}, "abs");
   add("atan", {"f x(f)", "f x(f,f)"}, "atan");

@@ -19,9 +19,9 @@ struct Signature {
 struct Builtin {
   std::string name;
   std::vector<Signature> sigs;
-  std::string glsl;        // GLSL function to call; empty: the code generator handles it
-  bool varying = false;    // result is varying even with uniform arguments
-  uint32_t reads = 0;      // globals read (bit per slc::Global)
+  std::string glsl;      // GLSL function to call; empty: the code generator handles it
+  bool varying = false;  // result is varying even with uniform arguments
+  uint32_t reads = 0;    // globals read (bit per slc::Global)
 };
 
 const Builtin* findBuiltin(const std::string& name);

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "parser.h"
-#include "preprocessor.h"
 #include "prelude_sources.h"
+#include "preprocessor.h"
 #include "sema.h"
 
 namespace slc {
@@ -21,7 +21,8 @@ CompileResult finish(std::shared_ptr<CompiledShader> cs, Preprocessor& pp, Diagn
     Diagnostics libDiags(*cs->sources);
     auto libTokens = pp.runText("<stdlib.sl>", prelude::stdlibSl());
     cs->library = std::make_shared<Program>(parse(libTokens, libDiags, true));
-    if (libDiags.errorCount()) diags.error({}, "internal: stdlib.sl does not parse:\n" + libDiags.formatAll());
+    if (libDiags.errorCount())
+      diags.error({}, "internal: stdlib.sl does not parse:\n" + libDiags.formatAll());
     if (diags.errorCount() == 0) check(*cs, diags, st);
   }
   r.errors = diags.errorCount();

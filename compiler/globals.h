@@ -10,8 +10,33 @@
 namespace slc {
 
 enum class Global : int {
-  P, N, Ng, dPdu, dPdv, I, E, u, v, du, dv, s, t, Cs, Os, Ci, Oi, L, Cl, Ol, Ps,
-  ncomps, time, dtime, dPdtime, alpha, Count
+  P,
+  N,
+  Ng,
+  dPdu,
+  dPdv,
+  I,
+  E,
+  u,
+  v,
+  du,
+  dv,
+  s,
+  t,
+  Cs,
+  Os,
+  Ci,
+  Oi,
+  L,
+  Cl,
+  Ol,
+  Ps,
+  ncomps,
+  time,
+  dtime,
+  dPdtime,
+  alpha,
+  Count
 };
 constexpr int kGlobalCount = static_cast<int>(Global::Count);
 

@@ -33,7 +33,11 @@ class Emitter {
  public:
   Emitter(const CompiledShader& cs, std::string prefix, std::string ibase, StringTable& st,
           const std::vector<const CompiledShader*>* lights, std::vector<int> lightTypes)
-      : cs_(cs), pre_(std::move(prefix)), ibase_(std::move(ibase)), st_(st), lights_(lights),
+      : cs_(cs),
+        pre_(std::move(prefix)),
+        ibase_(std::move(ibase)),
+        st_(st),
+        lights_(lights),
         lightTypes_(std::move(lightTypes)) {}
 
   std::string globalName(int g) const { return pre_ + globalInfo(Global(g)).name; }
@@ -72,8 +76,8 @@ class Emitter {
                         : p.type.base == Base::String ? "slvk_ps(" + w + ")"
                         : p.type.base == Base::Matrix ? "slvk_pm(" + w + ")"
                                                       : "slvk_pv(" + w + ")";
-        o << "    " << name << (p.type.isArray() ? "[" + std::to_string(k) + "]" : "")
-          << " = " << v << ";\n";
+        o << "    " << name << (p.type.isArray() ? "[" + std::to_string(k) + "]" : "") << " = " << v
+          << ";\n";
       }
       o << "  } else {\n";
       const Expr* init = p.decl->init.get();
@@ -83,8 +87,8 @@ class Emitter {
         out_ = &body;
         if (init->kind == ExprKind::ArrayInit) {
           for (size_t k = 0; k < init->kids.size(); ++k)
-            line(name + "[" + std::to_string(k) + "] = " +
-                 conv(*init->kids[k], p.type.element()) + ";");
+            line(name + "[" + std::to_string(k) + "] = " + conv(*init->kids[k], p.type.element()) +
+                 ";");
         } else {
           line(name + " = " + conv(*init, p.type) + ";");
         }
@@ -105,8 +109,8 @@ class Emitter {
       std::string sig = glslType(f->ret) + " " + pre_ + f->glslName + "(";
       for (size_t i = 0; i < f->params.size(); ++i) {
         const VarDecl& p = f->params[i];
-        sig += (i ? ", " : "") + std::string(p.output ? "inout " : "") +
-               decl(p.type, symName(p.sym));
+        sig +=
+            (i ? ", " : "") + std::string(p.output ? "inout " : "") + decl(p.type, symName(p.sym));
       }
       sig += ")";
       line(sig + " {");
@@ -144,11 +148,16 @@ class Emitter {
 
   static std::string zero(const Type& t) {
     switch (t.base) {
-      case Base::Float: return "0.0";
-      case Base::String: return "0u";
-      case Base::Bool: return "false";
-      case Base::Matrix: return "mat4(0.0)";
-      default: return "vec3(0.0)";
+      case Base::Float:
+        return "0.0";
+      case Base::String:
+        return "0u";
+      case Base::Bool:
+        return "false";
+      case Base::Matrix:
+        return "mat4(0.0)";
+      default:
+        return "vec3(0.0)";
     }
   }
 
@@ -162,7 +171,9 @@ class Emitter {
         --indent_;
         line("}");
         break;
-      case StmtKind::Expr: line(expr(*s.exprs[0]) + ";"); break;
+      case StmtKind::Expr:
+        line(expr(*s.exprs[0]) + ";");
+        break;
       case StmtKind::Decl:
         for (const auto& v : s.decls) {
           if (v.isExtern) continue;
@@ -213,18 +224,25 @@ class Emitter {
         else
           line("break;");
         break;
-      case StmtKind::Continue: line("continue;"); break;
+      case StmtKind::Continue:
+        line("continue;");
+        break;
       case StmtKind::Return:
         if (s.exprs.empty() || !fn_)
           line("return;");
         else
           line("return " + conv(*s.exprs[0], fn_->ret) + ";");
         break;
-      case StmtKind::Illuminance: illuminance(s); break;
+      case StmtKind::Illuminance:
+        illuminance(s);
+        break;
       case StmtKind::Illuminate:
-      case StmtKind::Solar: lightStatement(s); break;
+      case StmtKind::Solar:
+        lightStatement(s);
+        break;
       case StmtKind::FuncDef:
-      case StmtKind::Empty: break;
+      case StmtKind::Empty:
+        break;
     }
   }
   void branch(const Stmt& s) {
@@ -336,7 +354,8 @@ class Emitter {
       if (n == "current" || n == "camera") return "";
       if (n == "world") return toCurrent ? "slvk_pm(0u)" : "slvk_pm(16u)";
       if (n == "object") return toCurrent ? "slvk_pm(slvk_obase)" : "slvk_pm(slvk_obase + 16u)";
-      if (n == "shader") return toCurrent ? "slvk_pm(" + ibase_ + ")" : "slvk_pm(" + ibase_ + " + 16u)";
+      if (n == "shader")
+        return toCurrent ? "slvk_pm(" + ibase_ + ")" : "slvk_pm(" + ibase_ + " + 16u)";
       if (n == "screen") return toCurrent ? "slvk_pm(48u)" : "slvk_pm(32u)";
       if (n == "raster") return toCurrent ? "slvk_pm(80u)" : "slvk_pm(64u)";
       if (n == "NDC") return toCurrent ? "slvk_pm(112u)" : "slvk_pm(96u)";
@@ -360,9 +379,12 @@ class Emitter {
 
   std::string expr(const Expr& e) {
     switch (e.kind) {
-      case ExprKind::Number: return num(e.number);
-      case ExprKind::String: return std::to_string(st_.intern(e.name)) + "u";
-      case ExprKind::Ident: return symName(e.sym);
+      case ExprKind::Number:
+        return num(e.number);
+      case ExprKind::String:
+        return std::to_string(st_.intern(e.name)) + "u";
+      case ExprKind::Ident:
+        return symName(e.sym);
       case ExprKind::Index: {
         int len = e.kids[0]->type.arrayLen;
         return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, " +
@@ -371,7 +393,8 @@ class Emitter {
       case ExprKind::Unary:
         if (e.name == "!") return "(!" + cond(*e.kids[0]) + ")";
         return "(-" + expr(*e.kids[0]) + ")";
-      case ExprKind::Binary: return binary(e);
+      case ExprKind::Binary:
+        return binary(e);
       case ExprKind::Ternary:
         return "(" + cond(*e.kids[0]) + " ? " + conv(*e.kids[1], e.type) + " : " +
                conv(*e.kids[2], e.type) + ")";
@@ -390,9 +413,12 @@ class Emitter {
         for (size_t i = 0; i < e.kids.size(); ++i) s += (i ? ", " : "") + expr(*e.kids[i]);
         return s + ")";
       }
-      case ExprKind::Cast: return cast(e);
-      case ExprKind::Call: return call(e);
-      case ExprKind::ArrayInit: return "0.0";
+      case ExprKind::Cast:
+        return cast(e);
+      case ExprKind::Call:
+        return call(e);
+      case ExprKind::ArrayInit:
+        return "0.0";
     }
     return "0.0";
   }
@@ -400,7 +426,8 @@ class Emitter {
   std::string cast(const Expr& e) {
     const Expr& x = *e.kids[0];
     std::string v = conv(x, e.castType);
-    if (x.type.base == Base::Bool && e.castType.base == Base::Float) return "float(" + expr(x) + ")";
+    if (x.type.base == Base::Bool && e.castType.base == Base::Float)
+      return "float(" + expr(x) + ")";
     if (!e.hasSpace) return v;
     Base to = e.castType.base;
     if (to == Base::Color) return v;  // "rgb"
@@ -445,7 +472,8 @@ class Emitter {
     if (e.func) {
       std::string s = pre_ + e.func->glslName + "(";
       for (size_t i = 0; i < e.kids.size(); ++i)
-        s += (i ? ", " : "") + (e.func->params[i].output ? expr(*e.kids[i])
+        s +=
+            (i ? ", " : "") + (e.func->params[i].output ? expr(*e.kids[i])
                                                         : conv(*e.kids[i], e.func->params[i].type));
       return s + ")";
     }
@@ -515,9 +543,12 @@ class Emitter {
     for (size_t i = 0; i < e.kids.size(); ++i) {
       const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
       std::string a;
-      if (l == "f") a = argAs(i, T(Base::Float));
-      else if (l == "T" || l == "P") a = argAs(i, e.type.base == Base::Float ? T(Base::Float) : T(Base::Vector));
-      else a = expr(*e.kids[i]);
+      if (l == "f")
+        a = argAs(i, T(Base::Float));
+      else if (l == "T" || l == "P")
+        a = argAs(i, e.type.base == Base::Float ? T(Base::Float) : T(Base::Vector));
+      else
+        a = expr(*e.kids[i]);
       s += (i ? ", " : "") + a;
     }
     return s + ")";
@@ -614,18 +645,25 @@ KernelSource emitKernel(const CompiledShader& shader,
     o << em.declarations() << "bool " << pre << "lit;\n";
     o << em.functions();
     o << em.shaderBody(pre + "body");
-    o << "bool slvk_light_" << k << "(uint base, vec3 Ps, out vec3 L, out vec3 Cl, out vec3 Ol) {\n";
+    o << "bool slvk_light_" << k
+      << "(uint base, vec3 Ps, out vec3 L, out vec3 Cl, out vec3 Ol) {\n";
     o << "  slvk_lbase = base;\n";
+    // Only what the light reads is set: this runs per light, per illuminance.
+    uint32_t lightUses = l.globalsRead | l.globalsWritten;
     for (int g = 0; g < kGlobalCount; ++g) {
-      Base gt = globalInfo(Global(g)).type;
-      o << "  " << pre << globalInfo(Global(g)).name << " = "
-        << (gt == Base::Float ? "0.0" : "vec3(0.0)") << ";\n";
+      if (!((lightUses >> g) & 1u)) continue;
+      Global G = Global(g);
+      if (G == Global::Ps || G == Global::L || G == Global::Cl || G == Global::Ol) continue;
+      Base gt = globalInfo(G).type;
+      o << "  " << pre << globalInfo(G).name << " = ";
+      if (G == Global::P)
+        o << "slvk_xpt(slvk_pm(base), vec3(0.0));\n";  // the light's origin
+      else
+        o << (gt == Base::Float ? "0.0" : "vec3(0.0)") << ";\n";
     }
     o << "  " << pre << "Ps = Ps;\n  " << pre << "L = vec3(0.0);\n  " << pre
-      << "Cl = vec3(0.0);\n  " << pre << "Ol = vec3(1.0);\n  " << pre << "lit = "
-      << (l.ambientLight ? "true" : "false") << ";\n";
-    o << "  " << pre << "P = slvk_xpt(slvk_pm(base), vec3(0.0));\n  " << pre
-      << "N = vec3(0.0);\n  " << pre << "E = vec3(0.0);\n";
+      << "Cl = vec3(0.0);\n  " << pre << "Ol = vec3(1.0);\n  " << pre
+      << "lit = " << (l.ambientLight ? "true" : "false") << ";\n";
     o << em.loadParams("base");
     o << "  " << pre << "body();\n";
     o << "  L = " << pre << "L;\n  Cl = " << pre << "Cl;\n  Ol = " << pre << "Ol;\n";

@@ -9,8 +9,8 @@
 
 namespace slc {
 
-constexpr int kGridMaxPoints = 256;  // points per grid and workgroup size
-constexpr int kGridRecordHeader = 8; // words before the light bases in a grid record
+constexpr int kGridMaxPoints = 256;   // points per grid and workgroup size
+constexpr int kGridRecordHeader = 8;  // words before the light bases in a grid record
 
 struct KernelSource {
   std::string glsl;

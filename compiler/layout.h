@@ -15,7 +15,7 @@ constexpr uint32_t kCurrentToNdc = 96;
 constexpr uint32_t kNdcToCurrent = 112;
 constexpr uint32_t kNear = 128;
 constexpr uint32_t kFar = 129;
-constexpr uint32_t kPerspective = 130;  // 1: perspective camera (I = P - E), 0: orthographic
+constexpr uint32_t kPerspective = 130;    // 1: perspective camera (I = P - E), 0: orthographic
 constexpr uint32_t kCoordSysCount = 132;  // then (id, to current, from current) entries
 constexpr uint32_t kCoordSysEntryWords = 33;
 

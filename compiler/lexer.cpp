@@ -8,8 +8,8 @@ namespace slc {
 namespace {
 
 const char* const kPuncts3[] = {"...", "<<=", ">>="};
-const char* const kPuncts2[] = {"##", "&&", "||", "==", "!=", "<=", ">=", "+=", "-=",
-                                "*=", "/=", "<<", ">>", "++", "--"};
+const char* const kPuncts2[] = {
+    "##", "&&", "||", "==", "!=", "<=", ">=", "+=", "-=", "*=", "/=", "<<", ">>", "++", "--"};
 const char kPuncts1[] = "+-*/^.=<>!?:;,(){}[]#&|%~";
 
 class Lexer {
@@ -158,10 +158,9 @@ class Lexer {
       s += get();
       while (std::isdigit(static_cast<unsigned char>(peek()))) s += get();
     }
-    if ((peek() == 'e' || peek() == 'E') &&
-        (std::isdigit(static_cast<unsigned char>(peek(1))) ||
-         ((peek(1) == '+' || peek(1) == '-') &&
-          std::isdigit(static_cast<unsigned char>(peek(2)))))) {
+    if ((peek() == 'e' || peek() == 'E') && (std::isdigit(static_cast<unsigned char>(peek(1))) ||
+                                             ((peek(1) == '+' || peek(1) == '-') &&
+                                              std::isdigit(static_cast<unsigned char>(peek(2)))))) {
       s += get();
       if (peek() == '+' || peek() == '-') s += get();
       while (std::isdigit(static_cast<unsigned char>(peek()))) s += get();
@@ -183,14 +182,31 @@ class Lexer {
       if (c == '\\') {
         char e = get();
         switch (e) {
-          case 'n': t.text += '\n'; break;
-          case 't': t.text += '\t'; break;
-          case 'r': t.text += '\r'; break;
-          case '\\': t.text += '\\'; break;
-          case '"': t.text += '"'; break;
-          case '\'': t.text += '\''; break;
-          case '0': t.text += '\0'; break;
-          default: t.text += '\\'; t.text += e; break;
+          case 'n':
+            t.text += '\n';
+            break;
+          case 't':
+            t.text += '\t';
+            break;
+          case 'r':
+            t.text += '\r';
+            break;
+          case '\\':
+            t.text += '\\';
+            break;
+          case '"':
+            t.text += '"';
+            break;
+          case '\'':
+            t.text += '\'';
+            break;
+          case '0':
+            t.text += '\0';
+            break;
+          default:
+            t.text += '\\';
+            t.text += e;
+            break;
         }
       } else {
         t.text += c;

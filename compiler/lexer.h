@@ -13,8 +13,8 @@ struct Token {
   Tok kind = Tok::Eof;
   std::string text;  // spelling; for strings the unescaped value
   SourceLoc loc;
-  bool bol = false;    // first token on its line
-  bool space = false;  // whitespace before it
+  bool bol = false;               // first token on its line
+  bool space = false;             // whitespace before it
   std::vector<std::string> hide;  // macros that may not expand this token again
   bool is(const char* p) const { return kind == Tok::Punct && text == p; }
   bool isIdent(const char* s) const { return kind == Tok::Ident && text == s; }

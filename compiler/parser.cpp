@@ -7,13 +7,20 @@ namespace slc {
 
 const char* className(ShaderClass c) {
   switch (c) {
-    case ShaderClass::Surface: return "surface";
-    case ShaderClass::Light: return "light";
-    case ShaderClass::Displacement: return "displacement";
-    case ShaderClass::Volume: return "volume";
-    case ShaderClass::Imager: return "imager";
-    case ShaderClass::Transformation: return "transformation";
-    default: return "function";
+    case ShaderClass::Surface:
+      return "surface";
+    case ShaderClass::Light:
+      return "light";
+    case ShaderClass::Displacement:
+      return "displacement";
+    case ShaderClass::Volume:
+      return "volume";
+    case ShaderClass::Imager:
+      return "imager";
+    case ShaderClass::Transformation:
+      return "transformation";
+    default:
+      return "function";
   }
 }
 
@@ -53,12 +60,12 @@ bool shaderKeyword(const Token& t, ShaderClass& c) {
 }
 
 bool reserved(const std::string& s) {
-  static const char* words[] = {"if",       "else",         "while",       "for",    "break",
-                                "continue", "return",       "illuminance", "illuminate",
-                                "solar",    "uniform",      "varying",     "output", "extern",
-                                "float",    "string",       "color",       "point",  "vector",
-                                "normal",   "matrix",       "void",        "surface", "light",
-                                "volume",   "displacement", "imager",      "transformation"};
+  static const char* words[] = {"if",           "else",    "while",         "for",        "break",
+                                "continue",     "return",  "illuminance",   "illuminate", "solar",
+                                "uniform",      "varying", "output",        "extern",     "float",
+                                "string",       "color",   "point",         "vector",     "normal",
+                                "matrix",       "void",    "surface",       "light",      "volume",
+                                "displacement", "imager",  "transformation"};
   for (const char* w : words)
     if (s == w) return true;
   return false;
@@ -221,7 +228,8 @@ class Parser {
         if (accept("=")) v.init = initializer();
         f.params.push_back(std::move(v));
       } while (accept(","));
-      if (!accept(";") && !is(")")) fail("expected ';' or ')' after parameter, not " + describe(cur()));
+      if (!accept(";") && !is(")"))
+        fail("expected ';' or ')' after parameter, not " + describe(cur()));
     }
   }
 
@@ -262,8 +270,7 @@ class Parser {
   // A declaration starts with a storage word, output, extern, or a type followed by a name.
   bool startsDeclaration() const {
     const Token& t = cur();
-    if (t.isIdent("uniform") || t.isIdent("varying") || t.isIdent("extern") ||
-        t.isIdent("output"))
+    if (t.isIdent("uniform") || t.isIdent("varying") || t.isIdent("extern") || t.isIdent("output"))
       return true;
     Base b;
     return typeKeyword(t, b) && at(1).kind == Tok::Ident && !reserved(at(1).text);
@@ -389,11 +396,16 @@ class Parser {
     bool isExtern = false, output = false;
     Storage storage = Storage::Default;
     for (;;) {
-      if (cur().isIdent("extern")) isExtern = true;
-      else if (cur().isIdent("output")) output = true;
-      else if (cur().isIdent("uniform")) storage = Storage::Uniform;
-      else if (cur().isIdent("varying")) storage = Storage::Varying;
-      else break;
+      if (cur().isIdent("extern"))
+        isExtern = true;
+      else if (cur().isIdent("output"))
+        output = true;
+      else if (cur().isIdent("uniform"))
+        storage = Storage::Uniform;
+      else if (cur().isIdent("varying"))
+        storage = Storage::Varying;
+      else
+        break;
       ++i_;
     }
     Base b;

@@ -63,9 +63,9 @@ class CondParser {
   }
   static int prec(const std::string& op) {
     static const std::pair<const char*, int> table[] = {
-        {"||", 1}, {"&&", 2}, {"|", 3},  {"^", 4},  {"&", 5},  {"==", 6}, {"!=", 6},
-        {"<", 7},  {">", 7},  {"<=", 7}, {">=", 7}, {"<<", 8}, {">>", 8}, {"+", 9},
-        {"-", 9},  {"*", 10}, {"/", 10}, {"%", 10}};
+        {"||", 1}, {"&&", 2}, {"|", 3}, {"^", 4},  {"&", 5},  {"==", 6},
+        {"!=", 6}, {"<", 7},  {">", 7}, {"<=", 7}, {">=", 7}, {"<<", 8},
+        {">>", 8}, {"+", 9},  {"-", 9}, {"*", 10}, {"/", 10}, {"%", 10}};
     for (auto& [s, p] : table)
       if (op == s) return p;
     return -1;
@@ -77,25 +77,44 @@ class CondParser {
       if (p < 0 || p <= minPrec - 1 || p < minPrec) break;
       std::string op = t_[i_++].text;
       long long rhs = binary(p + 1);
-      if (op == "||") lhs = lhs || rhs;
-      else if (op == "&&") lhs = lhs && rhs;
-      else if (op == "|") lhs |= rhs;
-      else if (op == "^") lhs ^= rhs;
-      else if (op == "&") lhs &= rhs;
-      else if (op == "==") lhs = lhs == rhs;
-      else if (op == "!=") lhs = lhs != rhs;
-      else if (op == "<") lhs = lhs < rhs;
-      else if (op == ">") lhs = lhs > rhs;
-      else if (op == "<=") lhs = lhs <= rhs;
-      else if (op == ">=") lhs = lhs >= rhs;
-      else if (op == "<<") lhs <<= rhs;
-      else if (op == ">>") lhs >>= rhs;
-      else if (op == "+") lhs += rhs;
-      else if (op == "-") lhs -= rhs;
-      else if (op == "*") lhs *= rhs;
-      else if (rhs == 0) fail("division by zero in #if expression");
-      else if (op == "/") lhs /= rhs;
-      else lhs %= rhs;
+      if (op == "||")
+        lhs = lhs || rhs;
+      else if (op == "&&")
+        lhs = lhs && rhs;
+      else if (op == "|")
+        lhs |= rhs;
+      else if (op == "^")
+        lhs ^= rhs;
+      else if (op == "&")
+        lhs &= rhs;
+      else if (op == "==")
+        lhs = lhs == rhs;
+      else if (op == "!=")
+        lhs = lhs != rhs;
+      else if (op == "<")
+        lhs = lhs < rhs;
+      else if (op == ">")
+        lhs = lhs > rhs;
+      else if (op == "<=")
+        lhs = lhs <= rhs;
+      else if (op == ">=")
+        lhs = lhs >= rhs;
+      else if (op == "<<")
+        lhs <<= rhs;
+      else if (op == ">>")
+        lhs >>= rhs;
+      else if (op == "+")
+        lhs += rhs;
+      else if (op == "-")
+        lhs -= rhs;
+      else if (op == "*")
+        lhs *= rhs;
+      else if (rhs == 0)
+        fail("division by zero in #if expression");
+      else if (op == "/")
+        lhs /= rhs;
+      else
+        lhs %= rhs;
     }
     return lhs;
   }
@@ -425,8 +444,7 @@ void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
           }
           --level;
         }
-        if (a.is(",") && level == 0 &&
-            !(m.variadic && args.size() == m.params.size())) {
+        if (a.is(",") && level == 0 && !(m.variadic && args.size() == m.params.size())) {
           args.emplace_back();
           continue;
         }
@@ -437,8 +455,7 @@ void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
         return;
       }
       if (args.size() == 1 && args[0].empty() && m.params.empty()) args.clear();
-      if (args.size() != m.params.size() &&
-          !(m.variadic && args.size() + 1 == m.params.size())) {
+      if (args.size() != m.params.size() && !(m.variadic && args.size() + 1 == m.params.size())) {
         diags_.error(t.loc, "macro '" + t.text + "' takes " + std::to_string(m.params.size()) +
                                 " arguments, " + std::to_string(args.size()) + " given");
         continue;

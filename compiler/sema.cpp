@@ -20,7 +20,7 @@ int editDistance(const std::string& a, const std::string& b) {
     for (size_t j = 1; j <= b.size(); ++j) {
       int sub = a[i - 1] == b[j - 1] ? 0
                 : std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                          std::tolower(static_cast<unsigned char>(b[j - 1]))
+                        std::tolower(static_cast<unsigned char>(b[j - 1]))
                     ? 0
                     : 1;
       // A change of case alone still counts, but less than a wrong letter.
@@ -68,9 +68,9 @@ class Checker {
     for (auto& f : cs_.program.functions)
       if (f->shaderClass == ShaderClass::None) {
         auto& v = topFunctions_[f->name];
-        v.erase(std::remove_if(v.begin(), v.end(),
-                               [](Function* g) { return g->fromBuiltinLibrary; }),
-                v.end());
+        v.erase(
+            std::remove_if(v.begin(), v.end(), [](Function* g) { return g->fromBuiltinLibrary; }),
+            v.end());
         v.push_back(f.get());
       }
     checkShader(*shader);
@@ -133,9 +133,9 @@ class Checker {
     for (int g = 0; g < kGlobalCount; ++g) candidates.push_back(globalInfo(Global(g)).name);
     for (auto& b : allBuiltins()) candidates.push_back(b.name);
     for (auto& [n, _] : topFunctions_) candidates.push_back(n);
-    for (const char* k : {"float", "string", "color", "point", "vector", "normal", "matrix",
-                          "void", "uniform", "varying", "output", "PI", "illuminance",
-                          "illuminate", "solar", "calculatenormal"})
+    for (const char* k :
+         {"float", "string", "color", "point", "vector", "normal", "matrix", "void", "uniform",
+          "varying", "output", "PI", "illuminance", "illuminate", "solar", "calculatenormal"})
       candidates.push_back(k);
     std::string best;
     int bestD = 1 << 30;
@@ -206,7 +206,9 @@ class Checker {
     std::vector<float> v;
     std::function<bool(const Expr*)> flatten = [&](const Expr* x) -> bool {
       switch (x->kind) {
-        case ExprKind::Number: v.push_back(static_cast<float>(x->number)); return true;
+        case ExprKind::Number:
+          v.push_back(static_cast<float>(x->number));
+          return true;
         case ExprKind::Unary:
           if (x->name == "-" && x->kids[0]->kind == ExprKind::Number) {
             v.push_back(-static_cast<float>(x->kids[0]->number));
@@ -223,7 +225,8 @@ class Checker {
                                x->kids[1]->name == "camera"))
             return false;
           return flatten(x->kids[0].get());
-        default: return false;
+        default:
+          return false;
       }
     };
     if (e->kind == ExprKind::String) {
@@ -254,8 +257,7 @@ class Checker {
       }
       if (static_cast<int>(e.kids.size()) != v.type.arrayLen)
         d_.error(e.loc, "array '" + v.name + "' has " + std::to_string(v.type.arrayLen) +
-                            " elements but the initialiser has " +
-                            std::to_string(e.kids.size()));
+                            " elements but the initialiser has " + std::to_string(e.kids.size()));
       bool vary = false;
       for (auto& k : e.kids) {
         checkExpr(*k);
@@ -274,8 +276,8 @@ class Checker {
 
   void expectConvertible(const Expr& e, const Type& to, const std::string& what) {
     if (!convertible(e.type, to))
-      d_.error(e.loc, "type mismatch: " + what + " expects " + typeName(to) + ", not " +
-                          typeName(e.type));
+      d_.error(e.loc,
+               "type mismatch: " + what + " expects " + typeName(to) + ", not " + typeName(e.type));
   }
 
   void checkFunction(Function& f) {
@@ -326,7 +328,9 @@ class Checker {
         for (auto& b : s.body) checkStmt(*b);
         popScope();
         break;
-      case StmtKind::Expr: checkExpr(*s.exprs[0]); break;
+      case StmtKind::Expr:
+        checkExpr(*s.exprs[0]);
+        break;
       case StmtKind::Decl:
         for (auto& v : s.decls) {
           if (v.isExtern) {
@@ -389,14 +393,19 @@ class Checker {
           expectConvertible(*s.exprs[0], currentFunction_->ret, "return value");
         }
         break;
-      case StmtKind::Illuminance: checkIlluminance(s); break;
+      case StmtKind::Illuminance:
+        checkIlluminance(s);
+        break;
       case StmtKind::Illuminate:
-      case StmtKind::Solar: checkLightStatement(s); break;
+      case StmtKind::Solar:
+        checkLightStatement(s);
+        break;
       case StmtKind::FuncDef:
         // Nested functions are visible from here on in the enclosing scope.
         nestedFunctions_[s.func->name].push_back(s.func.get());
         break;
-      case StmtKind::Empty: break;
+      case StmtKind::Empty:
+        break;
     }
   }
   void checkScoped(Stmt& s) {
@@ -419,16 +428,16 @@ class Checker {
     }
     size_t rest = n - first;
     if (rest != 1 && rest != 3)
-      d_.error(s.loc, "illuminance takes ([string category,] point position [, vector axis, "
-                      "float angle])");
+      d_.error(s.loc,
+               "illuminance takes ([string category,] point position [, vector axis, "
+               "float angle])");
     for (size_t i = first; i < n; ++i) {
       checkExpr(*s.exprs[i]);
       Type want = i == first ? T(Base::Point) : i == first + 1 ? T(Base::Vector) : T(Base::Float);
       expectConvertible(*s.exprs[i], want, "illuminance argument");
     }
     if (first == 1)
-      d_.warning(s.exprs[0]->loc,
-                 "light categories are not implemented yet: every light is used");
+      d_.warning(s.exprs[0]->loc, "light categories are not implemented yet: every light is used");
     if (currentFunction_) currentFunction_->usesIlluminance = true;
     ++illumDepth_;
     ++varyingDepth_;
@@ -470,8 +479,8 @@ class Checker {
     bool inShader = currentFunction_ && currentFunction_->shaderClass != ShaderClass::None;
     if (write) {
       if (!classWrites(cls_, g))
-        d_.error(loc, std::string("a ") + className(cls_) + " shader cannot write '" + s->name +
-                          "'");
+        d_.error(loc,
+                 std::string("a ") + className(cls_) + " shader cannot write '" + s->name + "'");
       cs_.globalsWritten |= globalBit(g);
     } else {
       if (!classReads(cls_, g))
@@ -531,12 +540,15 @@ class Checker {
           error(e, "'[]' needs an array, not " + typeName(bt));
           return;
         }
-        if (e.kids[1]->type.base != Base::Float) error(*e.kids[1], "an array index must be a float");
+        if (e.kids[1]->type.base != Base::Float)
+          error(*e.kids[1], "an array index must be a float");
         e.type = bt.element();
         e.varying = e.kids[0]->varying || e.kids[1]->varying;
         break;
       }
-      case ExprKind::Call: checkCall(e); break;
+      case ExprKind::Call:
+        checkCall(e);
+        break;
       case ExprKind::Unary: {
         checkExpr(*e.kids[0]);
         const Type& t = e.kids[0]->type;
@@ -555,7 +567,9 @@ class Checker {
         }
         break;
       }
-      case ExprKind::Binary: checkBinary(e); break;
+      case ExprKind::Binary:
+        checkBinary(e);
+        break;
       case ExprKind::Ternary: {
         conditionVarying(*e.kids[0]);
         checkExpr(*e.kids[1]);
@@ -572,7 +586,9 @@ class Checker {
         if (e.type.base == Base::Triple) e.type = T(Base::Point);
         break;
       }
-      case ExprKind::Assign: checkAssign(e); break;
+      case ExprKind::Assign:
+        checkAssign(e);
+        break;
       case ExprKind::Tuple: {
         bool vary = false;
         for (auto& k : e.kids) {
@@ -585,8 +601,12 @@ class Checker {
         e.type = T(e.kids.size() == 16 ? Base::Matrix : Base::Triple);
         break;
       }
-      case ExprKind::Cast: checkCast(e); break;
-      case ExprKind::ArrayInit: error(e, "a {...} initialiser can only initialise an array"); break;
+      case ExprKind::Cast:
+        checkCast(e);
+        break;
+      case ExprKind::ArrayInit:
+        error(e, "a {...} initialiser can only initialise an array");
+        break;
     }
   }
 
@@ -602,7 +622,8 @@ class Checker {
     if (e.hasSpace) {
       const std::string& space = e.kids[1]->name;
       if (to == Base::Color && space != "rgb")
-        d_.error(e.kids[1]->loc, "colour space '" + space + "' is not supported yet (only \"rgb\")");
+        d_.error(e.kids[1]->loc,
+                 "colour space '" + space + "' is not supported yet (only \"rgb\")");
       if (to == Base::Float || to == Base::String)
         error(e, "a " + typeName(e.castType) + " cast cannot name a space");
       if (to == Base::Matrix && from != Base::Float && from != Base::Matrix)
@@ -675,8 +696,8 @@ class Checker {
     }
     if (op == "<" || op == ">" || op == "<=" || op == ">=") {
       if (a.base != Base::Float || b.base != Base::Float)
-        error(e, "operator '" + op + "' compares floats, not " + typeName(a) + " and " +
-                     typeName(b));
+        error(e,
+              "operator '" + op + "' compares floats, not " + typeName(a) + " and " + typeName(b));
       else
         e.type = T(Base::Bool);
       return;
@@ -712,8 +733,8 @@ class Checker {
       if (rhs.varying)
         d_.error(loc, "cannot assign a varying value to uniform variable '" + s->name + "'");
       else if (varyingDepth_ > 0)
-        d_.error(loc, "cannot assign to uniform variable '" + s->name +
-                          "' under a varying condition");
+        d_.error(loc,
+                 "cannot assign to uniform variable '" + s->name + "' under a varying condition");
       else if (lhs.kind == ExprKind::Index && lhs.kids[1]->varying)
         d_.error(loc, "cannot index uniform array '" + s->name + "' with a varying index");
     }
@@ -739,8 +760,8 @@ class Checker {
       tmp.name = e.name.substr(0, 1);
       Type r = arithmetic(tmp, lhs.type, rhs.type);
       if (tmp.type.base == Base::Error && r.base == Base::Error) {
-        d_.error(e.loc, "operator '" + e.name + "' cannot combine " + typeName(lhs.type) +
-                            " and " + typeName(rhs.type));
+        d_.error(e.loc, "operator '" + e.name + "' cannot combine " + typeName(lhs.type) + " and " +
+                            typeName(rhs.type));
       } else if (!convertible(r, lhs.type)) {
         d_.error(e.loc, "type mismatch: '" + e.name + "' gives " + typeName(r) +
                             " which cannot be stored in " + typeName(lhs.type));
@@ -843,8 +864,9 @@ class Checker {
         }
       if (f->usesIlluminance && currentFunction_) currentFunction_->usesIlluminance = true;
       if (f->usesIlluminance && cls_ != ShaderClass::Surface && cls_ != ShaderClass::Volume)
-        d_.error(e.loc, "'" + e.name + "' uses illuminance, which is allowed only in surface "
-                                       "and volume shaders");
+        d_.error(e.loc, "'" + e.name +
+                            "' uses illuminance, which is allowed only in surface "
+                            "and volume shaders");
       return;
     }
     const Builtin* b = findBuiltin(e.name);

@@ -21,7 +21,7 @@ struct Symbol {
   bool varying = true;
   SymKind kind = SymKind::Local;
   bool output = false;
-  int global = -1;  // slc::Global for globals
+  int global = -1;   // slc::Global for globals
   std::string glsl;  // GLSL name (shader parameters get a per-shader prefix at emission)
   SourceLoc loc;
   int paramIndex = -1;
@@ -48,7 +48,7 @@ struct CompiledShader {
   std::string name;
   ShaderClass cls = ShaderClass::None;
   std::shared_ptr<SourceManager> sources;
-  Program program;                 // the shader's file
+  Program program;                   // the shader's file
   std::shared_ptr<Program> library;  // stdlib.sl, shared
   std::deque<Symbol> symbols;
   std::vector<Function*> usedFunctions;  // callees before callers

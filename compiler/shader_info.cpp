@@ -39,8 +39,9 @@ std::string shaderInfoJson(const CompiledShader& s, StringTable& st) {
     << "  \"recordWords\": " << s.recordWords << ",\n  \"parameters\": [";
   for (size_t i = 0; i < s.params.size(); ++i) {
     const ParamInfo& p = s.params[i];
-    o << (i ? "," : "") << "\n    {\"name\": " << quote(p.name) << ", \"type\": "
-      << quote(typeName(p.type.element())) << ", \"arraySize\": " << std::max(0, p.type.arrayLen)
+    o << (i ? "," : "") << "\n    {\"name\": " << quote(p.name)
+      << ", \"type\": " << quote(typeName(p.type.element()))
+      << ", \"arraySize\": " << std::max(0, p.type.arrayLen)
       << ", \"storage\": " << quote(p.varying ? "varying" : "uniform")
       << ", \"output\": " << (p.output ? "true" : "false") << ", \"offset\": " << p.offset
       << ", \"default\": ";
@@ -58,8 +59,8 @@ std::string shaderInfoJson(const CompiledShader& s, StringTable& st) {
   }
   o << "\n  ],\n  \"globalsRead\": " << globalList(s.globalsRead)
     << ",\n  \"globalsWritten\": " << globalList(s.globalsWritten)
-    << ",\n  \"globalsReadMask\": " << s.globalsRead << ",\n  \"globalsWrittenMask\": "
-    << s.globalsWritten << ",\n  \"strings\": {";
+    << ",\n  \"globalsReadMask\": " << s.globalsRead
+    << ",\n  \"globalsWrittenMask\": " << s.globalsWritten << ",\n  \"strings\": {";
   for (size_t i = 0; i < s.strings.size(); ++i)
     o << (i ? ", " : "") << quote(s.strings[i]) << ": " << st.intern(s.strings[i]);
   o << "},\n  \"textures\": []\n}\n";

@@ -47,10 +47,10 @@ bool glslToSpirv(const std::string& glsl, std::vector<uint32_t>& spirv, std::str
 bool validateSpirv(const std::vector<uint32_t>& spirv, std::string& log) {
   spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_2);
   log.clear();
-  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos,
-                               const char* m) {
-    log += "spirv-val: word " + std::to_string(pos.index) + ": " + m + "\n";
-  });
+  tools.SetMessageConsumer(
+      [&](spv_message_level_t, const char*, const spv_position_t& pos, const char* m) {
+        log += "spirv-val: word " + std::to_string(pos.index) + ": " + m + "\n";
+      });
   return tools.Validate(spirv);
 }
 

@@ -13,13 +13,20 @@ std::string typeName(const Type& t) {
 
 std::string glslType(const Type& t) {
   switch (t.base) {
-    case Base::Void: return "void";
-    case Base::Bool: return "bool";
-    case Base::Float: return "float";
-    case Base::String: return "uint";
-    case Base::Matrix: return "mat4";
-    case Base::Error: return "float";
-    default: return "vec3";
+    case Base::Void:
+      return "void";
+    case Base::Bool:
+      return "bool";
+    case Base::Float:
+      return "float";
+    case Base::String:
+      return "uint";
+    case Base::Matrix:
+      return "mat4";
+    case Base::Error:
+      return "float";
+    default:
+      return "vec3";
   }
 }
 
@@ -40,11 +47,15 @@ int componentCount(Base b) {
   switch (b) {
     case Base::Float:
     case Base::String:
-    case Base::Bool: return 1;
-    case Base::Matrix: return 16;
+    case Base::Bool:
+      return 1;
+    case Base::Matrix:
+      return 16;
     case Base::Void:
-    case Base::Error: return 0;
-    default: return 3;
+    case Base::Error:
+      return 0;
+    default:
+      return 3;
   }
 }
 

@@ -16,7 +16,9 @@ struct Type {
 };
 
 inline Type T(Base b) { return Type{b, 0}; }
-inline bool isPointLike(Base b) { return b == Base::Point || b == Base::Vector || b == Base::Normal; }
+inline bool isPointLike(Base b) {
+  return b == Base::Point || b == Base::Vector || b == Base::Normal;
+}
 inline bool isTriple(Base b) { return isPointLike(b) || b == Base::Color || b == Base::Triple; }
 inline bool isNumeric(Base b) { return b == Base::Float || isTriple(b); }
 

@@ -1,11 +1,12 @@
 // The compiler front end and back end: preprocessing, parsing real-style code,
 // and every standard shader through GLSL and SPIR-V validation.
+#include "compiler.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "compiler.h"
 #include "test_util.h"
 
 namespace {
@@ -18,7 +19,8 @@ slc::CompileResult compile(const std::string& text, slc::CompileOptions opts = {
 TEST(Compiler, EveryStandardShaderCompilesAndValidates) {
   slc::StringTable st;
   int count = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SLVK_SOURCE_DIR) + "/shaders")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(SLVK_SOURCE_DIR) + "/shaders")) {
     if (e.path().extension() != ".sl") continue;
     ++count;
     auto r = slc::compileFile(e.path().string(), {}, st);

@@ -40,8 +40,7 @@ TEST(Diagnostics, ColorPlusPointIsAnError) {
 }
 
 TEST(Diagnostics, IlluminanceInALight) {
-  std::string d = errorsOf(
-      "light l()\n{\n  Cl = 0;\n  illuminance(P) { Cl = 1; }\n}\n");
+  std::string d = errorsOf("light l()\n{\n  Cl = 0;\n  illuminance(P) { Cl = 1; }\n}\n");
   expectAt(d, "4:3", "illuminance is allowed only in surface and volume shaders");
 }
 
@@ -57,8 +56,8 @@ TEST(Diagnostics, WrongArgumentCountListsSignatures) {
 }
 
 TEST(Diagnostics, SeveralErrorsInOneRun) {
-  std::string d = errorsOf(
-      "surface s()\n{\n  float a = nope1;\n  float b = nope2;\n  Ci = P . Cs . 2;\n}\n");
+  std::string d =
+      errorsOf("surface s()\n{\n  float a = nope1;\n  float b = nope2;\n  Ci = P . Cs . 2;\n}\n");
   expectAt(d, "3:13", "nope1");
   expectAt(d, "4:13", "nope2");
   expectAt(d, "5:15", "'.' (dot product) needs two points");

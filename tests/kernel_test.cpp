@@ -31,7 +31,8 @@ void checkPlastic(int nlights) {
   std::mt19937 rng(42 + nlights);
   std::uniform_real_distribution<float> U(-1, 1), C(0, 1);
   std::vector<slvk::ref::PointLight> refLights;
-  std::vector<slvk::ParamList> lightParams{{num("intensity", {0.2f}), num("lightcolor", {0.3f, 0.5f, 0.7f})}};
+  std::vector<slvk::ParamList> lightParams{
+      {num("intensity", {0.2f}), num("lightcolor", {0.3f, 0.5f, 0.7f})}};
   for (int i = 0; i < nlights; ++i) {
     slvk::ref::V3 from{U(rng) * 4, U(rng) * 4, U(rng) * 2};
     slvk::ref::V3 col{C(rng), C(rng), C(rng)};

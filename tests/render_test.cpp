@@ -71,13 +71,16 @@ TEST(Render, RibErrorsAreNamedAndTheRestRenders) {
   ASSERT_EQ(r.frames, 1);
   std::string m = r.allMessages();
   EXPECT_NE(m.find("errors.rib:4: warning: unknown RIB request 'Bogus'"), std::string::npos) << m;
-  EXPECT_NE(m.find("errors.rib:7: warning: shader 'no_such_shader' not found"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:7: warning: shader 'no_such_shader' not found"), std::string::npos)
+      << m;
   EXPECT_NE(m.find("errors.rib:9: warning: Color expects 3 numbers"), std::string::npos) << m;
   EXPECT_NE(m.find("errors.rib:10: warning: parameter 'Kd' of 'plastic' is float and needs 1"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
   EXPECT_NE(m.find("has no parameter 'nonexistent'"), std::string::npos) << m;
   EXPECT_NE(m.find("errors.rib:8: warning: Sphere expects a number as argument 4"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
   // The well-formed sphere still renders, with plastic.
   float centre = r.image.rgba[(24 * 64 + 32) * 4 + 3];
   EXPECT_EQ(centre, 1.f);

@@ -2,3 +2,18 @@ add_executable(sl2spv sl2spv.cpp)
 target_link_libraries(sl2spv PRIVATE slc)
 add_executable(slrender slrender.cpp)
 target_link_libraries(slrender PRIVATE slvk_runtime)
+
+# Benchmarks: the C++ baseline is built twice, with and without -ffast-math.
+add_library(bench_plastic_cpu OBJECT bench/plastic_cpu.cpp)
+target_compile_options(bench_plastic_cpu PRIVATE -O3 -march=native)
+target_compile_definitions(bench_plastic_cpu PRIVATE PLASTIC_CPU_FN=plasticCpu)
+target_include_directories(bench_plastic_cpu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(bench_plastic_cpu_fast OBJECT bench/plastic_cpu.cpp)
+target_compile_options(bench_plastic_cpu_fast PRIVATE -O3 -march=native -ffast-math)
+target_compile_definitions(bench_plastic_cpu_fast PRIVATE PLASTIC_CPU_FN=plasticCpuFast)
+target_include_directories(bench_plastic_cpu_fast PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(slvk_bench bench/bench.cpp $<TARGET_OBJECTS:bench_plastic_cpu>
+  $<TARGET_OBJECTS:bench_plastic_cpu_fast>)
+target_include_directories(slvk_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(slvk_bench PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(slvk_bench PRIVATE slvk_runtime)

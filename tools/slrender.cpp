@@ -30,16 +30,20 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--demo") demo = true;
-    else if (a == "-o") output = next();
+    if (a == "--demo")
+      demo = true;
+    else if (a == "-o")
+      output = next();
     else if (a == "--res") {
       std::string r = next();
       if (std::sscanf(r.c_str(), "%dx%d", &resX, &resY) != 2 || resX <= 0 || resY <= 0) {
         std::cerr << "slrender: --res wants WxH, e.g. 640x480\n";
         return 2;
       }
-    } else if (a == "-s") shaderDirs.push_back(next());
-    else if (a == "--stats") stats = true;
+    } else if (a == "-s")
+      shaderDirs.push_back(next());
+    else if (a == "--stats")
+      stats = true;
     else if (a == "--progress") {
     } else if (a == "-h" || a == "--help") {
       usage();
@@ -48,7 +52,8 @@ int main(int argc, char** argv) {
       std::cerr << "slrender: unknown option " << a << "\n";
       usage();
       return 2;
-    } else rib = a;
+    } else
+      rib = a;
   }
   if (!demo && rib.empty()) {
     usage();
@@ -71,13 +76,13 @@ int main(int argc, char** argv) {
       ++frames;
       if (stats) {
         const auto& st = renderer.stats();
-        std::printf("{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, "
-                    "\"micropolygons\": %lld, \"kernels\": %d, \"compile_s\": %.4f, "
-                    "\"dice_s\": %.4f, \"shade_hide_s\": %.4f, \"filter_s\": %.4f, "
-                    "\"frame_s\": %.4f}\n",
-                    ctx.deviceName().c_str(), st.grids, st.points, st.micropolygons,
-                    st.kernelsBuilt, st.compileSeconds, st.diceSeconds, st.shadeSeconds,
-                    st.filterSeconds, st.totalSeconds);
+        std::printf(
+            "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, "
+            "\"micropolygons\": %lld, \"kernels\": %d, \"compile_s\": %.4f, "
+            "\"dice_s\": %.4f, \"shade_hide_s\": %.4f, \"filter_s\": %.4f, "
+            "\"frame_s\": %.4f}\n",
+            ctx.deviceName().c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt,
+            st.compileSeconds, st.diceSeconds, st.shadeSeconds, st.filterSeconds, st.totalSeconds);
       }
     });
     if (demo)

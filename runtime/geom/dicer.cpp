@@ -154,7 +154,8 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       float u = g.u0 + du * i, v = g.v0 + dv * j;
       SurfacePoint sp = s.evaluate(u, v);
       glm::vec3 n = hasFixedN ? fixedN : glm::cross(sp.dPdu, sp.dPdv);
-      if (!hasFixedN && glm::dot(n, n) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) + glm::dot(sp.dPdv, sp.dPdv) + 1e-30f)) {
+      if (!hasFixedN && glm::dot(n, n) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) +
+                                                   glm::dot(sp.dPdv, sp.dPdv) + 1e-30f)) {
         // A collapsed edge (a pole): take the normal from just inside the surface.
         float eu = u < 0.5f ? 1e-3f : -1e-3f, ev = v < 0.5f ? 1e-3f : -1e-3f;
         SurfacePoint q = s.evaluate(u + eu, v + ev);

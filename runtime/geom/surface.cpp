@@ -58,9 +58,9 @@ const BasisMatrix& bezierBasis() {
   return m;
 }
 const BasisMatrix& bsplineBasis() {
-  static const BasisMatrix m = {-1 / 6.f, 3 / 6.f,  -3 / 6.f, 1 / 6.f, 3 / 6.f, -6 / 6.f,
-                                3 / 6.f,  0,        -3 / 6.f, 0,       3 / 6.f, 0,
-                                1 / 6.f,  4 / 6.f,  1 / 6.f,  0};
+  static const BasisMatrix m = {-1 / 6.f, 3 / 6.f, -3 / 6.f, 1 / 6.f, 3 / 6.f, -6 / 6.f,
+                                3 / 6.f,  0,       -3 / 6.f, 0,       3 / 6.f, 0,
+                                1 / 6.f,  4 / 6.f, 1 / 6.f,  0};
   return m;
 }
 const BasisMatrix& catmullRomBasis() {

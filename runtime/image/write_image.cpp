@@ -40,7 +40,7 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const std::
     }
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return "cannot write '" + path + "': " + OIIO::geterror();
-  OIIO::TypeDesc type = eight ? OIIO::TypeDesc::UINT8
+  OIIO::TypeDesc type = eight               ? OIIO::TypeDesc::UINT8
                         : opt.quantOne <= 0 ? OIIO::TypeDesc::FLOAT
                                             : OIIO::TypeDesc::UINT16;
   OIIO::ImageSpec spec(img.width, img.height, channels, type);

@@ -26,12 +26,11 @@ void buildDemoScene(Scene& s, const std::string& output) {
   s.rotate(25, 0, 0, 1);
   s.worldBegin();
   s.lightSource("ambientlight", {num("intensity", {0.06f})});
-  s.lightSource("distantlight", {num("intensity", {0.55f}), num("from", {-4, -6, 9}),
-                                 num("to", {0, 0, 0})});
+  s.lightSource("distantlight",
+                {num("intensity", {0.55f}), num("from", {-4, -6, 9}), num("to", {0, 0, 0})});
   s.lightSource("spotlight", {num("intensity", {85}), num("from", {5, -2.5f, 7}),
                               num("to", {0, 0, 1}), num("coneangle", {0.42f}),
-                              num("conedeltaangle", {0.1f}),
-                              num("lightcolor", {1, 0.95f, 0.85f})});
+                              num("conedeltaangle", {0.1f}), num("lightcolor", {1, 0.95f, 0.85f})});
   // Ground plane.
   s.attributeBegin();
   s.color({0.75f, 0.75f, 0.7f});

@@ -209,7 +209,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     groups[key].push_back(std::move(j));
   }
 
-  uint32_t gridWords = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
+  uint32_t gridWords =
+      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
   uint32_t stride = kBatchGrids * kGridPoints;
   int planes = slc::globalPlaneCount();
   vk::Buffer paramBuf(ctx_, std::max<size_t>(words.size(), 1) * 4);
@@ -285,8 +286,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
           flush();
           t0 = Clock::now();
         }
-        if (ranges.empty() || ranges.back().pipeline != pipe)
-          ranges.push_back({pipe, used, 0});
+        if (ranges.empty() || ranges.back().pipeline != pipe) ranges.push_back({pipe, used, 0});
         ++ranges.back().count;
         uint32_t slot = used * kGridPoints;
         geom::dice(s, g, j.prim->objectToCamera, da, geom::PlaneWriter{var, stride, slot});
@@ -317,9 +317,14 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   uint32_t filterIndex = 3;
   for (uint32_t i = 0; i < 5; ++i)
     if (opt.filter == filters[i]) filterIndex = i;
-  FilterPush fp{static_cast<uint32_t>(opt.xres), static_cast<uint32_t>(opt.yres),
-                static_cast<uint32_t>(opt.samplesX), static_cast<uint32_t>(opt.samplesY),
-                0x5eed, filterIndex, opt.filterWidth[0], opt.filterWidth[1]};
+  FilterPush fp{static_cast<uint32_t>(opt.xres),
+                static_cast<uint32_t>(opt.yres),
+                static_cast<uint32_t>(opt.samplesX),
+                static_cast<uint32_t>(opt.samplesY),
+                0x5eed,
+                filterIndex,
+                opt.filterWidth[0],
+                opt.filterWidth[1]};
   ctx_.run([&](VkCommandBuffer cmd) {
     filt.dispatch(cmd, {&sampleBuf, &pixelBuf}, &fp, (fp.width + 7) / 8, (fp.height + 7) / 8);
   });
@@ -327,7 +332,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   RenderedImage img;
   img.width = opt.xres;
   img.height = opt.yres;
-  img.rgba.assign(pixelBuf.as<float>(), pixelBuf.as<float>() + static_cast<size_t>(opt.xres) * opt.yres * 4);
+  img.rgba.assign(pixelBuf.as<float>(),
+                  pixelBuf.as<float>() + static_cast<size_t>(opt.xres) * opt.yres * 4);
   stats_.filterSeconds = since(tf);
   if (!outputPath.empty()) {
     std::string e = writeImage(img, opt, outputPath);

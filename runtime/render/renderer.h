@@ -13,8 +13,7 @@
 namespace slvk {
 
 struct FrameStats {
-  double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0,
-         totalSeconds = 0;
+  double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
   long long grids = 0, points = 0, micropolygons = 0;
   int kernelsBuilt = 0, kernelProbes = 0;
 };

@@ -160,7 +160,9 @@ void Scene::transformEnd() {
 }
 
 void Scene::identity() { ctm_ = inWorld_ ? worldToCamera_ : glm::mat4(1.f); }
-void Scene::transform(const glm::mat4& m) { ctm_ = (inWorld_ ? worldToCamera_ : glm::mat4(1.f)) * m; }
+void Scene::transform(const glm::mat4& m) {
+  ctm_ = (inWorld_ ? worldToCamera_ : glm::mat4(1.f)) * m;
+}
 void Scene::concatTransform(const glm::mat4& m) { ctm_ = ctm_ * m; }
 void Scene::translate(float x, float y, float z) { ctm_ = glm::translate(ctm_, {x, y, z}); }
 void Scene::rotate(float a, float x, float y, float z) {
@@ -255,7 +257,8 @@ void Scene::polygon(const ParamList& params) {
   }
   if (P.size() == 4) {
     // A quad dices best as a bilinear patch: corners 0 1 3 2 in patch order.
-    addPrimitive(std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}));
+    addPrimitive(
+        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}));
     return;
   }
   glm::vec3 n(0.f);  // Newell's normal of the (planar, convex) polygon
@@ -274,7 +277,8 @@ void Scene::patch(const std::string& type, const ParamList& params) {
       warn("bilinear Patch needs 4 points in \"P\", not " + std::to_string(P.size()));
       return;
     }
-    addPrimitive(std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[2], P[3]}));
+    addPrimitive(
+        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[2], P[3]}));
   } else if (type == "bicubic") {
     if (P.size() != 16) {
       warn("bicubic Patch needs 16 points in \"P\", not " + std::to_string(P.size()));
@@ -325,7 +329,8 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
     for (int i = 0; i < pu; ++i) {
       std::array<glm::vec3, 16> cp;
       for (int b = 0; b < 4; ++b)
-        for (int c = 0; c < 4; ++c) cp[static_cast<size_t>(b * 4 + c)] = at(i * a.ustep + c, j * a.vstep + b);
+        for (int c = 0; c < 4; ++c)
+          cp[static_cast<size_t>(b * 4 + c)] = at(i * a.ustep + c, j * a.vstep + b);
       addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis));
     }
 }

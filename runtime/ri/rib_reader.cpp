@@ -3,9 +3,9 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <fstream>
 #include <glm/glm.hpp>
+#include <map>
 #include <sstream>
 
 namespace slvk {
@@ -209,10 +209,18 @@ class RibReader {
         }
         Arg& v = args[next++];
         switch (v.kind) {
-          case Arg::Number: p.floats.push_back(v.number); break;
-          case Arg::String: p.strings.push_back(v.str); break;
-          case Arg::NumArray: p.floats = v.nums; break;
-          case Arg::StrArray: p.strings = v.strs; break;
+          case Arg::Number:
+            p.floats.push_back(v.number);
+            break;
+          case Arg::String:
+            p.strings.push_back(v.str);
+            break;
+          case Arg::NumArray:
+            p.floats = v.nums;
+            break;
+          case Arg::StrArray:
+            p.strings = v.strs;
+            break;
         }
         list.push_back(std::move(p));
       }
@@ -231,12 +239,18 @@ class RibReader {
   }
 
   bool basisByName(const std::string& n, geom::BasisMatrix& b) {
-    if (n == "bezier") b = geom::bezierBasis();
-    else if (n == "b-spline" || n == "bspline") b = geom::bsplineBasis();
-    else if (n == "catmull-rom") b = geom::catmullRomBasis();
-    else if (n == "hermite") b = geom::hermiteBasis();
-    else if (n == "power") b = geom::powerBasis();
-    else return false;
+    if (n == "bezier")
+      b = geom::bezierBasis();
+    else if (n == "b-spline" || n == "bspline")
+      b = geom::bsplineBasis();
+    else if (n == "catmull-rom")
+      b = geom::catmullRomBasis();
+    else if (n == "hermite")
+      b = geom::hermiteBasis();
+    else if (n == "power")
+      b = geom::powerBasis();
+    else
+      return false;
     return true;
   }
 

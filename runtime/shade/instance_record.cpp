@@ -5,8 +5,7 @@
 namespace slvk {
 
 std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
-                                          const ParamList& params,
-                                          const glm::mat4& shaderToCurrent,
+                                          const ParamList& params, const glm::mat4& shaderToCurrent,
                                           slc::StringTable& strings,
                                           const std::function<void(const std::string&)>& warn) {
   std::vector<uint32_t> rec(shader.recordWords, 0u);
@@ -43,7 +42,8 @@ std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
       if (per == 3 && info.type.base != slc::Base::Color)
         for (size_t k = 0; k + 2 < n + 1; k += 3) {
           glm::vec3 x(v[k], v[k + 1], v[k + 2]);
-          if (info.type.base == slc::Base::Point) x = glm::vec3(shaderToCurrent * glm::vec4(x, 1.f));
+          if (info.type.base == slc::Base::Point)
+            x = glm::vec3(shaderToCurrent * glm::vec4(x, 1.f));
           if (info.type.base == slc::Base::Vector) x = m3 * x;
           if (info.type.base == slc::Base::Normal) x = nm * x;
           v[k] = x.x;

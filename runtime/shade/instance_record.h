@@ -15,8 +15,7 @@
 namespace slvk {
 
 std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
-                                          const ParamList& params,
-                                          const glm::mat4& shaderToCurrent,
+                                          const ParamList& params, const glm::mat4& shaderToCurrent,
                                           slc::StringTable& strings,
                                           const std::function<void(const std::string&)>& warn);
 

@@ -15,16 +15,23 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
                            const slc::CompiledShader& shader,
                            const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
                            bool perspective)
-    : ctx_(ctx), strings_(strings), shader_(shader), lights_(lights), grids_(grids),
+    : ctx_(ctx),
+      strings_(strings),
+      shader_(shader),
+      lights_(lights),
+      grids_(grids),
       perspective_(perspective) {
   glsl_ = slc::emitKernel(shader, lights, strings).glsl;
   std::vector<uint32_t> spv;
   std::string log;
-  if (!slc::glslToSpirv(glsl_, spv, log)) throw std::runtime_error("kernel does not compile:\n" + log);
+  if (!slc::glslToSpirv(glsl_, spv, log))
+    throw std::runtime_error("kernel does not compile:\n" + log);
   pipe_ = std::make_unique<vk::ComputePipeline>(ctx, spv, 3, 16);
-  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
+  uint32_t words =
+      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
   grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
-  var_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(slc::globalPlaneCount()) * points() * 4);
+  var_ = std::make_unique<vk::Buffer>(
+      ctx, static_cast<VkDeviceSize>(slc::globalPlaneCount()) * points() * 4);
   std::memset(var_->data(), 0, var_->size());
   setInstances({}, std::vector<ParamList>(lights.size()));
 }
@@ -55,7 +62,8 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
     lightBases.push_back(place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}));
   params_ = std::make_unique<vk::Buffer>(ctx_, w.size() * 4);
   std::memcpy(params_->data(), w.data(), w.size() * 4);
-  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  uint32_t words =
+      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
   uint32_t* g = grid_->as<uint32_t>();
   for (uint32_t i = 0; i < grids_; ++i) {
     uint32_t* r = g + static_cast<size_t>(i) * words;
@@ -67,12 +75,14 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
     r[slc::layout::kGridSurfaceBase] = surfaceBase;
     r[slc::layout::kGridObjectBase] = objectBase;
     r[slc::layout::kGridLightCount] = static_cast<uint32_t>(lights_.size());
-    for (size_t l = 0; l < lightBases.size(); ++l) r[slc::layout::kGridLightBases + l] = lightBases[l];
+    for (size_t l = 0; l < lightBases.size(); ++l)
+      r[slc::layout::kGridLightBases + l] = lightBases[l];
   }
 }
 
 double KernelRunner::run(int reps) {
-  uint32_t words = slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  uint32_t words =
+      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
   uint32_t push[4] = {points(), words, grids_, 0};
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {

@@ -11,7 +11,8 @@ namespace {
 
 void check(VkResult r, const char* what) {
   if (r != VK_SUCCESS)
-    throw std::runtime_error(std::string("Vulkan: ") + what + " failed (" + std::to_string(r) + ")");
+    throw std::runtime_error(std::string("Vulkan: ") + what + " failed (" + std::to_string(r) +
+                             ")");
 }
 
 bool envOn(const char* name) {
@@ -46,8 +47,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
 }
 
 Context::Context(const ContextOptions& opts) {
-  validation_ = (opts.validation || envOn("SLVK_VALIDATION")) &&
-                hasLayer("VK_LAYER_KHRONOS_validation");
+  validation_ =
+      (opts.validation || envOn("SLVK_VALIDATION")) && hasLayer("VK_LAYER_KHRONOS_validation");
   if ((opts.validation || envOn("SLVK_VALIDATION")) && !validation_)
     std::fprintf(stderr, "slvk: warning: validation layers requested but not installed\n");
 
@@ -83,7 +84,8 @@ Context::Context(const ContextOptions& opts) {
 
   uint32_t n = 0;
   vkEnumeratePhysicalDevices(instance_, &n, nullptr);
-  if (n == 0) throw std::runtime_error("Vulkan: no physical device (is mesa-vulkan-drivers installed?)");
+  if (n == 0)
+    throw std::runtime_error("Vulkan: no physical device (is mesa-vulkan-drivers installed?)");
   std::vector<VkPhysicalDevice> devs(n);
   vkEnumeratePhysicalDevices(instance_, &n, devs.data());
   bool preferCpu = opts.preferCpu || (std::getenv("SLVK_DEVICE") &&
@@ -215,9 +217,9 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   vkGetBufferMemoryRequirements(ctx.device(), buffer_, &req);
   VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.allocationSize = req.size;
-  ai.memoryTypeIndex = ctx.findMemoryType(
-      req.memoryTypeBits,
-      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  ai.memoryTypeIndex =
+      ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                 VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   check(vkAllocateMemory(ctx.device(), &ai, nullptr, &memory_), "vkAllocateMemory");
   vkBindBufferMemory(ctx.device(), buffer_, memory_, 0);
   check(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
@@ -310,7 +312,8 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buff
   vkUpdateDescriptorSets(ctx_.device(), bufferCount_, writes.data(), 0, nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
-  if (pushBytes_) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
+  if (pushBytes_)
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
   vkCmdDispatch(cmd, groupsX, groupsY, 1);
 }
 
