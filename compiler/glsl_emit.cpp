@@ -61,38 +61,87 @@ class Emitter {
     return s;
   }
 
-  // Loads every parameter of the instance at `base`, with its default when not given.
-  std::string loadParams(const std::string& base) {
+  // Is the default of parameter i the same for every point and primitive (it reads no
+  // global variable, no "object" space and no parameter that is not)? Such defaults
+  // are evaluated once per instance by the initialisation kernel.
+  bool defaultPerInstance(size_t i) const {
+    std::function<bool(const Expr&)> ok = [&](const Expr& e) -> bool {
+      if (e.kind == ExprKind::Ident && e.sym) {
+        if (e.sym->kind == SymKind::Global) return false;
+        if (e.sym->kind == SymKind::ShaderParam && e.sym->paramIndex >= 0 &&
+            static_cast<size_t>(e.sym->paramIndex) < i)
+          return defaultPerInstance(static_cast<size_t>(e.sym->paramIndex));
+      }
+      if (e.kind == ExprKind::String && e.name == "object") return false;
+      if (e.kind == ExprKind::Call) {
+        if (e.func && (e.func->readsVarying || e.func->usesIlluminance)) return false;
+        if (e.builtin && (e.builtin->varying || e.builtin->reads)) return false;
+        // A space named by a string variable may be "object".
+        if ((e.name == "transform" || e.name == "vtransform" || e.name == "ntransform") &&
+            e.kids[0]->kind != ExprKind::String && e.kids[0]->type.base == Base::String)
+          return false;
+      }
+      if (e.kind == ExprKind::Cast && e.hasSpace && e.kids[1]->kind != ExprKind::String)
+        return false;
+      for (const auto& k : e.kids)
+        if (k && !ok(*k)) return false;
+      return true;
+    };
+    const Expr* init = cs_.params[i].decl->init.get();
+    return !init || ok(*init);
+  }
+
+  std::string loadValue(const ParamInfo& p, const std::string& base, int k) const {
+    std::string w = base + " + " + std::to_string(p.offset + k * componentCount(p.type.base)) + "u";
+    return p.type.base == Base::Float    ? "slvk_pf(" + w + ")"
+           : p.type.base == Base::String ? "slvk_ps(" + w + ")"
+           : p.type.base == Base::Matrix ? "slvk_pm(" + w + ")"
+                                         : "slvk_pv(" + w + ")";
+  }
+
+  // Parameter `i` from the record at `base`: in a shading kernel a per-instance
+  // default is already in the record; other defaults are evaluated here when the
+  // parameter was not given. The initialisation kernel (init = true) evaluates the
+  // per-instance defaults and writes them into the record.
+  std::string loadParams(const std::string& base, bool init = false) {
     std::ostringstream o;
     for (size_t i = 0; i < cs_.params.size(); ++i) {
       const ParamInfo& p = cs_.params[i];
       std::string name = symName(p.sym);
-      o << "  if (slvk_given(" << base << ", " << i << "u)) {\n";
-      int per = componentCount(p.type.base);
       int n = std::max(1, p.type.arrayLen);
-      for (int k = 0; k < n; ++k) {
-        std::string w = base + " + " + std::to_string(p.offset + k * per) + "u";
-        std::string v = p.type.base == Base::Float    ? "slvk_pf(" + w + ")"
-                        : p.type.base == Base::String ? "slvk_ps(" + w + ")"
-                        : p.type.base == Base::Matrix ? "slvk_pm(" + w + ")"
-                                                      : "slvk_pv(" + w + ")";
-        o << "    " << name << (p.type.isArray() ? "[" + std::to_string(k) + "]" : "") << " = " << v
-          << ";\n";
+      auto element = [&](int k) {
+        return name + (p.type.isArray() ? "[" + std::to_string(k) + "]" : "");
+      };
+      bool perInstance = defaultPerInstance(i);
+      if (perInstance && !init) {
+        for (int k = 0; k < n; ++k)
+          o << "  " << element(k) << " = " << loadValue(p, base, k) << ";\n";
+        continue;
       }
+      o << "  if (slvk_given(" << base << ", " << i << "u)) {\n";
+      for (int k = 0; k < n; ++k)
+        o << "    " << element(k) << " = " << loadValue(p, base, k) << ";\n";
       o << "  } else {\n";
-      const Expr* init = p.decl->init.get();
-      if (init) {
+      const Expr* initExpr = p.decl->init.get();
+      if (initExpr) {
         std::string body;
         indent_ = 2;
         out_ = &body;
-        if (init->kind == ExprKind::ArrayInit) {
-          for (size_t k = 0; k < init->kids.size(); ++k)
-            line(name + "[" + std::to_string(k) + "] = " + conv(*init->kids[k], p.type.element()) +
+        if (initExpr->kind == ExprKind::ArrayInit) {
+          for (size_t k = 0; k < initExpr->kids.size(); ++k)
+            line(element(static_cast<int>(k)) + " = " + conv(*initExpr->kids[k], p.type.element()) +
                  ";");
         } else {
-          line(name + " = " + conv(*init, p.type) + ";");
+          line(name + " = " + conv(*initExpr, p.type) + ";");
         }
         o << body;
+      }
+      if (init && perInstance) {
+        int per = componentCount(p.type.base);
+        const char* put = per == 1 ? "slvk_put1" : per == 3 ? "slvk_put3" : "slvk_put16";
+        for (int k = 0; k < n; ++k)
+          o << "    " << put << "(" << base << " + " << (p.offset + k * per) << "u, " << element(k)
+            << ");\n";
       }
       o << "  }\n";
     }
@@ -609,6 +658,26 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
 
 }  // namespace
 
+KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& strings) {
+  std::ostringstream o;
+  o << "#version 450\n// slvk instance initialisation for " << className(shader.cls) << " '"
+    << shader.name << "': evaluates parameter defaults once per instance\n";
+  o << "layout(local_size_x = 1) in;\n#define SLVK_PUSH_LIGHTS " << kPushLights
+    << "\n#define SLVK_PARAMS_WRITABLE 1\n";
+  o << prelude::glsl() << "\n";
+  Emitter em(shader, "g_", "slvk_sbase", strings, nullptr, {});
+  o << em.declarations();
+  o << "vec3 slvk_ambient() { return vec3(0.0); }\n";
+  o << em.functions();
+  o << "void main() {\n  slvk_sbase = slvk_pc.surfaceBase;\n  slvk_lbase = slvk_sbase;\n"
+       "  slvk_obase = 0u;\n  slvk_rec = 0u;\n  slvk_pt = 0u;\n";
+  o << em.loadParams("slvk_sbase", true);
+  o << "}\n";
+  KernelSource ks;
+  ks.glsl = o.str();
+  return ks;
+}
+
 KernelSource emitKernel(const CompiledShader& shader,
                         const std::vector<const CompiledShader*>& lights, StringTable& strings) {
   KernelSource ks;
@@ -620,6 +689,8 @@ KernelSource emitKernel(const CompiledShader& shader,
     for (auto* l : lights) o << " " << l->name;
   }
   o << "\nlayout(local_size_x = " << kGridMaxPoints << ") in;\n";
+  o << "#define SLVK_PUSH_LIGHTS " << kPushLights << "\n";
+  if (lights.size() > static_cast<size_t>(kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
   o << prelude::glsl() << "\n";
 
   // Distinct light shaders, each compiled once as a function.

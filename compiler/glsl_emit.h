@@ -1,6 +1,7 @@
 #pragma once
 // GLSL compute kernels from checked shaders. One workgroup shades one grid; the
 // lights bound to a surface are compiled into its kernel, the light loop unrolled.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,14 @@ namespace slc {
 
 constexpr int kGridMaxPoints = 256;   // points per grid and workgroup size
 constexpr int kGridRecordHeader = 8;  // words before the light bases in a grid record
+constexpr int kPushLights = 24;       // light bases that fit the push constants
+
+// The push constants of a shading dispatch (128 bytes, lavapipe's limit).
+struct ShadePush {
+  uint32_t stride, gridWords, gridCount, firstGrid;
+  uint32_t surfaceBase, objectBase, lightCount, pad;
+  uint32_t lightBase[kPushLights];
+};
 
 struct KernelSource {
   std::string glsl;
@@ -23,6 +32,11 @@ struct KernelSource {
 // Oi, L to I's planes), for tests and offline use.
 KernelSource emitKernel(const CompiledShader& shader,
                         const std::vector<const CompiledShader*>& lights, StringTable& strings);
+
+// A one-invocation kernel that evaluates the defaults of the parameters not given
+// (those the same for every point) into the instance record at push surfaceBase.
+// It runs when instances are made, so shading kernels only load parameters.
+KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& strings);
 
 // Plane layout of the light-alone kernel's outputs.
 int lightKernelLPlane();

@@ -4,7 +4,8 @@
 // Buffers (set 0):
 //   0 grid records (uint words): [0] first point, [1] point count, [2] nu, [3] nv,
 //     [4] surface instance base, [5] object record base, [6] light count, [7] unused,
-//     [8 + j] instance base of light j.
+//     [8 + j] instance base of light j. The kernels take the bases from the push
+//     constants (the same for every grid of a dispatch); the hider reads the rest.
 //   1 parameter words: the frame record at 0 (space matrices), object records,
 //     instance records (shader->current, current->shader, "given" bits, values).
 //   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
@@ -12,13 +13,40 @@
 const float SLVK_PI = 3.14159265358979323846;
 
 layout(std430, set = 0, binding = 0) readonly buffer SlvkGrids { uint slvk_grids[]; };
+#ifdef SLVK_PARAMS_WRITABLE
+// Only the instance-initialisation kernels write parameters (their defaults).
+layout(std430, set = 0, binding = 1) buffer SlvkParams { uint slvk_params[]; };
+void slvk_put1(uint w, float v) { slvk_params[w] = floatBitsToUint(v); }
+void slvk_put1(uint w, uint v) { slvk_params[w] = v; }
+void slvk_put3(uint w, vec3 v) {
+  slvk_put1(w, v.x);
+  slvk_put1(w + 1u, v.y);
+  slvk_put1(w + 2u, v.z);
+}
+void slvk_put16(uint w, mat4 m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) slvk_put1(w + uint(c * 4 + r), m[c][r]);
+}
+#else
 layout(std430, set = 0, binding = 1) readonly buffer SlvkParams { uint slvk_params[]; };
+#endif
 layout(std430, set = 0, binding = 2) buffer SlvkVarying { float slvk_var[]; };
+// Push constants carry the instance bases of the grids of one dispatch: values
+// derived from push constants are known to be uniform, so lavapipe reads parameters
+// with scalar loads instead of per-lane gathers (2.3x faster plastic with 4 lights).
+#ifndef SLVK_PUSH_LIGHTS
+#define SLVK_PUSH_LIGHTS 24
+#endif
 layout(push_constant) uniform SlvkPush {
-  uint stride;     // floats per plane
-  uint gridWords;  // words per grid record
-  uint gridCount;  // grids in this dispatch
-  uint firstGrid;  // record index of workgroup 0
+  uint stride;       // floats per plane
+  uint gridWords;    // words per grid record
+  uint gridCount;    // grids in this dispatch
+  uint firstGrid;    // record index of workgroup 0
+  uint surfaceBase;  // instance record of the shaded instance
+  uint objectBase;   // object record of the primitive
+  uint lightCount;
+  uint pad;
+  uint lightBase[SLVK_PUSH_LIGHTS];  // instance records of the bound lights
 } slvk_pc;
 
 uint slvk_rec;    // this grid's record
@@ -34,8 +62,8 @@ void slvk_begin() {
   slvk_npts = max(slvk_grids[slvk_rec + 1u], 1u);
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
   slvk_pt = slvk_grids[slvk_rec] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
-  slvk_sbase = slvk_grids[slvk_rec + 4u];
-  slvk_obase = slvk_grids[slvk_rec + 5u];
+  slvk_sbase = slvk_pc.surfaceBase;
+  slvk_obase = slvk_pc.objectBase;
   slvk_lbase = 0u;
 }
 
@@ -63,7 +91,12 @@ mat4 slvk_pm(uint w) {
 bool slvk_given(uint base, uint index) {
   return (slvk_params[base + 32u + index / 32u] & (1u << (index % 32u))) != 0u;
 }
+#ifdef SLVK_LIGHTS_IN_GRID
+// More lights than the push constants hold: read the bases from the grid record.
 uint slvk_light_base(uint j) { return slvk_grids[slvk_rec + 8u + j]; }
+#else
+uint slvk_light_base(uint j) { return slvk_pc.lightBase[j]; }
+#endif
 
 // Spaces. The frame record: 0 world->current, 16 current->world, 32 current->screen,
 // 48 screen->current, 64 current->raster, 80 raster->current, 96 current->NDC,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 
@@ -24,9 +25,7 @@ double since(Clock::time_point t) {
 constexpr uint32_t kBatchGrids = 1024;
 constexpr uint32_t kGridPoints = slc::kGridMaxPoints;
 
-struct ShadePush {
-  uint32_t stride, gridWords, gridCount, firstGrid;
-};
+using slc::ShadePush;
 struct HidePush {
   float toRaster[16];
   uint32_t stride, gridWords, gridCount, width, height, sx, sy, seed;
@@ -85,7 +84,8 @@ struct Renderer::Kernel {
   std::unique_ptr<vk::ComputePipeline> pipeline;
 };
 
-Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders) : ctx_(ctx), shaders_(shaders) {}
+Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
+    : ctx_(ctx), shaders_(shaders), instances_(ctx, shaders.strings()) {}
 Renderer::~Renderer() = default;
 
 Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
@@ -215,6 +215,14 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   int planes = slc::globalPlaneCount();
   vk::Buffer paramBuf(ctx_, std::max<size_t>(words.size(), 1) * 4);
   std::memcpy(paramBuf.data(), words.data(), words.size() * 4);
+  {
+    // Elaborate the instances: defaults that were not given, once per instance.
+    auto t0 = Clock::now();
+    std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo;
+    for (auto& [inst, base] : instanceBase) todo.emplace_back(inst->shader.get(), base);
+    instances_.run(paramBuf, todo);
+    stats_.compileSeconds += since(t0);
+  }
   vk::Buffer gridBuf(ctx_, static_cast<VkDeviceSize>(kBatchGrids) * gridWords * 4);
   vk::Buffer varBuf(ctx_, static_cast<VkDeviceSize>(planes) * stride * 4);
   uint32_t spp = static_cast<uint32_t>(opt.samplesX * opt.samplesY);
@@ -228,9 +236,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   vk::ComputePipeline& hide = utilityPipeline(0);
   uint32_t* grid = gridBuf.as<uint32_t>();
   float* var = varBuf.as<float>();
+  // A run of grids shaded by one dispatch: same kernel and same instances.
   struct Range {
     vk::ComputePipeline* pipeline;
-    uint32_t first, count;
+    ShadePush push;
   };
   std::vector<Range> ranges;
   uint32_t used = 0;
@@ -238,10 +247,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     if (used == 0) return;
     auto t0 = Clock::now();
     ctx_.run([&](VkCommandBuffer cmd) {
-      for (const Range& r : ranges) {
-        ShadePush sp{stride, gridWords, r.count, r.first};
-        r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf}, &sp, r.count);
-      }
+      for (const Range& r : ranges)
+        r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf}, &r.push, r.push.gridCount);
       vk::Context::computeBarrier(cmd);
       HidePush hp{};
       std::memcpy(hp.toRaster, &toRaster[0][0], 64);
@@ -276,6 +283,14 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       specs.clear();
       geom::split(s, j.prim->objectToCamera, view, j.prim->attrs->shadingRate,
                   static_cast<int>(kGridPoints), specs);
+      ShadePush push{};
+      push.stride = stride;
+      push.gridWords = gridWords;
+      push.surfaceBase = instanceBase[j.surface];
+      push.objectBase = j.objectBase;
+      push.lightCount = static_cast<uint32_t>(j.lights.size());
+      for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
+        push.lightBase[l] = instanceBase[j.lights[l]];
       geom::DiceAttributes da;
       da.Cs = j.prim->attrs->color;
       da.Os = j.prim->attrs->opacity;
@@ -286,8 +301,13 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
           flush();
           t0 = Clock::now();
         }
-        if (ranges.empty() || ranges.back().pipeline != pipe) ranges.push_back({pipe, used, 0});
-        ++ranges.back().count;
+        if (ranges.empty() || ranges.back().pipeline != pipe ||
+            std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
+                        sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
+          ranges.push_back({pipe, push});
+          ranges.back().push.firstGrid = used;
+        }
+        ++ranges.back().push.gridCount;
         uint32_t slot = used * kGridPoints;
         geom::dice(s, g, j.prim->objectToCamera, da, geom::PlaneWriter{var, stride, slot});
         uint32_t* rec = grid + static_cast<size_t>(used) * gridWords;

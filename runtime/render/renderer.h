@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/scene.h"
+#include "shade/instance_init.h"
 #include "vk/context.h"
 
 namespace slvk {
@@ -43,6 +44,7 @@ class Renderer {
   ShaderLibrary& shaders_;
   std::map<std::string, std::unique_ptr<Kernel>> kernels_;
   std::unique_ptr<vk::ComputePipeline> hide_, filter_;
+  InstanceInitializer instances_;
   FrameStats stats_;
 };
 

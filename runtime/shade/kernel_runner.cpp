@@ -20,13 +20,9 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
       shader_(shader),
       lights_(lights),
       grids_(grids),
-      perspective_(perspective) {
-  glsl_ = slc::emitKernel(shader, lights, strings).glsl;
-  std::vector<uint32_t> spv;
-  std::string log;
-  if (!slc::glslToSpirv(glsl_, spv, log))
-    throw std::runtime_error("kernel does not compile:\n" + log);
-  pipe_ = std::make_unique<vk::ComputePipeline>(ctx, spv, 3, 16);
+      perspective_(perspective),
+      init_(ctx, strings) {
+  setKernelSource(slc::emitKernel(shader, lights, strings).glsl);
   uint32_t words =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
   grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
@@ -37,6 +33,15 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
 }
 
 KernelRunner::~KernelRunner() = default;
+
+void KernelRunner::setKernelSource(const std::string& glsl) {
+  glsl_ = glsl;
+  std::vector<uint32_t> spv;
+  std::string log;
+  if (!slc::glslToSpirv(glsl_, spv, log))
+    throw std::runtime_error("kernel does not compile:\n" + log);
+  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 3, sizeof(slc::ShadePush));
+}
 
 float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
 
@@ -60,8 +65,14 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
   std::vector<uint32_t> lightBases;
   for (size_t i = 0; i < lights_.size(); ++i)
     lightBases.push_back(place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}));
+  surfaceBase_ = surfaceBase;
+  objectBase_ = objectBase;
+  lightBases_ = lightBases;
   params_ = std::make_unique<vk::Buffer>(ctx_, w.size() * 4);
   std::memcpy(params_->data(), w.data(), w.size() * 4);
+  std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo{{&shader_, surfaceBase}};
+  for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases[i]);
+  init_.run(*params_, todo);
   uint32_t words =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
   uint32_t* g = grid_->as<uint32_t>();
@@ -83,11 +94,19 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
 double KernelRunner::run(int reps) {
   uint32_t words =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
-  uint32_t push[4] = {points(), words, grids_, 0};
+  slc::ShadePush push{};
+  push.stride = points();
+  push.gridWords = words;
+  push.gridCount = grids_;
+  push.surfaceBase = surfaceBase_;
+  push.objectBase = objectBase_;
+  push.lightCount = static_cast<uint32_t>(lightBases_.size());
+  for (size_t l = 0; l < lightBases_.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
+    push.lightBase[l] = lightBases_[l];
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
     for (int r = 0; r < reps; ++r) {
-      pipe_->dispatch(cmd, {grid_.get(), params_.get(), var_.get()}, push, grids_);
+      pipe_->dispatch(cmd, {grid_.get(), params_.get(), var_.get()}, &push, grids_);
       vk::Context::computeBarrier(cmd);
     }
   });

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/params.h"
+#include "shade/instance_init.h"
 #include "shader.h"
 #include "string_table.h"
 #include "vk/context.h"
@@ -27,6 +28,9 @@ class KernelRunner {
   // Dispatches `reps` times in one submit; returns the seconds the submit took.
   double run(int reps = 1);
   const std::string& glsl() const { return glsl_; }
+  // Replaces the compiled kernel by other GLSL over the same buffers (hand-written
+  // baselines in benchmarks).
+  void setKernelSource(const std::string& glsl);
 
  private:
   vk::Context& ctx_;
@@ -38,6 +42,9 @@ class KernelRunner {
   std::string glsl_;
   std::unique_ptr<vk::ComputePipeline> pipe_;
   std::unique_ptr<vk::Buffer> grid_, params_, var_;
+  uint32_t surfaceBase_ = 0, objectBase_ = 0;
+  InstanceInitializer init_;
+  std::vector<uint32_t> lightBases_;
 };
 
 }  // namespace slvk

@@ -38,7 +38,7 @@ layout(local_size_x = 256) in;
 layout(std430, binding = 0) readonly buffer A { uint grids[]; };
 layout(std430, binding = 1) readonly buffer B { uint params[]; };
 layout(std430, binding = 2) buffer C { float v[]; };
-layout(push_constant) uniform Push { uint stride; uint gw; uint count; uint first; } pc;
+layout(push_constant) uniform Push { uint stride; uint gw; uint count; uint first; uint rest[28]; } pc;
 void main() {
   uint i = gl_GlobalInvocationID.x;
   float s = 0.0;
@@ -145,16 +145,19 @@ int main() {
     // The memory limit: a kernel that moves the same bytes.
     std::vector<uint32_t> cspv;
     slc::glslToSpirv(kCopyKernel, cspv, log);
-    slvk::vk::ComputePipeline copy(ctx, cspv, 3, 16);
+    slvk::vk::ComputePipeline copy(ctx, cspv, 3, sizeof(slc::ShadePush));
     slvk::vk::Buffer g(ctx, 64), p(ctx, 64),
         v(ctx, static_cast<VkDeviceSize>(40) * grids * 256 * 4);
-    uint32_t push[4] = {grids * 256, 8, grids, 0};
+    slc::ShadePush push{};
+    push.stride = grids * 256;
+    push.gridWords = 8;
+    push.gridCount = grids;
     double best = 1e9;
     for (int k = 0; k < 4; ++k) {
       auto tc = Clock::now();
       ctx.run([&](VkCommandBuffer cmd) {
         for (int r = 0; r < 10; ++r) {
-          copy.dispatch(cmd, {&g, &p, &v}, push, grids);
+          copy.dispatch(cmd, {&g, &p, &v}, &push, grids);
           slvk::vk::Context::computeBarrier(cmd);
         }
       });

@@ -1,0 +1,49 @@
+#include "shade/instance_init.h"
+
+#include <stdexcept>
+
+#include "compiler.h"
+
+namespace slvk {
+
+InstanceInitializer::InstanceInitializer(vk::Context& ctx, slc::StringTable& strings)
+    : ctx_(ctx), strings_(strings), dummy_(std::make_unique<vk::Buffer>(ctx, 256)) {}
+
+InstanceInitializer::~InstanceInitializer() = default;
+
+vk::ComputePipeline& InstanceInitializer::pipeline(const slc::CompiledShader& s) {
+  auto& p = pipelines_[&s];
+  if (!p) {
+    std::vector<uint32_t> spv;
+    std::string log;
+    if (!slc::glslToSpirv(slc::emitInstanceInitKernel(s, strings_).glsl, spv, log))
+      throw std::runtime_error("internal: instance kernel of '" + s.name + "' does not compile:\n" +
+                               log);
+    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 3, sizeof(slc::ShadePush));
+    ++built_;
+  }
+  return *p;
+}
+
+void InstanceInitializer::run(
+    vk::Buffer& params,
+    const std::vector<std::pair<const slc::CompiledShader*, uint32_t>>& instances) {
+  if (instances.empty()) return;
+  std::vector<vk::ComputePipeline*> used;
+  for (auto& [s, base] : instances) used.push_back(&pipeline(*s));
+  // Records do not overlap, so the dispatches need no barriers between them.
+  for (size_t start = 0; start < instances.size(); start += 200) {
+    size_t end = std::min(instances.size(), start + 200);
+    ctx_.run([&](VkCommandBuffer cmd) {
+      for (size_t i = start; i < end; ++i) {
+        slc::ShadePush push{};
+        push.surfaceBase = instances[i].second;
+        used[i]->dispatch(cmd, {dummy_.get(), &params, dummy_.get()}, &push, 1);
+      }
+      vk::Context::computeBarrier(cmd);
+    });
+    for (auto* p : used) p->resetDescriptors();
+  }
+}
+
+}  // namespace slvk

@@ -1,0 +1,34 @@
+#pragma once
+// Runs the instance-initialisation kernels: each instance record in the parameter
+// buffer gets the defaults of its parameters that were not given, evaluated once
+// (the paper's elaboration of an instance), so shading kernels only load them.
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "shader.h"
+#include "string_table.h"
+#include "vk/context.h"
+
+namespace slvk {
+
+class InstanceInitializer {
+ public:
+  InstanceInitializer(vk::Context& ctx, slc::StringTable& strings);
+  ~InstanceInitializer();
+  // Fills the records at the given word offsets of `params` (one submit).
+  void run(vk::Buffer& params,
+           const std::vector<std::pair<const slc::CompiledShader*, uint32_t>>& instances);
+  int kernelsBuilt() const { return built_; }
+
+ private:
+  vk::ComputePipeline& pipeline(const slc::CompiledShader& s);
+  vk::Context& ctx_;
+  slc::StringTable& strings_;
+  std::map<const slc::CompiledShader*, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  std::unique_ptr<vk::Buffer> dummy_;
+  int built_ = 0;
+};
+
+}  // namespace slvk
