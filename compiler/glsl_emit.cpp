@@ -335,11 +335,22 @@ class Emitter {
     illumBreak_ = savedBrk;
     std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
     int n = lights_ ? static_cast<int>(lights_->size()) : 0;
+    const Expr& where = *s.exprs[first];
+    bool cached = cacheLightsAtP_ && where.kind == ExprKind::Ident && where.sym &&
+                  where.sym->kind == SymKind::Global && where.sym->global == int(Global::P);
     for (int j = 0; j < n; ++j) {
       if ((*lights_)[j]->ambientLight) continue;
-      std::string lt = "slvk_light_" + std::to_string(lightTypes_[j]);
-      line("if (!" + brk + " && " + lt + "(slvk_light_base(" + std::to_string(j) + "u), " + pos +
-           ", " + L + ", " + Cl + ", " + Ol + ")) do {");
+      std::string js = std::to_string(j);
+      if (cached) {
+        // The lights at P were evaluated once at the start of the kernel.
+        line("if (!" + brk + " && slvk_lc_lit_" + js + ") do {");
+        line("  " + L + " = slvk_lc_L_" + js + "; " + Cl + " = slvk_lc_Cl_" + js + "; " + Ol +
+             " = slvk_lc_Ol_" + js + ";");
+      } else {
+        std::string lt = "slvk_light_" + std::to_string(lightTypes_[j]);
+        line("if (!" + brk + " && " + lt + "(slvk_light_base(" + js + "u), " + pos + ", " + L +
+             ", " + Cl + ", " + Ol + ")) do {");
+      }
       line("  " + L + " = -" + L + ";");
       if (cone) line("  if (!slvk_in_cone(" + L + ", " + axis + ", " + cosA + ")) break;");
       *out_ += body;
@@ -618,6 +629,11 @@ class Emitter {
   int loopDepth_ = 0;
   std::string illumBreak_;
   const Function* fn_ = nullptr;
+
+ public:
+  // Lights seen from P are evaluated once per kernel when P is never written: every
+  // illuminance(P, ...) (diffuse, specular, ...) then reuses them.
+  bool cacheLightsAtP_ = false;
 };
 
 std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
@@ -758,6 +774,13 @@ KernelSource emitKernel(const CompiledShader& shader,
   }
   // The emission of a light function needs its parameters' types; reuse that path.
   Emitter em(shader, pre, "slvk_sbase", strings, &lights, typeOf);
+  bool cacheLights = shader.usesIlluminance && !(shader.globalsWritten & globalBit(Global::P));
+  em.cacheLightsAtP_ = cacheLights;
+  if (cacheLights)
+    for (size_t j = 0; j < lights.size(); ++j)
+      if (!lights[j]->ambientLight)
+        o << "vec3 slvk_lc_L_" << j << ", slvk_lc_Cl_" << j << ", slvk_lc_Ol_" << j
+          << ";\nbool slvk_lc_lit_" << j << ";\n";
   o << "// " << className(shader.cls) << " shader '" << shader.name << "'\n";
   o << em.declarations();
   // ambient(): the sum of the ambient lights' Cl.
@@ -772,6 +795,12 @@ KernelSource emitKernel(const CompiledShader& shader,
   o << "void main() {\n  slvk_begin();\n";
   o << loadGlobals(shader, pre);
   o << em.loadParams("slvk_sbase");
+  if (cacheLights)
+    for (size_t j = 0; j < lights.size(); ++j)
+      if (!lights[j]->ambientLight)
+        o << "  slvk_lc_lit_" << j << " = slvk_light_" << typeOf[j] << "(slvk_light_base(" << j
+          << "u), " << pre << "P, slvk_lc_L_" << j << ", slvk_lc_Cl_" << j << ", slvk_lc_Ol_" << j
+          << ");\n";
   o << "  slvk_body();\n";
   for (int g = 0; g < kGlobalCount; ++g) {
     const GlobalInfo& gi = globalInfo(Global(g));

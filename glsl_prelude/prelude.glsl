@@ -144,11 +144,15 @@ vec3 slvk_xvec(mat4 m, vec3 v) { return mat3(m) * v; }
 vec3 slvk_xnrm(mat4 m, vec3 n) { return transpose(inverse(mat3(m))) * n; }
 
 // Math with RSL's definitions where GLSL leaves a case undefined.
+// Selects rather than branches: lavapipe runs both sides of a per-point branch.
 float slvk_pow(float x, float y) {
-  if (x > 0.0) return pow(x, y);
-  if (x == 0.0) return y == 0.0 ? 1.0 : (y > 0.0 ? 0.0 : 1.0 / 0.0);
-  float r = pow(-x, y);
-  return mod(y, 2.0) == 1.0 ? -r : (y == floor(y) ? r : 0.0);
+  float r = pow(abs(x), y);
+  // x < 0: defined for whole y only (odd y keeps the sign).
+  bool whole = y == floor(y);
+  float neg = mix(0.0, mix(r, -r, mod(y, 2.0) == 1.0), whole);
+  r = mix(r, neg, x < 0.0);
+  float zero = mix(mix(1.0 / 0.0, 0.0, y > 0.0), 1.0, y == 0.0);
+  return mix(r, zero, x == 0.0);
 }
 float slvk_log(float x) { return log(x); }
 float slvk_log(float x, float b) { return log(x) / log(b); }
@@ -166,6 +170,6 @@ float slvk_ptlined(vec3 a, vec3 b, vec3 p) {
 // Is L inside the cone around axis with the given cosine of its half angle?
 bool slvk_in_cone(vec3 L, vec3 axis, float cosAngle) {
   if (cosAngle <= -1.0) return true;
-  float l = length(L) * length(axis);
-  return l > 0.0 ? dot(L, axis) >= cosAngle * l : true;
+  float l2 = dot(L, L) * dot(axis, axis);
+  return l2 > 0.0 ? dot(L, axis) >= cosAngle * sqrt(l2) : true;
 }

@@ -1,6 +1,8 @@
 // Compiled kernels against C++ references on random inputs, on lavapipe.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "globals.h"
@@ -109,6 +111,85 @@ TEST(LightKernel, SpotlightConeAndFalloff) {
     double t = std::clamp((c - lo) / (hi - lo), 0.0, 1.0);
     double want = a > 0.5 ? 0 : 10 * c * c / 4 * (t * t * (3 - 2 * t));
     EXPECT_NEAR(run.plane(plane(Global::Ci))[i], want, 1e-4 * std::max(1.0, want)) << a;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Runs `expr` (of s and t) per point through a one-line surface; returns Ci's red.
+std::vector<float> evalFloat(const std::string& expr, const std::vector<float>& s,
+                             const std::vector<float>& t) {
+  slc::StringTable st;
+  auto r =
+      slc::compileSource("expr.sl", "surface e() { Ci = color(" + expr + "); Oi = 1; }", {}, st);
+  EXPECT_TRUE(r.shader) << r.diagnostics;
+  if (!r.shader) return {};
+  slvk::KernelRunner run(slvk::test::context(), st, *r.shader, {}, 1);
+  for (size_t i = 0; i < s.size(); ++i) {
+    run.plane(plane(Global::s))[i] = s[i];
+    run.plane(plane(Global::t))[i] = t[i];
+  }
+  run.run();
+  return std::vector<float>(run.plane(plane(Global::Ci)), run.plane(plane(Global::Ci)) + s.size());
+}
+
+TEST(Builtins, PowFollowsRslForNegativeAndZeroBases) {
+  std::vector<float> x{2, 0.5f, -2, -2, -2, 0, 0, 0, 9};
+  std::vector<float> y{3, 2, 3, 2, 0.5f, 2, 0, -1, 0.5f};
+  auto got = evalFloat("pow(s, t)", x, y);
+  ASSERT_EQ(got.size(), x.size());
+  std::vector<float> want{8, 0.25f, -8, 4, 0, 0, 1, INFINITY, 3};
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (std::isinf(want[i])) {
+      EXPECT_EQ(got[i], want[i]) << "pow(" << x[i] << ", " << y[i] << ")";
+      continue;
+    }
+    EXPECT_NEAR(got[i], want[i], 1e-5f * std::max(1.f, std::abs(want[i])))
+        << "pow(" << x[i] << ", " << y[i] << ")";
+  }
+}
+
+TEST(Builtins, MathAgainstLibm) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> U(-3, 3), P(0.01f, 4);
+  std::vector<float> s(256), t(256);
+  for (int i = 0; i < 256; ++i) s[i] = U(rng), t[i] = P(rng);
+  struct Case {
+    const char* expr;
+    double (*ref)(double, double);
+    double tol;
+  } cases[] = {
+      {"sin(s)", [](double a, double) { return std::sin(a); }, 2e-6},
+      // lavapipe's atan is a polynomial: about 3e-6 absolute at worst.
+      {"atan(s, t)", [](double a, double b) { return std::atan2(a, b); }, 5e-6},
+      {"sqrt(t)", [](double, double b) { return std::sqrt(b); }, 2e-6},
+      {"log(t, 2)", [](double, double b) { return std::log2(b); }, 5e-6},
+      {"mod(s, t)", [](double a, double b) { return a - b * std::floor(a / b); }, 2e-6},
+      {"smoothstep(-1, 1, s)",
+       [](double a, double) {
+         double x = std::clamp((a + 1) / 2, 0.0, 1.0);
+         return x * x * (3 - 2 * x);
+       },
+       2e-6},
+      {"clamp(s, -1, t)", [](double a, double b) { return std::clamp(a, -1.0, b); }, 0},
+      {"max(s, t, 1.5)",
+       [](double a, double b) {
+         return std::max({a, b, 1.5});
+       },
+       0},
+      {"radians(s) + degrees(t)",
+       [](double a, double b) { return a * M_PI / 180 + b * 180 / M_PI; }, 4e-6},
+  };
+  for (const auto& c : cases) {
+    auto got = evalFloat(c.expr, s, t);
+    ASSERT_EQ(got.size(), s.size()) << c.expr;
+    for (int i = 0; i < 256; ++i) {
+      double want = c.ref(s[i], t[i]);
+      EXPECT_NEAR(got[i], want, c.tol * std::max(1.0, std::abs(want)) + 1e-7)
+          << c.expr << " at s=" << s[i] << " t=" << t[i];
+    }
   }
 }
 
