@@ -110,6 +110,9 @@ struct Function {
   std::string glslName;
 };
 
+// The expression as RSL source text (normalised spacing and parentheses).
+std::string exprText(const Expr& e);
+
 struct Program {
   std::vector<std::shared_ptr<Function>> functions;  // in source order
   std::shared_ptr<Function> shader;                  // the one shader definition

@@ -245,7 +245,7 @@ class Checker {
       }
       if (static_cast<int>(v.size()) == n) info.constDefault = v;
     }
-    if (!info.constDefault) info.defaultText = "<expression>";
+    if (!info.constDefault) info.defaultText = exprText(*e);
   }
 
   void checkInit(VarDecl& v, Symbol& s) {

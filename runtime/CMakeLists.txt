@@ -4,7 +4,7 @@ add_library(slvk_runtime STATIC
   shade/shader_library.cpp shade/instance_record.cpp shade/instance_init.cpp shade/kernel_runner.cpp
   render/params.cpp render/scene.cpp render/renderer.cpp render/demo_scene.cpp
   image/write_image.cpp
-  ri/rib_reader.cpp
+  ri/rib_reader.cpp ri/ri_api.cpp
   scene/teapot_data.cpp)
 target_include_directories(slvk_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slvk_runtime PRIVATE

@@ -2,8 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(slvk_tests
-  compiler_test.cpp diagnostics_test.cpp kernel_test.cpp render_test.cpp test_util.cpp)
+  compiler_test.cpp diagnostics_test.cpp kernel_test.cpp render_test.cpp ri_api_test.cpp
+  test_util.cpp)
 target_link_libraries(slvk_tests PRIVATE slvk_runtime GTest::gtest GTest::gtest_main)
+target_include_directories(slvk_tests PRIVATE ${OIIO_INCLUDE_DIR})
 target_compile_definitions(slvk_tests PRIVATE
   SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLVK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Every Vulkan test runs with the validation layers on; a validation error fails it.

@@ -17,3 +17,6 @@ add_executable(slvk_bench bench/bench.cpp $<TARGET_OBJECTS:bench_plastic_cpu>
 target_include_directories(slvk_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slvk_bench PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(slvk_bench PRIVATE slvk_runtime)
+
+add_executable(sltell sltell.cpp)
+target_link_libraries(sltell PRIVATE slvk_runtime)

@@ -1,4 +1,6 @@
 // slrender: renders a RIB file (or the built-in demo) headless through Vulkan.
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -18,7 +20,7 @@ void usage() {
 
 int main(int argc, char** argv) {
   std::string rib, output;
-  bool demo = false, stats = false;
+  bool demo = false, stats = false, progress = isatty(2) != 0;
   int resX = 0, resY = 0;
   std::vector<std::string> shaderDirs;
   for (int i = 1; i < argc; ++i) {
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     else if (a == "--stats")
       stats = true;
     else if (a == "--progress") {
+      progress = true;
     } else if (a == "-h" || a == "--help") {
       usage();
       return 0;
@@ -63,6 +66,14 @@ int main(int argc, char** argv) {
     slvk::vk::Context ctx;
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
+    if (progress)
+      renderer.progress = [](double f) {
+        int n = static_cast<int>(f * 40);
+        std::fprintf(stderr, "\rslrender: [%.*s%*s] %3d%%", n,
+                     "########################################", 40 - n, "",
+                     static_cast<int>(f * 100));
+        if (f >= 1) std::fprintf(stderr, "\n");
+      };
     slvk::Scene scene(shaders, [](const std::string& m) { std::cerr << m << "\n"; });
     int frames = 0;
     std::string written;

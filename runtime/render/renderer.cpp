@@ -271,12 +271,15 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   };
 
   std::vector<geom::GridSpec> specs;
+  size_t primsDone = 0, primsTotal = std::max<size_t>(scene.primitives().size(), 1);
   for (auto& [key, jobs] : groups) {
     const slc::CompiledShader& surf = *jobs.front().surface->shader;
     std::vector<const slc::CompiledShader*> lightShaders;
     for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
     vk::ComputePipeline* pipe = kernel(surf, lightShaders).pipeline.get();
     for (const Job& j : jobs) {
+      if (progress && (++primsDone % 16 == 0 || primsDone == primsTotal))
+        progress(static_cast<double>(primsDone) / static_cast<double>(primsTotal));
       auto t0 = Clock::now();
       const geom::Surface& s = *j.prim->surface;
       if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0])) continue;

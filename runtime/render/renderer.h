@@ -2,6 +2,7 @@
 // Renders a Scene on a Vulkan context: dice grids in batches, shade them with the
 // compiled kernels (lights unrolled), hide the micropolygons into a jittered sample
 // buffer, filter to pixels, expose, quantise and write the image.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,6 +32,8 @@ class Renderer {
   // Renders and returns the filtered image; writes it when `outputPath` is not empty.
   RenderedImage render(const Scene& scene, const std::string& outputPath);
   const FrameStats& stats() const { return stats_; }
+  // Called with the fraction of primitives done, after each batch (for progress bars).
+  std::function<void(double)> progress;
   // Messages (warnings) from the last frame.
   std::vector<std::string> messages;
 

@@ -1,0 +1,101 @@
+/* The RenderMan Interface C binding (RI spec 3.2, appendix C) for the calls slvk
+ * implements so far. Parameter lists end with RI_NULL; the ...V forms take arrays. */
+#ifndef SLVK_RI_H
+#define SLVK_RI_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef short RtBoolean;
+typedef int RtInt;
+typedef float RtFloat;
+typedef char* RtToken;
+typedef RtFloat RtColor[3];
+typedef RtFloat RtPoint[3];
+typedef RtFloat RtMatrix[4][4];
+typedef RtFloat RtBasis[4][4];
+typedef char* RtString;
+typedef void* RtPointer;
+typedef void RtVoid;
+typedef RtPointer RtLightHandle;
+typedef RtFloat (*RtFilterFunc)(RtFloat, RtFloat, RtFloat, RtFloat);
+
+#define RI_NULL ((RtToken)0)
+#define RI_TRUE 1
+#define RI_FALSE 0
+
+extern RtBasis RiBezierBasis, RiBSplineBasis, RiCatmullRomBasis, RiHermiteBasis, RiPowerBasis;
+#define RI_BEZIERSTEP ((RtInt)3)
+#define RI_BSPLINESTEP ((RtInt)1)
+#define RI_CATMULLROMSTEP ((RtInt)1)
+#define RI_HERMITESTEP ((RtInt)2)
+#define RI_POWERSTEP ((RtInt)4)
+
+RtFloat RiBoxFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
+RtFloat RiTriangleFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
+RtFloat RiCatmullRomFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
+RtFloat RiGaussianFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
+RtFloat RiSincFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
+
+/* RiBegin(RI_NULL) renders each world block to its Display file with the first
+ * Vulkan device (a GPU, else lavapipe). */
+RtVoid RiBegin(RtToken name);
+RtVoid RiEnd(void);
+RtToken RiDeclare(const char* name, const char* declaration);
+
+RtVoid RiFormat(RtInt xres, RtInt yres, RtFloat aspect);
+RtVoid RiProjection(RtToken name, ...);
+RtVoid RiProjectionV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiClipping(RtFloat near, RtFloat far);
+RtVoid RiScreenWindow(RtFloat left, RtFloat right, RtFloat bottom, RtFloat top);
+RtVoid RiPixelSamples(RtFloat xsamples, RtFloat ysamples);
+RtVoid RiPixelFilter(RtFilterFunc filter, RtFloat xwidth, RtFloat ywidth);
+RtVoid RiExposure(RtFloat gain, RtFloat gamma);
+RtVoid RiQuantize(RtToken type, RtInt one, RtInt min, RtInt max, RtFloat ditheramplitude);
+RtVoid RiDisplay(const char* name, RtToken type, RtToken mode, ...);
+RtVoid RiDisplayV(const char* name, RtToken type, RtToken mode, RtInt n, RtToken tokens[],
+                  RtPointer values[]);
+RtVoid RiShadingRate(RtFloat size);
+
+RtVoid RiWorldBegin(void);
+RtVoid RiWorldEnd(void);
+RtVoid RiAttributeBegin(void);
+RtVoid RiAttributeEnd(void);
+RtVoid RiTransformBegin(void);
+RtVoid RiTransformEnd(void);
+
+RtVoid RiIdentity(void);
+RtVoid RiTransform(RtMatrix transform);
+RtVoid RiConcatTransform(RtMatrix transform);
+RtVoid RiTranslate(RtFloat dx, RtFloat dy, RtFloat dz);
+RtVoid RiRotate(RtFloat angle, RtFloat dx, RtFloat dy, RtFloat dz);
+RtVoid RiScale(RtFloat sx, RtFloat sy, RtFloat sz);
+RtVoid RiCoordinateSystem(RtToken space);
+
+RtVoid RiColor(RtColor color);
+RtVoid RiOpacity(RtColor color);
+RtVoid RiSurface(RtToken name, ...);
+RtVoid RiSurfaceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtLightHandle RiLightSource(RtToken name, ...);
+RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiIlluminate(RtLightHandle light, RtBoolean onoff);
+RtVoid RiBasis(RtBasis ubasis, RtInt ustep, RtBasis vbasis, RtInt vstep);
+RtVoid RiReverseOrientation(void);
+
+RtVoid RiSphere(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
+RtVoid RiSphereV(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,
+                 RtToken tokens[], RtPointer values[]);
+RtVoid RiPolygon(RtInt nvertices, ...);
+RtVoid RiPolygonV(RtInt nvertices, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiPatch(RtToken type, ...);
+RtVoid RiPatchV(RtToken type, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiPatchMesh(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwrap, ...);
+RtVoid RiPatchMeshV(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwrap, RtInt n,
+                    RtToken tokens[], RtPointer values[]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
