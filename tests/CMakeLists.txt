@@ -10,3 +10,7 @@ target_compile_definitions(slvk_tests PRIVATE
   SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLVK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Every Vulkan test runs with the validation layers on; a validation error fails it.
 gtest_discover_tests(slvk_tests PROPERTIES ENVIRONMENT "SLVK_VALIDATION=1" DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_contract
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:sl2spv> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_contract PROPERTIES ENVIRONMENT "SLVK_VALIDATION=1")

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The command-line contract of sl2spv, sltell and slrender.
+set -u
+bin="$1"
+src="$2"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok: $1"; fi; }
+
+# Several shaders into a folder, with GLSL and info; every module validated in process.
+"$bin/sl2spv" -o "$tmp/out" --glsl "$tmp/out" --info "$tmp/out" "$src"/shaders/*.sl
+check "sl2spv compiles every standard shader" '[ $? -eq 0 ] && [ -s "$tmp/out/plastic.spv" ]'
+check "spirv-val accepts the module" 'spirv-val --target-env vulkan1.2 "$tmp/out/plastic.spv"'
+check "info names the class" 'grep -q "\"class\": \"light\"" "$tmp/out/spotlight.json"'
+
+# Errors: exit 1, file:line:col, the line and a caret.
+printf 'surface bad()\n{\n  Ci = Cs * nosuch;\n}\n' > "$tmp/bad.sl"
+"$bin/sl2spv" --check "$tmp/bad.sl" 2> "$tmp/err.txt"
+rc=$?
+check "sl2spv exits 1 on an error" '[ $rc -eq 1 ]'
+check "diagnostic format" 'grep -q "bad.sl:3:13: error: unknown identifier .nosuch." "$tmp/err.txt"'
+check "caret under the column" 'grep -qx "            ^" "$tmp/err.txt"'
+
+# -D and -I reach the preprocessor.
+mkdir -p "$tmp/inc"
+printf '#define GAIN 2\n' > "$tmp/inc/gain.h"
+printf '#include <gain.h>\nsurface g() { Ci = Cs * GAIN * SCALE; Oi = Os; }\n' > "$tmp/g.sl"
+check "-I and -D" '"$bin/sl2spv" --check -I "$tmp/inc" -DSCALE=3 "$tmp/g.sl"'
+
+# sltell prints parameters with defaults.
+"$bin/sltell" plastic > "$tmp/tell.txt"
+check "sltell" 'grep -q "\"roughness\" \"uniform float\"" "$tmp/tell.txt" && grep -q "Default value: 0.1" "$tmp/tell.txt"'
+
+# slrender: the RIB's Display names the file; -o overrides; --res changes the size.
+cat > "$tmp/s.rib" <<RIB
+Format 64 48 1
+Display "$tmp/from_rib.tif" "file" "rgba"
+Projection "perspective" "fov" [30]
+Translate 0 0 6
+WorldBegin
+LightSource "distantlight" 1
+Surface "plastic"
+Sphere 1 -1 1 360
+WorldEnd
+RIB
+check "slrender writes the Display file" '"$bin/slrender" "$tmp/s.rib" 2>/dev/null && [ -s "$tmp/from_rib.tif" ]'
+check "slrender -o and --res" '"$bin/slrender" "$tmp/s.rib" -o "$tmp/o.png" --res 32x24 2>/dev/null && [ -s "$tmp/o.png" ]'
+check "slrender fails without a scene" '! "$bin/slrender" 2>/dev/null'
+exit $fail
