@@ -6,11 +6,13 @@ target_link_libraries(slrender PRIVATE slvk_runtime)
 # Benchmarks: the C++ baseline is built twice, with and without -ffast-math.
 add_library(bench_plastic_cpu OBJECT bench/plastic_cpu.cpp)
 target_compile_options(bench_plastic_cpu PRIVATE -O3 -march=native)
-target_compile_definitions(bench_plastic_cpu PRIVATE PLASTIC_CPU_FN=plasticCpu)
+target_compile_definitions(bench_plastic_cpu PRIVATE PLASTIC_CPU_FN=plasticCpu
+  PLASTIC_CPU_BLOCKED_FN=plasticCpuBlocked)
 target_include_directories(bench_plastic_cpu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(bench_plastic_cpu_fast OBJECT bench/plastic_cpu.cpp)
 target_compile_options(bench_plastic_cpu_fast PRIVATE -O3 -march=native -ffast-math)
-target_compile_definitions(bench_plastic_cpu_fast PRIVATE PLASTIC_CPU_FN=plasticCpuFast)
+target_compile_definitions(bench_plastic_cpu_fast PRIVATE PLASTIC_CPU_FN=plasticCpuFast
+  PLASTIC_CPU_BLOCKED_FN=plasticCpuBlockedFast)
 target_include_directories(bench_plastic_cpu_fast PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(slvk_bench bench/bench.cpp $<TARGET_OBJECTS:bench_plastic_cpu>
   $<TARGET_OBJECTS:bench_plastic_cpu_fast>)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -133,13 +134,30 @@ int main() {
       }
       return b;
     };
-    double cpuS = cpu(plasticCpu), cpuFastS = cpu(plasticCpuFast);
+    // The best of the plain and the vectoriser-friendly loops is the baseline.
+    double cpuS = std::min(cpu(plasticCpu), cpu(plasticCpuBlocked));
+    double cpuFastS = std::min(cpu(plasticCpuFast), cpu(plasticCpuBlockedFast));
+    double plainS = cpu(plasticCpu), blockedS = cpu(plasticCpuBlocked);
+    // The loops must compute what the kernel does, or the comparison means nothing.
+    double maxDiff = 0;
+    for (PlasticCpuFn fn : {plasticCpu, plasticCpuBlocked, plasticCpuFast, plasticCpuBlockedFast}) {
+      fn(d, 0, n, cl.data(), nl, .5f, .5f, 1.f, 10.f, ambc);
+      for (int c = 0; c < 3; ++c) {
+        const float* k = run.plane(slc::globalInfo(G::Ci).plane + c);
+        for (uint32_t i = 0; i < n; ++i)
+          maxDiff = std::max(maxDiff, std::abs(double(d.Ci[c][i]) - k[i]) /
+                                          std::max(1e-2, std::abs(double(k[i]))));
+      }
+    }
     std::printf(
         "  \"plastic_%dlight\": {\"points\": %u, \"kernel_pts_per_s\": %.4g, "
         "\"cpp_O3_2threads_pts_per_s\": %.4g, \"cpp_fastmath_2threads_pts_per_s\": %.4g, "
         "\"kernel_vs_cpp\": %.3f, \"kernel_vs_cpp_fastmath\": %.3f, "
-        "\"pipeline_create_s\": %.4f, \"first_dispatch_cold_s\": %.4f},\n",
-        nl, n, n / best, n / cpuS, n / cpuFastS, cpuS / best, cpuFastS / best, pipeS, first);
+        "\"pipeline_create_s\": %.4f, \"first_dispatch_cold_s\": %.4f, "
+        "\"cpp_plain_loop_pts_per_s\": %.4g, \"cpp_blocked_loop_pts_per_s\": %.4g, "
+        "\"cpp_vs_kernel_max_rel_diff\": %.2g},\n",
+        nl, n, n / best, n / cpuS, n / cpuFastS, cpuS / best, cpuFastS / best, pipeS, first,
+        n / plainS, n / blockedS, maxDiff);
   }
   {
     // The memory limit: a kernel that moves the same bytes.

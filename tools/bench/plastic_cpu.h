@@ -22,3 +22,7 @@ void plasticCpu(const PlasticSoA&, size_t, size_t, const BenchLight*, int, float
                 float, const float*);
 void plasticCpuFast(const PlasticSoA&, size_t, size_t, const BenchLight*, int, float, float, float,
                     float, const float*);
+void plasticCpuBlocked(const PlasticSoA&, size_t, size_t, const BenchLight*, int, float, float,
+                       float, float, const float*);
+void plasticCpuBlockedFast(const PlasticSoA&, size_t, size_t, const BenchLight*, int, float, float,
+                           float, float, const float*);
