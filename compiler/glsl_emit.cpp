@@ -636,7 +636,8 @@ class Emitter {
   bool cacheLightsAtP_ = false;
 };
 
-std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
+std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
+                        const KernelVariant& variant) {
   std::ostringstream o;
   uint32_t need = cs.globalsRead | cs.globalsWritten;
   // I is P - E with the eye at the origin of current (camera) space.
@@ -663,12 +664,16 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre) {
       o << "  " << name << " = vec3(0.0);\n";
     } else if (!read && (G == Global::Oi)) {
       o << "  " << name << " = vec3(1.0);\n";
+    } else if (variant.uniformColors && (G == Global::Cs || G == Global::Os)) {
+      o << "  " << name << " = slvk_pv(slvk_obase + "
+        << (G == Global::Cs ? layout::kObjectCs : layout::kObjectOs) << "u);\n";
+    } else if (variant.ngIsN && G == Global::Ng) {
+      o << "  " << name << " = slvk_load3(" << globalInfo(Global::N).plane << "u);\n";
     } else if (gi.plane >= 0) {
       o << "  " << name << " = slvk_load" << (componentCount(gi.type) == 3 ? "3" : "1") << "("
         << gi.plane << "u);\n";
     }
   }
-  // I depends on P and E: make sure they come first.
   return o.str();
 }
 
@@ -695,7 +700,8 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
 }
 
 KernelSource emitKernel(const CompiledShader& shader,
-                        const std::vector<const CompiledShader*>& lights, StringTable& strings) {
+                        const std::vector<const CompiledShader*>& lights, StringTable& strings,
+                        const KernelVariant& variant) {
   KernelSource ks;
   std::ostringstream o;
   o << "#version 450\n";
@@ -793,7 +799,7 @@ KernelSource emitKernel(const CompiledShader& shader,
   o << em.functions();
   o << em.shaderBody("slvk_body");
   o << "void main() {\n  slvk_begin();\n";
-  o << loadGlobals(shader, pre);
+  o << loadGlobals(shader, pre, variant);
   o << em.loadParams("slvk_sbase");
   if (cacheLights)
     for (size_t j = 0; j < lights.size(); ++j)

@@ -3,6 +3,7 @@
 // lights bound to a surface are compiled into its kernel, the light loop unrolled.
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "shader.h"
@@ -30,8 +31,19 @@ struct KernelSource {
 // the order their instances appear in each grid record (a light shader may repeat).
 // A light shader alone compiles to a kernel that evaluates it at P (Cl to Ci, Ol to
 // Oi, L to I's planes), for tests and offline use.
+// What a kernel may assume about the grids it shades (part of the pipeline key): the
+// paper's point that values uniform over a primitive need not travel per point.
+struct KernelVariant {
+  bool uniformColors = false;  // Cs and Os come from the object record, not from planes
+  bool ngIsN = false;          // the diced N is the geometric normal: read one plane for both
+  bool operator<(const KernelVariant& o) const {
+    return std::tie(uniformColors, ngIsN) < std::tie(o.uniformColors, o.ngIsN);
+  }
+};
+
 KernelSource emitKernel(const CompiledShader& shader,
-                        const std::vector<const CompiledShader*>& lights, StringTable& strings);
+                        const std::vector<const CompiledShader*>& lights, StringTable& strings,
+                        const KernelVariant& variant = {});
 
 // A one-invocation kernel that evaluates the defaults of the parameters not given
 // (those the same for every point) into the instance record at push surfaceBase.

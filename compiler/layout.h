@@ -29,7 +29,10 @@ constexpr uint32_t kGridObjectBase = 5;
 constexpr uint32_t kGridLightCount = 6;
 constexpr uint32_t kGridLightBases = 8;
 
-// An object record: object->current, current->object.
-constexpr uint32_t kObjectRecordWords = 32;
+// An object record: object->current, current->object, then the primitive's uniform
+// Cs and Os (read from here instead of per-point planes when the kernel variant says so).
+constexpr uint32_t kObjectCs = 32;
+constexpr uint32_t kObjectOs = 35;
+constexpr uint32_t kObjectRecordWords = 38;
 
 }  // namespace slc::layout

@@ -166,7 +166,7 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       glm::vec3 N = nm * n;
       out.set3(plane(G::P), k, P);
       out.set3(plane(G::N), k, N);
-      out.set3(plane(G::Ng), k, N);
+      if (attrs.ngPlane) out.set3(plane(G::Ng), k, N);
       out.set3(plane(G::dPdu), k, m3 * sp.dPdu);
       out.set3(plane(G::dPdv), k, m3 * sp.dPdv);
       out.set(plane(G::u), k, u);
@@ -176,8 +176,10 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       glm::vec2 st = s.st(u, v);
       out.set(plane(G::s), k, st.x);
       out.set(plane(G::t), k, st.y);
-      out.set3(plane(G::Cs), k, attrs.Cs);
-      out.set3(plane(G::Os), k, attrs.Os);
+      if (attrs.colorPlanes) {
+        out.set3(plane(G::Cs), k, attrs.Cs);
+        out.set3(plane(G::Os), k, attrs.Os);
+      }
     }
 }
 

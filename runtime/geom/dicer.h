@@ -48,6 +48,8 @@ struct DiceAttributes {
   glm::vec3 Cs{1.f};
   glm::vec3 Os{1.f};
   bool flipNormals = false;
+  bool colorPlanes = true;  // write Cs and Os per point
+  bool ngPlane = true;      // write Ng (else kernels take it from N)
 };
 
 // Dices one grid: P, N, Ng, dPdu, dPdv (camera space), u, v, du, dv, s, t, Cs, Os.

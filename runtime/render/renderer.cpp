@@ -90,15 +90,21 @@ Renderer::~Renderer() = default;
 
 Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
                                    const std::vector<const slc::CompiledShader*>& lights) {
-  // Pipelines are specialised by the surface and the ordered light shaders only, so
-  // new instances and parameter values never need a new kernel.
-  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surface));
+  // Pipelines are specialised by the surface, the ordered light shaders and what the
+  // grids let the kernel assume, so new instances and parameter values never need a
+  // new kernel. Primitives have no primitive variables yet: Cs and Os are uniform
+  // and the diced N is the geometric normal.
+  slc::KernelVariant variant;
+  variant.uniformColors = true;
+  variant.ngIsN = true;
+  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surface)) + ":" +
+                    std::to_string(variant.uniformColors) + std::to_string(variant.ngIsN);
   for (auto* l : lights) key += "," + std::to_string(reinterpret_cast<uintptr_t>(l));
   ++stats_.kernelProbes;
   auto it = kernels_.find(key);
   if (it != kernels_.end()) return *it->second;
   auto t0 = Clock::now();
-  slc::KernelSource src = slc::emitKernel(surface, lights, shaders_.strings());
+  slc::KernelSource src = slc::emitKernel(surface, lights, shaders_.strings(), variant);
   auto k = std::make_unique<Kernel>();
   k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, compileGlsl(src.glsl, surface.name), 3,
                                                       sizeof(ShadePush));
@@ -204,6 +210,9 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     j.objectBase = static_cast<uint32_t>(words.size());
     putMatrix(words, j.objectBase, p.objectToCamera);
     putMatrix(words, j.objectBase + 16, glm::inverse(p.objectToCamera));
+    words.resize(j.objectBase + slc::layout::kObjectRecordWords, 0u);
+    std::memcpy(&words[j.objectBase + slc::layout::kObjectCs], &p.attrs->color[0], 12);
+    std::memcpy(&words[j.objectBase + slc::layout::kObjectOs], &p.attrs->opacity[0], 12);
     placeInstance(j.surface);
     for (auto* l : j.lights) placeInstance(l);
     groups[key].push_back(std::move(j));
@@ -298,6 +307,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       da.Cs = j.prim->attrs->color;
       da.Os = j.prim->attrs->opacity;
       da.flipNormals = j.prim->attrs->flipOrientation;
+      da.colorPlanes = false;  // the kernels read the uniform Cs and Os from the object record
+      da.ngPlane = false;      // and Ng from N
       for (const auto& g : specs) {
         if (used == kBatchGrids) {
           stats_.diceSeconds += since(t0);

@@ -14,7 +14,7 @@ namespace slvk {
 KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
                            const slc::CompiledShader& shader,
                            const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
-                           bool perspective)
+                           bool perspective, const slc::KernelVariant& variant)
     : ctx_(ctx),
       strings_(strings),
       shader_(shader),
@@ -22,7 +22,7 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
       grids_(grids),
       perspective_(perspective),
       init_(ctx, strings) {
-  setKernelSource(slc::emitKernel(shader, lights, strings).glsl);
+  setKernelSource(slc::emitKernel(shader, lights, strings, variant).glsl);
   uint32_t words =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
   grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
@@ -52,7 +52,9 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
   w[slc::layout::kPerspective] = perspective_ ? 1u : 0u;
   auto warn = [](const std::string& m) { throw std::runtime_error(m); };
   uint32_t objectBase = static_cast<uint32_t>(w.size());
-  w.resize(w.size() + 32);
+  w.resize(w.size() + slc::layout::kObjectRecordWords);
+  std::memcpy(&w[objectBase + slc::layout::kObjectCs], &Cs_[0], 12);
+  std::memcpy(&w[objectBase + slc::layout::kObjectOs], &Os_[0], 12);
   std::memcpy(&w[objectBase], &id[0][0], 64);
   std::memcpy(&w[objectBase + 16], &id[0][0], 64);
   auto place = [&](const slc::CompiledShader& s, const ParamList& p) {
@@ -89,6 +91,13 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
     for (size_t l = 0; l < lightBases.size(); ++l)
       r[slc::layout::kGridLightBases + l] = lightBases[l];
   }
+}
+
+void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
+  Cs_ = Cs;
+  Os_ = Os;
+  std::memcpy(params_->as<uint32_t>() + objectBase_ + slc::layout::kObjectCs, &Cs_[0], 12);
+  std::memcpy(params_->as<uint32_t>() + objectBase_ + slc::layout::kObjectOs, &Os_[0], 12);
 }
 
 double KernelRunner::run(int reps) {

@@ -2,10 +2,12 @@
 // Runs one compiled kernel over full grids of caller-filled points, outside a scene:
 // the harness of the builtin tests and of the shading benchmarks.
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "compiler.h"
 #include "render/params.h"
 #include "shade/instance_init.h"
 #include "shader.h"
@@ -19,12 +21,14 @@ class KernelRunner {
   // Grids of 256 points; the frame record has identity spaces (camera = world).
   KernelRunner(vk::Context& ctx, slc::StringTable& strings, const slc::CompiledShader& shader,
                const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
-               bool perspective = true);
+               bool perspective = true, const slc::KernelVariant& variant = {});
   ~KernelRunner();
   uint32_t points() const { return grids_ * 256; }
   float* plane(int p);  // points() floats
   // Instances: the shader's, then one per light (in the order given above).
   void setInstances(const ParamList& shader, const std::vector<ParamList>& lights);
+  // The primitive's uniform Cs and Os (kernels of a uniformColors variant read these).
+  void setUniformColors(const glm::vec3& Cs, const glm::vec3& Os);
   // Dispatches `reps` times in one submit; returns the seconds the submit took.
   double run(int reps = 1);
   const std::string& glsl() const { return glsl_; }
@@ -43,6 +47,7 @@ class KernelRunner {
   std::unique_ptr<vk::ComputePipeline> pipe_;
   std::unique_ptr<vk::Buffer> grid_, params_, var_;
   uint32_t surfaceBase_ = 0, objectBase_ = 0;
+  glm::vec3 Cs_{1.f}, Os_{1.f};
   InstanceInitializer init_;
   std::vector<uint32_t> lightBases_;
 };

@@ -44,8 +44,12 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   float s = 0.0;
   // Read what plastic reads (P, N, Ng, Cs, Os: 15 planes), write Ci and Oi (6).
+#ifdef ALL_PLANES
   for (uint p = 0u; p < 9u; ++p) s += v[p * pc.stride + i];
   for (uint p = 24u; p < 30u; ++p) s += v[p * pc.stride + i];
+#else
+  for (uint p = 0u; p < 6u; ++p) s += v[p * pc.stride + i];  // P and N only
+#endif
   for (uint p = 30u; p < 36u; ++p) v[p * pc.stride + i] = s;
 }
 )";
@@ -109,6 +113,22 @@ int main() {
     double first = run.run(1);
     double best = 1e9;
     for (int k = 0; k < 3; ++k) best = std::min(best, run.run(10) / 10);
+    // The variant the renderer uses: uniform Cs and Os from the object record, Ng = N.
+    double bestUniform = 1e9;
+    {
+      slc::KernelVariant v;
+      v.uniformColors = v.ngIsN = true;
+      slvk::KernelRunner ru(ctx, st, *plastic, lights, grids, true, v);
+      ru.setInstances({}, lp);
+      ru.setUniformColors({0.8f, 0.5f, 0.3f}, {1, 1, 1});
+      for (G g : {G::P, G::N})
+        for (int c = 0; c < 3; ++c)
+          std::copy(run.plane(slc::globalInfo(g).plane + c),
+                    run.plane(slc::globalInfo(g).plane + c) + n,
+                    ru.plane(slc::globalInfo(g).plane + c));
+      ru.run(1);
+      for (int k = 0; k < 3; ++k) bestUniform = std::min(bestUniform, ru.run(10) / 10);
+    }
     PlasticSoA d;
     for (int c = 0; c < 3; ++c) {
       d.P[c] = run.plane(slc::globalInfo(G::P).plane + c);
@@ -155,14 +175,16 @@ int main() {
         "\"kernel_vs_cpp\": %.3f, \"kernel_vs_cpp_fastmath\": %.3f, "
         "\"pipeline_create_s\": %.4f, \"first_dispatch_cold_s\": %.4f, "
         "\"cpp_plain_loop_pts_per_s\": %.4g, \"cpp_blocked_loop_pts_per_s\": %.4g, "
-        "\"cpp_vs_kernel_max_rel_diff\": %.2g},\n",
+        "\"cpp_vs_kernel_max_rel_diff\": %.2g, \"kernel_uniform_colors_pts_per_s\": %.4g},\n",
         nl, n, n / best, n / cpuS, n / cpuFastS, cpuS / best, cpuFastS / best, pipeS, first,
-        n / plainS, n / blockedS, maxDiff);
+        n / plainS, n / blockedS, maxDiff, n / bestUniform);
   }
-  {
-    // The memory limit: a kernel that moves the same bytes.
+  // The memory limit: kernels that move the same bytes as the two plastic variants.
+  for (bool allPlanes : {true, false}) {
+    std::string src = kCopyKernel;
+    if (allPlanes) src.insert(src.find('\n') + 1, "#define ALL_PLANES 1\n");
     std::vector<uint32_t> cspv;
-    slc::glslToSpirv(kCopyKernel, cspv, log);
+    slc::glslToSpirv(src, cspv, log);
     slvk::vk::ComputePipeline copy(ctx, cspv, 3, sizeof(slc::ShadePush));
     slvk::vk::Buffer g(ctx, 64), p(ctx, 64),
         v(ctx, static_cast<VkDeviceSize>(40) * grids * 256 * 4);
@@ -182,7 +204,9 @@ int main() {
       copy.resetDescriptors();
       if (k > 0) best = std::min(best, secs(tc) / 10);  // the first run includes the JIT
     }
-    std::printf("  \"copy_kernel_pts_per_s\": %.4g,\n", grids * 256 / best);
+    std::printf(allPlanes ? "  \"copy_kernel_15in_6out_pts_per_s\": %.4g,\n"
+                          : "  \"copy_kernel_6in_6out_pts_per_s\": %.4g,\n",
+                grids * 256 / best);
   }
   {
     // Pipeline creation and first dispatch again, with the disk cache now warm.
