@@ -194,3 +194,45 @@ TEST(Builtins, MathAgainstLibm) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(KernelVariant, UniformColorsAndNgFromNMatchThePlanes) {
+  // The renderer's variant must shade exactly as the general kernel does when the
+  // planes hold the same uniform colours and Ng equals N.
+  slc::StringTable st;
+  auto plastic = slvk::test::standardShader("plastic", st);
+  auto pt = slvk::test::standardShader("pointlight", st);
+  auto& ctx = slvk::test::context();
+  slc::KernelVariant v;
+  v.uniformColors = v.ngIsN = true;
+  slvk::KernelRunner general(ctx, st, *plastic, {pt.get()}, 2);
+  slvk::KernelRunner uniform(ctx, st, *plastic, {pt.get()}, 2, true, v);
+  std::vector<slvk::ParamList> lights{{num("from", {1, 2, -1}), num("intensity", {4})}};
+  general.setInstances({}, lights);
+  uniform.setInstances({}, lights);
+  glm::vec3 Cs(0.7f, 0.4f, 0.2f), Os(0.9f, 1.f, 0.5f);
+  uniform.setUniformColors(Cs, Os);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> U(-1, 1);
+  for (uint32_t i = 0; i < general.points(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      float p = c == 2 ? 3 + U(rng) : U(rng), n = U(rng);
+      for (auto* r : {&general, &uniform}) {
+        r->plane(plane(Global::P) + c)[i] = p;
+        r->plane(plane(Global::N) + c)[i] = n;
+      }
+      general.plane(plane(Global::Ng) + c)[i] = n;
+      general.plane(plane(Global::Cs) + c)[i] = Cs[c];
+      general.plane(plane(Global::Os) + c)[i] = Os[c];
+    }
+  general.run();
+  uniform.run();
+  for (uint32_t i = 0; i < general.points(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_EQ(general.plane(plane(Global::Ci) + c)[i], uniform.plane(plane(Global::Ci) + c)[i]);
+      ASSERT_EQ(general.plane(plane(Global::Oi) + c)[i], uniform.plane(plane(Global::Oi) + c)[i]);
+    }
+}
+
+}  // namespace
