@@ -49,6 +49,8 @@ struct Expr {
   const Builtin* builtin = nullptr;
   Function* func = nullptr;
   int overload = -1;  // which signature of a builtin matched
+  Type hint;          // the type the context wants (casts, assignments): picks the
+                      // result type of noise(), random(), ...
 };
 
 struct Stmt;

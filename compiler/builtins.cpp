@@ -69,6 +69,19 @@ std::vector<Builtin> makeTable() {
   add("ntransform", {"n x(s,n)", "n x(s,s,n)", "n x(m,n)", "n x(s,m,n)"}, "");
   add("depth", {"f x(p)"}, "");
   add("determinant", {"f x(m)"}, "determinant");
+  // The noise family, one signature per argument form and result type.
+  auto poly = [&](const std::string& name, std::initializer_list<const char*> forms,
+                  std::initializer_list<const char*> rets, bool varying) {
+    Builtin b{name, {}, "", varying, 0};
+    b.polyReturn = true;
+    for (const char* r : rets)
+      for (const char* f : forms) b.sigs.push_back(sig(std::string(r) + " x(" + f + ")"));
+    t.push_back(std::move(b));
+  };
+  poly("noise", {"f", "f,f", "p", "p,f"}, {"f", "c", "p", "v"}, false);
+  poly("pnoise", {"f,f", "f,f,f,f", "p,p", "p,f,p,f"}, {"f", "c", "p", "v"}, false);
+  poly("cellnoise", {"f", "f,f", "p", "p,f"}, {"f", "c", "p", "v"}, false);
+  poly("random", {""}, {"f", "c", "p"}, true);
   // Shading: ambient() sums the ambient lights bound to the surface.
   add("ambient", {"c x()"}, "", true);
   return t;

@@ -22,6 +22,9 @@ struct Builtin {
   std::string glsl;      // GLSL function to call; empty: the code generator handles it
   bool varying = false;  // result is varying even with uniform arguments
   uint32_t reads = 0;    // globals read (bit per slc::Global)
+  // The return type is chosen by context (a cast, the variable assigned), not by the
+  // arguments: noise, pnoise, cellnoise, random. Float when nothing says otherwise.
+  bool polyReturn = false;
 };
 
 const Builtin* findBuiltin(const std::string& name);

@@ -567,6 +567,14 @@ class Emitter {
       return "faceforward(" + expr(*e.kids[0]) + ", " + expr(*e.kids[1]) + ", " + nref + ")";
     }
     if (n == "ambient") return "slvk_ambient()";
+    if (b.polyReturn) {
+      // slvk_noise / slvk_vnoise, ... with the arguments as the signature has them.
+      std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") + n;
+      std::string s = fn + "(";
+      for (size_t i = 0; i < e.kids.size(); ++i)
+        s += (i ? ", " : "") + argAs(i, sig.params[i] == "f" ? T(Base::Float) : T(Base::Point));
+      return s + ")";
+    }
     if (n == "depth") {
       return "((" + expr(*e.kids[0]) + ".z - slvk_pf(" + std::to_string(kFrameNear) +
              "u)) / (slvk_pf(" + std::to_string(kFrameFar) + "u) - slvk_pf(" +

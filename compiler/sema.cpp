@@ -267,6 +267,7 @@ class Checker {
       e.type = v.type;
       e.varying = vary;
     } else {
+      e.hint = v.type;
       checkExpr(e);
       expectConvertible(e, v.type, "initialiser of '" + v.name + "'");
     }
@@ -389,6 +390,7 @@ class Checker {
           d_.error(s.loc, "function '" + currentFunction_->name + "' must return a " +
                               typeName(currentFunction_->ret));
         } else {
+          s.exprs[0]->hint = currentFunction_->ret;
           checkExpr(*s.exprs[0]);
           expectConvertible(*s.exprs[0], currentFunction_->ret, "return value");
         }
@@ -612,6 +614,7 @@ class Checker {
 
   void checkCast(Expr& e) {
     Expr& x = *e.kids[0];
+    x.hint = e.castType;
     checkExpr(x);
     if (e.hasSpace) checkExpr(*e.kids[1]);
     e.varying = x.varying;
@@ -747,6 +750,7 @@ class Checker {
     uint32_t readBefore = cs_.globalsRead;
     checkExpr(lhs);
     if (e.name == "=" && lhs.kind == ExprKind::Ident) cs_.globalsRead = readBefore;
+    rhs.hint = lhs.type.element();
     checkExpr(rhs);
     e.type = lhs.type;
     e.varying = lhs.varying || rhs.varying;
@@ -886,7 +890,15 @@ class Checker {
     for (size_t i = 0; i < b->sigs.size(); ++i) {
       int cost = 0;
       Type ret;
-      if (matchSignature(b->sigs[i], e.kids, cost, ret) && cost < bestCost) {
+      if (!matchSignature(b->sigs[i], e.kids, cost, ret)) continue;
+      if (b->polyReturn) {
+        // The context picks the result: exactly its type, else one that converts, else float.
+        Type want = e.hint.base == Base::Error || e.hint.base == Base::Bool ? T(Base::Float)
+                                                                            : e.hint.element();
+        if (ret.base != want.base)
+          cost += (ret.base != Base::Float && convertible(ret, want)) ? 50 : 100;
+      }
+      if (cost < bestCost) {
         best = static_cast<int>(i);
         bestCost = cost;
         bestRet = ret;

@@ -173,3 +173,5 @@ bool slvk_in_cone(vec3 L, vec3 axis, float cosAngle) {
   float l2 = dot(L, L) * dot(axis, axis);
   return l2 > 0.0 ? dot(L, axis) >= cosAngle * sqrt(l2) : true;
 }
+
+#include_noise
