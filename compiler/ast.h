@@ -108,7 +108,9 @@ struct Function {
   bool checked = false;
   bool usesIlluminance = false;
   bool usesLightStatement = false;
-  bool readsVarying = false;  // reads a varying global (directly or through calls)
+  bool readsVarying = false;
+  bool usesDerivatives = false;  // contains a neighbour-reading builtin (has barriers)  // reads a
+                                 // varying global (directly or through calls)
   std::string glslName;
 };
 

@@ -69,6 +69,17 @@ std::vector<Builtin> makeTable() {
   add("ntransform", {"n x(s,n)", "n x(s,s,n)", "n x(m,n)", "n x(s,m,n)"}, "");
   add("depth", {"f x(p)"}, "");
   add("determinant", {"f x(m)"}, "determinant");
+  // Derivatives over the grid.
+  auto deriv = [&](const std::string& name, std::initializer_list<const char*> sigs) {
+    add(name, sigs, "", true);
+    t.back().neighbours = true;
+  };
+  deriv("Du", {"T x(T)"});
+  deriv("Dv", {"T x(T)"});
+  deriv("Deriv", {"T x(T,f)"});
+  deriv("area", {"f x(p)"});
+  deriv("calculatenormal", {"n x(p)"});
+  deriv("filterstep", {"f x(f,f)", "f x(f,f,s,f)", "f x(f,f,f)", "f x(f,f,f,s,f)"});
   // The noise family, one signature per argument form and result type.
   auto poly = [&](const std::string& name, std::initializer_list<const char*> forms,
                   std::initializer_list<const char*> rets, bool varying) {

@@ -25,6 +25,9 @@ struct Builtin {
   // The return type is chosen by context (a cast, the variable assigned), not by the
   // arguments: noise, pnoise, cellnoise, random. Float when nothing says otherwise.
   bool polyReturn = false;
+  // Reads neighbouring points (derivatives): a workgroup barrier, so only where the
+  // whole grid runs the call together.
+  bool neighbours = false;
 };
 
 const Builtin* findBuiltin(const std::string& name);

@@ -567,6 +567,26 @@ class Emitter {
       return "faceforward(" + expr(*e.kids[0]) + ", " + expr(*e.kids[1]) + ", " + nref + ")";
     }
     if (n == "ambient") return "slvk_ambient()";
+    if (n == "Du" || n == "Dv" || n == "area" || n == "calculatenormal")
+      return "slvk_" + n + "(" +
+             argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) + ")";
+    if (n == "Deriv")
+      return "slvk_Deriv(" +
+             argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) + ", " +
+             argAs(1, T(Base::Float)) + ")";
+    if (n == "filterstep") {
+      // filterstep(edge, s1 [, s2] [, "width", w]): other options are not known.
+      size_t values =
+          e.kids.size() >= 4 || (e.kids.size() == 3 && e.kids[2]->type.base != Base::String)
+              ? (e.kids.size() == 3 || e.kids.size() == 5 ? 3 : 2)
+              : 2;
+      std::string width = "1.0";
+      if (e.kids.size() > values) width = argAs(values + 1, T(Base::Float));
+      std::string s =
+          "slvk_filterstep(" + argAs(0, T(Base::Float)) + ", " + argAs(1, T(Base::Float));
+      if (values == 3) s += ", " + argAs(2, T(Base::Float));
+      return s + ", " + width + ")";
+    }
     if (b.polyReturn) {
       // slvk_noise / slvk_vnoise, ... with the arguments as the signature has them.
       std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") + n;

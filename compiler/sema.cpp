@@ -573,9 +573,11 @@ class Checker {
         checkBinary(e);
         break;
       case ExprKind::Ternary: {
-        conditionVarying(*e.kids[0]);
+        bool vary = conditionVarying(*e.kids[0]);
+        varyingDepth_ += vary;
         checkExpr(*e.kids[1]);
         checkExpr(*e.kids[2]);
+        varyingDepth_ -= vary;
         e.varying = e.kids[0]->varying || e.kids[1]->varying || e.kids[2]->varying;
         Type a = e.kids[1]->type, b = e.kids[2]->type;
         if (convertible(b, a) && a.base != Base::Float)
@@ -674,7 +676,11 @@ class Checker {
 
   void checkBinary(Expr& e) {
     checkExpr(*e.kids[0]);
+    // The right side of && and || runs only where the left side allows.
+    bool shortCircuit = (e.name == "&&" || e.name == "||") && e.kids[0]->varying;
+    varyingDepth_ += shortCircuit;
     checkExpr(*e.kids[1]);
+    varyingDepth_ -= shortCircuit;
     const Type a = e.kids[0]->type, b = e.kids[1]->type;
     e.varying = e.kids[0]->varying || e.kids[1]->varying;
     if (a.base == Base::Error || b.base == Base::Error) {
@@ -853,6 +859,7 @@ class Checker {
         ok = convertible(e.kids[i]->type, f->params[i].type);
       if (!ok) continue;
       checkFunction(*f);
+      if (f->usesDerivatives) requireUniformFlow(e, "'" + e.name + "' (it takes derivatives)");
       e.func = f;
       e.type = f->ret;
       e.varying = argsVarying || f->usesIlluminance || f->readsVarying;
@@ -911,6 +918,7 @@ class Checker {
       error(e, msg);
       return;
     }
+    if (b->neighbours) requireUniformFlow(e, e.name);
     e.builtin = b;
     e.overload = best;
     e.type = bestRet;
@@ -924,6 +932,16 @@ class Checker {
       for (auto& a : e.kids)
         if (a->kind == ExprKind::String) st_.intern(a->name);
     }
+  }
+
+  // Derivatives exchange values between the points of a grid: the whole grid must
+  // reach them together. Masked compilation of varying code around them is to come.
+  void requireUniformFlow(const Expr& e, const std::string& what) {
+    if (currentFunction_) currentFunction_->usesDerivatives = true;
+    if (varyingDepth_ > 0)
+      d_.error(e.loc, what +
+                          " under a varying condition, in a varying loop or in an "
+                          "illuminance/illuminate/solar body is not supported yet");
   }
 
   static std::string argTypes(const Expr& e) {

@@ -175,3 +175,4 @@ bool slvk_in_cone(vec3 L, vec3 axis, float cosAngle) {
 }
 
 #include_noise
+#include_derivs

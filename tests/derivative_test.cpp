@@ -1,0 +1,106 @@
+// Derivatives over grids: exact for quadratics (centred inside, second-order one-sided
+// on the edges), and calculatenormal of a diced sphere against its analytic normal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geom/dicer.h"
+#include "globals.h"
+#include "shade/kernel_runner.h"
+#include "test_util.h"
+
+namespace {
+
+using slc::Global;
+int plane(Global g) { return slc::globalInfo(g).plane; }
+
+std::shared_ptr<slc::CompiledShader> shader(const std::string& body, slc::StringTable& st) {
+  auto r = slc::compileSource("d.sl", "surface d() { " + body + " }", {}, st);
+  EXPECT_TRUE(r.shader) << r.diagnostics;
+  return r.shader;
+}
+
+// Fills u, v, du, dv of a 16x16 grid over [0.2, 0.8]^2.
+void fillParams(slvk::KernelRunner& k) {
+  float du = 0.6f / 15, dv = 0.6f / 15;
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      int p = j * 16 + i;
+      k.plane(plane(Global::u))[p] = 0.2f + du * i;
+      k.plane(plane(Global::v))[p] = 0.2f + dv * j;
+      k.plane(plane(Global::du))[p] = du;
+      k.plane(plane(Global::dv))[p] = dv;
+    }
+}
+
+TEST(Derivatives, DuOfUSquaredIsTwoUEverywhere) {
+  slc::StringTable st;
+  auto s = shader("Ci = color(Du(u * u), Dv(v * v * 3 + u), Deriv(u * u * v, u)); Oi = 1;", st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  fillParams(k);
+  k.run();
+  for (int p = 0; p < 256; ++p) {
+    float u = k.plane(plane(Global::u))[p], v = k.plane(plane(Global::v))[p];
+    EXPECT_NEAR(k.plane(plane(Global::Ci))[p], 2 * u, 2e-4) << "point " << p;
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 1)[p], 6 * v, 4e-4) << "point " << p;
+    // Deriv(u*u*v, u) = d/du(u^2 v)/1 + d/dv(u^2 v)/0 (the second term is dropped).
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 2)[p], 2 * u * v, 2e-4) << "point " << p;
+  }
+}
+
+TEST(Derivatives, CalculatenormalOfADicedSphereIsRadial) {
+  slc::StringTable st;
+  auto s = shader(
+      "normal n = normalize(calculatenormal(P));"
+      "Ci = color(xcomp(n), ycomp(n), zcomp(n)); Oi = color(area(P), 0, 0);",
+      st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  slvk::geom::Sphere sphere(2, -2, 2, 360);
+  slvk::geom::GridSpec g{0.1f, 0.3f, 0.3f, 0.6f, 16, 16};
+  glm::mat4 m(1.f);
+  slvk::geom::dice(sphere, g, m, {}, slvk::geom::PlaneWriter{k.plane(0), k.points(), 0});
+  k.run();
+  double worstAngle = 0, areaSum = 0;
+  for (int p = 0; p < 256; ++p) {
+    glm::vec3 P(k.plane(0)[p], k.plane(1)[p], k.plane(2)[p]);
+    glm::vec3 n(k.plane(plane(Global::Ci))[p], k.plane(plane(Global::Ci) + 1)[p],
+                k.plane(plane(Global::Ci) + 2)[p]);
+    double c = glm::dot(n, glm::normalize(P));
+    worstAngle = std::max(worstAngle, std::acos(std::min(1.0, c)));
+    areaSum += k.plane(plane(Global::Oi))[p];
+  }
+  EXPECT_LT(worstAngle, 2e-3) << "radians";
+  // The micropolygon areas add up to the patch's area: r^2 dtheta (sin phi1 - sin phi0),
+  // counting 16x16 point areas for 15x15 micropolygons.
+  double dtheta = 0.2 * 2 * M_PI, phi0 = -M_PI / 2 + 0.3 * M_PI, phi1 = -M_PI / 2 + 0.6 * M_PI;
+  double exact = 4 * dtheta * (std::sin(phi1) - std::sin(phi0));
+  EXPECT_NEAR(areaSum * (15.0 * 15.0) / 256.0, exact, 0.02 * exact);
+}
+
+TEST(Derivatives, FilterstepBlursTheStepByTheGridSpacing) {
+  slc::StringTable st;
+  auto s = shader("Ci = color(filterstep(0.5, u), step(0.5, u), 0); Oi = 1;", st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  fillParams(k);
+  k.run();
+  float du = 0.6f / 15;
+  for (int p = 0; p < 256; ++p) {
+    float u = k.plane(plane(Global::u))[p];
+    float want = std::clamp((u - 0.5f) / du + 0.5f, 0.f, 1.f);
+    EXPECT_NEAR(k.plane(plane(Global::Ci))[p], want, 1e-4) << u;
+  }
+}
+
+TEST(Derivatives, UnderAVaryingConditionIsAClearError) {
+  slc::StringTable st;
+  auto r =
+      slc::compileSource("v.sl", "surface v() {\n  if (u > 0.5)\n    Ci = Du(s);\n}\n", {}, st);
+  EXPECT_FALSE(r.shader);
+  EXPECT_NE(r.diagnostics.find("v.sl:3:10: error: Du under a varying condition"), std::string::npos)
+      << r.diagnostics;
+}
+
+}  // namespace
