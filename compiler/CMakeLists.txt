@@ -9,7 +9,7 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/glsl_prelude/hide.comp
           ${PROJECT_SOURCE_DIR}/glsl_prelude/filter.comp
           ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_pattern.glsl
-          ${PROJECT_SOURCE_DIR}/glsl_prelude/noise.glsl
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/noise.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/color.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/derivs.glsl ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding glsl_prelude")
 

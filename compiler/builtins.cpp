@@ -93,6 +93,21 @@ std::vector<Builtin> makeTable() {
   poly("pnoise", {"f,f", "f,f,f,f", "p,p", "p,f,p,f"}, {"f", "c", "p", "v"}, false);
   poly("cellnoise", {"f", "f,f", "p", "p,f"}, {"f", "c", "p", "v"}, false);
   poly("random", {""}, {"f", "c", "p"}, true);
+  // Colours and components.
+  add("ctransform", {"c x(s,c)", "c x(s,s,c)"}, "");
+  auto setter = [&](const std::string& name, std::initializer_list<const char*> sigs) {
+    add(name, sigs, "");
+    t.back().outputs = 1u;
+  };
+  setter("setxcomp", {"0 x(P,f)"});
+  setter("setycomp", {"0 x(P,f)"});
+  setter("setzcomp", {"0 x(P,f)"});
+  setter("setcomp", {"0 x(c,f,f)", "0 x(P,f,f)", "0 x(m,f,f,f)"});
+  add("fresnel", {"0 x(v,n,f,f,f)", "0 x(v,n,f,f,f,v,v)"}, "slvk_fresnel");
+  t.back().outputs = (1u << 3) | (1u << 4) | (1u << 5) | (1u << 6);
+  add("rotate", {"p x(p,f,p,p)", "m x(m,f,v)"}, "slvk_rotate");
+  add("translate", {"m x(m,v)"}, "slvk_translate");
+  add("scale", {"m x(m,p)"}, "slvk_scale");
   // Shading: ambient() sums the ambient lights bound to the surface.
   add("ambient", {"c x()"}, "", true);
   return t;

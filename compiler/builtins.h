@@ -9,7 +9,8 @@
 namespace slc {
 
 // Parameter and result letters: f float, s string, c color, p point, v vector,
-// n normal, m matrix, T any float/colour/point-like (all T's unify), P any point-like.
+// n normal, m matrix, T any float/colour/point-like (all T's unify), P any point-like,
+// 0 (as a result) void.
 struct Signature {
   std::string ret;
   std::vector<std::string> params;
@@ -28,6 +29,7 @@ struct Builtin {
   // Reads neighbouring points (derivatives): a workgroup barrier, so only where the
   // whole grid runs the call together.
   bool neighbours = false;
+  uint32_t outputs = 0;  // parameters (bit per position) that the call writes
 };
 
 const Builtin* findBuiltin(const std::string& name);

@@ -490,13 +490,23 @@ class Emitter {
       return "float(" + expr(x) + ")";
     if (!e.hasSpace) return v;
     Base to = e.castType.base;
-    if (to == Base::Color) return v;  // "rgb"
+    if (to == Base::Color) return colorToRgb(*e.kids[1], v);
     if (to == Base::Matrix) {
       std::string m = spaceMatrix(*e.kids[1], false);
       // matrix "space" m: m interpreted in that space, returned relative to current.
       return m.empty() ? v : "(" + v + " * " + m + ")";
     }
     return applyMatrix(spaceMatrix(*e.kids[1], true), v, to);
+  }
+
+  // The id of a colour space (fixed ids, see string_table.h) as GLSL.
+  std::string colorSpaceId(const Expr& space) {
+    if (space.kind == ExprKind::String) return std::to_string(st_.intern(space.name)) + "u";
+    return expr(space);
+  }
+  std::string colorToRgb(const Expr& space, const std::string& v) {
+    if (space.kind == ExprKind::String && space.name == "rgb") return v;
+    return "slvk_to_rgb(" + colorSpaceId(space) + ", " + v + ")";
   }
 
   std::string binary(const Expr& e) {
@@ -529,6 +539,12 @@ class Emitter {
   }
 
   std::string call(const Expr& e) {
+    if (e.name.rfind("fallback:", 0) == 0) {
+      // See checkFallback: a value without the subsystem behind it.
+      bool one = e.name == "fallback:transmission";
+      if (e.type.base == Base::Float) return "0.0";
+      return one ? "vec3(1.0)" : "vec3(0.0)";
+    }
     if (e.func) {
       std::string s = pre_ + e.func->glslName + "(";
       for (size_t i = 0; i < e.kids.size(); ++i)
@@ -558,9 +574,34 @@ class Emitter {
     if (n == "xcomp" || n == "ycomp" || n == "zcomp")
       return expr(*e.kids[0]) + "." + std::string(1, n[0] == 'x' ? 'x' : n[0] == 'y' ? 'y' : 'z');
     if (n == "comp") {
+      // GLSL holds RSL's row-vector matrix transposed: element (r, c) is m[r][c].
       if (e.kids[0]->type.base == Base::Matrix)
-        return expr(*e.kids[0]) + "[int(" + expr(*e.kids[2]) + ")][int(" + expr(*e.kids[1]) + ")]";
+        return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
+               expr(*e.kids[2]) + "), 0, 3)]";
       return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 2)]";
+    }
+    if (n == "setxcomp" || n == "setycomp" || n == "setzcomp")
+      return "(" + expr(*e.kids[0]) + "." + std::string(1, n[3]) + " = " +
+             argAs(1, T(Base::Float)) + ")";
+    if (n == "setcomp") {
+      if (e.kids[0]->type.base == Base::Matrix)
+        return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
+               expr(*e.kids[2]) + "), 0, 3)] = " + argAs(3, T(Base::Float)) + ")";
+      return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) +
+             "), 0, 2)] = " + argAs(2, T(Base::Float)) + ")";
+    }
+    if (n == "ctransform") {
+      if (e.kids.size() == 2)
+        return "slvk_from_rgb(" + colorSpaceId(*e.kids[0]) + ", " + argAs(1, T(Base::Color)) + ")";
+      return "slvk_from_rgb(" + colorSpaceId(*e.kids[1]) + ", " +
+             colorToRgb(*e.kids[0], argAs(2, T(Base::Color))) + ")";
+    }
+    if (n == "fresnel") {
+      std::string s = "slvk_fresnel(" + argAs(0, T(Base::Vector)) + ", " +
+                      argAs(1, T(Base::Normal)) + ", " + argAs(2, T(Base::Float)) + ", " +
+                      expr(*e.kids[3]) + ", " + expr(*e.kids[4]);
+      if (e.kids.size() == 7) return s + ", " + expr(*e.kids[5]) + ", " + expr(*e.kids[6]) + ")";
+      return s + ", slvk_fresnel_R, slvk_fresnel_T)";
     }
     if (n == "faceforward") {
       std::string nref = e.kids.size() == 3 ? expr(*e.kids[2]) : pre_ + "Ng";

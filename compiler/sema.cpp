@@ -41,6 +41,7 @@ Type letterType(const std::string& l) {
   if (l == "v") return T(Base::Vector);
   if (l == "n") return T(Base::Normal);
   if (l == "m") return T(Base::Matrix);
+  if (l == "0") return T(Base::Void);
   return T(Base::Error);
 }
 
@@ -538,6 +539,12 @@ class Checker {
           e.type = bt;
           return;
         }
+        if (bt.base == Base::String && channelAllowed_) {
+          // texture("map"[1], ...): the channel to start from.
+          e.type = bt;
+          e.varying = e.kids[0]->varying;
+          return;
+        }
         if (!bt.isArray()) {
           error(e, "'[]' needs an array, not " + typeName(bt));
           return;
@@ -626,9 +633,11 @@ class Checker {
     if (from == Base::Error) return;
     if (e.hasSpace) {
       const std::string& space = e.kids[1]->name;
-      if (to == Base::Color && space != "rgb")
+      static const char* spaces[] = {"rgb", "hsv", "hsl", "xyz", "XYZ", "xyY", "YIQ"};
+      if (to == Base::Color && e.kids[1]->kind == ExprKind::String &&
+          std::find(std::begin(spaces), std::end(spaces), space) == std::end(spaces))
         d_.error(e.kids[1]->loc,
-                 "colour space '" + space + "' is not supported yet (only \"rgb\")");
+                 "unknown colour space '" + space + "' (known: rgb hsv hsl xyz xyY YIQ)");
       if (to == Base::Float || to == Base::String)
         error(e, "a " + typeName(e.castType) + " cast cannot name a space");
       if (to == Base::Matrix && from != Base::Float && from != Base::Matrix)
@@ -841,7 +850,58 @@ class Checker {
     return r;
   }
 
+  // Builtins whose subsystem does not exist yet (texture maps, ray tracing): they
+  // compile, warn once per shader, and give the documented fallback value.
+  bool checkFallback(Expr& e) {
+    struct Fallback {
+      const char* name;
+      bool colorResult;  // float unless the context asks for a colour
+      const char* value;
+      const char* subsystem;
+    };
+    static const Fallback table[] = {
+        {"texture", true, "0", "texture maps"},
+        {"environment", true, "0", "environment maps"},
+        {"shadow", false, "0 (unshadowed)", "shadow maps"},
+        {"textureinfo", false, "0 (no information)", "texture maps"},
+        {"bump", false, "a zero vector", "bump maps"},
+        {"trace", true, "colour 0", "ray tracing"},
+        {"occlusion", false, "0 (unoccluded)", "ray tracing"},
+        {"transmission", true, "colour 1 (fully transmitted)", "ray tracing"},
+        {"indirectdiffuse", true, "colour 0", "ray tracing"},
+        {"rayinfo", false, "0 (no information)", "ray tracing"},
+        {"raylevel", false, "0", "ray tracing"},
+        {"isshadowray", false, "0", "ray tracing"},
+    };
+    const Fallback* f = nullptr;
+    for (const auto& x : table)
+      if (e.name == x.name) f = &x;
+    if (!f) return false;
+    for (size_t i = 0; i < e.kids.size(); ++i) {
+      channelAllowed_ = i == 0;
+      checkExpr(*e.kids[i]);
+      channelAllowed_ = false;
+    }
+    Base want = e.hint.element().base;
+    if (e.name == "bump")
+      e.type = T(Base::Vector);
+    else if (f->colorResult && (want == Base::Color || isPointLike(want)))
+      e.type = T(Base::Color);
+    else if (e.name == "trace" || e.name == "transmission" || e.name == "indirectdiffuse")
+      e.type = T(Base::Color);
+    else
+      e.type = T(Base::Float);
+    e.varying = true;
+    e.name = std::string("fallback:") + e.name;
+    if (warnedFallbacks_.insert(f->subsystem).second)
+      d_.warning(e.loc, "'" + std::string(f->name) + "' needs " + f->subsystem +
+                            ", which slvk does not have yet: it returns " + f->value +
+                            " (warned once per shader)");
+    return true;
+  }
+
   void checkCall(Expr& e) {
+    if (checkFallback(e)) return;
     for (auto& a : e.kids) checkExpr(*a);
     bool argsVarying = false;
     for (auto& a : e.kids) argsVarying |= a->varying;
@@ -919,6 +979,15 @@ class Checker {
       return;
     }
     if (b->neighbours) requireUniformFlow(e, e.name);
+    for (size_t i = 0; i < e.kids.size(); ++i)
+      if (b->outputs & (1u << i)) {
+        Expr& a = *e.kids[i];
+        if (a.kind != ExprKind::Ident && a.kind != ExprKind::Index)
+          d_.error(a.loc, "argument " + std::to_string(i + 1) + " of '" + e.name +
+                              "' is written and must be a variable");
+        else
+          checkLvalue(a, a, a.loc);
+      }
     e.builtin = b;
     e.overload = best;
     e.type = bestRet;
@@ -972,6 +1041,8 @@ class Checker {
   int lightDepth_ = 0;
   int loopDepth_ = 0;
   int fnCounter_ = 0;
+  bool channelAllowed_ = false;
+  std::set<std::string> warnedFallbacks_;
   int localCounter_ = 0;
 };
 

@@ -3,8 +3,8 @@
 namespace slc {
 
 StringTable::StringTable() {
-  for (const char* s :
-       {"", "current", "object", "shader", "world", "camera", "screen", "raster", "NDC", "rgb"})
+  for (const char* s : {"", "current", "object", "shader", "world", "camera", "screen", "raster",
+                        "NDC", "rgb", "hsv", "hsl", "xyz", "xyY", "YIQ", "XYZ"})
     intern(s);
 }
 

@@ -20,6 +20,12 @@ enum KnownString : uint32_t {
   kStrRaster,
   kStrNDC,
   kStrRgb,
+  kStrHsv,
+  kStrHsl,
+  kStrXyz,
+  kStrXyY,
+  kStrYiq,
+  kStrXYZ,
   kStrKnownCount
 };
 

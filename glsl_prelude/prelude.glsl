@@ -174,5 +174,6 @@ bool slvk_in_cone(vec3 L, vec3 axis, float cosAngle) {
   return l2 > 0.0 ? dot(L, axis) >= cosAngle * sqrt(l2) : true;
 }
 
+#include_color
 #include_noise
 #include_derivs

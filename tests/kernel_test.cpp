@@ -236,3 +236,86 @@ TEST(KernelVariant, UniformColorsAndNgFromNMatchThePlanes) {
 }
 
 }  // namespace
+
+namespace {
+
+// Ci of a one-statement surface at one point with P = (1, 2, 3), N = (0, 0, -1), I = P.
+glm::vec3 evalColor(const std::string& body) {
+  slc::StringTable st;
+  auto r = slc::compileSource("c.sl", "surface c() { " + body + " Oi = 1; }", {}, st);
+  EXPECT_TRUE(r.shader) << r.diagnostics;
+  if (!r.shader) return glm::vec3(-1e9f);
+  slvk::KernelRunner run(slvk::test::context(), st, *r.shader, {}, 1);
+  glm::vec3 P(1, 2, 3), N(0, 0, -1);
+  for (int c = 0; c < 3; ++c) {
+    run.plane(plane(Global::P) + c)[0] = P[c];
+    run.plane(plane(Global::N) + c)[0] = N[c];
+    run.plane(plane(Global::Ng) + c)[0] = N[c];
+  }
+  // Every other point repeats point 0.
+  for (int p = 1; p < 256; ++p)
+    for (int k = 0; k < slc::globalPlaneCount(); ++k) run.plane(k)[p] = run.plane(k)[0];
+  run.run();
+  return {run.plane(plane(Global::Ci))[0], run.plane(plane(Global::Ci) + 1)[0],
+          run.plane(plane(Global::Ci) + 2)[0]};
+}
+
+void expectColor(const std::string& body, glm::vec3 want, float tol = 1e-5f) {
+  glm::vec3 got = evalColor(body);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], tol) << body << " channel " << c;
+}
+
+TEST(Builtins, ColourSpaces) {
+  expectColor("Ci = color \"hsv\" (0.5, 1, 1);", {0, 1, 1});
+  expectColor("Ci = color \"hsv\" (0, 0.5, 0.8);", {0.8f, 0.4f, 0.4f});
+  expectColor("Ci = color \"hsl\" (0, 1, 0.5);", {1, 0, 0});
+  expectColor("Ci = color \"hsl\" (0.6666667, 1, 0.75);", {0.5f, 0.5f, 1});
+  // Round trips through every space.
+  for (const char* sp : {"hsv", "hsl", "xyz", "xyY", "YIQ"})
+    expectColor(std::string("Ci = ctransform(\"") + sp + "\", \"rgb\", ctransform(\"" + sp +
+                    "\", color(0.2, 0.5, 0.7)));",
+                {0.2f, 0.5f, 0.7f}, 2e-4f);
+  // White in CIE XYZ (D65, Rec. 709 primaries) and in YIQ.
+  expectColor("Ci = ctransform(\"xyz\", color 1);", {0.95047f, 1.0f, 1.08883f}, 2e-4f);
+  expectColor("Ci = ctransform(\"YIQ\", color 1);", {1, 0, 0}, 2e-3f);
+}
+
+TEST(Builtins, ComponentsAndMatrices) {
+  expectColor("point q = P; setxcomp(q, 7); setzcomp(q, -1); Ci = color(q);", {7, 2, -1});
+  expectColor("color k = 0; setcomp(k, 1, 0.5); Ci = k + comp(color(1, 2, 3), 2);", {3, 3.5f, 3});
+  // translate/scale/rotate concatenate like Ri calls: the last one applies first.
+  expectColor("Ci = color(transform(translate(matrix 1, vector(1, 2, 3)), point(1, 1, 1)));",
+              {2, 3, 4});
+  expectColor(
+      "Ci = color(transform(scale(translate(matrix 1, vector(1, 0, 0)), point(2, 2, 2)), "
+      "point(1, 1, 1)));",
+      {3, 2, 2});
+  expectColor("Ci = color(transform(rotate(matrix 1, PI / 2, vector(0, 0, 1)), point(1, 0, 0)));",
+              {0, 1, 0});
+  expectColor(
+      "matrix m = (1,2,3,4, 5,6,7,8, 9,10,11,12, 13,14,15,16); setcomp(m, 2, 3, 99);"
+      "Ci = color(comp(m, 0, 1), comp(m, 2, 3), comp(m, 3, 0));",
+      {2, 99, 13});
+  expectColor(
+      "matrix m = translate(matrix 1, vector(1, 2, 3)); matrix k = m * (1 / m);"
+      "Ci = color(comp(k, 3, 0), comp(k, 0, 0), determinant(m));",
+      {0, 1, 1});
+  expectColor("Ci = color(rotate(point(1, 0, 0), PI / 2, point(0, 0, 0), point(0, 1, 0)));",
+              {0, 0, -1});
+}
+
+TEST(Builtins, FresnelAtNormalIncidence) {
+  // Glass seen head on: Kr = ((1 - 1.5) / (1 + 1.5))^2 = 0.04, Kt = 0.96.
+  expectColor(
+      "float Kr, Kt; vector R, T; fresnel(vector(0, 0, 1), normal(0, 0, -1), 1 / 1.5, Kr, Kt, R, "
+      "T);"
+      "Ci = color(Kr, Kt, zcomp(R));",
+      {0.04f, 0.96f, -1});
+  // Total internal reflection from inside glass at 60 degrees.
+  expectColor(
+      "float Kr, Kt; fresnel(vector(sin(radians(60)), 0, cos(radians(60))), normal(0, 0, -1), "
+      "1.5, Kr, Kt); Ci = color(Kr, Kt, 0);",
+      {1, 0, 0});
+}
+
+}  // namespace
