@@ -499,6 +499,64 @@ class Emitter {
     return applyMatrix(spaceMatrix(*e.kids[1], true), v, to);
   }
 
+  // A helper per (value type, count) evaluates the spline in any basis.
+  std::string spline(const Expr& e) {
+    size_t first = e.kids[0]->type.base == Base::String ? 1 : 0;
+    std::string gt = glslType(e.type);
+    std::string values;
+    int n;
+    if (e.kids.size() == first + 2) {
+      n = e.kids[first + 1]->type.arrayLen;
+      values = expr(*e.kids[first + 1]);
+    } else {
+      n = static_cast<int>(e.kids.size() - first - 1);
+      values = gt + "[" + std::to_string(n) + "](";
+      for (size_t i = first + 1; i < e.kids.size(); ++i)
+        values += (i > first + 1 ? ", " : "") + conv(*e.kids[i], e.type);
+      values += ")";
+    }
+    std::string name = "slvk_spline_" + gt + "_" + std::to_string(n);
+    if (helpers_ && !helpers_->count(name)) {
+      auto id = [&](const char* b) { return std::to_string(st_.intern(b)) + "u"; };
+      std::ostringstream h;
+      h << gt << " " << name << "(uint basis, float x, " << gt << " v[" << n << "]) {\n"
+        << "  const int n = " << n << ";\n"
+        << "  mat4 B = mat4(-0.5, 1.0, -0.5, 0.0, 1.5, -2.5, 0.0, 1.0, -1.5, 2.0, 0.5, 0.0, 0.5, "
+           "-0.5, 0.0, 0.0);  // catmull-rom (columns weight the 4 values)\n"
+        << "  int nseg = n - 3, step = 1, base = 0;\n"
+        << "  if (basis == " << id("bezier") << ") {\n"
+        << "    B = mat4(-1.0, 3.0, -3.0, 1.0, 3.0, -6.0, 3.0, 0.0, -3.0, 3.0, 0.0, 0.0, 1.0, 0.0, "
+           "0.0, "
+           "0.0);\n    nseg = (n - 1) / 3; step = 3;\n"
+        << "  } else if (basis == " << id("bspline") << " || basis == " << id("b-spline") << ") {\n"
+        << "    B = mat4(-1.0, 3.0, -3.0, 1.0, 3.0, -6.0, 0.0, 4.0, -3.0, 3.0, 3.0, 1.0, 1.0, 0.0, "
+           "0.0, "
+           "0.0) / 6.0;\n"
+        << "  } else if (basis == " << id("hermite") << ") {\n"
+        << "    B = mat4(2.0, -3.0, 0.0, 1.0, 1.0, -2.0, 1.0, 0.0, -2.0, 3.0, 0.0, 0.0, 1.0, -1.0, "
+           "0.0, "
+           "0.0);\n    nseg = (n - 2) / 2; step = 2;\n"
+        << "  } else if (basis == " << id("linear") << ") {\n"
+        << "    B = mat4(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, "
+           "0.0, "
+           "0.0);\n"
+        << "  }\n"
+        << "  nseg = max(nseg, 1);\n"
+        << "  float t = clamp(x, 0.0, 1.0) * float(nseg);\n"
+        << "  int seg = min(int(t), nseg - 1);\n"
+        << "  float f = t - float(seg);\n"
+        << "  vec4 w = vec4(f * f * f, f * f, f, 1.0) * B;\n"
+        << "  int k = seg * step;\n"
+        << "  return w.x * v[min(k, n - 1)] + w.y * v[min(k + 1, n - 1)] + w.z * v[min(k + 2, n - "
+           "1)] + "
+           "w.w * v[min(k + 3, n - 1)];\n"
+        << "}\n";
+      (*helpers_)[name] = h.str();
+    }
+    std::string basis = first ? expr(*e.kids[0]) : std::to_string(st_.intern("catmull-rom")) + "u";
+    return name + "(" + basis + ", " + conv(*e.kids[first], T(Base::Float)) + ", " + values + ")";
+  }
+
   // The id of a colour space (fixed ids, see string_table.h) as GLSL.
   std::string colorSpaceId(const Expr& space) {
     if (space.kind == ExprKind::String) return std::to_string(st_.intern(space.name)) + "u";
@@ -539,6 +597,7 @@ class Emitter {
   }
 
   std::string call(const Expr& e) {
+    if (e.name == "spline") return spline(e);
     if (e.name.rfind("fallback:", 0) == 0) {
       // See checkFallback: a value without the subsystem behind it.
       bool one = e.name == "fallback:transmission";
@@ -700,6 +759,11 @@ class Emitter {
   const Function* fn_ = nullptr;
 
  public:
+  // Helper functions generated on demand (name -> GLSL), shared by a kernel's emitters.
+  std::map<std::string, std::string>* helpers_ = nullptr;
+
+ private:
+ public:
   // Lights seen from P are evaluated once per kernel when P is never written: every
   // illuminance(P, ...) (diffuse, specular, ...) then reuses them.
   bool cacheLightsAtP_ = false;
@@ -748,6 +812,15 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
 
 }  // namespace
 
+// Inserts the generated helpers where the declarations end.
+std::string withHelpers(std::string text, size_t at,
+                        const std::map<std::string, std::string>& helpers) {
+  std::string h;
+  for (const auto& [name, code] : helpers) h += code;
+  text.insert(at, h);
+  return text;
+}
+
 KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& strings) {
   std::ostringstream o;
   o << "#version 450\n// slvk instance initialisation for " << className(shader.cls) << " '"
@@ -755,8 +828,11 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   o << "layout(local_size_x = 1) in;\n#define SLVK_PUSH_LIGHTS " << kPushLights
     << "\n#define SLVK_PARAMS_WRITABLE 1\n";
   o << prelude::glsl() << "\n";
+  std::map<std::string, std::string> helpers;
   Emitter em(shader, "g_", "slvk_sbase", strings, nullptr, {});
+  em.helpers_ = &helpers;
   o << em.declarations();
+  size_t helperPos = o.tellp();
   o << "vec3 slvk_ambient() { return vec3(0.0); }\n";
   o << em.functions();
   o << "void main() {\n  slvk_sbase = slvk_pc.surfaceBase;\n  slvk_lbase = slvk_sbase;\n"
@@ -764,7 +840,7 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   o << em.loadParams("slvk_sbase", true);
   o << "}\n";
   KernelSource ks;
-  ks.glsl = o.str();
+  ks.glsl = withHelpers(o.str(), helperPos, helpers);
   return ks;
 }
 
@@ -783,6 +859,8 @@ KernelSource emitKernel(const CompiledShader& shader,
   o << "#define SLVK_PUSH_LIGHTS " << kPushLights << "\n";
   if (lights.size() > static_cast<size_t>(kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
   o << prelude::glsl() << "\n";
+  std::map<std::string, std::string> helpers;
+  size_t helperPos = o.tellp();
 
   // Distinct light shaders, each compiled once as a function.
   std::vector<const CompiledShader*> types;
@@ -803,6 +881,7 @@ KernelSource emitKernel(const CompiledShader& shader,
     const CompiledShader& l = *types[k];
     std::string pre = "l" + std::to_string(k) + "_";
     Emitter em(l, pre, "slvk_lbase", strings, nullptr, {});
+    em.helpers_ = &helpers;
     o << "// light shader '" << l.name << "'\n";
     o << em.declarations() << "bool " << pre << "lit;\n";
     o << em.functions();
@@ -844,11 +923,12 @@ KernelSource emitKernel(const CompiledShader& shader,
     o << "  slvk_store3(" << globalInfo(Global::Ci).plane << "u, Cl);\n";
     o << "  slvk_store3(" << globalInfo(Global::Oi).plane << "u, Ol);\n";
     o << "  slvk_store3(" << lightKernelLPlane() << "u, L);\n}\n";
-    ks.glsl = o.str();
+    ks.glsl = withHelpers(o.str(), helperPos, helpers);
     return ks;
   }
   // The emission of a light function needs its parameters' types; reuse that path.
   Emitter em(shader, pre, "slvk_sbase", strings, &lights, typeOf);
+  em.helpers_ = &helpers;
   bool cacheLights = shader.usesIlluminance && !(shader.globalsWritten & globalBit(Global::P));
   em.cacheLightsAtP_ = cacheLights;
   if (cacheLights)
@@ -891,7 +971,7 @@ KernelSource emitKernel(const CompiledShader& shader,
   }
   o << "}\n";
   for (auto& w : em.warnings) ks.warnings.push_back(w);
-  ks.glsl = o.str();
+  ks.glsl = withHelpers(o.str(), helperPos, helpers);
   return ks;
 }
 

@@ -900,8 +900,55 @@ class Checker {
     return true;
   }
 
+  // spline([basis,] x, v1, ..., vn) and spline([basis,] x, array): the values' type
+  // (float, colour, point, vector) is the result.
+  bool checkSpline(Expr& e) {
+    if (e.name != "spline") return false;
+    for (auto& a : e.kids) checkExpr(*a);
+    e.varying = false;
+    for (auto& a : e.kids) e.varying |= a->varying;
+    size_t first = 0;
+    if (!e.kids.empty() && e.kids[0]->type.base == Base::String) first = 1;
+    auto usage = [&] {
+      error(e,
+            "spline takes ([string basis,] float x, values...) with at least 4 values, or "
+            "([string basis,] float x, values[])");
+    };
+    if (e.kids.size() < first + 2) return usage(), true;
+    if (e.kids[first]->type.base != Base::Float)
+      return error(*e.kids[first], "the spline parameter must be a float"), true;
+    if (e.kids.size() == first + 2) {
+      const Type& at = e.kids[first + 1]->type;
+      if (!at.isArray() || !isNumeric(at.base) || at.arrayLen < 4) return usage(), true;
+      e.type = at.element();
+      return true;
+    }
+    if (e.kids.size() < first + 5) return usage(), true;
+    Type t = T(Base::Float);
+    for (size_t i = first + 1; i < e.kids.size(); ++i) {
+      const Type& a = e.kids[i]->type;
+      if (a.isArray() || !isNumeric(a.base)) return usage(), true;
+      if (a.base != Base::Float && t.base == Base::Float)
+        t = a.base == Base::Triple ? T(Base::Point) : a;
+    }
+    for (size_t i = first + 1; i < e.kids.size(); ++i)
+      if (!convertible(e.kids[i]->type, t))
+        return error(*e.kids[i], "spline values must share one type, not " + typeName(t) + " and " +
+                                     typeName(e.kids[i]->type)),
+               true;
+    e.type = t;
+    if (first == 1 && e.kids[0]->kind == ExprKind::String) {
+      static const char* bases[] = {"catmull-rom", "bezier",  "bspline",
+                                    "b-spline",    "hermite", "linear"};
+      if (std::find(std::begin(bases), std::end(bases), e.kids[0]->name) == std::end(bases))
+        error(*e.kids[0], "unknown spline basis '" + e.kids[0]->name +
+                              "' (known: catmull-rom bezier bspline hermite linear)");
+    }
+    return true;
+  }
+
   void checkCall(Expr& e) {
-    if (checkFallback(e)) return;
+    if (checkFallback(e) || checkSpline(e)) return;
     for (auto& a : e.kids) checkExpr(*a);
     bool argsVarying = false;
     for (auto& a : e.kids) argsVarying |= a->varying;

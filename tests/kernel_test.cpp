@@ -319,3 +319,32 @@ TEST(Builtins, FresnelAtNormalIncidence) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Builtins, SplinesInterpolateTheirKnots) {
+  // Catmull-rom and linear pass through the interior knots at segment ends.
+  const char* vals = "0, 1, 4, 2, 8, 3";  // 3 segments between knots 1 4 2 8
+  for (const char* basis : {"", "\"catmull-rom\", ", "\"linear\", "}) {
+    for (int k = 0; k <= 3; ++k) {
+      float knots[] = {1, 4, 2, 8};
+      std::string body =
+          "Ci = color spline(" + std::string(basis) + std::to_string(k / 3.0) + ", " + vals + ");";
+      expectColor(body, glm::vec3(knots[k]), 2e-5f);
+    }
+  }
+  // Linear halfway between knots.
+  expectColor("Ci = color spline(\"linear\", 0.5, 0, 1, 4, 2, 8, 3);", glm::vec3(3), 1e-5f);
+  // Bezier: the ends are the first and last values; the midpoint of one segment.
+  expectColor("Ci = color spline(\"bezier\", 0, 2, 5, 7, 9);", glm::vec3(2));
+  expectColor("Ci = color spline(\"bezier\", 1, 2, 5, 7, 9);", glm::vec3(9));
+  expectColor("Ci = color spline(\"bezier\", 0.5, 0, 1, 1, 0);", glm::vec3(0.75f));
+  // B-spline of constant values is that constant; hermite with zero tangents.
+  expectColor("Ci = color spline(\"bspline\", 0.37, 5, 5, 5, 5, 5);", glm::vec3(5));
+  expectColor("Ci = color spline(\"hermite\", 0.5, 1, 0, 3, 0);", glm::vec3(2));
+  // Colours, points and arrays.
+  expectColor("Ci = spline(1, color(0), color(1, 2, 3), color(4, 5, 6), color(0));", {4, 5, 6});
+  expectColor("float a[5] = {0, 10, 20, 30, 0}; Ci = color spline(0.5, a);", glm::vec3(20), 1e-4f);
+}
+
+}  // namespace
