@@ -109,8 +109,12 @@ struct Function {
   bool usesIlluminance = false;
   bool usesLightStatement = false;
   bool readsVarying = false;
-  bool usesDerivatives = false;  // contains a neighbour-reading builtin (has barriers)  // reads a
-                                 // varying global (directly or through calls)
+  bool usesDerivatives = false;  // contains a neighbour-reading builtin (has barriers)
+  // Locals of enclosing functions this nested function reaches through extern (or
+  // through the nested functions it calls): they become hidden inout parameters.
+  std::vector<Symbol*> externs;
+  std::vector<Function*> callees;  // reads a
+                                   // varying global (directly or through calls)
   std::string glslName;
 };
 

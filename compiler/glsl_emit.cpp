@@ -161,6 +161,9 @@ class Emitter {
         sig +=
             (i ? ", " : "") + std::string(p.output ? "inout " : "") + decl(p.type, symName(p.sym));
       }
+      for (Symbol* x : f->externs)
+        sig += std::string(f->params.empty() && x == f->externs.front() ? "" : ", ") + "inout " +
+               decl(x->type, symName(x));
       sig += ")";
       line(sig + " {");
       ++indent_;
@@ -252,29 +255,25 @@ class Emitter {
         }
         break;
       case StmtKind::While:
-        line("while (" + cond(*s.exprs[0]) + ")");
-        ++loopDepth_;
-        branch(*s.body[0]);
-        --loopDepth_;
-        break;
       case StmtKind::For: {
-        std::string init = s.exprs[0] ? expr(*s.exprs[0]) : "";
-        std::string c = s.exprs[1] ? cond(*s.exprs[1]) : "true";
-        std::string inc = s.exprs[2] ? expr(*s.exprs[2]) : "";
-        line("for (" + init + "; " + c + "; " + inc + ")");
-        ++loopDepth_;
+        LoopFrame f{tmp("brk"), tmp("cont"), false, {}};
+        line("bool " + f.brk + " = false, " + f.cont + " = false;");
+        if (s.kind == StmtKind::While) {
+          line("while (" + cond(*s.exprs[0]) + ")");
+        } else {
+          std::string init = s.exprs[0] ? expr(*s.exprs[0]) : "";
+          std::string c = s.exprs[1] ? cond(*s.exprs[1]) : "true";
+          std::string inc = s.exprs[2] ? expr(*s.exprs[2]) : "";
+          line("for (" + init + "; " + c + "; " + inc + ")");
+        }
+        loops_.push_back(f);
         branch(*s.body[0]);
-        --loopDepth_;
+        endLoop();
         break;
       }
       case StmtKind::Break:
-        if (loopDepth_ == 0 && !illumBreak_.empty())
-          line("{ " + illumBreak_ + " = true; break; }");
-        else
-          line("break;");
-        break;
       case StmtKind::Continue:
-        line("continue;");
+        loopExit(s.kind == StmtKind::Break, s.level);
         break;
       case StmtKind::Return:
         if (s.exprs.empty() || !fn_)
@@ -294,6 +293,59 @@ class Emitter {
         break;
     }
   }
+  // Loops and illuminance bodies, innermost last, for break n / continue n: a
+  // multi-level exit sets the target's flag and leaves each loop on the way out.
+  struct LoopFrame {
+    std::string brk, cont;
+    bool illuminance;
+    std::vector<std::pair<size_t, bool>> pending;  // (frame index, is break) set inside
+  };
+  std::vector<LoopFrame> loops_;
+
+  void loopExit(bool isBreak, int level) {
+    size_t top = loops_.size() - 1;
+    size_t target = top + 1 - static_cast<size_t>(level);
+    LoopFrame& t = loops_[target];
+    if (level == 1) {
+      if (!t.illuminance) line(isBreak ? "break;" : "continue;");
+      // In an unrolled light loop, continue leaves this light's do-while; break also
+      // skips the remaining lights.
+      else
+        line(isBreak ? "{ " + t.brk + " = true; break; }" : "break;");
+      return;
+    }
+    line("{ " + (isBreak ? t.brk : t.cont) + " = true; break; }");
+    auto& p = loops_[top].pending;
+    if (std::find(p.begin(), p.end(), std::make_pair(target, isBreak)) == p.end())
+      p.emplace_back(target, isBreak);
+  }
+
+  // After a loop: act on the flags that its body set for enclosing loops.
+  void endLoop() {
+    LoopFrame f = loops_.back();
+    loops_.pop_back();
+    afterLoop(f);
+  }
+  void afterLoop(const LoopFrame& f) {
+    for (auto [target, isBreak] : f.pending) {
+      size_t parent = loops_.size() - 1;
+      const LoopFrame& t = loops_[target];
+      std::string flag = isBreak ? t.brk : t.cont;
+      if (target == parent) {
+        if (isBreak)
+          line("if (" + flag + ") break;");
+        else
+          line("if (" + flag + ") { " + flag + " = false; " +
+               (t.illuminance ? "break" : "continue") + "; }");
+      } else {
+        line("if (" + flag + ") break;");
+        auto& p = loops_[parent].pending;
+        if (std::find(p.begin(), p.end(), std::make_pair(target, isBreak)) == p.end())
+          p.emplace_back(target, isBreak);
+      }
+    }
+  }
+
   void branch(const Stmt& s) {
     if (s.kind == StmtKind::Block) {
       stmt(s);
@@ -320,19 +372,20 @@ class Emitter {
     }
     line("bool " + brk + " = false;");
     // Emit the body once, then paste it per light.
+    std::string cont = tmp("icont");
+    line("bool " + cont + " = false;");
     std::string body;
     std::string* saved = out_;
-    int savedIndent = indent_, savedLoop = loopDepth_;
-    std::string savedBrk = illumBreak_;
+    int savedIndent = indent_;
     out_ = &body;
     indent_ = 2;
-    loopDepth_ = 0;
-    illumBreak_ = brk;
+    loops_.push_back({brk, cont, true, {}});
     branch(*s.body[0]);
+    // Exits that go beyond the light loop: after the unrolled lights.
+    LoopFrame frame = loops_.back();
+    loops_.pop_back();
     out_ = saved;
     indent_ = savedIndent;
-    loopDepth_ = savedLoop;
-    illumBreak_ = savedBrk;
     std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
     int n = lights_ ? static_cast<int>(lights_->size()) : 0;
     const Expr& where = *s.exprs[first];
@@ -358,6 +411,7 @@ class Emitter {
     }
     --indent_;
     line("}");
+    afterLoop(frame);
   }
 
   // illuminate/solar in a light: set L and mark the point lit inside the cone.
@@ -610,6 +664,7 @@ class Emitter {
         s +=
             (i ? ", " : "") + (e.func->params[i].output ? expr(*e.kids[i])
                                                         : conv(*e.kids[i], e.func->params[i].type));
+      for (Symbol* x : e.func->externs) s += (s.back() == '(' ? "" : ", ") + symName(x);
       return s + ")";
     }
     const Builtin& b = *e.builtin;
@@ -754,8 +809,6 @@ class Emitter {
   std::string* out_ = nullptr;
   int indent_ = 0;
   int counter_ = 0;
-  int loopDepth_ = 0;
-  std::string illumBreak_;
   const Function* fn_ = nullptr;
 
  public:

@@ -75,6 +75,7 @@ class Checker {
         v.push_back(f.get());
       }
     checkShader(*shader);
+    closeExterns();
     popScope();
   }
 
@@ -89,6 +90,7 @@ class Checker {
     s->type = type;
     s->kind = kind;
     s->loc = loc;
+    s->owner = currentFunction_;
     return s;
   }
   void declare(Symbol* s) {
@@ -173,6 +175,7 @@ class Checker {
       s->paramIndex = static_cast<int>(cs_.params.size());
       s->glsl = "p_" + p.name;
       p.sym = s;
+      shaderParams_.push_back(s);
       if (p.type.arrayLen < 0) d_.error(p.loc, "shader parameter arrays need a length");
       if (!p.init) {
         d_.error(p.loc, "shader parameter '" + p.name + "' needs a default value");
@@ -336,11 +339,24 @@ class Checker {
       case StmtKind::Decl:
         for (auto& v : s.decls) {
           if (v.isExtern) {
-            Symbol* outer = lookup(v.name);
-            if (!outer)
-              d_.error(v.loc, "extern '" + v.name + "' does not name a variable in scope");
-            else
+            Symbol* outer = lookupExtern(v.name);
+            if (!outer) {
+              d_.error(v.loc, "extern '" + v.name + "' does not name a variable of an " +
+                                  "enclosing function, a global or a shader parameter" +
+                                  suggest(v.name));
+            } else {
+              if (outer->type != v.type &&
+                  !(isPointLike(outer->type.base) && isPointLike(v.type.base)))
+                d_.error(v.loc, "extern '" + v.name + "' is declared " + typeName(v.type) +
+                                    " but the variable is " + typeName(outer->type));
               v.sym = outer;
+              scopes_.back()[v.name] = outer;
+              bool local = outer->kind == SymKind::Local || outer->kind == SymKind::FuncParam;
+              if (local && currentFunction_ && outer->owner != currentFunction_ &&
+                  std::find(currentFunction_->externs.begin(), currentFunction_->externs.end(),
+                            outer) == currentFunction_->externs.end())
+                currentFunction_->externs.push_back(outer);
+            }
             continue;
           }
           Symbol* sym = newSymbol(v.name, v.type, SymKind::Local, v.loc);
@@ -379,8 +395,6 @@ class Checker {
         else if (s.level > loopDepth_ + (illumDepth_ > 0 ? 1 : 0))
           d_.error(s.loc, "there are only " + std::to_string(loopDepth_) +
                               " enclosing loops for this level " + std::to_string(s.level));
-        else if (s.level > 1)
-          d_.error(s.loc, "break/continue with a level above 1 is not supported yet");
         break;
       case StmtKind::Return:
         if (!currentFunction_ || currentFunction_->shaderClass != ShaderClass::None) {
@@ -404,8 +418,11 @@ class Checker {
         checkLightStatement(s);
         break;
       case StmtKind::FuncDef:
-        // Nested functions are visible from here on in the enclosing scope.
+        // Nested functions are visible from here on in the enclosing scope, and see
+        // its variables through extern.
         nestedFunctions_[s.func->name].push_back(s.func.get());
+        defScopes_[s.func.get()] = scopes_;
+        if (currentFunction_) defScopes_[s.func.get()].push_back({});
         break;
       case StmtKind::Empty:
         break;
@@ -841,6 +858,38 @@ class Checker {
     return true;
   }
 
+  // An extern name: the scopes where the current (nested) function was defined, then
+  // the globals and shader parameters.
+  Symbol* lookupExtern(const std::string& name) {
+    if (Symbol* s = lookup(name)) return s;
+    auto it = currentFunction_ ? defScopes_.find(currentFunction_) : defScopes_.end();
+    if (it == defScopes_.end()) return nullptr;
+    for (auto sc = it->second.rbegin(); sc != it->second.rend(); ++sc) {
+      auto f = sc->find(name);
+      if (f != sc->end()) return f->second;
+    }
+    for (auto& p : shaderParams_)
+      if (p->name == name) return p;
+    return nullptr;
+  }
+
+  // A nested function that calls another takes over the callee's externs that are not
+  // its own locals, so that each call site can pass them on.
+  void closeExterns() {
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (Function* f : cs_.usedFunctions)
+        for (Function* g : f->callees)
+          for (Symbol* s : g->externs)
+            if (s->owner != f &&
+                std::find(f->externs.begin(), f->externs.end(), s) == f->externs.end()) {
+              f->externs.push_back(s);
+              changed = true;
+            }
+    }
+  }
+
   std::vector<Function*> findFunctions(const std::string& name) {
     std::vector<Function*> r;
     auto it = nestedFunctions_.find(name);
@@ -966,6 +1015,7 @@ class Checker {
         ok = convertible(e.kids[i]->type, f->params[i].type);
       if (!ok) continue;
       checkFunction(*f);
+      if (currentFunction_) currentFunction_->callees.push_back(f);
       if (f->usesDerivatives) requireUniformFlow(e, "'" + e.name + "' (it takes derivatives)");
       e.func = f;
       e.type = f->ret;
@@ -1088,6 +1138,8 @@ class Checker {
   int lightDepth_ = 0;
   int loopDepth_ = 0;
   int fnCounter_ = 0;
+  std::map<const Function*, std::vector<std::unordered_map<std::string, Symbol*>>> defScopes_;
+  std::vector<Symbol*> shaderParams_;
   bool channelAllowed_ = false;
   std::set<std::string> warnedFallbacks_;
   int localCounter_ = 0;

@@ -25,6 +25,7 @@ struct Symbol {
   std::string glsl;  // GLSL name (shader parameters get a per-shader prefix at emission)
   SourceLoc loc;
   int paramIndex = -1;
+  const Function* owner = nullptr;  // the function (or shader) whose local this is
 };
 
 // Words of an instance record before its parameters: shader->current, current->shader.

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(slvk_tests
-  compiler_test.cpp derivative_test.cpp diagnostics_test.cpp kernel_test.cpp noise_test.cpp
+  compiler_test.cpp derivative_test.cpp diagnostics_test.cpp kernel_test.cpp language_test.cpp
+  noise_test.cpp
   render_test.cpp
   ri_api_test.cpp
   test_util.cpp)
