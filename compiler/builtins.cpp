@@ -108,6 +108,15 @@ std::vector<Builtin> makeTable() {
   add("rotate", {"p x(p,f,p,p)", "m x(m,f,v)"}, "slvk_rotate");
   add("translate", {"m x(m,v)"}, "slvk_translate");
   add("scale", {"m x(m,p)"}, "slvk_scale");
+  // Message passing and information: a float, 1 when the value was found; the value
+  // goes to the output argument.
+  for (const char* name : {"lightsource", "surface", "displacement", "atmosphere", "incident",
+                           "opposite", "attribute", "option", "rendererinfo"}) {
+    add(name, {"f x(s,T)", "f x(s,s)", "f x(s,m)"}, "");
+    t.back().outputs = 1u << 1;
+  }
+  add("shadername", {"s x()", "s x(s)"}, "");
+  add("match", {"f x(s,s)"}, "");
   // Shading: ambient() sums the ambient lights bound to the surface.
   add("ambient", {"c x()"}, "", true);
   return t;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "builtins.h"
+#include "compiler.h"
 #include "globals.h"
 #include "layout.h"
 #include "prelude_sources.h"
@@ -371,26 +372,14 @@ class Emitter {
       line("float " + cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
     }
     line("bool " + brk + " = false;");
-    // Emit the body once, then paste it per light.
     std::string cont = tmp("icont");
     line("bool " + cont + " = false;");
-    std::string body;
-    std::string* saved = out_;
-    int savedIndent = indent_;
-    out_ = &body;
-    indent_ = 2;
-    loops_.push_back({brk, cont, true, {}});
-    branch(*s.body[0]);
-    // Exits that go beyond the light loop: after the unrolled lights.
-    LoopFrame frame = loops_.back();
-    loops_.pop_back();
-    out_ = saved;
-    indent_ = savedIndent;
     std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
     int n = lights_ ? static_cast<int>(lights_->size()) : 0;
     const Expr& where = *s.exprs[first];
     bool cached = cacheLightsAtP_ && where.kind == ExprKind::Ident && where.sym &&
                   where.sym->kind == SymKind::Global && where.sym->global == int(Global::P);
+    LoopFrame frame{brk, cont, true, {}};
     for (int j = 0; j < n; ++j) {
       if ((*lights_)[j]->ambientLight) continue;
       std::string js = std::to_string(j);
@@ -406,7 +395,16 @@ class Emitter {
       }
       line("  " + L + " = -" + L + ";");
       if (cone) line("  if (!slvk_in_cone(" + L + ", " + axis + ", " + cosA + ")) break;");
-      *out_ += body;
+      // The body once per light, so that lightsource() can name this light's values.
+      ++indent_;
+      loops_.push_back({brk, cont, true, {}});
+      int savedLight = currentLight_;
+      currentLight_ = j;
+      branch(*s.body[0]);
+      currentLight_ = savedLight;
+      frame = loops_.back();
+      loops_.pop_back();
+      --indent_;
       line("} while (false);");
     }
     --indent_;
@@ -611,6 +609,40 @@ class Emitter {
     return name + "(" + basis + ", " + conv(*e.kids[first], T(Base::Float)) + ", " + values + ")";
   }
 
+  // lightsource("name", out v) inside an illuminance body reads the current light's
+  // parameter (given, default or output); surface("name", out v) in a light reads the
+  // surface's. Found: the value goes to v and the call is 1; else 0 and v is untouched.
+  // The other shader types and the attribute/option tables are not bound yet: 0.
+  std::string messagePassing(const Expr& e) {
+    const std::string& n = e.name;
+    const std::string& name = e.kids[0]->kind == ExprKind::String ? e.kids[0]->name : "";
+    const Expr& out = *e.kids[1];
+    auto found = [&](const CompiledShader& s, const std::string& prefix) -> std::string {
+      int idx = s.paramIndex(name);
+      if (idx < 0) return "";
+      const ParamInfo& p = s.params[static_cast<size_t>(idx)];
+      bool same = p.type == out.type || (isPointLike(p.type.base) && isPointLike(out.type.base));
+      if (!same) return "";
+      return "((" + expr(out) + " = " + prefix + p.sym->glsl + "), 1.0)";
+    };
+    if (n == "lightsource" && currentLight_ >= 0 && lights_) {
+      const CompiledShader& l = *(*lights_)[static_cast<size_t>(currentLight_)];
+      std::string r =
+          found(l, "l" + std::to_string(lightTypes_[static_cast<size_t>(currentLight_)]) + "_");
+      if (!r.empty()) return r;
+    }
+    if (n == "surface" && surface_) {
+      std::string r = found(*surface_, "g_");
+      if (!r.empty()) return r;
+    }
+    if (n == "rendererinfo" && out.type.base == Base::String &&
+        (name == "renderer" || name == "versionstring"))
+      return "((" + expr(out) + " = " +
+             std::to_string(st_.intern(name == "renderer" ? "slvk" : kCompilerVersion)) +
+             "u), 1.0)";
+    return "0.0";
+  }
+
   // The id of a colour space (fixed ids, see string_table.h) as GLSL.
   std::string colorSpaceId(const Expr& space) {
     if (space.kind == ExprKind::String) return std::to_string(st_.intern(space.name)) + "u";
@@ -693,6 +725,21 @@ class Emitter {
         return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
                expr(*e.kids[2]) + "), 0, 3)]";
       return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 2)]";
+    }
+    if (n == "lightsource" || n == "surface" || n == "displacement" || n == "atmosphere" ||
+        n == "incident" || n == "opposite" || n == "attribute" || n == "option" ||
+        n == "rendererinfo")
+      return messagePassing(e);
+    if (n == "shadername") {
+      std::string name = cs_.name;
+      if (e.kids.size() == 1) {
+        const std::string& cls = e.kids[0]->kind == ExprKind::String ? e.kids[0]->name : "";
+        if (cls == "surface")
+          name = cs_.cls == ShaderClass::Surface ? cs_.name : surface_ ? surface_->name : "";
+        else if (cls != className(cs_.cls))
+          name = "";
+      }
+      return std::to_string(st_.intern(name)) + "u";
     }
     if (n == "setxcomp" || n == "setycomp" || n == "setzcomp")
       return "(" + expr(*e.kids[0]) + "." + std::string(1, n[3]) + " = " +
@@ -812,6 +859,10 @@ class Emitter {
   const Function* fn_ = nullptr;
 
  public:
+  // The light whose unrolled illuminance body is being emitted (-1: none), and for a
+  // light shader the surface it is compiled with (for surface()).
+  int currentLight_ = -1;
+  const CompiledShader* surface_ = nullptr;
   // Helper functions generated on demand (name -> GLSL), shared by a kernel's emitters.
   std::map<std::string, std::string>* helpers_ = nullptr;
 
@@ -915,6 +966,30 @@ KernelSource emitKernel(const CompiledShader& shader,
   std::map<std::string, std::string> helpers;
   size_t helperPos = o.tellp();
 
+  // The surface's globals and parameters come first: lights may read them (surface()).
+  bool isLightAlone = shader.cls == ShaderClass::Light;
+  std::string surfacePre = isLightAlone ? "l0_" : "g_";
+  std::vector<int> typeOfAll;
+  {
+    std::vector<const CompiledShader*> seen;
+    for (auto* l : lights) {
+      int k = -1;
+      for (size_t i = 0; i < seen.size(); ++i)
+        if (seen[i] == l) k = static_cast<int>(i);
+      if (k < 0) {
+        k = static_cast<int>(seen.size());
+        seen.push_back(l);
+      }
+      typeOfAll.push_back(k);
+    }
+  }
+  Emitter surfaceEm(shader, surfacePre, "slvk_sbase", strings, &lights, typeOfAll);
+  surfaceEm.helpers_ = &helpers;
+  if (!isLightAlone) {
+    o << "// " << className(shader.cls) << " shader '" << shader.name << "'\n";
+    o << surfaceEm.declarations();
+  }
+
   // Distinct light shaders, each compiled once as a function.
   std::vector<const CompiledShader*> types;
   std::vector<int> typeOf;
@@ -935,6 +1010,7 @@ KernelSource emitKernel(const CompiledShader& shader,
     std::string pre = "l" + std::to_string(k) + "_";
     Emitter em(l, pre, "slvk_lbase", strings, nullptr, {});
     em.helpers_ = &helpers;
+    if (shader.cls == ShaderClass::Surface) em.surface_ = &shader;
     o << "// light shader '" << l.name << "'\n";
     o << em.declarations() << "bool " << pre << "lit;\n";
     o << em.functions();
@@ -980,17 +1056,16 @@ KernelSource emitKernel(const CompiledShader& shader,
     return ks;
   }
   // The emission of a light function needs its parameters' types; reuse that path.
-  Emitter em(shader, pre, "slvk_sbase", strings, &lights, typeOf);
-  em.helpers_ = &helpers;
-  bool cacheLights = shader.usesIlluminance && !(shader.globalsWritten & globalBit(Global::P));
+  Emitter& em = surfaceEm;
+  // lightsource() reads light values after each light's own evaluation: no cache then.
+  bool cacheLights = shader.usesIlluminance && !shader.usesLightsource &&
+                     !(shader.globalsWritten & globalBit(Global::P));
   em.cacheLightsAtP_ = cacheLights;
   if (cacheLights)
     for (size_t j = 0; j < lights.size(); ++j)
       if (!lights[j]->ambientLight)
         o << "vec3 slvk_lc_L_" << j << ", slvk_lc_Cl_" << j << ", slvk_lc_Ol_" << j
           << ";\nbool slvk_lc_lit_" << j << ";\n";
-  o << "// " << className(shader.cls) << " shader '" << shader.name << "'\n";
-  o << em.declarations();
   // ambient(): the sum of the ambient lights' Cl.
   o << "vec3 slvk_ambient() {\n  vec3 C = vec3(0.0);\n";
   for (size_t j = 0; j < lights.size(); ++j)

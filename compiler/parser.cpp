@@ -556,8 +556,10 @@ class Parser {
       while (cur().kind == Tok::String) e->name += t_[i_++].text;
       return e;
     }
+    ShaderClass unused;
+    bool messageCall = shaderKeyword(t, unused) && at(1).is("(");  // surface("Kd", v)
     if (t.kind == Tok::Ident) {
-      if (reserved(t.text)) fail("expected an expression before '" + t.text + "'");
+      if (reserved(t.text) && !messageCall) fail("expected an expression before '" + t.text + "'");
       ++i_;
       if (is("(")) {
         auto e = make(ExprKind::Call, t.loc, t.text);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 #include <unordered_map>
 
@@ -32,6 +33,21 @@ int editDistance(const std::string& a, const std::string& b) {
 }
 
 namespace {
+
+// GLSL reserves names with "__" (RSL has __nonspecular, __category): collapse them.
+// The prefixes and counters around these names keep them unique.
+std::string glslSafe(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    if (c == '_' && !out.empty() && out.back() == '_') {
+      out.back() = 'u';
+      out += '_';
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
 
 Type letterType(const std::string& l) {
   if (l == "f") return T(Base::Float);
@@ -75,6 +91,7 @@ class Checker {
         v.push_back(f.get());
       }
     checkShader(*shader);
+    foldStrings();
     closeExterns();
     popScope();
   }
@@ -173,7 +190,7 @@ class Checker {
       s->varying = p.storage == Storage::Varying;
       s->output = p.output;
       s->paramIndex = static_cast<int>(cs_.params.size());
-      s->glsl = "p_" + p.name;
+      s->glsl = "p" + std::to_string(cs_.params.size()) + "_" + glslSafe(p.name);
       p.sym = s;
       shaderParams_.push_back(s);
       if (p.type.arrayLen < 0) d_.error(p.loc, "shader parameter arrays need a length");
@@ -288,7 +305,7 @@ class Checker {
   void checkFunction(Function& f) {
     if (f.checked) return;
     f.checked = true;
-    f.glslName = "fn_" + f.name + "_" + std::to_string(fnCounter_++);
+    f.glslName = "fn_" + glslSafe(f.name) + "_" + std::to_string(fnCounter_++);
     // A function sees the globals and the top-level functions, not its caller's locals.
     auto savedScopes = std::move(scopes_);
     scopes_.clear();
@@ -303,7 +320,7 @@ class Checker {
       Symbol* s = newSymbol(p.name, p.type, SymKind::FuncParam, p.loc);
       s->varying = p.storage != Storage::Uniform;
       s->output = p.output;
-      s->glsl = "a_" + p.name + "_" + std::to_string(localCounter_++);
+      s->glsl = "a_" + glslSafe(p.name) + "_" + std::to_string(localCounter_++);
       p.sym = s;
       declare(s);
     }
@@ -361,9 +378,12 @@ class Checker {
           }
           Symbol* sym = newSymbol(v.name, v.type, SymKind::Local, v.loc);
           sym->varying = v.storage != Storage::Uniform;
-          sym->glsl = "v_" + v.name + "_" + std::to_string(localCounter_++);
+          sym->glsl = "v_" + glslSafe(v.name) + "_" + std::to_string(localCounter_++);
           v.sym = sym;
           if (v.init) checkInit(v, *sym);
+          if (v.init && v.type == T(Base::String) &&
+              (v.init->kind == ExprKind::String || v.init->kind == ExprKind::Call))
+            sym->constString = v.init.get();
           declare(sym);
         }
         break;
@@ -762,6 +782,7 @@ class Checker {
     while (base->kind == ExprKind::Index) base = base->kids[0].get();
     Symbol* s = base->sym;
     if (!s) return;
+    ++s->writes;
     if (s->kind == SymKind::Constant) d_.error(loc, "cannot assign to the constant " + s->name);
     if (s->kind == SymKind::Global) markGlobal(s, true, loc);
     if (!s->varying) {
@@ -996,8 +1017,110 @@ class Checker {
     return true;
   }
 
+  // concat, format and match over constant strings fold to constants (strings are
+  // uniform ids in kernels and new ones cannot be made on the device). Arguments may
+  // be string locals that keep their constant initialiser; that is known only after
+  // the whole shader is checked, so folding waits for the end.
+  bool checkStringFunction(Expr& e) {
+    if (e.name != "concat" && e.name != "format" && e.name != "match") return false;
+    for (auto& a : e.kids) checkExpr(*a);
+    e.type = T(e.name == "match" ? Base::Float : Base::String);
+    e.varying = false;
+    if (e.kids.empty() || e.kids[0]->type.base != Base::String)
+      return error(e, e.name + " needs a string first argument"), true;
+    if (e.name == "match" && (e.kids.size() != 2 || e.kids[1]->type.base != Base::String))
+      return error(e, "match takes (string pattern, string subject)"), true;
+    if (e.name == "concat")
+      for (auto& a : e.kids)
+        if (a->type.base != Base::String) return error(*a, "concat takes strings"), true;
+    deferredStrings_.push_back(&e);
+    return true;
+  }
+
+  // The constant value of a string argument, or null.
+  const Expr* constantOf(const Expr& a) const {
+    if (a.kind == ExprKind::String || a.kind == ExprKind::Number) return &a;
+    if (a.kind == ExprKind::Unary && a.name == "-" && a.kids[0]->kind == ExprKind::Number)
+      return &a;
+    if (a.kind == ExprKind::Ident && a.sym && a.sym->kind == SymKind::Local && a.sym->writes == 0 &&
+        a.sym->constString && a.sym->constString->kind == ExprKind::String)
+      return a.sym->constString;
+    return nullptr;
+  }
+
+  void foldStrings() {
+    for (Expr* ep : deferredStrings_) {
+      Expr& e = *ep;
+      std::vector<const Expr*> vals;
+      bool ok = true;
+      for (auto& a : e.kids) {
+        const Expr* c = constantOf(*a);
+        if (!c) {
+          error(*a, e.name +
+                        "() of values known only when shading is not supported yet: "
+                        "its arguments must be constants");
+          ok = false;
+          break;
+        }
+        vals.push_back(c);
+      }
+      if (!ok) continue;
+      auto num = [](const Expr& a) {
+        return a.kind == ExprKind::Number ? a.number : -a.kids[0]->number;
+      };
+      if (e.name == "match") {
+        bool found = false;
+        try {
+          found = std::regex_search(vals[1]->name, std::regex(vals[0]->name));
+        } catch (const std::regex_error&) {
+          error(*e.kids[0], "bad regular expression '" + vals[0]->name + "'");
+        }
+        e.kind = ExprKind::Number;
+        e.number = found ? 1 : 0;
+        e.kids.clear();
+        continue;
+      }
+      std::string out;
+      if (e.name == "concat") {
+        for (auto* v : vals) out += v->name;
+      } else {
+        const std::string& f = vals[0]->name;
+        size_t arg = 1;
+        for (size_t i = 0; i < f.size(); ++i) {
+          if (f[i] != '%' || i + 1 >= f.size()) {
+            out += f[i];
+            continue;
+          }
+          char c = f[++i];
+          if (c == '%') {
+            out += '%';
+            continue;
+          }
+          if (arg >= vals.size()) {
+            error(e, "format has more % conversions than arguments");
+            break;
+          }
+          const Expr& a = *vals[arg++];
+          char buf[64];
+          if (c == 's')
+            out += a.kind == ExprKind::String ? a.name : std::to_string(num(a));
+          else if (c == 'd' || c == 'i')
+            std::snprintf(buf, sizeof buf, "%d", static_cast<int>(num(a))), out += buf;
+          else
+            std::snprintf(buf, sizeof buf, "%g", num(a)), out += buf;
+        }
+      }
+      e.kind = ExprKind::String;
+      e.name = out;
+      e.kids.clear();
+      st_.intern(out);
+      if (std::find(cs_.strings.begin(), cs_.strings.end(), out) == cs_.strings.end())
+        cs_.strings.push_back(out);
+    }
+  }
+
   void checkCall(Expr& e) {
-    if (checkFallback(e) || checkSpline(e)) return;
+    if (checkFallback(e) || checkSpline(e) || checkStringFunction(e)) return;
     for (auto& a : e.kids) checkExpr(*a);
     bool argsVarying = false;
     for (auto& a : e.kids) argsVarying |= a->varying;
@@ -1085,6 +1208,15 @@ class Checker {
         else
           checkLvalue(a, a, a.loc);
       }
+    if (e.name == "lightsource") {
+      cs_.usesLightsource = true;
+      if (cls_ != ShaderClass::Surface && cls_ != ShaderClass::Volume)
+        error(e, "lightsource() is available only in surface and volume shaders");
+    }
+    if ((e.name == "lightsource" || e.name == "surface" || e.name == "attribute" ||
+         e.name == "option" || e.name == "rendererinfo") &&
+        e.kids[0]->kind != ExprKind::String)
+      error(*e.kids[0], e.name + "() needs the name as a string constant");
     e.builtin = b;
     e.overload = best;
     e.type = bestRet;
@@ -1140,6 +1272,7 @@ class Checker {
   int fnCounter_ = 0;
   std::map<const Function*, std::vector<std::unordered_map<std::string, Symbol*>>> defScopes_;
   std::vector<Symbol*> shaderParams_;
+  std::vector<Expr*> deferredStrings_;
   bool channelAllowed_ = false;
   std::set<std::string> warnedFallbacks_;
   int localCounter_ = 0;

@@ -25,7 +25,9 @@ struct Symbol {
   std::string glsl;  // GLSL name (shader parameters get a per-shader prefix at emission)
   SourceLoc loc;
   int paramIndex = -1;
-  const Function* owner = nullptr;  // the function (or shader) whose local this is
+  const Function* owner = nullptr;    // the function (or shader) whose local this is
+  const Expr* constString = nullptr;  // a string local's constant initialiser
+  int writes = 0;                     // assignments after the declaration
 };
 
 // Words of an instance record before its parameters: shader->current, current->shader.
@@ -60,6 +62,7 @@ struct CompiledShader {
   uint32_t globalsWritten = 0;
   bool ambientLight = false;  // a light with neither illuminate nor solar
   bool usesIlluminance = false;
+  bool usesLightsource = false;      // lightsource() needs each light's own values
   std::vector<std::string> strings;  // string constants used
   int paramIndex(const std::string& n) const {
     for (size_t i = 0; i < params.size(); ++i)

@@ -122,3 +122,76 @@ TEST(Language, EarlyReturnFromAFunctionUnderAVaryingCondition) {
 }
 
 }  // namespace
+
+namespace {
+
+std::shared_ptr<slc::CompiledShader> compile(const std::string& src, slc::StringTable& st) {
+  auto r = slc::compileSource("mp.sl", src, {}, st);
+  EXPECT_TRUE(r.shader) << r.diagnostics;
+  return r.shader;
+}
+
+slvk::ParamValue num(const std::string& n, std::vector<float> v) {
+  slvk::ParamValue p = slvk::makeParam(n);
+  p.floats = std::move(v);
+  return p;
+}
+
+TEST(Language, MessagePassingBetweenSurfaceAndLights) {
+  slc::StringTable st;
+  // Each light tells its own __nonspecular; the light reads the surface's Kd.
+  auto light = compile(R"(
+    light tagged(float intensity = 1; output float __nonspecular = 0;) {
+      float kd = 0;
+      float has = surface("Kd", kd);
+      solar(vector(0, 0, 1), 0) Cl = intensity * color(kd, has, 1);
+    })",
+                       st);
+  auto surf = compile(R"(
+    surface listen(float Kd = 0.25;) {
+      color sum = 0;
+      illuminance(P) {
+        float ns = -1, missing = 7;
+        lightsource("__nonspecular", ns);
+        float found = lightsource("nosuchparam", missing);
+        sum += Cl * (1 + ns * 10) + color(missing - 7 + found, 0, 0);
+      }
+      Ci = sum;
+      Oi = 1;
+    })",
+                      st);
+  ASSERT_TRUE(light && surf);
+  slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.get(), light.get()}, 1);
+  k.setInstances({}, {{num("__nonspecular", {1})}, {num("intensity", {2})}});
+  k.run();
+  // Light 1: Cl = (0.25, 1, 1) * (1 + 10); light 2: Cl = 2 * (0.25, 1, 1) * (1 + 0).
+  glm::vec3 got(k.plane(plane(Global::Ci))[0], k.plane(plane(Global::Ci) + 1)[0],
+                k.plane(plane(Global::Ci) + 2)[0]);
+  EXPECT_NEAR(got.x, 0.25f * 11 + 0.5f, 1e-5f);
+  EXPECT_NEAR(got.y, 11 + 2, 1e-5f);
+  EXPECT_NEAR(got.z, 11 + 2, 1e-5f);
+}
+
+TEST(Language, ConstantStringFunctionsFold) {
+  slc::StringTable st;
+  auto s = compile(R"(
+    surface strs() {
+      string a = concat("tex", "_", "wood");
+      string b = format("%s.%d.tx", a, 12);
+      string r = "";
+      float ok = rendererinfo("renderer", r);
+      Ci = color(match("^tex_w", a), match("stone", b), ok * (r == "slvk" ? 1 : 0));
+      if (shadername() != "strs") Ci = 0;
+      if (b != "tex_wood.12.tx") Ci = 0;
+      Oi = 1;
+    })",
+                   st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  k.run();
+  EXPECT_EQ(k.plane(plane(Global::Ci))[0], 1.f);
+  EXPECT_EQ(k.plane(plane(Global::Ci) + 1)[0], 0.f);
+  EXPECT_EQ(k.plane(plane(Global::Ci) + 2)[0], 1.f);
+}
+
+}  // namespace
