@@ -311,6 +311,8 @@ class Checker {
     scopes_.clear();
     pushScope();
     Function* savedFn = currentFunction_;
+    int savedDivergent = divergentDepth_;
+    divergentDepth_ = 0;
     int savedVaryingDepth = varyingDepth_, savedIllum = illumDepth_, savedLight = lightDepth_,
         savedLoops = loopDepth_;
     varyingDepth_ = 0;
@@ -318,7 +320,8 @@ class Checker {
     currentFunction_ = &f;
     for (auto& p : f.params) {
       Symbol* s = newSymbol(p.name, p.type, SymKind::FuncParam, p.loc);
-      s->varying = p.storage != Storage::Uniform;
+      s->varying = p.storage == Storage::Varying;
+      s->maybeVarying = p.storage == Storage::Default;
       s->output = p.output;
       s->glsl = "a_" + glslSafe(p.name) + "_" + std::to_string(localCounter_++);
       p.sym = s;
@@ -329,10 +332,32 @@ class Checker {
     scopes_ = std::move(savedScopes);
     currentFunction_ = savedFn;
     varyingDepth_ = savedVaryingDepth;
+    divergentDepth_ = savedDivergent;
     illumDepth_ = savedIllum;
     lightDepth_ = savedLight;
     loopDepth_ = savedLoops;
     cs_.usedFunctions.push_back(&f);
+  }
+
+  // ---- control flow: entering a branch or loop whose condition is (maybe) varying.
+  struct Flow {
+    Checker& c;
+    bool vary, div;
+    Flow(Checker& ch, bool v, bool d) : c(ch), vary(v), div(d || v) {
+      c.varyingDepth_ += vary;
+      c.divergentDepth_ += div;
+    }
+    ~Flow() {
+      c.varyingDepth_ -= vary;
+      c.divergentDepth_ -= div;
+    }
+  };
+  static bool mayVary(const Expr& e) {
+    if (e.varying) return true;
+    if (e.kind == ExprKind::Ident && e.sym && e.sym->maybeVarying) return true;
+    for (const auto& k : e.kids)
+      if (k && mayVary(*k)) return true;
+    return false;
   }
 
   // ---- statements
@@ -389,9 +414,8 @@ class Checker {
         break;
       case StmtKind::If: {
         bool vary = conditionVarying(*s.exprs[0]);
-        varyingDepth_ += vary;
+        Flow flow(*this, vary, mayVary(*s.exprs[0]));
         for (auto& b : s.body) checkScoped(*b);
-        varyingDepth_ -= vary;
         break;
       }
       case StmtKind::While:
@@ -399,12 +423,11 @@ class Checker {
         if (s.kind == StmtKind::For && s.exprs[0]) checkExpr(*s.exprs[0]);
         Expr* cond = s.kind == StmtKind::While ? s.exprs[0].get() : s.exprs[1].get();
         bool vary = cond ? conditionVarying(*cond) : false;
-        varyingDepth_ += vary;
+        Flow flow(*this, vary, cond && mayVary(*cond));
         ++loopDepth_;
         if (s.kind == StmtKind::For && s.exprs[2]) checkExpr(*s.exprs[2]);
         checkScoped(*s.body[0]);
         --loopDepth_;
-        varyingDepth_ -= vary;
         break;
       }
       case StmtKind::Break:
@@ -480,9 +503,10 @@ class Checker {
       d_.warning(s.exprs[0]->loc, "light categories are not implemented yet: every light is used");
     if (currentFunction_) currentFunction_->usesIlluminance = true;
     ++illumDepth_;
-    ++varyingDepth_;
-    checkScoped(*s.body[0]);
-    --varyingDepth_;
+    {
+      Flow flow(*this, true, true);
+      checkScoped(*s.body[0]);
+    }
     --illumDepth_;
   }
 
@@ -506,9 +530,10 @@ class Checker {
     }
     if (currentFunction_) currentFunction_->usesLightStatement = true;
     ++lightDepth_;
-    ++varyingDepth_;
-    checkScoped(*s.body[0]);
-    --varyingDepth_;
+    {
+      Flow flow(*this, true, true);
+      checkScoped(*s.body[0]);
+    }
     --lightDepth_;
   }
 
@@ -618,10 +643,11 @@ class Checker {
         break;
       case ExprKind::Ternary: {
         bool vary = conditionVarying(*e.kids[0]);
-        varyingDepth_ += vary;
-        checkExpr(*e.kids[1]);
-        checkExpr(*e.kids[2]);
-        varyingDepth_ -= vary;
+        {
+          Flow flow(*this, vary, mayVary(*e.kids[0]));
+          checkExpr(*e.kids[1]);
+          checkExpr(*e.kids[2]);
+        }
         e.varying = e.kids[0]->varying || e.kids[1]->varying || e.kids[2]->varying;
         Type a = e.kids[1]->type, b = e.kids[2]->type;
         if (convertible(b, a) && a.base != Base::Float)
@@ -723,10 +749,11 @@ class Checker {
   void checkBinary(Expr& e) {
     checkExpr(*e.kids[0]);
     // The right side of && and || runs only where the left side allows.
-    bool shortCircuit = (e.name == "&&" || e.name == "||") && e.kids[0]->varying;
-    varyingDepth_ += shortCircuit;
-    checkExpr(*e.kids[1]);
-    varyingDepth_ -= shortCircuit;
+    bool logical = e.name == "&&" || e.name == "||";
+    {
+      Flow flow(*this, logical && e.kids[0]->varying, logical && mayVary(*e.kids[0]));
+      checkExpr(*e.kids[1]);
+    }
     const Type a = e.kids[0]->type, b = e.kids[1]->type;
     e.varying = e.kids[0]->varying || e.kids[1]->varying;
     if (a.base == Base::Error || b.base == Base::Error) {
@@ -785,7 +812,7 @@ class Checker {
     ++s->writes;
     if (s->kind == SymKind::Constant) d_.error(loc, "cannot assign to the constant " + s->name);
     if (s->kind == SymKind::Global) markGlobal(s, true, loc);
-    if (!s->varying) {
+    if (!s->varying && !s->maybeVarying) {
       if (rhs.varying)
         d_.error(loc, "cannot assign a varying value to uniform variable '" + s->name + "'");
       else if (varyingDepth_ > 0)
@@ -1236,7 +1263,7 @@ class Checker {
   // reach them together. Masked compilation of varying code around them is to come.
   void requireUniformFlow(const Expr& e, const std::string& what) {
     if (currentFunction_) currentFunction_->usesDerivatives = true;
-    if (varyingDepth_ > 0)
+    if (divergentDepth_ > 0)
       d_.error(e.loc, what +
                           " under a varying condition, in a varying loop or in an "
                           "illuminance/illuminate/solar body is not supported yet");
@@ -1265,7 +1292,8 @@ class Checker {
   Symbol* globals_[kGlobalCount] = {};
   Symbol* pi_ = nullptr;
   Function* currentFunction_ = nullptr;
-  int varyingDepth_ = 0;
+  int varyingDepth_ = 0;    // conditions known varying (for uniform assignment errors)
+  int divergentDepth_ = 0;  // conditions that may vary (for barriers)
   int illumDepth_ = 0;
   int lightDepth_ = 0;
   int loopDepth_ = 0;

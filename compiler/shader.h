@@ -19,6 +19,9 @@ struct Symbol {
   std::string name;
   Type type;
   bool varying = true;
+  // A function parameter without uniform/varying takes its argument's storage: it
+  // checks as uniform but may be varying at a call, so barriers treat it as varying.
+  bool maybeVarying = false;
   SymKind kind = SymKind::Local;
   bool output = false;
   int global = -1;   // slc::Global for globals

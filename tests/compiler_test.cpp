@@ -123,3 +123,27 @@ TEST(ShaderInfo, ParametersAndGlobals) {
 }
 
 }  // namespace
+
+namespace {
+
+// The repository's own real-style shaders (tests/shaders): every one compiles,
+// emits GLSL that glslang accepts and SPIR-V that validates.
+TEST(Compiler, RealStyleShadersCompile) {
+  slc::StringTable st;
+  int count = 0;
+  std::string dir = std::string(SLVK_SOURCE_DIR) + "/tests/shaders";
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".sl") continue;
+    ++count;
+    auto r = slc::compileFile(e.path().string(), {}, st);
+    ASSERT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
+    auto k = slc::emitKernel(*r.shader, {}, st);
+    std::vector<uint32_t> spv;
+    std::string log;
+    ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log;
+    EXPECT_TRUE(slc::validateSpirv(spv, log)) << e.path() << "\n" << log;
+  }
+  EXPECT_GE(count, 18);
+}
+
+}  // namespace

@@ -22,3 +22,6 @@ target_link_libraries(slvk_bench PRIVATE slvk_runtime)
 
 add_executable(sltell sltell.cpp)
 target_link_libraries(sltell PRIVATE slvk_runtime)
+
+add_executable(slvk_compile_bench bench/compile_bench.cpp)
+target_link_libraries(slvk_compile_bench PRIVATE slc)
