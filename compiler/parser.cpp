@@ -1,5 +1,6 @@
 #include "parser.h"
 
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 
@@ -57,6 +58,21 @@ bool shaderKeyword(const Token& t, ShaderClass& c) {
       return true;
     }
   return false;
+}
+
+// "Float" for "float": a type name spelled with other capitals.
+std::string typeSuggestion(const Token& t) {
+  if (t.kind != Tok::Ident) return "";
+  for (const char* k :
+       {"float", "string", "color", "point", "vector", "normal", "matrix", "void"}) {
+    std::string w = k;
+    if (w.size() != t.text.size() || w == t.text) continue;
+    bool same = true;
+    for (size_t i = 0; i < w.size(); ++i)
+      same &= std::tolower(static_cast<unsigned char>(t.text[i])) == w[i];
+    if (same) return w;
+  }
+  return "";
 }
 
 bool reserved(const std::string& s) {
@@ -207,7 +223,9 @@ class Parser {
       }
       Base b;
       if (!typeKeyword(cur(), b) || b == Base::Void)
-        fail("expected a parameter type before " + describe(cur()));
+        fail(typeSuggestion(cur()).empty() ? "expected a parameter type before " + describe(cur())
+                                           : "unknown type '" + cur().text + "'; did you mean '" +
+                                                 typeSuggestion(cur()) + "'?");
       ++i_;
       do {
         VarDecl v;
@@ -367,6 +385,8 @@ class Parser {
       s->func = definition();
       return s;
     }
+    if (!typeSuggestion(cur()).empty() && at(1).kind == Tok::Ident && !reserved(at(1).text))
+      fail("unknown type '" + cur().text + "'; did you mean '" + typeSuggestion(cur()) + "'?");
     if (startsDeclaration()) {
       s->kind = StmtKind::Decl;
       declaration(*s);

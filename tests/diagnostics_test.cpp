@@ -81,3 +81,71 @@ TEST(Diagnostics, UnterminatedCommentAndMissingInclude) {
 }
 
 }  // namespace
+
+namespace {
+
+// Figure 4 of Hanrahan and Lawson (1990), "Corroded teapot", as printed: its typo
+// Float and its spelling calculateNormal.
+const char* kFigure4 = R"(surface
+dent( Float Ks=.4, Kd=.5, Ka=.1, roughness=.25, dent=.4 )
+{
+    float turbulence;
+    point Nf, V;
+    float i, freq;
+
+    /* Transform to solid texture coordinate system */
+    V = transform("shader", P);
+
+    /* Sum 6 "octaves" of noise to form turbulence */
+    turbulence = 0; freq = 1.0;
+    for( i=0; i<6; i+= 1 ) {
+        turbulence += 1/freq * abs( 0.5 - noise( 4*freq*V ) );
+        freq *= 2;
+    }
+
+    /* Sharpen turbulence */
+    turbulence *= turbulence * turbulence;
+    turbulence *= dent;
+
+    /* Displace surface and compute normal */
+    P -= turbulence * normalize(N);
+    Nf = faceforward( normalize( calculateNormal(P) ), I );
+    V = normalize(-I);
+
+    /* Perform shading calculation */
+    Oi = 1 - smoothstep( 0.03, 0.05, turbulence );
+    Ci = Oi * Cs * (Ka*ambient() + Ks*specular(Nf,V,roughness));
+}
+)";
+
+std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
+  for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+    s.replace(p, from.size(), to);
+  return s;
+}
+
+TEST(Diagnostics, PaperFigure4TypoSuggestsFloat) {
+  std::string d = errorsOf(kFigure4);
+  expectAt(d, "2:7", "unknown type 'Float'; did you mean 'float'?");
+}
+
+TEST(Diagnostics, PaperFigure4OldSpellingSuggestsCalculatenormal) {
+  std::string d = errorsOf(replaceAll(kFigure4, "Float", "float"));
+  expectAt(d, "24:34", "unknown function 'calculateNormal'; did you mean 'calculatenormal'?");
+}
+
+TEST(Diagnostics, PaperFigure4CompilesWithTheTypoFixed) {
+  slc::StringTable st;
+  std::string fixed =
+      replaceAll(replaceAll(kFigure4, "Float", "float"), "calculateNormal", "calculatenormal");
+  auto r = slc::compileSource("dent.sl", fixed, {}, st);
+  ASSERT_TRUE(r.shader) << r.diagnostics;
+  EXPECT_EQ(r.shader->params.size(), 5u);
+  auto k = slc::emitKernel(*r.shader, {}, st);
+  std::vector<uint32_t> spv;
+  std::string log;
+  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;
+  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+}
+
+}  // namespace
