@@ -116,6 +116,7 @@ std::vector<Builtin> makeTable() {
     t.back().outputs = 1u << 1;
   }
   add("shadername", {"s x()", "s x(s)"}, "");
+  add("printf", {"0 x(s)"}, "", true);  // checked by the checker: any arguments
   add("match", {"f x(s,s)"}, "");
   // Shading: ambient() sums the ambient lights bound to the surface.
   add("ambient", {"c x()"}, "", true);

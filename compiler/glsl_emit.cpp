@@ -551,6 +551,59 @@ class Emitter {
     return applyMatrix(spaceMatrix(*e.kids[1], true), v, to);
   }
 
+  // printf: a record per printing point, in a buffer the host prints from after the
+  // batch, in point order. Lanes that only repeat the grid's last point stay silent.
+  std::string printfCall(const Expr& e) {
+    PrintSite site;
+    site.format = e.kids[0]->name;
+    for (size_t i = 1; i < e.kids.size(); ++i) site.args.push_back(e.kids[i]->type);
+    uint32_t id = static_cast<uint32_t>(prints_->size());
+    prints_->push_back(site);
+    std::string name = "slvk_printf_" + std::to_string(id);
+    std::ostringstream h;
+    h << "void " << name << "(";
+    for (size_t i = 1; i < e.kids.size(); ++i)
+      h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
+    h << ") {\n  if (gl_LocalInvocationID.x >= slvk_npts) return;\n"
+      << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
+      << "  uint w = r * " << kPrintRecordWords << "u;\n"
+      << "  if (w + " << kPrintRecordWords << "u > uint(slvk_print_words.length())) return;\n"
+      << "  slvk_print_words[w] = slvk_pt;\n"
+      << "  slvk_print_words[w + 1u] = (slvk_pc.kernelId << 16) | " << id << "u;\n"
+      << "  slvk_print_words[w + 2u] = slvk_print_seq++;\n";
+    int word = 3;
+    for (size_t i = 1; i < e.kids.size(); ++i) {
+      const Type& t = e.kids[i]->type;
+      std::string a = "a" + std::to_string(i);
+      auto put = [&](const std::string& v) {
+        h << "  slvk_print_words[w + " << word++ << "u] = " << v << ";\n";
+      };
+      switch (t.base) {
+        case Base::Float:
+          put("floatBitsToUint(" + a + ")");
+          break;
+        case Base::Bool:
+          put(a + " ? 1u : 0u");
+          break;
+        case Base::String:
+          put(a);
+          break;
+        case Base::Matrix:
+          for (int k = 0; k < 16 && word < 16; ++k)
+            put("floatBitsToUint(" + a + "[" + std::to_string(k / 4) + "][" +
+                std::to_string(k % 4) + "])");
+          break;
+        default:
+          for (int k = 0; k < 3; ++k) put("floatBitsToUint(" + a + "[" + std::to_string(k) + "])");
+      }
+    }
+    h << "}\n";
+    (*helpers_)[name] = h.str();
+    std::string call = name + "(";
+    for (size_t i = 1; i < e.kids.size(); ++i) call += (i > 1 ? ", " : "") + expr(*e.kids[i]);
+    return call + ")";
+  }
+
   // A helper per (value type, count) evaluates the spline in any basis.
   std::string spline(const Expr& e) {
     size_t first = e.kids[0]->type.base == Base::String ? 1 : 0;
@@ -684,6 +737,7 @@ class Emitter {
 
   std::string call(const Expr& e) {
     if (e.name == "spline") return spline(e);
+    if (e.name == "printf") return printfCall(e);
     if (e.name.rfind("fallback:", 0) == 0) {
       // See checkFallback: a value without the subsystem behind it.
       bool one = e.name == "fallback:transmission";
@@ -863,6 +917,7 @@ class Emitter {
   // light shader the surface it is compiled with (for surface()).
   int currentLight_ = -1;
   const CompiledShader* surface_ = nullptr;
+  std::vector<PrintSite>* prints_ = nullptr;  // the kernel's printf sites
   // Helper functions generated on demand (name -> GLSL), shared by a kernel's emitters.
   std::map<std::string, std::string>* helpers_ = nullptr;
 
@@ -916,12 +971,14 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
 
 }  // namespace
 
-// Inserts the generated helpers where the declarations end.
+// Inserts the generated helpers where the declarations end; a kernel that prints
+// declares the printf buffer (binding 3).
 std::string withHelpers(std::string text, size_t at,
-                        const std::map<std::string, std::string>& helpers) {
+                        const std::map<std::string, std::string>& helpers, bool prints) {
   std::string h;
   for (const auto& [name, code] : helpers) h += code;
   text.insert(at, h);
+  if (prints) text.insert(text.find('\n') + 1, "#define SLVK_PRINT 1\n");
   return text;
 }
 
@@ -933,8 +990,10 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
     << "\n#define SLVK_PARAMS_WRITABLE 1\n";
   o << prelude::glsl() << "\n";
   std::map<std::string, std::string> helpers;
+  KernelSource ks;
   Emitter em(shader, "g_", "slvk_sbase", strings, nullptr, {});
   em.helpers_ = &helpers;
+  em.prints_ = &ks.prints;
   o << em.declarations();
   size_t helperPos = o.tellp();
   o << "vec3 slvk_ambient() { return vec3(0.0); }\n";
@@ -943,8 +1002,7 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
        "  slvk_obase = 0u;\n  slvk_rec = 0u;\n  slvk_pt = 0u;\n";
   o << em.loadParams("slvk_sbase", true);
   o << "}\n";
-  KernelSource ks;
-  ks.glsl = withHelpers(o.str(), helperPos, helpers);
+  ks.glsl = withHelpers(o.str(), helperPos, helpers, !ks.prints.empty());
   return ks;
 }
 
@@ -985,6 +1043,7 @@ KernelSource emitKernel(const CompiledShader& shader,
   }
   Emitter surfaceEm(shader, surfacePre, "slvk_sbase", strings, &lights, typeOfAll);
   surfaceEm.helpers_ = &helpers;
+  surfaceEm.prints_ = &ks.prints;
   if (!isLightAlone) {
     o << "// " << className(shader.cls) << " shader '" << shader.name << "'\n";
     o << surfaceEm.declarations();
@@ -1010,6 +1069,7 @@ KernelSource emitKernel(const CompiledShader& shader,
     std::string pre = "l" + std::to_string(k) + "_";
     Emitter em(l, pre, "slvk_lbase", strings, nullptr, {});
     em.helpers_ = &helpers;
+    em.prints_ = &ks.prints;
     if (shader.cls == ShaderClass::Surface) em.surface_ = &shader;
     o << "// light shader '" << l.name << "'\n";
     o << em.declarations() << "bool " << pre << "lit;\n";
@@ -1052,7 +1112,7 @@ KernelSource emitKernel(const CompiledShader& shader,
     o << "  slvk_store3(" << globalInfo(Global::Ci).plane << "u, Cl);\n";
     o << "  slvk_store3(" << globalInfo(Global::Oi).plane << "u, Ol);\n";
     o << "  slvk_store3(" << lightKernelLPlane() << "u, L);\n}\n";
-    ks.glsl = withHelpers(o.str(), helperPos, helpers);
+    ks.glsl = withHelpers(o.str(), helperPos, helpers, !ks.prints.empty());
     return ks;
   }
   // The emission of a light function needs its parameters' types; reuse that path.
@@ -1099,7 +1159,7 @@ KernelSource emitKernel(const CompiledShader& shader,
   }
   o << "}\n";
   for (auto& w : em.warnings) ks.warnings.push_back(w);
-  ks.glsl = withHelpers(o.str(), helperPos, helpers);
+  ks.glsl = withHelpers(o.str(), helperPos, helpers, !ks.prints.empty());
   return ks;
 }
 

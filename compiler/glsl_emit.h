@@ -18,13 +18,22 @@ constexpr int kPushLights = 24;       // light bases that fit the push constants
 // The push constants of a shading dispatch (128 bytes, lavapipe's limit).
 struct ShadePush {
   uint32_t stride, gridWords, gridCount, firstGrid;
-  uint32_t surfaceBase, objectBase, lightCount, pad;
+  uint32_t surfaceBase, objectBase, lightCount, kernelId;
   uint32_t lightBase[kPushLights];
 };
+
+// A printf call in a kernel: its format and the types of its arguments, which the
+// host needs to print the records the kernel writes.
+struct PrintSite {
+  std::string format;
+  std::vector<Type> args;
+};
+constexpr uint32_t kPrintRecordWords = 16;
 
 struct KernelSource {
   std::string glsl;
   std::vector<std::string> warnings;
+  std::vector<PrintSite> prints;  // site i writes records tagged i; binding 3 holds them
 };
 
 // The kernel of `shader`; for surfaces and volumes `lights` are the light shaders in

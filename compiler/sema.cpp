@@ -1146,8 +1146,43 @@ class Checker {
     }
   }
 
+  // printf("format", args...): the format must be a constant; each % conversion takes
+  // one argument of a matching kind.
+  bool checkPrintf(Expr& e) {
+    if (e.name != "printf") return false;
+    for (auto& a : e.kids) checkExpr(*a);
+    e.type = T(Base::Void);
+    e.varying = true;
+    e.builtin = findBuiltin("printf");
+    e.overload = 0;
+    if (e.kids.empty() || e.kids[0]->kind != ExprKind::String)
+      return error(e, "printf needs a string constant format"), true;
+    size_t args = 0;
+    const std::string& f = e.kids[0]->name;
+    for (size_t i = 0; i + 1 < f.size(); ++i)
+      if (f[i] == '%') {
+        if (f[i + 1] == '%') {
+          ++i;
+          continue;
+        }
+        ++args;
+      }
+    if (args != e.kids.size() - 1)
+      d_.warning(e.loc, "printf format has " + std::to_string(args) + " conversions but " +
+                            std::to_string(e.kids.size() - 1) + " arguments");
+    int words = 0;
+    for (size_t i = 1; i < e.kids.size(); ++i) {
+      const Type& t = e.kids[i]->type;
+      if (t.isArray() || t.base == Base::Void || t.base == Base::Error)
+        return error(*e.kids[i], "printf cannot print a " + typeName(t)), true;
+      words += componentCount(t.base == Base::Bool ? Base::Float : t.base);
+    }
+    if (words > 13) error(e, "printf arguments take more than 13 words; split the call");
+    return true;
+  }
+
   void checkCall(Expr& e) {
-    if (checkFallback(e) || checkSpline(e) || checkStringFunction(e)) return;
+    if (checkFallback(e) || checkSpline(e) || checkStringFunction(e) || checkPrintf(e)) return;
     for (auto& a : e.kids) checkExpr(*a);
     bool argsVarying = false;
     for (auto& a : e.kids) argsVarying |= a->varying;

@@ -45,9 +45,18 @@ layout(push_constant) uniform SlvkPush {
   uint surfaceBase;  // instance record of the shaded instance
   uint objectBase;   // object record of the primitive
   uint lightCount;
-  uint pad;
+  uint kernelId;     // tags printf records (several kernels share a batch)
   uint lightBase[SLVK_PUSH_LIGHTS];  // instance records of the bound lights
 } slvk_pc;
+
+#ifdef SLVK_PRINT
+// printf records, 16 words each: slot, kernel << 16 | site, sequence, 13 argument words.
+layout(std430, set = 0, binding = 3) buffer SlvkPrint {
+  uint slvk_print_count;
+  uint slvk_print_words[];
+};
+uint slvk_print_seq = 0u;
+#endif
 
 uint slvk_rec;    // this grid's record
 uint slvk_pt;     // this point's slot

@@ -2,6 +2,7 @@ add_library(slvk_runtime STATIC
   vk/context.cpp
   geom/surface.cpp geom/dicer.cpp
   shade/shader_library.cpp shade/instance_record.cpp shade/instance_init.cpp shade/kernel_runner.cpp
+  shade/print_buffer.cpp
   render/params.cpp render/scene.cpp render/renderer.cpp render/demo_scene.cpp
   image/write_image.cpp
   ri/rib_reader.cpp ri/ri_api.cpp

@@ -195,3 +195,34 @@ TEST(Language, ConstantStringFunctionsFold) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Language, PrintfReachesTheHostInPointOrder) {
+  slc::StringTable st;
+  auto s = compile(R"(
+    surface talk(string who = "grid";) {
+      if (u > 0.97) {
+        printf("%s %.3f at %p\n", who, u, point(u, 0, 1));
+        printf("second %d\n", 7);
+      }
+      Ci = 0;
+      Oi = 1;
+    })",
+                   st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  for (int i = 0; i < 256; ++i) k.plane(plane(Global::u))[i] = i / 255.f;
+  k.run();
+  // Points 248..255 have u > 0.97: two lines each, point by point, call by call.
+  std::string want;
+  for (int i = 248; i < 256; ++i) {
+    char buf[128];
+    float u = i / 255.f;
+    std::snprintf(buf, sizeof buf, "grid %.3f at %f %f %f\nsecond 7\n", u, u, 0.0, 1.0);
+    want += buf;
+  }
+  EXPECT_EQ(k.printed(), want);
+}
+
+}  // namespace

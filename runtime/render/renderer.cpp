@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -82,10 +83,17 @@ void cameraMatrices(const Options& o, glm::mat4& toScreen, glm::mat4& toRaster) 
 
 struct Renderer::Kernel {
   std::unique_ptr<vk::ComputePipeline> pipeline;
+  std::vector<slc::PrintSite> prints;
+  uint32_t id = 0;  // tags its printf records
 };
 
 Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
-    : ctx_(ctx), shaders_(shaders), instances_(ctx, shaders.strings()) {}
+    : ctx_(ctx), shaders_(shaders), instances_(ctx, shaders.strings()), prints_(ctx) {
+  printOutput = [](const std::string& text) {
+    std::fputs(text.c_str(), stdout);
+    std::fflush(stdout);
+  };
+}
 Renderer::~Renderer() = default;
 
 Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
@@ -106,8 +114,10 @@ Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
   auto t0 = Clock::now();
   slc::KernelSource src = slc::emitKernel(surface, lights, shaders_.strings(), variant);
   auto k = std::make_unique<Kernel>();
-  k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, compileGlsl(src.glsl, surface.name), 3,
+  k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, compileGlsl(src.glsl, surface.name), 4,
                                                       sizeof(ShadePush));
+  k->prints = src.prints;
+  k->id = static_cast<uint32_t>(kernels_.size());
   stats_.compileSeconds += since(t0);
   ++stats_.kernelsBuilt;
   return *(kernels_[key] = std::move(k));
@@ -257,7 +267,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     auto t0 = Clock::now();
     ctx_.run([&](VkCommandBuffer cmd) {
       for (const Range& r : ranges)
-        r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf}, &r.push, r.push.gridCount);
+        r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &r.push,
+                             r.push.gridCount);
       vk::Context::computeBarrier(cmd);
       HidePush hp{};
       std::memcpy(hp.toRaster, &toRaster[0][0], 64);
@@ -276,6 +287,11 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     hide.resetDescriptors();
     stats_.shadeSeconds += since(t0);
     ranges.clear();
+    // printf output of this batch, in point order.
+    std::vector<const std::vector<slc::PrintSite>*> sites(kernels_.size(), nullptr);
+    for (const auto& [key, k] : kernels_) sites[k->id] = &k->prints;
+    std::string text = prints_.flush(sites, shaders_.strings());
+    if (!text.empty()) printOutput(text);
     used = 0;
   };
 
@@ -285,7 +301,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     const slc::CompiledShader& surf = *jobs.front().surface->shader;
     std::vector<const slc::CompiledShader*> lightShaders;
     for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
-    vk::ComputePipeline* pipe = kernel(surf, lightShaders).pipeline.get();
+    Kernel& kern = kernel(surf, lightShaders);
+    vk::ComputePipeline* pipe = kern.pipeline.get();
     for (const Job& j : jobs) {
       if (progress && (++primsDone % 16 == 0 || primsDone == primsTotal))
         progress(static_cast<double>(primsDone) / static_cast<double>(primsTotal));
@@ -301,6 +318,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       push.surfaceBase = instanceBase[j.surface];
       push.objectBase = j.objectBase;
       push.lightCount = static_cast<uint32_t>(j.lights.size());
+      push.kernelId = kern.id;
       for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
         push.lightBase[l] = instanceBase[j.lights[l]];
       geom::DiceAttributes da;

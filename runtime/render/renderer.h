@@ -10,6 +10,7 @@
 
 #include "render/scene.h"
 #include "shade/instance_init.h"
+#include "shade/print_buffer.h"
 #include "vk/context.h"
 
 namespace slvk {
@@ -34,6 +35,8 @@ class Renderer {
   const FrameStats& stats() const { return stats_; }
   // Called with the fraction of primitives done, after each batch (for progress bars).
   std::function<void(double)> progress;
+  // Where printf output goes (stdout unless replaced).
+  std::function<void(const std::string&)> printOutput;
   // Messages (warnings) from the last frame.
   std::vector<std::string> messages;
 
@@ -48,6 +51,7 @@ class Renderer {
   std::map<std::string, std::unique_ptr<Kernel>> kernels_;
   std::unique_ptr<vk::ComputePipeline> hide_, filter_;
   InstanceInitializer instances_;
+  PrintBuffer prints_;
   FrameStats stats_;
 };
 

@@ -19,7 +19,7 @@ vk::ComputePipeline& InstanceInitializer::pipeline(const slc::CompiledShader& s)
     if (!slc::glslToSpirv(slc::emitInstanceInitKernel(s, strings_).glsl, spv, log))
       throw std::runtime_error("internal: instance kernel of '" + s.name + "' does not compile:\n" +
                                log);
-    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 3, sizeof(slc::ShadePush));
+    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(slc::ShadePush));
     ++built_;
   }
   return *p;
@@ -38,7 +38,8 @@ void InstanceInitializer::run(
       for (size_t i = start; i < end; ++i) {
         slc::ShadePush push{};
         push.surfaceBase = instances[i].second;
-        used[i]->dispatch(cmd, {dummy_.get(), &params, dummy_.get()}, &push, 1);
+        // Binding 3 takes the printf records of defaults that print (not shown).
+        used[i]->dispatch(cmd, {dummy_.get(), &params, dummy_.get(), dummy_.get()}, &push, 1);
       }
       vk::Context::computeBarrier(cmd);
     });

@@ -21,8 +21,11 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
       lights_(lights),
       grids_(grids),
       perspective_(perspective),
-      init_(ctx, strings) {
-  setKernelSource(slc::emitKernel(shader, lights, strings, variant).glsl);
+      init_(ctx, strings),
+      print_(ctx) {
+  auto src = slc::emitKernel(shader, lights, strings, variant);
+  sites_ = src.prints;
+  setKernelSource(src.glsl);
   uint32_t words =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
   grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
@@ -40,7 +43,7 @@ void KernelRunner::setKernelSource(const std::string& glsl) {
   std::string log;
   if (!slc::glslToSpirv(glsl_, spv, log))
     throw std::runtime_error("kernel does not compile:\n" + log);
-  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 3, sizeof(slc::ShadePush));
+  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(slc::ShadePush));
 }
 
 float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
@@ -115,12 +118,15 @@ double KernelRunner::run(int reps) {
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
     for (int r = 0; r < reps; ++r) {
-      pipe_->dispatch(cmd, {grid_.get(), params_.get(), var_.get()}, &push, grids_);
+      pipe_->dispatch(cmd, {grid_.get(), params_.get(), var_.get(), &print_.buffer()}, &push,
+                      grids_);
       vk::Context::computeBarrier(cmd);
     }
   });
   pipe_->resetDescriptors();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  printed_ += print_.flush({&sites_}, strings_);
+  return seconds;
 }
 
 }  // namespace slvk

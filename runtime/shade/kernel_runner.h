@@ -10,6 +10,7 @@
 #include "compiler.h"
 #include "render/params.h"
 #include "shade/instance_init.h"
+#include "shade/print_buffer.h"
 #include "shader.h"
 #include "string_table.h"
 #include "vk/context.h"
@@ -32,6 +33,8 @@ class KernelRunner {
   // Dispatches `reps` times in one submit; returns the seconds the submit took.
   double run(int reps = 1);
   const std::string& glsl() const { return glsl_; }
+  // What printf printed during the runs so far (in point order per run).
+  const std::string& printed() const { return printed_; }
   // Replaces the compiled kernel by other GLSL over the same buffers (hand-written
   // baselines in benchmarks).
   void setKernelSource(const std::string& glsl);
@@ -49,6 +52,9 @@ class KernelRunner {
   uint32_t surfaceBase_ = 0, objectBase_ = 0;
   glm::vec3 Cs_{1.f}, Os_{1.f};
   InstanceInitializer init_;
+  PrintBuffer print_;
+  std::vector<slc::PrintSite> sites_;
+  std::string printed_;
   std::vector<uint32_t> lightBases_;
 };
 

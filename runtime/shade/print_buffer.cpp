@@ -1,0 +1,93 @@
+#include "shade/print_buffer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace slvk {
+
+PrintBuffer::PrintBuffer(vk::Context& ctx, uint32_t records)
+    : buffer_(ctx, 4 + static_cast<VkDeviceSize>(records) * slc::kPrintRecordWords * 4),
+      capacity_(records) {
+  std::memset(buffer_.data(), 0, 4);
+}
+
+std::string formatPrint(const slc::PrintSite& site, const uint32_t* words,
+                        const slc::StringTable& strings) {
+  std::string out;
+  const std::string& f = site.format;
+  size_t arg = 0, word = 0;
+  auto fl = [&](size_t w) {
+    float v;
+    std::memcpy(&v, &words[w], 4);
+    return v;
+  };
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f[i] != '%') {
+      out += f[i];
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < f.size() && std::strchr("-+ #0123456789.", f[j])) ++j;
+    if (j >= f.size()) break;
+    char conv = f[j];
+    std::string spec = f.substr(i, j - i);
+    i = j;
+    if (conv == '%') {
+      out += '%';
+      continue;
+    }
+    if (arg >= site.args.size()) {
+      out += "<missing>";
+      continue;
+    }
+    slc::Base b = site.args[arg++].base;
+    char buf[128];
+    auto number = [&](float v, char c) {
+      if (c == 'd' || c == 'i')
+        std::snprintf(buf, sizeof buf, (spec + "d").c_str(), static_cast<int>(v));
+      else
+        std::snprintf(buf, sizeof buf, (spec + (std::strchr("feEgG", c) ? c : 'f')).c_str(), v);
+      return std::string(buf);
+    };
+    if (b == slc::Base::String) {
+      std::snprintf(buf, sizeof buf, (spec + "s").c_str(), strings.lookup(words[word++]).c_str());
+      out += buf;
+    } else if (b == slc::Base::Float || b == slc::Base::Bool) {
+      out += number(fl(word++), conv);
+    } else if (b == slc::Base::Matrix) {
+      for (int k = 0; k < 16; ++k) out += (k ? " " : "") + number(fl(word + k), 'f');
+      word += 16;
+    } else {
+      for (int k = 0; k < 3; ++k) out += (k ? " " : "") + number(fl(word + k), 'f');
+      word += 3;
+    }
+  }
+  return out;
+}
+
+std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSite>*>& kernels,
+                               const slc::StringTable& strings) {
+  uint32_t* p = buffer_.as<uint32_t>();
+  uint32_t count = p[0];
+  if (count == 0) return {};
+  uint32_t n = std::min(count, capacity_);
+  dropped_ += count - n;
+  std::vector<const uint32_t*> recs(n);
+  for (uint32_t i = 0; i < n; ++i) recs[i] = p + 1 + i * slc::kPrintRecordWords;
+  std::sort(recs.begin(), recs.end(), [](const uint32_t* a, const uint32_t* b) {
+    return a[0] != b[0] ? a[0] < b[0] : a[2] < b[2];
+  });
+  std::string out;
+  for (const uint32_t* r : recs) {
+    uint32_t kernel = r[1] >> 16, site = r[1] & 0xffffu;
+    if (kernel >= kernels.size() || !kernels[kernel] || site >= kernels[kernel]->size()) continue;
+    out += formatPrint((*kernels[kernel])[site], r + 3, strings);
+  }
+  if (count > n)
+    out += "slvk: " + std::to_string(count - n) + " printf records did not fit and were dropped\n";
+  p[0] = 0;
+  return out;
+}
+
+}  // namespace slvk
