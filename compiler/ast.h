@@ -49,8 +49,11 @@ struct Expr {
   const Builtin* builtin = nullptr;
   Function* func = nullptr;
   int overload = -1;  // which signature of a builtin matched
-  Type hint;          // the type the context wants (casts, assignments): picks the
-                      // result type of noise(), random(), ...
+  // ?: && || whose branches take derivatives under a varying condition: both sides are
+  // evaluated and the result selected, so every point reaches the barriers.
+  bool masked = false;
+  Type hint;  // the type the context wants (casts, assignments): picks the
+              // result type of noise(), random(), ...
 };
 
 struct Stmt;
@@ -89,10 +92,13 @@ enum class StmtKind {
 struct Stmt {
   StmtKind kind;
   SourceLoc loc;
-  std::vector<StmtPtr> body;       // block statements; [0] then, [1] else; loop body
-  std::vector<ExprPtr> exprs;      // conditions, for-parts, light statement arguments
-  std::vector<VarDecl> decls;      // declarations
-  int level = 1;                   // break n / continue n
+  std::vector<StmtPtr> body;   // block statements; [0] then, [1] else; loop body
+  std::vector<ExprPtr> exprs;  // conditions, for-parts, light statement arguments
+  std::vector<VarDecl> decls;  // declarations
+  int level = 1;               // break n / continue n
+  // A varying if or loop that contains derivatives: compiled as predicated code, so
+  // that barriers stay in uniform control flow.
+  bool masked = false;
   std::shared_ptr<Function> func;  // nested function definitions
 };
 

@@ -216,6 +216,14 @@ class Emitter {
 
   // ---- statements
   void stmt(const Stmt& s) {
+    if (!mask_.empty()) return maskedStmt(s);
+    if (s.masked) {
+      // Predicated from here in: every point runs the statement, writes are selected.
+      mask_ = "true";
+      maskedStmt(s);
+      mask_.clear();
+      return;
+    }
     switch (s.kind) {
       case StmtKind::Block:
         line("{");
@@ -294,6 +302,233 @@ class Emitter {
         break;
     }
   }
+  // ---- predicated code (varying control flow around derivatives)
+  // mask_ names the bool of the points a statement acts for; inside predicated loops
+  // each loop has the points still looping (run) and those active in this iteration
+  // (iter, cleared by continue and break).
+  struct MaskedLoop {
+    std::string run, iter;
+    bool lightLoop;  // an illuminance body: break/continue are the light loop's
+  };
+  std::vector<MaskedLoop> mloops_;
+  std::string mask_;
+
+  std::string activeMask() const {
+    if (!mloops_.empty() && !mloops_.back().lightLoop)
+      return "(" + mask_ + " && " + mloops_.back().iter + ")";
+    return "(" + mask_ + ")";
+  }
+  static bool mayVaryExpr(const Expr& e) {
+    if (e.varying) return true;
+    if (e.kind == ExprKind::Ident && e.sym && e.sym->maybeVarying) return true;
+    for (const auto& k : e.kids)
+      if (k && mayVaryExpr(*k)) return true;
+    return false;
+  }
+  static bool hasLoopExit(const Stmt& s) {
+    if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) return true;
+    if (s.kind == StmtKind::While || s.kind == StmtKind::For || s.kind == StmtKind::Illuminance)
+      return false;  // exits in there are that loop's
+    for (const auto& b : s.body)
+      if (b && hasLoopExit(*b)) return true;
+    return false;
+  }
+  std::string select(const Type& t, const std::string& m, const std::string& a,
+                     const std::string& b) {
+    return "slvk_sel(" + m + ", " + a + ", " + b + ")";
+    (void)t;
+  }
+
+  // An assignment, a call with outputs, or any other expression statement, for the
+  // active points only. Values are computed everywhere (barriers inside stay uniform).
+  void maskedExprStmt(const Expr& e) {
+    std::string m = activeMask();
+    if (e.kind == ExprKind::Assign && !e.kids[0]->type.isArray()) {
+      const Expr& lhs = *e.kids[0];
+      const Type& lt = lhs.type;
+      std::string target = expr(lhs);
+      if (lhs.kind == ExprKind::Index) {
+        std::string k = tmp("k");
+        line("int " + k + " = clamp(int(" + expr(*lhs.kids[1]) + "), 0, " +
+             std::to_string(lhs.kids[0]->type.arrayLen - 1) + ");");
+        target = expr(*lhs.kids[0]) + "[" + k + "]";
+      }
+      std::string v = tmp("v");
+      std::string value;
+      if (e.name == "=") {
+        value = conv(*e.kids[1], lt);
+      } else {
+        std::string rhs = expr(*e.kids[1]);
+        value = "(" + target + " " + e.name.substr(0, 1) + " " + rhs + ")";
+      }
+      line(glslType(lt) + " " + v + " = " + value + ";");
+      line(target + " = " + select(lt, m, v, target) + ";");
+      return;
+    }
+    if (e.kind == ExprKind::Call) {
+      if (e.name == "printf") {
+        line("if " + m + " " + expr(e) + ";");
+        return;
+      }
+      // Output arguments go through temporaries that are selected back.
+      std::vector<size_t> outs;
+      for (size_t i = 0; i < e.kids.size(); ++i) {
+        bool out =
+            e.func ? e.func->params[i].output : (e.builtin && (e.builtin->outputs & (1u << i)));
+        if (out) outs.push_back(i);
+      }
+      bool writesExterns = e.func && !e.func->externs.empty();
+      if (!outs.empty() || writesExterns) {
+        std::vector<std::pair<std::string, std::string>> saved;  // (variable, copy)
+        for (size_t i : outs) {
+          std::string var = expr(*e.kids[i]), copy = tmp("o");
+          line(glslType(e.kids[i]->type) + " " + copy + " = " + var + ";");
+          saved.emplace_back(var, copy);
+        }
+        if (e.func)
+          for (Symbol* x : e.func->externs) {
+            std::string var = symName(x), copy = tmp("o");
+            line(decl(x->type, copy) + " = " + var + ";");
+            saved.emplace_back(var, copy);
+          }
+        line(expr(e) + ";");
+        // Inactive points get their old values back.
+        for (size_t k = 0; k < saved.size(); ++k) {
+          const Type& t =
+              k < outs.size() ? e.kids[outs[k]]->type : e.func->externs[k - outs.size()]->type;
+          const auto& [var, copy] = saved[k];
+          line(var + " = " + select(t, m, var, copy) + ";");
+        }
+        return;
+      }
+    }
+    line(expr(e) + ";");
+  }
+
+  void maskedStmt(const Stmt& s) {
+    switch (s.kind) {
+      case StmtKind::Block:
+        line("{");
+        ++indent_;
+        for (auto& b : s.body) maskedStmt(*b);
+        --indent_;
+        line("}");
+        break;
+      case StmtKind::Expr:
+        maskedExprStmt(*s.exprs[0]);
+        break;
+      case StmtKind::Decl: {
+        // A new local: initialised everywhere, nothing to select.
+        std::string saved = mask_;
+        mask_.clear();
+        stmt(s);
+        mask_ = saved;
+        break;
+      }
+      case StmtKind::If: {
+        const Expr& c = *s.exprs[0];
+        if (!mayVaryExpr(c)) {
+          line("if (" + cond(c) + ") {");
+          ++indent_;
+          maskedStmt(*s.body[0]);
+          --indent_;
+          line("}");
+          if (s.body.size() > 1) {
+            line("else {");
+            ++indent_;
+            maskedStmt(*s.body[1]);
+            --indent_;
+            line("}");
+          }
+          break;
+        }
+        std::string cv = tmp("c"), mt = tmp("mt"), me = tmp("me");
+        std::string outer = mask_;
+        line("bool " + cv + " = " + cond(c) + ";");
+        line("bool " + mt + " = " + outer + " && " + cv + ";");
+        if (s.body.size() > 1) line("bool " + me + " = " + outer + " && !" + cv + ";");
+        line("{");
+        ++indent_;
+        mask_ = mt;
+        maskedStmt(*s.body[0]);
+        --indent_;
+        line("}");
+        if (s.body.size() > 1) {
+          line("{");
+          ++indent_;
+          mask_ = me;
+          maskedStmt(*s.body[1]);
+          --indent_;
+          line("}");
+        }
+        mask_ = outer;
+        break;
+      }
+      case StmtKind::While:
+      case StmtKind::For: {
+        const Expr* c = s.kind == StmtKind::While ? s.exprs[0].get() : s.exprs[1].get();
+        if (s.kind == StmtKind::For && s.exprs[0]) maskedExprStmt(*s.exprs[0]);
+        // A uniform loop without exits stays a loop; its body is predicated.
+        if ((!c || !mayVaryExpr(*c)) && !hasLoopExit(*s.body[0])) {
+          line("while (" + (c ? cond(*c) : std::string("true")) + ") {");
+          ++indent_;
+          maskedStmt(*s.body[0]);
+          if (s.kind == StmtKind::For && s.exprs[2]) maskedExprStmt(*s.exprs[2]);
+          --indent_;
+          line("}");
+          break;
+        }
+        std::string run = tmp("run"), iter = tmp("iter"), outer = mask_;
+        line("bool " + run + " = " + activeMask() + ";");
+        line("while (true) {");
+        ++indent_;
+        if (c) line(run + " = " + run + " && " + cond(*c) + ";");
+        line("if (!slvk_any(" + run + ")) break;");
+        line("bool " + iter + " = " + run + ";");
+        mloops_.push_back({run, iter, false});
+        mask_ = "true";
+        maskedStmt(*s.body[0]);
+        // The increment runs for every point still in the loop (continue included).
+        if (s.kind == StmtKind::For && s.exprs[2]) {
+          mloops_.back().iter = run;
+          maskedExprStmt(*s.exprs[2]);
+        }
+        mloops_.pop_back();
+        mask_ = outer;
+        --indent_;
+        line("}");
+        break;
+      }
+      case StmtKind::Break:
+      case StmtKind::Continue: {
+        if (mloops_.empty() || mloops_.back().lightLoop) {
+          loopExit(s.kind == StmtKind::Break, s.level);  // not a predicated loop's exit
+          break;
+        }
+        const MaskedLoop& l = mloops_.back();
+        std::string m = activeMask();
+        if (s.kind == StmtKind::Break) line(l.run + " = " + l.run + " && !" + m + ";");
+        line(l.iter + " = " + l.iter + " && !" + m + ";");
+        break;
+      }
+      case StmtKind::Illuminance: {
+        // Its body runs per light under real control flow (no barriers in it), each
+        // write still predicated by the enclosing mask.
+        mloops_.push_back({"", "", true});
+        illuminance(s);
+        mloops_.pop_back();
+        break;
+      }
+      case StmtKind::Return:
+      case StmtKind::FuncDef:
+      case StmtKind::Empty:
+      case StmtKind::Illuminate:
+      case StmtKind::Solar:
+        stmt(s);  // returns are refused by the checker; the rest has nothing to predicate
+        break;
+    }
+  }
+
   // Loops and illuminance bodies, innermost last, for break n / continue n: a
   // multi-level exit sets the target's flag and leaves each loop on the way out.
   struct LoopFrame {
@@ -508,6 +743,9 @@ class Emitter {
       case ExprKind::Binary:
         return binary(e);
       case ExprKind::Ternary:
+        if (e.masked)  // both sides everywhere: a side may hold a barrier
+          return "slvk_sel(" + cond(*e.kids[0]) + ", " + conv(*e.kids[1], e.type) + ", " +
+                 conv(*e.kids[2], e.type) + ")";
         return "(" + cond(*e.kids[0]) + " ? " + conv(*e.kids[1], e.type) + " : " +
                conv(*e.kids[2], e.type) + ")";
       case ExprKind::Assign: {
@@ -710,7 +948,11 @@ class Emitter {
     const Expr& a = *e.kids[0];
     const Expr& b = *e.kids[1];
     const std::string& op = e.name;
-    if (op == "&&" || op == "||") return "(" + cond(a) + " " + op + " " + cond(b) + ")";
+    if (op == "&&" || op == "||") {
+      if (e.masked)
+        return std::string(op == "&&" ? "slvk_and(" : "slvk_or(") + cond(a) + ", " + cond(b) + ")";
+      return "(" + cond(a) + " " + op + " " + cond(b) + ")";
+    }
     if (op == ".") return "dot(" + expr(a) + ", " + expr(b) + ")";
     if (op == "^") return "cross(" + expr(a) + ", " + expr(b) + ")";
     if (op == "==" || op == "!=") {

@@ -216,6 +216,7 @@ class Checker {
     cs_.recordWords = offset;
     currentFunction_ = &f;
     checkStmt(*f.body);
+    validateMasked(*f.body, false);
     currentFunction_ = nullptr;
     popScope();
     if (cls_ == ShaderClass::Light && !f.usesLightStatement) cs_.ambientLight = true;
@@ -313,6 +314,8 @@ class Checker {
     Function* savedFn = currentFunction_;
     int savedDivergent = divergentDepth_;
     divergentDepth_ = 0;
+    auto savedFlow = std::move(flowStack_);
+    flowStack_.clear();
     int savedVaryingDepth = varyingDepth_, savedIllum = illumDepth_, savedLight = lightDepth_,
         savedLoops = loopDepth_;
     varyingDepth_ = 0;
@@ -333,6 +336,8 @@ class Checker {
     currentFunction_ = savedFn;
     varyingDepth_ = savedVaryingDepth;
     divergentDepth_ = savedDivergent;
+    flowStack_ = std::move(savedFlow);
+    validateMasked(*f.body, false);
     illumDepth_ = savedIllum;
     lightDepth_ = savedLight;
     loopDepth_ = savedLoops;
@@ -340,16 +345,24 @@ class Checker {
   }
 
   // ---- control flow: entering a branch or loop whose condition is (maybe) varying.
+  struct FlowEntry {
+    Stmt* stmt;
+    Expr* expr;
+    bool hard;  // a light statement or illuminance body: cannot be predicated yet
+  };
   struct Flow {
     Checker& c;
     bool vary, div;
-    Flow(Checker& ch, bool v, bool d) : c(ch), vary(v), div(d || v) {
+    Flow(Checker& ch, bool v, bool d, Stmt* s = nullptr, Expr* e = nullptr, bool hard = false)
+        : c(ch), vary(v), div(d || v) {
       c.varyingDepth_ += vary;
       c.divergentDepth_ += div;
+      if (div) c.flowStack_.push_back({s, e, hard});
     }
     ~Flow() {
       c.varyingDepth_ -= vary;
       c.divergentDepth_ -= div;
+      if (div) c.flowStack_.pop_back();
     }
   };
   static bool mayVary(const Expr& e) {
@@ -414,7 +427,7 @@ class Checker {
         break;
       case StmtKind::If: {
         bool vary = conditionVarying(*s.exprs[0]);
-        Flow flow(*this, vary, mayVary(*s.exprs[0]));
+        Flow flow(*this, vary, mayVary(*s.exprs[0]), &s);
         for (auto& b : s.body) checkScoped(*b);
         break;
       }
@@ -423,7 +436,7 @@ class Checker {
         if (s.kind == StmtKind::For && s.exprs[0]) checkExpr(*s.exprs[0]);
         Expr* cond = s.kind == StmtKind::While ? s.exprs[0].get() : s.exprs[1].get();
         bool vary = cond ? conditionVarying(*cond) : false;
-        Flow flow(*this, vary, cond && mayVary(*cond));
+        Flow flow(*this, vary, cond && mayVary(*cond), &s);
         ++loopDepth_;
         if (s.kind == StmtKind::For && s.exprs[2]) checkExpr(*s.exprs[2]);
         checkScoped(*s.body[0]);
@@ -504,7 +517,7 @@ class Checker {
     if (currentFunction_) currentFunction_->usesIlluminance = true;
     ++illumDepth_;
     {
-      Flow flow(*this, true, true);
+      Flow flow(*this, true, true, nullptr, nullptr, true);
       checkScoped(*s.body[0]);
     }
     --illumDepth_;
@@ -531,7 +544,7 @@ class Checker {
     if (currentFunction_) currentFunction_->usesLightStatement = true;
     ++lightDepth_;
     {
-      Flow flow(*this, true, true);
+      Flow flow(*this, true, true, nullptr, nullptr, true);
       checkScoped(*s.body[0]);
     }
     --lightDepth_;
@@ -644,7 +657,7 @@ class Checker {
       case ExprKind::Ternary: {
         bool vary = conditionVarying(*e.kids[0]);
         {
-          Flow flow(*this, vary, mayVary(*e.kids[0]));
+          Flow flow(*this, vary, mayVary(*e.kids[0]), nullptr, &e);
           checkExpr(*e.kids[1]);
           checkExpr(*e.kids[2]);
         }
@@ -751,7 +764,7 @@ class Checker {
     // The right side of && and || runs only where the left side allows.
     bool logical = e.name == "&&" || e.name == "||";
     {
-      Flow flow(*this, logical && e.kids[0]->varying, logical && mayVary(*e.kids[0]));
+      Flow flow(*this, logical && e.kids[0]->varying, logical && mayVary(*e.kids[0]), nullptr, &e);
       checkExpr(*e.kids[1]);
     }
     const Type a = e.kids[0]->type, b = e.kids[1]->type;
@@ -1298,10 +1311,31 @@ class Checker {
   // reach them together. Masked compilation of varying code around them is to come.
   void requireUniformFlow(const Expr& e, const std::string& what) {
     if (currentFunction_) currentFunction_->usesDerivatives = true;
-    if (divergentDepth_ > 0)
-      d_.error(e.loc, what +
-                          " under a varying condition, in a varying loop or in an "
-                          "illuminance/illuminate/solar body is not supported yet");
+    for (const FlowEntry& f : flowStack_)
+      if (f.hard) {
+        d_.error(e.loc, what + " in an illuminance, illuminate or solar body is not supported yet");
+        return;
+      }
+    // Every enclosing varying branch and loop becomes predicated code.
+    for (FlowEntry& f : flowStack_) {
+      if (f.stmt) f.stmt->masked = true;
+      if (f.expr) f.expr->masked = true;
+    }
+  }
+
+  // What predicated code cannot hold yet: returns, and exits of more than one loop.
+  void validateMasked(const Stmt& s, bool inside) {
+    bool in = inside || s.masked;
+    if (in && s.kind == StmtKind::Return)
+      d_.error(s.loc,
+               "return inside a varying branch or loop that takes derivatives is not "
+               "supported yet");
+    if (in && (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) && s.level > 1)
+      d_.error(s.loc,
+               "break/continue with a level inside a varying loop that takes derivatives "
+               "is not supported yet");
+    for (const auto& b : s.body)
+      if (b) validateMasked(*b, in);
   }
 
   static std::string argTypes(const Expr& e) {
@@ -1329,6 +1363,7 @@ class Checker {
   Function* currentFunction_ = nullptr;
   int varyingDepth_ = 0;    // conditions known varying (for uniform assignment errors)
   int divergentDepth_ = 0;  // conditions that may vary (for barriers)
+  std::vector<FlowEntry> flowStack_;
   int illumDepth_ = 0;
   int lightDepth_ = 0;
   int loopDepth_ = 0;

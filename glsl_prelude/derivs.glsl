@@ -85,3 +85,26 @@ float slvk_filterstep(float edge, float x0, float x1, float widthScale) {
   float m = 0.5 * (lo + hi), w = (hi - lo) * widthScale;
   return w > 0.0 ? clamp((m - edge) / w + 0.5, 0.0, 1.0) : step(edge, m);
 }
+
+// Predicated code (varying branches and loops that hold derivatives): a workgroup-wide
+// "any lane still active" for loop exits, and selects whose arguments are evaluated
+// everywhere (a ?: or && could skip a barrier on some points).
+shared uint slvk_anyflag;
+bool slvk_any(bool b) {
+  barrier();
+  if (gl_LocalInvocationID.x == 0u) slvk_anyflag = 0u;
+  barrier();
+  if (b) atomicOr(slvk_anyflag, 1u);
+  barrier();
+  return slvk_anyflag != 0u;
+}
+float slvk_sel(bool c, float a, float b) { return mix(b, a, c); }
+vec3 slvk_sel(bool c, vec3 a, vec3 b) { return mix(b, a, bvec3(c)); }
+mat4 slvk_sel(bool c, mat4 a, mat4 b) {
+  return mat4(mix(b[0], a[0], bvec4(c)), mix(b[1], a[1], bvec4(c)), mix(b[2], a[2], bvec4(c)),
+              mix(b[3], a[3], bvec4(c)));
+}
+uint slvk_sel(bool c, uint a, uint b) { return c ? a : b; }
+bool slvk_sel(bool c, bool a, bool b) { return (c && a) || (!c && b); }
+bool slvk_and(bool a, bool b) { return a && b; }
+bool slvk_or(bool a, bool b) { return a || b; }

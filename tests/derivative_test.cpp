@@ -94,13 +94,48 @@ TEST(Derivatives, FilterstepBlursTheStepByTheGridSpacing) {
   }
 }
 
-TEST(Derivatives, UnderAVaryingConditionIsAClearError) {
+// Derivatives under varying conditions and in varying loops: predicated code, so
+// every point reaches the barriers, and each point keeps its own result.
+TEST(Derivatives, UnderVaryingBranchesAndLoopsArePredicated) {
   slc::StringTable st;
-  auto r =
-      slc::compileSource("v.sl", "surface v() {\n  if (u > 0.5)\n    Ci = Du(s);\n}\n", {}, st);
-  EXPECT_FALSE(r.shader);
-  EXPECT_NE(r.diagnostics.find("v.sl:3:10: error: Du under a varying condition"), std::string::npos)
-      << r.diagnostics;
+  auto s = shader(R"(
+      float acc = 0, k = 0, fw = -1;
+      if (u > 0.5)
+        Ci = color(Du(u * u), 0, 0);
+      else
+        Ci = color(-1, 0, 0);
+      while (k < floor(u * 4) + 1) {
+        acc += Dv(v * 3);
+        k += 1;
+        if (k > 2) break;
+      }
+      fw = v < 0.4 || Du(u) > 100 ? filterstep(0.5, u) : -2;
+      Ci += color(0, acc, fw);
+      Oi = 1;)",
+                  st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 1);
+  fillParams(k);
+  k.run();
+  float du = 0.6f / 15;
+  for (int p = 0; p < 256; ++p) {
+    float u = k.plane(plane(Global::u))[p], v = k.plane(plane(Global::v))[p];
+    float a = u > 0.5f ? 2 * u : -1;
+    float iters = std::min(std::floor(u * 4) + 1, 3.f);
+    float fw = v < 0.4f ? std::clamp((u - 0.5f) / du + 0.5f, 0.f, 1.f) : -2.f;
+    EXPECT_NEAR(k.plane(plane(Global::Ci))[p], a, 2e-4) << "point " << p;
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 1)[p], 3 * iters, 2e-3) << "point " << p;
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 2)[p], fw, 1e-4) << "point " << p;
+  }
 }
 
+TEST(Derivatives, InALightStatementIsAClearError) {
+  slc::StringTable st;
+  auto r = slc::compileSource(
+      "l.sl", "light l() {\n  illuminate(point(0, 0, 0))\n    Cl = Du(s);\n}\n", {}, st);
+  EXPECT_FALSE(r.shader);
+  EXPECT_NE(r.diagnostics.find("l.sl:3:10: error: Du in an illuminance, illuminate or solar body"),
+            std::string::npos)
+      << r.diagnostics;
+}
 }  // namespace
