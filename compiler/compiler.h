@@ -15,6 +15,8 @@ namespace slc {
 struct CompileOptions {
   std::vector<std::string> includeDirs;
   std::vector<std::pair<std::string, std::string>> defines;
+  // Compute uniform, instance-only declarations once per instance (see HoistedDecl).
+  bool hoistUniforms = true;
 };
 
 struct CompileResult {

@@ -65,31 +65,34 @@ class Emitter {
   // Is the default of parameter i the same for every point and primitive (it reads no
   // global variable, no "object" space and no parameter that is not)? Such defaults
   // are evaluated once per instance by the initialisation kernel.
-  bool defaultPerInstance(size_t i) const {
-    std::function<bool(const Expr&)> ok = [&](const Expr& e) -> bool {
-      if (e.kind == ExprKind::Ident && e.sym) {
-        if (e.sym->kind == SymKind::Global) return false;
-        if (e.sym->kind == SymKind::ShaderParam && e.sym->paramIndex >= 0 &&
-            static_cast<size_t>(e.sym->paramIndex) < i)
-          return defaultPerInstance(static_cast<size_t>(e.sym->paramIndex));
-      }
-      if (e.kind == ExprKind::String && e.name == "object") return false;
-      if (e.kind == ExprKind::Call) {
-        if (e.func && (e.func->readsVarying || e.func->usesIlluminance)) return false;
-        if (e.builtin && (e.builtin->varying || e.builtin->reads)) return false;
-        // A space named by a string variable may be "object".
-        if ((e.name == "transform" || e.name == "vtransform" || e.name == "ntransform") &&
-            e.kids[0]->kind != ExprKind::String && e.kids[0]->type.base == Base::String)
-          return false;
-      }
-      if (e.kind == ExprKind::Cast && e.hasSpace && e.kids[1]->kind != ExprKind::String)
-        return false;
-      for (const auto& k : e.kids)
-        if (k && !ok(*k)) return false;
-      return true;
-    };
-    const Expr* init = cs_.params[i].decl->init.get();
-    return !init || ok(*init);
+  bool defaultPerInstance(size_t i) const { return cs_.params[i].perInstanceDefault; }
+
+  const HoistedDecl* hoistedOf(const VarDecl& v) const {
+    for (const auto& h : cs_.hoisted)
+      if (h.decl == &v) return &h;
+    return nullptr;
+  }
+  std::string loadWord(const Type& t, const std::string& w) const {
+    return t.base == Base::Float    ? "slvk_pf(" + w + ")"
+           : t.base == Base::String ? "slvk_ps(" + w + ")"
+           : t.base == Base::Matrix ? "slvk_pm(" + w + ")"
+                                    : "slvk_pv(" + w + ")";
+  }
+
+  // The init kernel computes the hoisted declarations after the parameters.
+  std::string hoistedInit(const std::string& base) {
+    std::string body;
+    out_ = &body;
+    indent_ = 1;
+    for (const auto& h : cs_.hoisted) {
+      const VarDecl& v = *h.decl;
+      std::string name = symName(v.sym);
+      line(decl(v.type, name) + " = " + conv(*v.init, v.type) + ";");
+      int per = componentCount(v.type.base);
+      const char* put = per == 1 ? "slvk_put1" : per == 3 ? "slvk_put3" : "slvk_put16";
+      line(std::string(put) + "(" + base + " + " + std::to_string(h.offset) + "u, " + name + ");");
+    }
+    return body;
   }
 
   std::string loadValue(const ParamInfo& p, const std::string& base, int k) const {
@@ -250,6 +253,10 @@ class Emitter {
               list += (k ? ", " : "") + conv(*v.init->kids[k], v.type.element());
             line(decl(v.type, name) + " = " + glslType(v.type) + "[" +
                  std::to_string(v.type.arrayLen) + "](" + list + ");");
+          } else if (const HoistedDecl* h = hoistedOf(v)) {
+            // Computed once per instance (see HoistedDecl).
+            line(decl(v.type, name) + " = " +
+                 loadWord(v.type, ibase_ + " + " + std::to_string(h->offset) + "u") + ";");
           } else {
             line(decl(v.type, name) + " = " + conv(*v.init, v.type) + ";");
           }
@@ -1243,6 +1250,7 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   o << "void main() {\n  slvk_sbase = slvk_pc.surfaceBase;\n  slvk_lbase = slvk_sbase;\n"
        "  slvk_obase = 0u;\n  slvk_rec = 0u;\n  slvk_pt = 0u;\n";
   o << em.loadParams("slvk_sbase", true);
+  o << em.hoistedInit("slvk_sbase");
   o << "}\n";
   ks.glsl = withHelpers(o.str(), helperPos, helpers, !ks.prints.empty());
   return ks;

@@ -63,7 +63,8 @@ Type letterType(const std::string& l) {
 
 class Checker {
  public:
-  Checker(CompiledShader& cs, Diagnostics& d, StringTable& st) : cs_(cs), d_(d), st_(st) {}
+  Checker(CompiledShader& cs, Diagnostics& d, StringTable& st, bool hoist)
+      : cs_(cs), d_(d), st_(st), hoist_(hoist) {}
 
   void run() {
     Function* shader = cs_.program.shader.get();
@@ -219,6 +220,15 @@ class Checker {
     validateMasked(*f.body, false);
     currentFunction_ = nullptr;
     popScope();
+    for (size_t i = 0; i < cs_.params.size(); ++i) {
+      ParamInfo& p = cs_.params[i];
+      p.perInstanceDefault = !p.decl->init || instanceConstant(*p.decl->init, [&](const Symbol* s) {
+        return s->kind == SymKind::ShaderParam && s->paramIndex >= 0 &&
+               static_cast<size_t>(s->paramIndex) < i &&
+               cs_.params[static_cast<size_t>(s->paramIndex)].perInstanceDefault;
+      });
+    }
+    if (hoist_) hoistUniforms(f);
     if (cls_ == ShaderClass::Light && !f.usesLightStatement) cs_.ambientLight = true;
     cs_.usesIlluminance = f.usesIlluminance;
   }
@@ -919,6 +929,30 @@ class Checker {
     return true;
   }
 
+  // Declarations at the top of the shader body whose value is the same for every point
+  // of an instance, and that nothing writes afterwards, move to the record.
+  void hoistUniforms(Function& f) {
+    std::set<const Symbol*> hoisted;
+    auto ok = [&](const Symbol* s) {
+      if (s->kind == SymKind::ShaderParam)
+        return s->paramIndex >= 0 &&
+               cs_.params[static_cast<size_t>(s->paramIndex)].perInstanceDefault;
+      return hoisted.count(s) != 0;
+    };
+    for (auto& st : f.body->body) {
+      if (st->kind != StmtKind::Decl) continue;
+      for (auto& v : st->decls) {
+        if (v.isExtern || !v.init || !v.sym || v.type.isArray() || v.sym->writes != 0 ||
+            v.init->kind == ExprKind::ArrayInit || v.init->varying || v.output)
+          continue;
+        if (!instanceConstant(*v.init, ok)) continue;
+        cs_.hoisted.push_back({&v, cs_.recordWords});
+        cs_.recordWords += static_cast<uint32_t>(componentCount(v.type.base));
+        hoisted.insert(v.sym);
+      }
+    }
+  }
+
   // An extern name: the scopes where the current (nested) function was defined, then
   // the globals and shader parameters.
   Symbol* lookupExtern(const std::string& name) {
@@ -1367,6 +1401,7 @@ class Checker {
   int illumDepth_ = 0;
   int lightDepth_ = 0;
   int loopDepth_ = 0;
+  bool hoist_ = true;
   int fnCounter_ = 0;
   std::map<const Function*, std::vector<std::unordered_map<std::string, Symbol*>>> defScopes_;
   std::vector<Symbol*> shaderParams_;
@@ -1378,8 +1413,34 @@ class Checker {
 
 }  // namespace
 
-void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings) {
-  Checker(shader, diags, strings).run();
+bool instanceConstant(const Expr& e, const std::function<bool(const Symbol*)>& symbolOk) {
+  if (e.kind == ExprKind::Ident && e.sym) {
+    if (e.sym->kind == SymKind::Global) return false;
+    if (e.sym->kind != SymKind::Constant && !symbolOk(e.sym)) return false;
+  }
+  if (e.kind == ExprKind::String && e.name == "object") return false;
+  if (e.kind == ExprKind::Assign) return false;
+  if (e.kind == ExprKind::Call) {
+    if (e.func && (e.func->readsVarying || e.func->usesIlluminance || !e.func->externs.empty()))
+      return false;
+    if (e.func)
+      for (const auto& p : e.func->params)
+        if (p.output) return false;
+    if (e.builtin && (e.builtin->varying || e.builtin->reads || e.builtin->outputs)) return false;
+    if (e.name.rfind("fallback:", 0) == 0) return false;
+    // A space named by a string variable may be "object".
+    if ((e.name == "transform" || e.name == "vtransform" || e.name == "ntransform") &&
+        e.kids[0]->kind != ExprKind::String && e.kids[0]->type.base == Base::String)
+      return false;
+  }
+  if (e.kind == ExprKind::Cast && e.hasSpace && e.kids[1]->kind != ExprKind::String) return false;
+  for (const auto& k : e.kids)
+    if (k && !instanceConstant(*k, symbolOk)) return false;
+  return true;
+}
+
+void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist) {
+  Checker(shader, diags, strings, hoist).run();
 }
 
 }  // namespace slc

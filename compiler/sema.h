@@ -1,12 +1,18 @@
 #pragma once
 // Semantic checks: scopes, types and promotions, builtin overloads, shader class
 // rules, uniform/varying. Annotates the tree in place and fills CompiledShader.
+#include <functional>
+
 #include "shader.h"
 #include "string_table.h"
 
 namespace slc {
 
-void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings);
+void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist = true);
+
+// Is the expression the same for every point of an instance: no globals, no "object"
+// space, no varying builtins, and only symbols that symbolOk accepts?
+bool instanceConstant(const Expr& e, const std::function<bool(const Symbol*)>& symbolOk);
 
 // Edit distance for did-you-mean suggestions.
 int editDistance(const std::string& a, const std::string& b);

@@ -48,6 +48,17 @@ struct ParamInfo {
   std::string defaultText;
   const VarDecl* decl = nullptr;
   Symbol* sym = nullptr;
+  // The default is the same for every point (no globals, no "object" space): the
+  // instance initialisation kernel evaluates it once.
+  bool perInstanceDefault = true;
+};
+
+// A uniform local of the shader body whose value depends only on the instance: the
+// paper's uniform expression, computed once per instance by the initialisation kernel
+// and stored in the record instead of once per point.
+struct HoistedDecl {
+  const VarDecl* decl;
+  uint32_t offset;
 };
 
 struct CompiledShader {
@@ -59,6 +70,7 @@ struct CompiledShader {
   std::deque<Symbol> symbols;
   std::vector<Function*> usedFunctions;  // callees before callers
   std::vector<ParamInfo> params;
+  std::vector<HoistedDecl> hoisted;
   uint32_t recordWords = 0;  // size of one instance record
   uint32_t maskWords = 0;    // words of the "parameter given" bit mask after the matrices
   uint32_t globalsRead = 0;

@@ -348,3 +348,37 @@ TEST(Builtins, SplinesInterpolateTheirKnots) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Optimiser, HoistedUniformsGiveTheSameResult) {
+  const char* src = R"(
+    float work(float x) { float a = 0, i; for (i = 0; i < 16; i += 1) a += sin(x * i); return a; }
+    surface h(float seed = 3; point center = point "shader" (1, 2, 3);) {
+      uniform float k = work(seed);
+      uniform vector d = normalize(center - point(0, 0, 0));
+      float notHoisted = u * k;
+      Ci = color(k, xcomp(d), notHoisted);
+      Oi = 1;
+    })";
+  slc::StringTable st;
+  float got[2][3];
+  for (int hoist = 0; hoist < 2; ++hoist) {
+    slc::CompileOptions o;
+    o.hoistUniforms = hoist == 1;
+    auto r = slc::compileSource("h.sl", src, o, st);
+    ASSERT_TRUE(r.shader) << r.diagnostics;
+    EXPECT_EQ(r.shader->hoisted.size(), hoist ? 2u : 0u);
+    slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+    k.plane(plane(Global::u))[0] = 0.5f;
+    k.run();
+    for (int c = 0; c < 3; ++c) got[hoist][c] = k.plane(plane(Global::Ci) + c)[0];
+  }
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[1][c], got[0][c], 1e-5f) << c;
+  float k = 0;
+  for (int i = 0; i < 16; ++i) k += std::sin(3.f * i);
+  EXPECT_NEAR(got[1][0], k, 1e-4f);
+  EXPECT_NEAR(got[1][1], 1 / std::sqrt(14.f), 1e-5f);
+}
+
+}  // namespace

@@ -179,6 +179,37 @@ int main() {
         nl, n, n / best, n / cpuS, n / cpuFastS, cpuS / best, cpuFastS / best, pipeS, first,
         n / plainS, n / blockedS, maxDiff, n / bestUniform);
   }
+  {
+    // Uniform hoisting: a shader with heavy uniform work, compiled with and without
+    // moving its instance-only declarations to the instance initialisation kernel.
+    const char* heavy = R"(
+      float work(float x) {
+        float a = 0, i;
+        for (i = 0; i < 64; i += 1) a += sin(x * i) * cos(x + i);
+        return a;
+      }
+      surface heavy(float Kd = .8; float seed = 3;) {
+        uniform float k = work(seed);
+        uniform color tint = color "hsv" (mod(k, 1), .5, 1);
+        Oi = Os;
+        Ci = Cs * Kd * tint * (1 + 0.01 * k);
+      })";
+    double rate[2];
+    for (int hoist = 0; hoist < 2; ++hoist) {
+      slc::CompileOptions o;
+      o.hoistUniforms = hoist == 1;
+      auto r = slc::compileSource("heavy.sl", heavy, o, st);
+      slvk::KernelRunner k(ctx, st, *r.shader, {}, grids);
+      k.run(1);
+      double b = 1e9;
+      for (int rep = 0; rep < 3; ++rep) b = std::min(b, k.run(10) / 10);
+      rate[hoist] = k.points() / b;
+    }
+    std::printf(
+        "  \"uniform_hoisting\": {\"without_pts_per_s\": %.4g, \"with_pts_per_s\": %.4g, "
+        "\"speedup\": %.2f},\n",
+        rate[0], rate[1], rate[1] / rate[0]);
+  }
   // The memory limit: kernels that move the same bytes as the two plastic variants.
   for (bool allPlanes : {true, false}) {
     std::string src = kCopyKernel;
