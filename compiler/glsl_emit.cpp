@@ -622,9 +622,25 @@ class Emitter {
     bool cached = cacheLightsAtP_ && where.kind == ExprKind::Ident && where.sym &&
                   where.sym->kind == SymKind::Global && where.sym->global == int(Global::P);
     LoopFrame frame{brk, cont, true, {}};
+    // illuminance("name", ...): lights whose __category lists name; "-name": the others.
+    std::string category;
+    if (first == 1 && s.exprs[0]->kind == ExprKind::String) {
+      std::string c = s.exprs[0]->name;
+      bool exclude = !c.empty() && c[0] == '-';
+      if (exclude) c.erase(0, 1);
+      int bit = st_.categoryBit(c);
+      std::string m = bit < 0 ? "0u" : std::to_string(1u << bit) + "u";
+      category = std::string(exclude ? "== 0u" : "!= 0u") + "|" + m;
+    }
     for (int j = 0; j < n; ++j) {
       if ((*lights_)[j]->ambientLight) continue;
       std::string js = std::to_string(j);
+      if (!category.empty()) {
+        size_t bar = category.find('|');
+        line("if ((slvk_params[slvk_light_base(" + js + "u) + " +
+             std::to_string((*lights_)[j]->categoryWord) + "u] & " + category.substr(bar + 1) +
+             ") " + category.substr(0, bar) + ")");
+      }
       if (cached) {
         // The lights at P were evaluated once at the start of the kernel.
         line("if (!" + brk + " && slvk_lc_lit_" + js + ") do {");

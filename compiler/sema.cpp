@@ -229,6 +229,7 @@ class Checker {
       });
     }
     if (hoist_) hoistUniforms(f);
+    if (cls_ == ShaderClass::Light) cs_.categoryWord = cs_.recordWords++;
     if (cls_ == ShaderClass::Light && !f.usesLightStatement) cs_.ambientLight = true;
     cs_.usesIlluminance = f.usesIlluminance;
   }
@@ -522,8 +523,10 @@ class Checker {
       Type want = i == first ? T(Base::Point) : i == first + 1 ? T(Base::Vector) : T(Base::Float);
       expectConvertible(*s.exprs[i], want, "illuminance argument");
     }
-    if (first == 1)
-      d_.warning(s.exprs[0]->loc, "light categories are not implemented yet: every light is used");
+    if (first == 1 && s.exprs[0]->kind != ExprKind::String)
+      d_.warning(s.exprs[0]->loc,
+                 "a light category that is not a string constant cannot be matched yet: every "
+                 "light is used");
     if (currentFunction_) currentFunction_->usesIlluminance = true;
     ++illumDepth_;
     {

@@ -71,8 +71,9 @@ struct CompiledShader {
   std::vector<Function*> usedFunctions;  // callees before callers
   std::vector<ParamInfo> params;
   std::vector<HoistedDecl> hoisted;
-  uint32_t recordWords = 0;  // size of one instance record
-  uint32_t maskWords = 0;    // words of the "parameter given" bit mask after the matrices
+  uint32_t recordWords = 0;   // size of one instance record
+  uint32_t maskWords = 0;     // words of the "parameter given" bit mask after the matrices
+  uint32_t categoryWord = 0;  // lights: the record word with the light's category bits
   uint32_t globalsRead = 0;
   uint32_t globalsWritten = 0;
   bool ambientLight = false;  // a light with neither illuminate nor solar

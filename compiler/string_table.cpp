@@ -23,6 +23,16 @@ std::string StringTable::lookup(uint32_t id) const {
   return id < names_.size() ? names_[id] : std::string();
 }
 
+int StringTable::categoryBit(const std::string& category) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = categories_.find(category);
+  if (it != categories_.end()) return it->second;
+  if (categories_.size() >= 32) return -1;
+  int bit = static_cast<int>(categories_.size());
+  categories_[category] = bit;
+  return bit;
+}
+
 size_t StringTable::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return names_.size();

@@ -35,9 +35,13 @@ class StringTable {
   uint32_t intern(const std::string& s);
   std::string lookup(uint32_t id) const;
   size_t size() const;
+  // Light categories (illuminance("name", ...)) as bits of a 32-bit mask shared by the
+  // compiler and the host; -1 once 32 categories are taken.
+  int categoryBit(const std::string& category);
 
  private:
   mutable std::mutex mutex_;
+  std::map<std::string, int> categories_;
   std::map<std::string, uint32_t> ids_;
   std::vector<std::string> names_;
 };

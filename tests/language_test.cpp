@@ -226,3 +226,42 @@ TEST(Language, PrintfReachesTheHostInPointOrder) {
 }
 
 }  // namespace
+
+namespace {
+
+slvk::ParamValue str(const std::string& n, const std::string& v) {
+  slvk::ParamValue p = slvk::makeParam(n);
+  p.strings = {v};
+  return p;
+}
+
+TEST(Language, IlluminanceCategoriesSelectLights) {
+  slc::StringTable st;
+  auto light = compile(R"(
+    light cat(float intensity = 1; string __category = "";) {
+      solar(vector(0, 0, 1), 0) Cl = intensity;
+    })",
+                       st);
+  auto surf = compile(R"(
+    surface pick() {
+      color a = 0, b = 0, c = 0;
+      illuminance("key", P) a += Cl;
+      illuminance("-key", P) b += Cl;
+      illuminance("rim", P) c += Cl;
+      Ci = color(comp(a, 0), comp(b, 0), comp(c, 0));
+      Oi = 1;
+    })",
+                      st);
+  ASSERT_TRUE(light && surf);
+  slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.get(), light.get(), light.get()},
+                       1);
+  k.setInstances({}, {{num("intensity", {1}), str("__category", "key")},
+                      {num("intensity", {10}), str("__category", "fill, rim")},
+                      {num("intensity", {100})}});
+  k.run();
+  EXPECT_EQ(k.plane(plane(Global::Ci))[0], 1.f);
+  EXPECT_EQ(k.plane(plane(Global::Ci) + 1)[0], 110.f);
+  EXPECT_EQ(k.plane(plane(Global::Ci) + 2)[0], 10.f);
+}
+
+}  // namespace

@@ -54,6 +54,34 @@ std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
     }
     rec[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
   }
+  if (shader.cls == slc::ShaderClass::Light && shader.categoryWord < rec.size()) {
+    // The light's categories (its __category string, comma-separated) as mask bits.
+    std::string list;
+    int idx = shader.paramIndex("__category");
+    if (idx >= 0) {
+      const slc::ParamInfo& info = shader.params[static_cast<size_t>(idx)];
+      if (info.stringDefault) list = *info.stringDefault;
+      if (const ParamValue* given = findParam(params, "__category");
+          given && !given->strings.empty())
+        list = given->strings[0];
+    }
+    uint32_t mask = 0;
+    size_t pos = 0;
+    while (pos <= list.size() && !list.empty()) {
+      size_t comma = list.find(',', pos);
+      std::string c =
+          list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      c.erase(0, c.find_first_not_of(" \t"));
+      c.erase(c.find_last_not_of(" \t") + 1);
+      if (!c.empty()) {
+        int bit = strings.categoryBit(c);
+        if (bit >= 0) mask |= 1u << bit;
+      }
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    rec[shader.categoryWord] = mask;
+  }
   return rec;
 }
 
