@@ -125,3 +125,21 @@ TEST(Render, DemoSceneRendersTheTeapot) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, DisplacementGrowsTheSilhouette) {
+  Render r;
+  r.shaders.addSearchDir(std::string(SLVK_SOURCE_DIR) + "/tests/shaders");
+  r.rib("displaced_sphere.rib");
+  ASSERT_EQ(r.frames, 1) << r.allMessages();
+  EXPECT_TRUE(r.messages.empty()) << r.allMessages();
+  double covered = 0;
+  for (int i = 0; i < 200 * 200; ++i) covered += r.image.rgba[static_cast<size_t>(i) * 4 + 3];
+  double pixelArea = (3.0 / 200) * (3.0 / 200);
+  double expected = M_PI * 1.25 * 1.25 / pixelArea;
+  EXPECT_NEAR(covered, expected, 0.01 * expected);
+  EXPECT_EQ(r.stats.kernelsBuilt, 2);  // the surface and the displacement
+}
+
+}  // namespace

@@ -198,6 +198,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   struct Job {
     const Primitive* prim;
     const Instance* surface;
+    const Instance* displacement;  // may be null
     std::vector<const Instance*> lights;
     uint32_t objectBase;
   };
@@ -207,7 +208,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     Job j;
     j.prim = &p;
     j.surface = p.attrs->surface ? p.attrs->surface.get() : defaultInst.get();
+    j.displacement = p.attrs->displacement.get();
     std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get()));
+    if (j.displacement)
+      key += "/d" + std::to_string(reinterpret_cast<uintptr_t>(j.displacement->shader.get()));
     if (j.surface->shader->usesIlluminance || true) {
       for (int h : p.attrs->lightsOn) {
         const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
@@ -224,6 +228,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     std::memcpy(&words[j.objectBase + slc::layout::kObjectCs], &p.attrs->color[0], 12);
     std::memcpy(&words[j.objectBase + slc::layout::kObjectOs], &p.attrs->opacity[0], 12);
     placeInstance(j.surface);
+    if (j.displacement) placeInstance(j.displacement);
     for (auto* l : j.lights) placeInstance(l);
     groups[key].push_back(std::move(j));
   }
@@ -255,10 +260,13 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   vk::ComputePipeline& hide = utilityPipeline(0);
   uint32_t* grid = gridBuf.as<uint32_t>();
   float* var = varBuf.as<float>();
-  // A run of grids shaded by one dispatch: same kernel and same instances.
+  // A run of grids shaded by one dispatch: same kernel and same instances; displaced
+  // first when the primitive has a displacement shader.
   struct Range {
     vk::ComputePipeline* pipeline;
     ShadePush push;
+    vk::ComputePipeline* displace;
+    uint32_t displaceBase;
   };
   std::vector<Range> ranges;
   uint32_t used = 0;
@@ -266,6 +274,16 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     if (used == 0) return;
     auto t0 = Clock::now();
     ctx_.run([&](VkCommandBuffer cmd) {
+      bool displaced = false;
+      for (const Range& r : ranges)
+        if (r.displace) {
+          ShadePush dp = r.push;
+          dp.surfaceBase = r.displaceBase;
+          r.displace->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &dp,
+                               dp.gridCount);
+          displaced = true;
+        }
+      if (displaced) vk::Context::computeBarrier(cmd);
       for (const Range& r : ranges)
         r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &r.push,
                              r.push.gridCount);
@@ -283,7 +301,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       hp.near = opt.near;
       hide.dispatch(cmd, {&gridBuf, &varBuf, &sampleBuf}, &hp, used);
     });
-    for (const Range& r : ranges) r.pipeline->resetDescriptors();
+    for (const Range& r : ranges) {
+      r.pipeline->resetDescriptors();
+      if (r.displace) r.displace->resetDescriptors();
+    }
     hide.resetDescriptors();
     stats_.shadeSeconds += since(t0);
     ranges.clear();
@@ -303,6 +324,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
     Kernel& kern = kernel(surf, lightShaders);
     vk::ComputePipeline* pipe = kern.pipeline.get();
+    const Instance* disp = jobs.front().displacement;
+    vk::ComputePipeline* displacePipe = disp ? kernel(*disp->shader, {}).pipeline.get() : nullptr;
     for (const Job& j : jobs) {
       if (progress && (++primsDone % 16 == 0 || primsDone == primsTotal))
         progress(static_cast<double>(primsDone) / static_cast<double>(primsTotal));
@@ -333,10 +356,12 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
           flush();
           t0 = Clock::now();
         }
+        uint32_t displaceBase = j.displacement ? instanceBase[j.displacement] : 0u;
         if (ranges.empty() || ranges.back().pipeline != pipe ||
+            ranges.back().displaceBase != displaceBase ||
             std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
                         sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
-          ranges.push_back({pipe, push});
+          ranges.push_back({pipe, push, displacePipe, displaceBase});
           ranges.back().push.firstGrid = used;
         }
         ++ranges.back().push.gridCount;

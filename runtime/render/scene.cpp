@@ -199,6 +199,10 @@ void Scene::surface(const std::string& name, const ParamList& params) {
   attr().surface = makeInstance(name, slc::ShaderClass::Surface, params);
 }
 
+void Scene::displacement(const std::string& name, const ParamList& params) {
+  attr().displacement = makeInstance(name, slc::ShaderClass::Displacement, params);
+}
+
 int Scene::lightSource(const std::string& name, const ParamList& params) {
   auto inst = makeInstance(name, slc::ShaderClass::Light, params);
   int handle = static_cast<int>(lights_.size());

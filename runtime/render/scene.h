@@ -45,6 +45,7 @@ struct Attributes {
   glm::vec3 color{1.f};
   glm::vec3 opacity{1.f};
   std::shared_ptr<const Instance> surface;
+  std::shared_ptr<const Instance> displacement;
   std::vector<int> lightsOn;  // light handles, ascending
   float shadingRate = 1.f;
   geom::BasisMatrix ubasis = geom::bezierBasis(), vbasis = geom::bezierBasis();
@@ -103,6 +104,7 @@ class Scene {
   void color(const glm::vec3& c) { attr().color = c; }
   void opacity(const glm::vec3& c) { attr().opacity = c; }
   void surface(const std::string& name, const ParamList& params);
+  void displacement(const std::string& name, const ParamList& params);
   int lightSource(const std::string& name, const ParamList& params);
   void illuminate(int light, bool on);
   void basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep);

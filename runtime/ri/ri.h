@@ -77,6 +77,8 @@ RtVoid RiColor(RtColor color);
 RtVoid RiOpacity(RtColor color);
 RtVoid RiSurface(RtToken name, ...);
 RtVoid RiSurfaceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiDisplacement(RtToken name, ...);
+RtVoid RiDisplacementV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
 RtLightHandle RiLightSource(RtToken name, ...);
 RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiIlluminate(RtLightHandle light, RtBoolean onoff);

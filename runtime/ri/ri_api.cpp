@@ -321,6 +321,12 @@ RtVoid RiSurface(RtToken name, ...) {
 RtVoid RiSurfaceV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
   if (auto* s = scene(); s && name) s->surface(name, convert(n, t, v, 1, findShader(name)));
 }
+RtVoid RiDisplacement(RtToken name, ...) {
+  SLVK_VARARGS(name, RiDisplacementV(name, n, toks.data(), vals.data()));
+}
+RtVoid RiDisplacementV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (auto* s = scene(); s && name) s->displacement(name, convert(n, t, v, 1, findShader(name)));
+}
 RtLightHandle RiLightSource(RtToken name, ...) {
   SLVK_VARARGS(name, return RiLightSourceV(name, n, toks.data(), vals.data()));
 }

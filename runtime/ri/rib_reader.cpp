@@ -336,10 +336,15 @@ class RibReader {
         else
           s.opacity({v[0], v[1], v[2]});
       }
-    } else if (req == "Surface") {
+    } else if (req == "Surface" || req == "Displacement") {
       std::string n = c.str();
       ParamList p = c.params();
-      if (c.ok) s.surface(n, p);
+      if (c.ok) {
+        if (req == "Surface")
+          s.surface(n, p);
+        else
+          s.displacement(n, p);
+      }
     } else if (req == "LightSource") {
       std::string n = c.str();
       int id = static_cast<int>(c.num());
