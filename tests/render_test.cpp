@@ -143,3 +143,25 @@ TEST(Render, DisplacementGrowsTheSilhouette) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, AtmosphereAndImager) {
+  Render r;
+  r.rib("fog_background.rib");
+  ASSERT_EQ(r.frames, 1) << r.allMessages();
+  EXPECT_TRUE(r.messages.empty()) << r.allMessages();
+  // Centre pixel: the sphere's nearest point at z = 4; orthographic I = (0, 0, z).
+  const float* c = &r.image.rgba[(32 * 64 + 32) * 4];
+  double d = 1 - std::exp(-4.0 / 5);
+  EXPECT_NEAR(c[0], 1.0, 0.02);    // white mixed with red fog: red stays 1
+  EXPECT_NEAR(c[1], 1 - d, 0.02);  // green fades by the fog
+  EXPECT_NEAR(c[3], 1.0, 1e-6);
+  // A corner pixel: nothing there, the background imager fills it with blue.
+  const float* k = &r.image.rgba[0];
+  EXPECT_NEAR(k[0], 0.0, 1e-6);
+  EXPECT_NEAR(k[2], 1.0, 1e-6);
+  EXPECT_NEAR(k[3], 1.0, 1e-6);
+}
+
+}  // namespace

@@ -12,6 +12,7 @@
 #include "globals.h"
 #include "layout.h"
 #include "prelude_sources.h"
+#include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
 
 namespace slvk {
@@ -136,6 +137,35 @@ vk::ComputePipeline& Renderer::utilityPipeline(int which) {
   return *filter_;
 }
 
+// The imager runs over the filtered pixels as grids of 256: P is the pixel centre in
+// raster space, Ci the colour, Oi and alpha the coverage.
+void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
+  uint32_t n = static_cast<uint32_t>(img.width * img.height);
+  uint32_t grids = (n + kGridPoints - 1) / kGridPoints;
+  KernelRunner k(ctx_, shaders_.strings(), *imager.shader, {}, grids, false);
+  k.setInstances(imager.params, {});
+  auto planeOf = [](slc::Global g) { return slc::globalInfo(g).plane; };
+  using G = slc::Global;
+  for (uint32_t i = 0; i < n; ++i) {
+    const float* px = &img.rgba[static_cast<size_t>(i) * 4];
+    k.plane(planeOf(G::P))[i] = static_cast<float>(i % static_cast<uint32_t>(img.width)) + 0.5f;
+    k.plane(planeOf(G::P) + 1)[i] = static_cast<float>(i / static_cast<uint32_t>(img.width)) + 0.5f;
+    for (int c = 0; c < 3; ++c) {
+      k.plane(planeOf(G::Ci) + c)[i] = px[c];
+      k.plane(planeOf(G::Oi) + c)[i] = px[3];
+    }
+    k.plane(planeOf(G::alpha))[i] = px[3];
+  }
+  k.run();
+  bool writesAlpha = imager.shader->globalsWritten & slc::globalBit(G::alpha);
+  for (uint32_t i = 0; i < n; ++i) {
+    float* px = &img.rgba[static_cast<size_t>(i) * 4];
+    for (int c = 0; c < 3; ++c) px[c] = k.plane(planeOf(G::Ci) + c)[i];
+    if (writesAlpha) px[3] = k.plane(planeOf(G::alpha))[i];
+  }
+  if (!k.printed().empty()) printOutput(k.printed());
+}
+
 RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath) {
   auto tStart = Clock::now();
   stats_ = {};
@@ -199,6 +229,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     const Primitive* prim;
     const Instance* surface;
     const Instance* displacement;  // may be null
+    const Instance* atmosphere;    // may be null
     std::vector<const Instance*> lights;
     uint32_t objectBase;
   };
@@ -209,9 +240,12 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     j.prim = &p;
     j.surface = p.attrs->surface ? p.attrs->surface.get() : defaultInst.get();
     j.displacement = p.attrs->displacement.get();
+    j.atmosphere = p.attrs->atmosphere.get();
     std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get()));
     if (j.displacement)
       key += "/d" + std::to_string(reinterpret_cast<uintptr_t>(j.displacement->shader.get()));
+    if (j.atmosphere)
+      key += "/a" + std::to_string(reinterpret_cast<uintptr_t>(j.atmosphere->shader.get()));
     if (j.surface->shader->usesIlluminance || true) {
       for (int h : p.attrs->lightsOn) {
         const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
@@ -229,6 +263,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     std::memcpy(&words[j.objectBase + slc::layout::kObjectOs], &p.attrs->opacity[0], 12);
     placeInstance(j.surface);
     if (j.displacement) placeInstance(j.displacement);
+    if (j.atmosphere) placeInstance(j.atmosphere);
     for (auto* l : j.lights) placeInstance(l);
     groups[key].push_back(std::move(j));
   }
@@ -267,6 +302,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     ShadePush push;
     vk::ComputePipeline* displace;
     uint32_t displaceBase;
+    vk::ComputePipeline* atmos;
+    uint32_t atmosBase;
   };
   std::vector<Range> ranges;
   uint32_t used = 0;
@@ -288,6 +325,17 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
         r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &r.push,
                              r.push.gridCount);
       vk::Context::computeBarrier(cmd);
+      // Atmospheres change Ci and Oi between the surface and the hider.
+      bool atmos = false;
+      for (const Range& r : ranges)
+        if (r.atmos) {
+          ShadePush ap = r.push;
+          ap.surfaceBase = r.atmosBase;
+          r.atmos->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &ap,
+                            ap.gridCount);
+          atmos = true;
+        }
+      if (atmos) vk::Context::computeBarrier(cmd);
       HidePush hp{};
       std::memcpy(hp.toRaster, &toRaster[0][0], 64);
       hp.stride = stride;
@@ -304,6 +352,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     for (const Range& r : ranges) {
       r.pipeline->resetDescriptors();
       if (r.displace) r.displace->resetDescriptors();
+      if (r.atmos) r.atmos->resetDescriptors();
     }
     hide.resetDescriptors();
     stats_.shadeSeconds += since(t0);
@@ -326,6 +375,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     vk::ComputePipeline* pipe = kern.pipeline.get();
     const Instance* disp = jobs.front().displacement;
     vk::ComputePipeline* displacePipe = disp ? kernel(*disp->shader, {}).pipeline.get() : nullptr;
+    const Instance* atm = jobs.front().atmosphere;
+    vk::ComputePipeline* atmosPipe = atm ? kernel(*atm->shader, {}).pipeline.get() : nullptr;
     for (const Job& j : jobs) {
       if (progress && (++primsDone % 16 == 0 || primsDone == primsTotal))
         progress(static_cast<double>(primsDone) / static_cast<double>(primsTotal));
@@ -357,11 +408,12 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
           t0 = Clock::now();
         }
         uint32_t displaceBase = j.displacement ? instanceBase[j.displacement] : 0u;
+        uint32_t atmosBase = j.atmosphere ? instanceBase[j.atmosphere] : 0u;
         if (ranges.empty() || ranges.back().pipeline != pipe ||
-            ranges.back().displaceBase != displaceBase ||
+            ranges.back().displaceBase != displaceBase || ranges.back().atmosBase != atmosBase ||
             std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
                         sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
-          ranges.push_back({pipe, push, displacePipe, displaceBase});
+          ranges.push_back({pipe, push, displacePipe, displaceBase, atmosPipe, atmosBase});
           ranges.back().push.firstGrid = used;
         }
         ++ranges.back().push.gridCount;
@@ -412,6 +464,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   img.rgba.assign(pixelBuf.as<float>(),
                   pixelBuf.as<float>() + static_cast<size_t>(opt.xres) * opt.yres * 4);
   stats_.filterSeconds = since(tf);
+  if (opt.imager) applyImager(*opt.imager, img);
   if (!outputPath.empty()) {
     std::string e = writeImage(img, opt, outputPath);
     if (!e.empty()) messages.push_back(e);

@@ -45,6 +45,7 @@ class Renderer {
   Kernel& kernel(const slc::CompiledShader& surface,
                  const std::vector<const slc::CompiledShader*>& lights);
   vk::ComputePipeline& utilityPipeline(int which);
+  void applyImager(const Instance& imager, RenderedImage& img);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;

@@ -192,11 +192,20 @@ std::shared_ptr<const Instance> Scene::makeInstance(const std::string& name, slc
   inst->shader = shader;
   inst->record = buildInstanceRecord(*shader, params, ctm_, shaders_.strings(),
                                      [&](const std::string& m) { warn(m); });
+  inst->params = params;
   return inst;
 }
 
 void Scene::surface(const std::string& name, const ParamList& params) {
   attr().surface = makeInstance(name, slc::ShaderClass::Surface, params);
+}
+
+void Scene::atmosphere(const std::string& name, const ParamList& params) {
+  attr().atmosphere = makeInstance(name, slc::ShaderClass::Volume, params);
+}
+
+void Scene::imager(const std::string& name, const ParamList& params) {
+  options.imager = makeInstance(name, slc::ShaderClass::Imager, params);
 }
 
 void Scene::displacement(const std::string& name, const ParamList& params) {

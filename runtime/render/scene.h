@@ -33,12 +33,14 @@ struct Options {
   float quantOne = 255, quantMin = 0, quantMax = 255, dither = 0.5f;
   std::string displayName = "slvk.tif";
   std::string displayMode = "rgba";
+  std::shared_ptr<const struct Instance> imager;  // runs over the filtered pixels
 };
 
 // A shader with its parameter values: the paper's "instance".
 struct Instance {
   std::shared_ptr<const slc::CompiledShader> shader;
   std::vector<uint32_t> record;  // the instance record the kernels read
+  ParamList params;              // as given (the imager re-binds them per frame)
 };
 
 struct Attributes {
@@ -46,6 +48,7 @@ struct Attributes {
   glm::vec3 opacity{1.f};
   std::shared_ptr<const Instance> surface;
   std::shared_ptr<const Instance> displacement;
+  std::shared_ptr<const Instance> atmosphere;
   std::vector<int> lightsOn;  // light handles, ascending
   float shadingRate = 1.f;
   geom::BasisMatrix ubasis = geom::bezierBasis(), vbasis = geom::bezierBasis();
@@ -105,6 +108,8 @@ class Scene {
   void opacity(const glm::vec3& c) { attr().opacity = c; }
   void surface(const std::string& name, const ParamList& params);
   void displacement(const std::string& name, const ParamList& params);
+  void atmosphere(const std::string& name, const ParamList& params);
+  void imager(const std::string& name, const ParamList& params);
   int lightSource(const std::string& name, const ParamList& params);
   void illuminate(int light, bool on);
   void basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep);

@@ -336,15 +336,24 @@ class RibReader {
         else
           s.opacity({v[0], v[1], v[2]});
       }
-    } else if (req == "Surface" || req == "Displacement") {
+    } else if (req == "Surface" || req == "Displacement" || req == "Atmosphere" ||
+               req == "Imager") {
       std::string n = c.str();
       ParamList p = c.params();
       if (c.ok) {
         if (req == "Surface")
           s.surface(n, p);
-        else
+        else if (req == "Displacement")
           s.displacement(n, p);
+        else if (req == "Atmosphere")
+          s.atmosphere(n, p);
+        else
+          s.imager(n, p);
       }
+    } else if (req == "Interior" || req == "Exterior") {
+      c.str();
+      c.params();
+      error(line, req + " shaders are not run yet (they need ray tracing); ignored");
     } else if (req == "LightSource") {
       std::string n = c.str();
       int id = static_cast<int>(c.num());
