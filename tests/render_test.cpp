@@ -165,3 +165,42 @@ TEST(Render, AtmosphereAndImager) {
 }
 
 }  // namespace
+
+namespace {
+
+// Covered area (in screen units) of one primitive seen orthographically from -z.
+double coverage(const std::string& primitive, const std::string& transform = "") {
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  std::vector<std::string> msgs;
+  slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
+  slvk::RenderedImage img;
+  scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
+  std::string rib =
+      "Format 256 256 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2\n"
+      "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nTranslate 0 0 5\nWorldBegin\n" +
+      transform + "\nSurface \"constant\"\n" + primitive + "\nWorldEnd\n";
+  slvk::readRibText(scene, "quadric.rib", rib);
+  EXPECT_TRUE(msgs.empty()) << msgs.front();
+  double sum = 0;
+  for (size_t i = 0; i < img.rgba.size(); i += 4) sum += img.rgba[i + 3];
+  return sum * (4.0 / 256) * (4.0 / 256);
+}
+
+TEST(Render, QuadricCoverageMatchesAnalyticAreas) {
+  EXPECT_NEAR(coverage("Disk 0 1 360"), M_PI, 0.01 * M_PI);
+  EXPECT_NEAR(coverage("Disk 0 1.5 90"), M_PI * 2.25 / 4, 0.01 * M_PI * 2.25 / 4);
+  EXPECT_NEAR(coverage("Sphere 1 -1 1 180"), M_PI / 2, 0.01 * M_PI / 2);
+  // A cylinder seen from its side is a 2r x height rectangle.
+  EXPECT_NEAR(coverage("Cylinder 0.5 -1 1 360", "Rotate 90 1 0 0"), 2.0, 0.02);
+  // A torus seen along its axis is an annulus.
+  double annulus = M_PI * (1.5 * 1.5 - 0.5 * 0.5);
+  EXPECT_NEAR(coverage("Torus 1 0.5 0 360 360"), annulus, 0.01 * annulus);
+  // A cone and a paraboloid along their axes cover their base disks.
+  EXPECT_NEAR(coverage("Cone 1 1 360"), M_PI, 0.01 * M_PI);
+  EXPECT_NEAR(coverage("Paraboloid 1 0 1 360"), M_PI, 0.01 * M_PI);
+  // A hyperboloid between two circles of radius 1 (a cylinder) from its side.
+  EXPECT_NEAR(coverage("Hyperboloid 1 0 -0.5 1 0 0.5 360", "Rotate 90 1 0 0"), 2.0, 0.02);
+}
+
+}  // namespace

@@ -142,3 +142,65 @@ Bound PolygonTriangle::bound() const {
 }
 
 }  // namespace slvk::geom
+
+namespace slvk::geom {
+
+SurfacePoint PositionSurface::evaluate(float u, float v) const {
+  constexpr float h = 1e-3f;
+  auto diff = [&](float a0, float a1, auto at) { return (at(a1) - at(a0)) / (a1 - a0); };
+  float u0 = std::max(0.f, u - h), u1 = std::min(1.f, u + h);
+  float v0 = std::max(0.f, v - h), v1 = std::min(1.f, v + h);
+  SurfacePoint s;
+  s.P = position(u, v);
+  s.dPdu = diff(u0, u1, [&](float x) { return position(x, v); });
+  s.dPdv = diff(v0, v1, [&](float x) { return position(u, x); });
+  return s;
+}
+
+Bound PositionSurface::bound() const {
+  Bound b;
+  constexpr int n = 16;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      b.add(position(static_cast<float>(i) / n, static_cast<float>(j) / n));
+  glm::vec3 pad = (b.hi - b.lo) * 0.05f + 1e-4f;
+  b.lo -= pad;
+  b.hi += pad;
+  return b;
+}
+
+glm::vec3 Cylinder::position(float u, float v) const {
+  float t = u * tmax_;
+  return {r_ * std::cos(t), r_ * std::sin(t), z0_ + v * (z1_ - z0_)};
+}
+
+glm::vec3 Cone::position(float u, float v) const {
+  float t = u * tmax_;
+  return {(1 - v) * r_ * std::cos(t), (1 - v) * r_ * std::sin(t), v * h_};
+}
+
+glm::vec3 Disk::position(float u, float v) const {
+  float t = u * tmax_;
+  return {(1 - v) * r_ * std::cos(t), (1 - v) * r_ * std::sin(t), h_};
+}
+
+glm::vec3 Paraboloid::position(float u, float v) const {
+  float t = u * tmax_;
+  float z = z0_ + v * (z1_ - z0_);
+  float r = z1_ > 0 ? r_ * std::sqrt(std::max(0.f, z / z1_)) : 0.f;
+  return {r * std::cos(t), r * std::sin(t), z};
+}
+
+glm::vec3 Hyperboloid::position(float u, float v) const {
+  float t = u * tmax_;
+  glm::vec3 p = p1_ + v * (p2_ - p1_);
+  return {p.x * std::cos(t) - p.y * std::sin(t), p.x * std::sin(t) + p.y * std::cos(t), p.z};
+}
+
+glm::vec3 Torus::position(float u, float v) const {
+  float t = u * tmax_, phi = p0_ + v * (p1_ - p0_);
+  float r = R_ + r_ * std::cos(phi);
+  return {r * std::cos(t), r * std::sin(t), r_ * std::sin(phi)};
+}
+
+}  // namespace slvk::geom

@@ -96,3 +96,96 @@ class PolygonTriangle : public Surface {
 };
 
 }  // namespace slvk::geom
+
+namespace slvk::geom {
+
+// A surface given by its position alone: derivatives by central differences (one-sided
+// on the parameter edges), the bound from dense samples, padded.
+class PositionSurface : public Surface {
+ public:
+  SurfacePoint evaluate(float u, float v) const override;
+  Bound bound() const override;
+
+ protected:
+  virtual glm::vec3 position(float u, float v) const = 0;
+};
+
+// The other RenderMan quadrics (RI spec 3.2, 5.2), angles in degrees.
+class Cylinder : public PositionSurface {
+ public:
+  Cylinder(float radius, float zmin, float zmax, float thetamax)
+      : r_(radius), z0_(zmin), z1_(zmax), tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  float r_, z0_, z1_, tmax_;
+};
+
+class Cone : public PositionSurface {
+ public:
+  Cone(float height, float radius, float thetamax)
+      : h_(height), r_(radius), tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  float h_, r_, tmax_;
+};
+
+class Disk : public PositionSurface {
+ public:
+  Disk(float height, float radius, float thetamax)
+      : h_(height), r_(radius), tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  float h_, r_, tmax_;
+};
+
+class Paraboloid : public PositionSurface {
+ public:
+  Paraboloid(float rmax, float zmin, float zmax, float thetamax)
+      : r_(rmax), z0_(zmin), z1_(zmax), tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  float r_, z0_, z1_, tmax_;
+};
+
+class Hyperboloid : public PositionSurface {
+ public:
+  Hyperboloid(glm::vec3 p1, glm::vec3 p2, float thetamax)
+      : p1_(p1), p2_(p2), tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  glm::vec3 p1_, p2_;
+  float tmax_;
+};
+
+class Torus : public PositionSurface {
+ public:
+  Torus(float major, float minor, float phimin, float phimax, float thetamax)
+      : R_(major),
+        r_(minor),
+        p0_(glm::radians(phimin)),
+        p1_(glm::radians(phimax)),
+        tmax_(glm::radians(thetamax)) {}
+
+ protected:
+  glm::vec3 position(float u, float v) const override;
+
+ private:
+  float R_, r_, p0_, p1_, tmax_;
+};
+
+}  // namespace slvk::geom

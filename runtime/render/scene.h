@@ -116,6 +116,8 @@ class Scene {
   void reverseOrientation() { attr().flipOrientation = !attr().flipOrientation; }
   // Geometry.
   void sphere(float radius, float zmin, float zmax, float thetamax);
+  // The other quadrics; any of them as a parametric surface.
+  void quadric(std::shared_ptr<const geom::Surface> s) { addPrimitive(std::move(s)); }
   void polygon(const ParamList& params);
   void patch(const std::string& type, const ParamList& params);
   void patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,

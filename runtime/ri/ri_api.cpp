@@ -327,6 +327,18 @@ RtVoid RiDisplacement(RtToken name, ...) {
 RtVoid RiDisplacementV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
   if (auto* s = scene(); s && name) s->displacement(name, convert(n, t, v, 1, findShader(name)));
 }
+RtVoid RiAtmosphere(RtToken name, ...) {
+  SLVK_VARARGS(name, RiAtmosphereV(name, n, toks.data(), vals.data()));
+}
+RtVoid RiAtmosphereV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (auto* s = scene(); s && name) s->atmosphere(name, convert(n, t, v, 1, findShader(name)));
+}
+RtVoid RiImager(RtToken name, ...) {
+  SLVK_VARARGS(name, RiImagerV(name, n, toks.data(), vals.data()));
+}
+RtVoid RiImagerV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (auto* s = scene(); s && name) s->imager(name, convert(n, t, v, 1, findShader(name)));
+}
 RtLightHandle RiLightSource(RtToken name, ...) {
   SLVK_VARARGS(name, return RiLightSourceV(name, n, toks.data(), vals.data()));
 }

@@ -373,6 +373,42 @@ class RibReader {
       float r = c.num(), zmin = c.num(), zmax = c.num(), t = c.num();
       c.params();
       if (c.ok) s.sphere(r, zmin, zmax, t);
+    } else if (req == "Cylinder" || req == "Paraboloid") {
+      float a = c.num(), b = c.num(), d = c.num(), t = c.num();
+      c.params();
+      if (c.ok) {
+        if (req == "Cylinder")
+          s.quadric(std::make_shared<geom::Cylinder>(a, b, d, t));
+        else
+          s.quadric(std::make_shared<geom::Paraboloid>(a, b, d, t));
+      }
+    } else if (req == "Cone" || req == "Disk") {
+      float h = c.num(), r = c.num(), t = c.num();
+      c.params();
+      if (c.ok) {
+        if (req == "Cone")
+          s.quadric(std::make_shared<geom::Cone>(h, r, t));
+        else
+          s.quadric(std::make_shared<geom::Disk>(h, r, t));
+      }
+    } else if (req == "Hyperboloid") {
+      std::vector<float> p1, p2;
+      if (c.next < args.size() && args[c.next].kind == Arg::NumArray) {
+        p1 = c.nums(3);
+        p2 = c.nums(3);
+      } else {
+        for (int k = 0; k < 3; ++k) p1.push_back(c.num());
+        for (int k = 0; k < 3; ++k) p2.push_back(c.num());
+      }
+      float t = c.num();
+      c.params();
+      if (c.ok)
+        s.quadric(std::make_shared<geom::Hyperboloid>(glm::vec3(p1[0], p1[1], p1[2]),
+                                                      glm::vec3(p2[0], p2[1], p2[2]), t));
+    } else if (req == "Torus") {
+      float R = c.num(), r = c.num(), p0 = c.num(), p1 = c.num(), t = c.num();
+      c.params();
+      if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t));
     } else if (req == "Polygon") {
       ParamList p = c.params();
       if (c.ok) s.polygon(p);
