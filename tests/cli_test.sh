@@ -47,4 +47,6 @@ RIB
 check "slrender writes the Display file" '"$bin/slrender" "$tmp/s.rib" 2>/dev/null && [ -s "$tmp/from_rib.tif" ]'
 check "slrender -o and --res" '"$bin/slrender" "$tmp/s.rib" -o "$tmp/o.png" --res 32x24 2>/dev/null && [ -s "$tmp/o.png" ]'
 check "slrender fails without a scene" '! "$bin/slrender" 2>/dev/null'
+"$bin/slrender" "$tmp/s.rib" -o "$tmp/st.png" --stats > "$tmp/stats.txt" 2>/dev/null
+check "slrender --stats prints the life cycle and cache tables" 'grep -q "^Life cycle" "$tmp/stats.txt" && grep -q "^  evaluate + hide" "$tmp/stats.txt" && grep -q "^  bound instance" "$tmp/stats.txt"'
 exit $fail

@@ -12,6 +12,54 @@
 #include "vk/context.h"
 
 namespace {
+
+// The paper's Tables 1 and 2 for the frame: time per life-cycle stage, and the caches.
+void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
+                const slvk::Scene& scene, const std::string& device) {
+  struct Row {
+    const char* stage;
+    long long count;
+    double seconds;
+  };
+  Row rows[] = {
+      {"compile", shaders.misses(), shaders.compileSeconds()},
+      {"instance", scene.instanceProbes(), scene.instanceSeconds()},
+      {"load (kernels)", st.kernelsBuilt, st.compileSeconds},
+      {"elaborate", st.instancesElaborated, st.elaborateSeconds},
+      {"dice", st.grids, st.diceSeconds},
+      {"evaluate + hide", st.grids, st.shadeSeconds},
+      {"filter", 1, st.filterSeconds},
+  };
+  double total = 0;
+  for (const Row& r : rows) total += r.seconds;
+  std::printf("Life cycle (%s)\n  %-16s %12s %10s %7s\n", device.c_str(), "stage", "invocations",
+              "seconds", "%");
+  for (const Row& r : rows)
+    std::printf("  %-16s %12lld %10.4f %6.1f%%\n", r.stage, r.count, r.seconds,
+                total > 0 ? 100 * r.seconds / total : 0.0);
+  struct Cache {
+    const char* name;
+    long long probes, misses;
+  };
+  Cache caches[] = {
+      {"shader", shaders.probes(), shaders.misses()},
+      {"instance", scene.instanceProbes(), scene.instanceMisses()},
+      {"bound instance", st.kernelProbes, st.kernelsBuilt},
+      {"elaborated", st.instancesElaborated, st.instancesElaborated},
+  };
+  std::printf("Caches\n  %-16s %10s %10s %9s\n", "storage", "probes", "misses", "hit rate");
+  for (const Cache& c : caches)
+    std::printf("  %-16s %10lld %10lld %8.1f%%\n", c.name, c.probes, c.misses,
+                c.probes > 0 ? 100.0 * static_cast<double>(c.probes - c.misses) /
+                                   static_cast<double>(c.probes)
+                             : 0.0);
+  std::printf(
+      "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
+      "\"kernels\": %d, \"frame_s\": %.4f}\n",
+      device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.totalSeconds);
+  std::fflush(stdout);
+}
+
 void usage() {
   std::cerr << "usage: slrender [scene.rib | --demo] [-o image] [--res WxH] [-s shaderdir]\n"
                "                [--stats] [--progress]\n";
@@ -85,16 +133,7 @@ int main(int argc, char** argv) {
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;
       ++frames;
-      if (stats) {
-        const auto& st = renderer.stats();
-        std::printf(
-            "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, "
-            "\"micropolygons\": %lld, \"kernels\": %d, \"compile_s\": %.4f, "
-            "\"dice_s\": %.4f, \"shade_hide_s\": %.4f, \"filter_s\": %.4f, "
-            "\"frame_s\": %.4f}\n",
-            ctx.deviceName().c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt,
-            st.compileSeconds, st.diceSeconds, st.shadeSeconds, st.filterSeconds, st.totalSeconds);
-      }
+      if (stats) printStats(renderer.stats(), shaders, s, ctx.deviceName());
     });
     if (demo)
       slvk::buildDemoScene(scene, output.empty() ? "slvk_demo.png" : output);

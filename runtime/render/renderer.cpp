@@ -280,7 +280,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo;
     for (auto& [inst, base] : instanceBase) todo.emplace_back(inst->shader.get(), base);
     instances_.run(paramBuf, todo);
-    stats_.compileSeconds += since(t0);
+    stats_.elaborateSeconds = since(t0);
+    stats_.instancesElaborated = static_cast<int>(todo.size());
   }
   vk::Buffer gridBuf(ctx_, static_cast<VkDeviceSize>(kBatchGrids) * gridWords * 4);
   vk::Buffer varBuf(ctx_, static_cast<VkDeviceSize>(planes) * stride * 4);

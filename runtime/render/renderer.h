@@ -19,6 +19,9 @@ struct FrameStats {
   double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
   long long grids = 0, points = 0, micropolygons = 0;
   int kernelsBuilt = 0, kernelProbes = 0;
+  // The paper's elaborated instances: records completed on the device per frame.
+  int instancesElaborated = 0;
+  double elaborateSeconds = 0;
 };
 
 struct RenderedImage {

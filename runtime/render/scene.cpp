@@ -1,6 +1,7 @@
 #include "render/scene.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
@@ -188,12 +189,23 @@ std::shared_ptr<const Instance> Scene::makeInstance(const std::string& name, slc
          slc::className(cls) + " shader");
     return nullptr;
   }
-  auto inst = std::make_shared<Instance>();
-  inst->shader = shader;
-  inst->record = buildInstanceRecord(*shader, params, ctm_, shaders_.strings(),
-                                     [&](const std::string& m) { warn(m); });
-  inst->params = params;
-  return inst;
+  auto t0 = std::chrono::steady_clock::now();
+  ++instanceProbes_;
+  std::vector<uint32_t> record = buildInstanceRecord(*shader, params, ctm_, shaders_.strings(),
+                                                     [&](const std::string& m) { warn(m); });
+  // The record holds the shader space and every given value: it is the cache key.
+  std::string key =
+      name + '\0' + std::string(reinterpret_cast<const char*>(record.data()), record.size() * 4);
+  auto& slot = instanceCache_[key];
+  if (!slot) {
+    auto inst = std::make_shared<Instance>();
+    inst->shader = shader;
+    inst->record = std::move(record);
+    inst->params = params;
+    slot = inst;
+  }
+  instanceSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return slot;
 }
 
 void Scene::surface(const std::string& name, const ParamList& params) {

@@ -130,6 +130,11 @@ class Scene {
   const glm::mat4& worldToCamera() const { return worldToCamera_; }
   const std::map<std::string, glm::mat4>& coordinateSystems() const { return coordSys_; }
   void warn(const std::string& msg) const;
+  // The paper's instance cache: a shader with the same parameter values (and shader
+  // space) is one instance.
+  int instanceProbes() const { return instanceProbes_; }
+  int instanceMisses() const { return static_cast<int>(instanceCache_.size()); }
+  double instanceSeconds() const { return instanceSeconds_; }
   bool inWorld() const { return inWorld_; }
 
  private:
@@ -149,6 +154,9 @@ class Scene {
   std::vector<Light> lights_;
   std::map<std::string, glm::mat4> coordSys_;  // system -> camera
   std::function<void(const Scene&)> render_;
+  std::map<std::string, std::shared_ptr<const Instance>> instanceCache_;
+  int instanceProbes_ = 0;
+  double instanceSeconds_ = 0;
 };
 
 }  // namespace slvk

@@ -1,5 +1,6 @@
 #include "shade/shader_library.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -50,7 +51,9 @@ std::shared_ptr<const slc::CompiledShader> ShaderLibrary::find(const std::string
   }
   slc::CompileOptions opts;
   opts.includeDirs = path_;
+  auto t0 = std::chrono::steady_clock::now();
   slc::CompileResult r = slc::compileFile(found, opts, strings_);
+  compileSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!r.shader) {
     error = "shader '" + name + "' does not compile:\n" + r.diagnostics;
     failures_[name] = error;

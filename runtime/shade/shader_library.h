@@ -22,6 +22,7 @@ class ShaderLibrary {
   void addSearchDir(const std::string& dir) { path_.insert(path_.begin(), dir); }
   int probes() const { return probes_; }
   int misses() const { return misses_; }
+  double compileSeconds() const { return compileSeconds_; }
 
  private:
   std::vector<std::string> path_;
@@ -30,6 +31,7 @@ class ShaderLibrary {
   std::map<std::string, std::string> failures_;
   std::mutex mutex_;
   int probes_ = 0, misses_ = 0;
+  double compileSeconds_ = 0;
 };
 
 }  // namespace slvk
