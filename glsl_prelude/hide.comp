@@ -82,6 +82,15 @@ void main() {
     vec4 h = pc.toRaster * vec4(Ps[q], 1.0);
     r[q] = vec3(h.xy / h.w, Ps[q].z);
   }
+  // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
+  // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
+  uint flags = grids[rec + 7u];
+  if ((flags & 1u) != 0u) {
+    vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;
+    float w = e1.x * e2.y - e1.y * e2.x;
+    bool front = (flags & 2u) != 0u ? w < 0.0 : w > 0.0;
+    if (!front && abs(w) > 1e-12) return;
+  }
   vec3 C00 = load3(CI_PLANE, k00), C10 = load3(CI_PLANE, k10);
   vec3 C01 = load3(CI_PLANE, k01), C11 = load3(CI_PLANE, k11);
   rasterTriangle(r[0], r[1], r[3], C00, C10, C11);

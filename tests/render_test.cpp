@@ -204,3 +204,18 @@ TEST(Render, QuadricCoverageMatchesAnalyticAreas) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, SidesOneCullsBackFaces) {
+  // The disk's normal (+z) points away from the eye: one-sided, it disappears; with
+  // its orientation reversed it faces the eye again.
+  EXPECT_NEAR(coverage("Disk 0 1 360", "Sides 2"), M_PI, 0.01 * M_PI);
+  EXPECT_NEAR(coverage("Disk 0 1 360", "Sides 1"), 0.0, 1e-9);
+  EXPECT_NEAR(coverage("Disk 0 1 360", "Sides 1 ReverseOrientation"), M_PI, 0.01 * M_PI);
+  EXPECT_NEAR(coverage("Disk 0 1 360", "Sides 1 Orientation \"inside\""), M_PI, 0.01 * M_PI);
+  // A closed sphere shows its outside either way.
+  EXPECT_NEAR(coverage("Sphere 1 -1 1 360", "Sides 1"), M_PI, 0.01 * M_PI);
+}
+
+}  // namespace

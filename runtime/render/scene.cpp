@@ -244,6 +244,16 @@ void Scene::illuminate(int light, bool on) {
   if (!on && present) v.erase(it);
 }
 
+void Scene::orientation(const std::string& o) {
+  // "outside" (= "lh", the default of left-handed camera space) keeps dPdu x dPdv.
+  if (o == "outside" || o == "lh")
+    attr().flipOrientation = false;
+  else if (o == "inside" || o == "rh")
+    attr().flipOrientation = true;
+  else
+    warn("unknown orientation '" + o + "'");
+}
+
 void Scene::basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep) {
   Attributes& a = attr();
   a.ubasis = u;

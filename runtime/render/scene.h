@@ -54,6 +54,7 @@ struct Attributes {
   geom::BasisMatrix ubasis = geom::bezierBasis(), vbasis = geom::bezierBasis();
   int ustep = 3, vstep = 3;
   bool flipOrientation = false;
+  int sides = 2;
 };
 
 struct Primitive {
@@ -114,6 +115,8 @@ class Scene {
   void illuminate(int light, bool on);
   void basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix& v, int vstep);
   void reverseOrientation() { attr().flipOrientation = !attr().flipOrientation; }
+  void orientation(const std::string& o);
+  void sides(int n) { attr().sides = n == 1 ? 1 : 2; }
   // Geometry.
   void sphere(float radius, float zmin, float zmax, float thetamax);
   // The other quadrics; any of them as a parametric surface.

@@ -88,6 +88,8 @@ RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken tokens[], RtPointer 
 RtVoid RiIlluminate(RtLightHandle light, RtBoolean onoff);
 RtVoid RiBasis(RtBasis ubasis, RtInt ustep, RtBasis vbasis, RtInt vstep);
 RtVoid RiReverseOrientation(void);
+RtVoid RiOrientation(RtToken orientation);
+RtVoid RiSides(RtInt sides);
 
 RtVoid RiSphere(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
 RtVoid RiSphereV(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,

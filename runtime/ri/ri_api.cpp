@@ -364,6 +364,12 @@ RtVoid RiIlluminate(RtLightHandle light, RtBoolean on) {
 RtVoid RiBasis(RtBasis u, RtInt us, RtBasis v, RtInt vs) {
   if (auto* s = scene()) s->basis(toBasis(u), us, toBasis(v), vs);
 }
+RtVoid RiOrientation(RtToken o) {
+  if (auto* s = scene(); s && o) s->orientation(o);
+}
+RtVoid RiSides(RtInt n) {
+  if (auto* s = scene()) s->sides(n);
+}
 RtVoid RiReverseOrientation(void) {
   if (auto* s = scene()) s->reverseOrientation();
 }

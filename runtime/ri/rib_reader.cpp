@@ -443,8 +443,14 @@ class RibReader {
       if (c.ok) s.basis(bm[0], step[0], bm[1], step[1]);
     } else if (req == "ReverseOrientation") {
       s.reverseOrientation();
+    } else if (req == "Orientation") {
+      std::string o = c.str();
+      if (c.ok) s.orientation(o);
+    } else if (req == "Sides") {
+      float n = c.num();
+      if (c.ok) s.sides(static_cast<int>(n));
     } else if (req == "version" || req == "Option" || req == "Attribute" || req == "Declare" ||
-               req == "Sides" || req == "Orientation") {
+               req == "Matte") {
       return;  // accepted; these take effect in later versions of slvk
     } else {
       error(line, "unknown RIB request '" + req + "' ignored");
