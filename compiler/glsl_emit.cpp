@@ -153,33 +153,82 @@ class Emitter {
   }
 
   // GLSL functions for every user/library function the shader uses (callees first).
+  // GLSL functions for the user/library functions the shader uses, with prototypes
+  // first so that definition order does not matter. A function with unsized array
+  // parameters gets one copy per combination of lengths it is called with; call it
+  // after the code that calls functions has been emitted.
   std::string functions() {
-    std::string all;
-    for (Function* f : cs_.usedFunctions) {
+    std::string protos, defs;
+    auto emitOne = [&](Function* f, const std::vector<int>& lens) {
       std::string text;
+      std::string* savedOut = out_;
+      int savedIndent = indent_;
+      auto savedLens = arrayLens_;
       out_ = &text;
       indent_ = 0;
-      std::string sig = glslType(f->ret) + " " + pre_ + f->glslName + "(";
+      size_t k = 0;
+      for (const auto& p : f->params)
+        if (p.type.arrayLen < 0) arrayLens_[p.sym] = lens[k++];
+      std::string sig = glslType(f->ret) + " " + variantName(f, lens) + "(";
       for (size_t i = 0; i < f->params.size(); ++i) {
         const VarDecl& p = f->params[i];
-        sig +=
-            (i ? ", " : "") + std::string(p.output ? "inout " : "") + decl(p.type, symName(p.sym));
+        sig += (i ? ", " : "") + std::string(p.output ? "inout " : "") + declOf(p.type, p.sym);
       }
       for (Symbol* x : f->externs)
         sig += std::string(f->params.empty() && x == f->externs.front() ? "" : ", ") + "inout " +
                decl(x->type, symName(x));
       sig += ")";
+      protos += sig + ";\n";
       line(sig + " {");
       ++indent_;
+      const Function* savedFn = fn_;
       fn_ = f;
       stmt(*f->body);
-      fn_ = nullptr;
+      fn_ = savedFn;
       if (f->ret.base != Base::Void) line("return " + zero(f->ret) + ";");
       --indent_;
       line("}");
-      all += text + "\n";
+      defs += text + "\n";
+      out_ = savedOut;
+      indent_ = savedIndent;
+      arrayLens_ = savedLens;
+    };
+    for (Function* f : cs_.usedFunctions) {
+      bool unsized = false;
+      for (const auto& p : f->params) unsized |= p.type.arrayLen < 0;
+      if (!unsized) emitOne(f, {});
     }
-    return all;
+    // Copies asked for by calls, including calls inside copies.
+    while (!requests_.empty()) {
+      auto [f, lens] = requests_.back();
+      requests_.pop_back();
+      emitOne(f, lens);
+    }
+    return protos + defs;
+  }
+
+  // The GLSL declaration of a parameter or local, sizing unsized arrays from the copy
+  // being emitted.
+  std::string declOf(const Type& t, const Symbol* sym) const {
+    Type sized = t;
+    if (t.arrayLen < 0) {
+      auto it = arrayLens_.find(sym);
+      sized.arrayLen = it == arrayLens_.end() ? 1 : it->second;
+    }
+    return decl(sized, symName(sym));
+  }
+  int lengthOf(const Expr& array) const {
+    if (array.type.arrayLen > 0) return array.type.arrayLen;
+    if (array.kind == ExprKind::Ident) {
+      auto it = arrayLens_.find(array.sym);
+      if (it != arrayLens_.end()) return it->second;
+    }
+    return 1;
+  }
+  std::string variantName(const Function* f, const std::vector<int>& lens) const {
+    std::string n = pre_ + f->glslName;
+    for (int l : lens) n += "_n" + std::to_string(l);
+    return n;
   }
 
   std::string shaderBody(const std::string& name) {
@@ -756,7 +805,7 @@ class Emitter {
       case ExprKind::Ident:
         return symName(e.sym);
       case ExprKind::Index: {
-        int len = e.kids[0]->type.arrayLen;
+        int len = lengthOf(*e.kids[0]);
         return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, " +
                std::to_string(len - 1) + ")]";
       }
@@ -1002,6 +1051,7 @@ class Emitter {
 
   std::string call(const Expr& e) {
     if (e.name == "spline") return spline(e);
+    if (e.name == "arraylength") return num(lengthOf(*e.kids[0]));
     if (e.name == "printf") return printfCall(e);
     if (e.name.rfind("fallback:", 0) == 0) {
       // See checkFallback: a value without the subsystem behind it.
@@ -1010,7 +1060,14 @@ class Emitter {
       return one ? "vec3(1.0)" : "vec3(0.0)";
     }
     if (e.func) {
-      std::string s = pre_ + e.func->glslName + "(";
+      std::vector<int> lens;
+      for (size_t i = 0; i < e.kids.size(); ++i)
+        if (e.func->params[i].type.arrayLen < 0) lens.push_back(lengthOf(*e.kids[i]));
+      if (!lens.empty()) {
+        std::string key = variantName(e.func, lens);
+        if (requested_.insert(key).second) requests_.emplace_back(e.func, lens);
+      }
+      std::string s = variantName(e.func, lens) + "(";
       for (size_t i = 0; i < e.kids.size(); ++i)
         s +=
             (i ? ", " : "") + (e.func->params[i].output ? expr(*e.kids[i])
@@ -1178,6 +1235,12 @@ class Emitter {
   const Function* fn_ = nullptr;
 
  public:
+  // Copies of functions with unsized array parameters: lengths per parameter symbol
+  // while one is emitted, and the copies calls asked for.
+  std::map<const Symbol*, int> arrayLens_;
+  std::vector<std::pair<Function*, std::vector<int>>> requests_;
+  std::set<std::string> requested_;
+
   // The light whose unrolled illuminance body is being emitted (-1: none), and for a
   // light shader the surface it is compiled with (for surface()).
   int currentLight_ = -1;
@@ -1262,11 +1325,13 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   o << em.declarations();
   size_t helperPos = o.tellp();
   o << "vec3 slvk_ambient() { return vec3(0.0); }\n";
+  // Code that calls functions first, then the functions it needs.
+  std::string init = em.loadParams("slvk_sbase", true);
+  init += em.hoistedInit("slvk_sbase");
   o << em.functions();
   o << "void main() {\n  slvk_sbase = slvk_pc.surfaceBase;\n  slvk_lbase = slvk_sbase;\n"
        "  slvk_obase = 0u;\n  slvk_rec = 0u;\n  slvk_pt = 0u;\n";
-  o << em.loadParams("slvk_sbase", true);
-  o << em.hoistedInit("slvk_sbase");
+  o << init;
   o << "}\n";
   ks.glsl = withHelpers(o.str(), helperPos, helpers, !ks.prints.empty());
   return ks;
@@ -1339,8 +1404,10 @@ KernelSource emitKernel(const CompiledShader& shader,
     if (shader.cls == ShaderClass::Surface) em.surface_ = &shader;
     o << "// light shader '" << l.name << "'\n";
     o << em.declarations() << "bool " << pre << "lit;\n";
+    std::string lightBody = em.shaderBody(pre + "body");
+    std::string lightParams = em.loadParams("base");
     o << em.functions();
-    o << em.shaderBody(pre + "body");
+    o << lightBody;
     o << "bool slvk_light_" << k
       << "(uint base, vec3 Ps, out vec3 L, out vec3 Cl, out vec3 Ol) {\n";
     o << "  slvk_lbase = base;\n";
@@ -1360,7 +1427,7 @@ KernelSource emitKernel(const CompiledShader& shader,
     o << "  " << pre << "Ps = Ps;\n  " << pre << "L = vec3(0.0);\n  " << pre
       << "Cl = vec3(0.0);\n  " << pre << "Ol = vec3(1.0);\n  " << pre
       << "lit = " << (l.ambientLight ? "true" : "false") << ";\n";
-    o << em.loadParams("base");
+    o << lightParams;
     o << "  " << pre << "body();\n";
     o << "  L = " << pre << "L;\n  Cl = " << pre << "Cl;\n  Ol = " << pre << "Ol;\n";
     o << "  return " << pre << "lit;\n}\n\n";
@@ -1399,11 +1466,13 @@ KernelSource emitKernel(const CompiledShader& shader,
       o << "  { vec3 L, Cl, Ol; slvk_light_" << typeOf[j] << "(slvk_light_base(" << j
         << "u), g_P, L, Cl, Ol); C += Cl; }\n";
   o << "  return C;\n}\n";
+  std::string body = em.shaderBody("slvk_body");
+  std::string params = em.loadParams("slvk_sbase");
   o << em.functions();
-  o << em.shaderBody("slvk_body");
+  o << body;
   o << "void main() {\n  slvk_begin();\n";
   o << loadGlobals(shader, pre, variant);
-  o << em.loadParams("slvk_sbase");
+  o << params;
   if (cacheLights)
     for (size_t j = 0; j < lights.size(); ++j)
       if (!lights[j]->ambientLight)

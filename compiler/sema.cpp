@@ -1232,6 +1232,13 @@ class Checker {
   }
 
   void checkCall(Expr& e) {
+    if (e.name == "arraylength") {
+      for (auto& a : e.kids) checkExpr(*a);
+      e.type = T(Base::Float);
+      e.varying = false;
+      if (e.kids.size() != 1 || !e.kids[0]->type.isArray()) error(e, "arraylength takes one array");
+      return;
+    }
     if (checkFallback(e) || checkSpline(e) || checkStringFunction(e) || checkPrintf(e)) return;
     for (auto& a : e.kids) checkExpr(*a);
     bool argsVarying = false;

@@ -265,3 +265,30 @@ TEST(Language, IlluminanceCategoriesSelectLights) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Language, UnsizedArrayParametersGetACopyPerLength) {
+  auto ci = runShader(R"(
+    float total(float a[]) {
+      float t = 0, i;
+      for (i = 0; i < arraylength(a); i += 1) t += a[i];
+      return t;
+    }
+    float twice(float b[]) { return 2 * total(b); }
+    surface arr() {
+      float three[3] = {1, 2, 3};
+      float five[5] = {1, 1, 1, 1, u};
+      Ci = color(total(three), twice(five), arraylength(five));
+      Oi = 1;
+    })");
+  ASSERT_EQ(ci.size(), 256u);
+  for (int i = 0; i < 256; i += 51) {
+    float u = i / 255.f;
+    EXPECT_FLOAT_EQ(ci[i].x, 6.f);
+    EXPECT_FLOAT_EQ(ci[i].y, 2 * (4 + u));
+    EXPECT_FLOAT_EQ(ci[i].z, 5.f);
+  }
+}
+
+}  // namespace
