@@ -30,6 +30,7 @@ find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
 find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
 find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(compiler)
 add_subdirectory(runtime)

@@ -10,4 +10,4 @@ add_library(slvk_runtime STATIC
 target_include_directories(slvk_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(slvk_runtime PRIVATE
   SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(slvk_runtime PUBLIC slc Vulkan::Vulkan ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY} Threads::Threads)
+target_link_libraries(slvk_runtime PUBLIC slc Vulkan::Vulkan ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY} Threads::Threads ZLIB::ZLIB)

@@ -1,7 +1,10 @@
 // Whole renders against analytic results, and the RIB reader's error handling.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "render/demo_scene.h"
 #include "render/renderer.h"
@@ -216,6 +219,49 @@ TEST(Render, SidesOneCullsBackFaces) {
   EXPECT_NEAR(coverage("Disk 0 1 360", "Sides 1 Orientation \"inside\""), M_PI, 0.01 * M_PI);
   // A closed sphere shows its outside either way.
   EXPECT_NEAR(coverage("Sphere 1 -1 1 360", "Sides 1"), M_PI, 0.01 * M_PI);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Render, PointsPolygonsAndObjectInstances) {
+  // Two triangles sharing an edge make a 2 x 2 square.
+  EXPECT_NEAR(coverage("PointsPolygons [3 3] [0 1 2 0 2 3] \"P\" [-1 -1 0 1 -1 0 1 1 0 -1 1 0]"),
+              4.0, 0.04);
+  // An object defined once (a unit disk) placed twice.
+  EXPECT_NEAR(coverage("ObjectBegin 7 Disk 0 0.5 360 ObjectEnd "
+                       "TransformBegin Translate -1 0 0 ObjectInstance 7 TransformEnd "
+                       "TransformBegin Translate 1 0 0 ObjectInstance 7 TransformEnd"),
+              2 * M_PI * 0.25, 0.02 * M_PI);
+}
+
+TEST(Render, ReadArchiveAndGzippedRib) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "slvk_archive_test";
+  fs::create_directories(dir);
+  {
+    std::ofstream part(dir / "part.rib");
+    part << "Surface \"constant\"\nDisk 0 1 360\n";
+  }
+  std::string main =
+      "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2\nTranslate 0 0 5\n"
+      "WorldBegin\nReadArchive \"part.rib\"\nWorldEnd\n";
+  std::string gz = (dir / "scene.rib.gz").string();
+  gzFile f = gzopen(gz.c_str(), "wb");
+  ASSERT_TRUE(f);
+  gzwrite(f, main.data(), static_cast<unsigned>(main.size()));
+  gzclose(f);
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  std::vector<std::string> msgs;
+  slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
+  slvk::RenderedImage img;
+  scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
+  EXPECT_EQ(slvk::readRib(scene, gz), 0);
+  EXPECT_TRUE(msgs.empty()) << msgs.front();
+  ASSERT_EQ(img.width, 64);
+  EXPECT_EQ(img.rgba[(32 * 64 + 32) * 4 + 3], 1.f);  // the archived disk is there
 }
 
 }  // namespace

@@ -263,6 +263,10 @@ void Scene::basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix
 }
 
 void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s) {
+  if (defining_ >= 0) {
+    objects_[defining_].prims.push_back({std::move(s), ctm_, attrStack_.back()});
+    return;
+  }
   if (!inWorld_) {
     warn("geometry outside WorldBegin/WorldEnd ignored");
     return;
@@ -290,6 +294,58 @@ void Scene::polygon(const ParamList& params) {
     warn("Polygon needs \"P\" with at least 3 points");
     return;
   }
+  polygonPoints(P);
+}
+
+void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
+                           const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  size_t at = 0;
+  for (int n : nverts) {
+    if (n < 3 || at + static_cast<size_t>(n) > verts.size()) {
+      warn("PointsPolygons: a face needs at least 3 vertices and nverts must match verts");
+      return;
+    }
+    std::vector<glm::vec3> face;
+    for (int k = 0; k < n; ++k) {
+      int idx = verts[at + static_cast<size_t>(k)];
+      if (idx < 0 || static_cast<size_t>(idx) >= P.size()) {
+        warn("PointsPolygons: vertex index " + std::to_string(idx) + " is not in \"P\"");
+        return;
+      }
+      face.push_back(P[static_cast<size_t>(idx)]);
+    }
+    at += static_cast<size_t>(n);
+    polygonPoints(face);
+  }
+}
+
+void Scene::objectBegin(int id) {
+  if (defining_ >= 0) {
+    warn("ObjectBegin inside an object definition ignored");
+    return;
+  }
+  defining_ = id;
+  objects_[id] = {ctm_, {}};
+}
+
+void Scene::objectEnd() {
+  if (defining_ < 0) warn("ObjectEnd without ObjectBegin");
+  defining_ = -1;
+}
+
+void Scene::objectInstance(int id) {
+  auto it = objects_.find(id);
+  if (it == objects_.end()) {
+    warn("ObjectInstance: no object " + std::to_string(id));
+    return;
+  }
+  glm::mat4 rel = ctm_ * glm::inverse(it->second.base);
+  for (const Primitive& p : it->second.prims)
+    prims_.push_back({p.surface, rel * p.objectToCamera, p.attrs});
+}
+
+void Scene::polygonPoints(const std::vector<glm::vec3>& P) {
   if (P.size() == 4) {
     // A quad dices best as a bilinear patch: corners 0 1 3 2 in patch order.
     addPrimitive(

@@ -122,6 +122,14 @@ class Scene {
   // The other quadrics; any of them as a parametric surface.
   void quadric(std::shared_ptr<const geom::Surface> s) { addPrimitive(std::move(s)); }
   void polygon(const ParamList& params);
+  // Convex polygons sharing vertices: nverts[i] indices into "P" per face.
+  void pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
+                      const ParamList& params);
+  // Retained geometry: primitives between objectBegin and objectEnd are kept, then
+  // placed by each objectInstance with the current transform.
+  void objectBegin(int id);
+  void objectEnd();
+  void objectInstance(int id);
   void patch(const std::string& type, const ParamList& params);
   void patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
                  const std::string& vwrap, const ParamList& params);
@@ -143,6 +151,7 @@ class Scene {
  private:
   Attributes& attr();
   void addPrimitive(std::shared_ptr<const geom::Surface> s);
+  void polygonPoints(const std::vector<glm::vec3>& P);
   std::shared_ptr<const Instance> makeInstance(const std::string& name, slc::ShaderClass cls,
                                                const ParamList& params);
 
@@ -158,6 +167,12 @@ class Scene {
   std::map<std::string, glm::mat4> coordSys_;  // system -> camera
   std::function<void(const Scene&)> render_;
   std::map<std::string, std::shared_ptr<const Instance>> instanceCache_;
+  struct ObjectDef {
+    glm::mat4 base;  // the transform at ObjectBegin
+    std::vector<Primitive> prims;
+  };
+  std::map<int, ObjectDef> objects_;
+  int defining_ = -1;
   int instanceProbes_ = 0;
   double instanceSeconds_ = 0;
 };

@@ -1,8 +1,11 @@
 #include "ri/rib_reader.h"
 
+#include <zlib.h>
+
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
 #include <map>
@@ -11,6 +14,18 @@
 namespace slvk {
 
 namespace {
+
+// Reads a RIB file, gzip-compressed or not (zlib reads both).
+bool loadRibFile(const std::string& path, std::string& text) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) return false;
+  char buf[1 << 16];
+  int n;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
+  bool ok = n == 0;
+  gzclose(f);
+  return ok;
+}
 
 // A RIB argument: a number, a string, or an array of either.
 struct Arg {
@@ -409,6 +424,28 @@ class RibReader {
       float R = c.num(), r = c.num(), p0 = c.num(), p1 = c.num(), t = c.num();
       c.params();
       if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t));
+    } else if (req == "PointsPolygons" || req == "PointsGeneralPolygons") {
+      if (req == "PointsGeneralPolygons") {
+        error(line, "PointsGeneralPolygons (polygons with holes) is not supported yet; ignored");
+        return;
+      }
+      auto nv = c.nums(0), vi = c.nums(0);
+      ParamList p = c.params();
+      if (c.ok) {
+        std::vector<int> nverts(nv.begin(), nv.end()), verts(vi.begin(), vi.end());
+        s.pointsPolygons(nverts, verts, p);
+      }
+    } else if (req == "ObjectBegin") {
+      int id = static_cast<int>(c.num());
+      if (c.ok) s.objectBegin(id);
+    } else if (req == "ObjectEnd") {
+      s.objectEnd();
+    } else if (req == "ObjectInstance") {
+      int id = static_cast<int>(c.num());
+      if (c.ok) s.objectInstance(id);
+    } else if (req == "ReadArchive") {
+      std::string file = c.str();
+      if (c.ok) readArchive(file, line);
     } else if (req == "Polygon") {
       ParamList p = c.params();
       if (c.ok) s.polygon(p);
@@ -459,9 +496,31 @@ class RibReader {
       error(line, req + ": " + std::to_string(args.size() - c.next) + " extra argument(s) ignored");
   }
 
+  // ReadArchive: the file relative to this one, read into the same scene and light ids.
+  void readArchive(const std::string& file, int line) {
+    namespace fs = std::filesystem;
+    fs::path p =
+        fs::path(file).is_absolute() ? fs::path(file) : fs::path(name_).parent_path() / file;
+    if (depth_ > 32) {
+      error(line, "ReadArchive nested too deeply");
+      return;
+    }
+    std::string text;
+    if (!loadRibFile(p.string(), text)) {
+      error(line, "ReadArchive: cannot read '" + p.string() + "'");
+      return;
+    }
+    RibReader inner(scene_, p.string(), text);
+    inner.lightIds_ = lightIds_;
+    inner.depth_ = depth_ + 1;
+    errors_ += inner.run();
+    lightIds_ = inner.lightIds_;
+  }
+
   Scene& scene_;
   std::string name_;
   const std::string& text_;
+  int depth_ = 0;
   size_t pos_ = 0;
   int line_ = 1;
   int errors_ = 0;
@@ -475,15 +534,13 @@ int readRibText(Scene& scene, const std::string& name, const std::string& text) 
 }
 
 int readRib(Scene& scene, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!loadRibFile(path, text)) {
     scene.where = path;
     scene.warn("cannot open RIB file");
     return 1;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return readRibText(scene, path, ss.str());
+  return readRibText(scene, path, text);
 }
 
 }  // namespace slvk
