@@ -389,10 +389,8 @@ class Emitter {
       if (b && hasLoopExit(*b)) return true;
     return false;
   }
-  std::string select(const Type& t, const std::string& m, const std::string& a,
-                     const std::string& b) {
+  static std::string select(const std::string& m, const std::string& a, const std::string& b) {
     return "slvk_sel(" + m + ", " + a + ", " + b + ")";
-    (void)t;
   }
 
   // An assignment, a call with outputs, or any other expression statement, for the
@@ -418,7 +416,7 @@ class Emitter {
         value = "(" + target + " " + e.name.substr(0, 1) + " " + rhs + ")";
       }
       line(glslType(lt) + " " + v + " = " + value + ";");
-      line(target + " = " + select(lt, m, v, target) + ";");
+      line(target + " = " + select(m, v, target) + ";");
       return;
     }
     if (e.kind == ExprKind::Call) {
@@ -449,12 +447,7 @@ class Emitter {
           }
         line(expr(e) + ";");
         // Inactive points get their old values back.
-        for (size_t k = 0; k < saved.size(); ++k) {
-          const Type& t =
-              k < outs.size() ? e.kids[outs[k]]->type : e.func->externs[k - outs.size()]->type;
-          const auto& [var, copy] = saved[k];
-          line(var + " = " + select(t, m, var, copy) + ";");
-        }
+        for (const auto& [var, copy] : saved) line(var + " = " + select(m, var, copy) + ";");
         return;
       }
     }

@@ -1327,6 +1327,7 @@ class Checker {
         else
           checkLvalue(a, a, a.loc);
       }
+    if (e.name == "ambient") cs_.usesAmbient = true;
     if (e.name == "lightsource") {
       cs_.usesLightsource = true;
       if (cls_ != ShaderClass::Surface && cls_ != ShaderClass::Volume)

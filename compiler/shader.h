@@ -79,6 +79,7 @@ struct CompiledShader {
   bool ambientLight = false;  // a light with neither illuminate nor solar
   bool usesIlluminance = false;
   bool usesLightsource = false;      // lightsource() needs each light's own values
+  bool usesAmbient = false;          // calls ambient() (directly or in a function)
   std::vector<std::string> strings;  // string constants used
   int paramIndex(const std::string& n) const {
     for (size_t i = 0; i < params.size(); ++i)

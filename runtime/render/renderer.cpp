@@ -183,11 +183,9 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   // The parameter buffer: the frame record, then object and instance records.
   std::vector<uint32_t> words(slc::layout::kCoordSysCount + 1, 0u);
   glm::mat4 w2c = scene.worldToCamera();
-  glm::mat4 screenToRaster = toRaster * glm::inverse(toScreen);
   glm::mat4 ndc(1.f);  // raster -> NDC
   ndc[0][0] = 1.f / static_cast<float>(opt.xres);
   ndc[1][1] = 1.f / static_cast<float>(opt.yres);
-  (void)screenToRaster;
   putMatrix(words, slc::layout::kWorldToCurrent, w2c);
   putMatrix(words, slc::layout::kCurrentToWorld, glm::inverse(w2c));
   putMatrix(words, slc::layout::kCurrentToScreen, toScreen);
@@ -246,7 +244,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       key += "/d" + std::to_string(reinterpret_cast<uintptr_t>(j.displacement->shader.get()));
     if (j.atmosphere)
       key += "/a" + std::to_string(reinterpret_cast<uintptr_t>(j.atmosphere->shader.get()));
-    if (j.surface->shader->usesIlluminance || true) {
+    // Lights are compiled into the kernel only when the surface looks at them.
+    if (j.surface->shader->usesIlluminance || j.surface->shader->usesAmbient) {
       for (int h : p.attrs->lightsOn) {
         const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
         if (!li) continue;
