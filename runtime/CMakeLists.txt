@@ -1,6 +1,6 @@
 add_library(slvk_runtime STATIC
   vk/context.cpp
-  geom/surface.cpp geom/dicer.cpp
+  geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp
   shade/shader_library.cpp shade/instance_record.cpp shade/instance_init.cpp shade/kernel_runner.cpp
   shade/print_buffer.cpp
   render/params.cpp render/scene.cpp render/renderer.cpp render/demo_scene.cpp

@@ -265,3 +265,25 @@ TEST(Render, ReadArchiveAndGzippedRib) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Render, GeneralPolygonsAreConcaveAndHaveHoles) {
+  // A 2 x 2 square with a 1 x 1 square hole: area 3.
+  EXPECT_NEAR(coverage("GeneralPolygon [4 4] \"P\" [-1 -1 0 1 -1 0 1 1 0 -1 1 0 "
+                       "-0.5 -0.5 0 -0.5 0.5 0 0.5 0.5 0 0.5 -0.5 0]"),
+              3.0, 0.03);
+  // A concave L of three unit squares.
+  EXPECT_NEAR(coverage("GeneralPolygon [6] \"P\" [0 0 0 2 0 0 2 1 0 1 1 0 1 2 0 0 2 0]"), 3.0,
+              0.03);
+  // The same L through PointsGeneralPolygons, and two holes in one outline.
+  EXPECT_NEAR(coverage("PointsGeneralPolygons [1] [6] [0 1 2 3 4 5] "
+                       "\"P\" [0 0 0 2 0 0 2 1 0 1 1 0 1 2 0 0 2 0]"),
+              3.0, 0.03);
+  EXPECT_NEAR(coverage("GeneralPolygon [4 4 4] \"P\" [-1.5 -1 0 1.5 -1 0 1.5 1 0 -1.5 1 0 "
+                       "-1 -0.5 0 -1 0.5 0 -0.2 0.5 0 -0.2 -0.5 0 "
+                       "0.2 -0.5 0 0.2 0.5 0 1 0.5 0 1 -0.5 0]"),
+              6.0 - 0.8 - 0.8, 0.05);
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "geom/triangulate.h"
 #include "shade/instance_record.h"
 #include "shade/shader_library.h"
 
@@ -317,6 +318,67 @@ void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int
     }
     at += static_cast<size_t>(n);
     polygonPoints(face);
+  }
+}
+
+void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops) {
+  std::vector<glm::vec3> all;
+  for (const auto& l : loops) all.insert(all.end(), l.begin(), l.end());
+  auto tris = geom::triangulate(loops);
+  if (tris.empty()) {
+    warn("GeneralPolygon: the polygon is degenerate or its holes cannot be bridged");
+    return;
+  }
+  glm::vec3 n(0.f);  // the outline's Newell normal, shared by every triangle
+  const auto& o = loops[0];
+  for (size_t i = 0; i < o.size(); ++i) {
+    const glm::vec3 &a = o[i], &b = o[(i + 1) % o.size()];
+    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  for (const auto& t : tris)
+    addPrimitive(std::make_shared<geom::PolygonTriangle>(all[static_cast<size_t>(t[0])],
+                                                         all[static_cast<size_t>(t[1])],
+                                                         all[static_cast<size_t>(t[2])], n));
+}
+
+void Scene::generalPolygon(const std::vector<int>& nverts, const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  std::vector<std::vector<glm::vec3>> loops;
+  size_t at = 0;
+  for (int n : nverts) {
+    if (n < 3 || at + static_cast<size_t>(n) > P.size()) {
+      warn("GeneralPolygon: loops need at least 3 points each, and nverts must match \"P\"");
+      return;
+    }
+    loops.emplace_back(P.begin() + static_cast<long>(at), P.begin() + static_cast<long>(at + n));
+    at += static_cast<size_t>(n);
+  }
+  if (!loops.empty()) generalLoops(loops);
+}
+
+void Scene::pointsGeneralPolygons(const std::vector<int>& nloops, const std::vector<int>& nverts,
+                                  const std::vector<int>& verts, const ParamList& params) {
+  auto P = points(findParam(params, "P"));
+  size_t loop = 0, at = 0;
+  for (int nl : nloops) {
+    std::vector<std::vector<glm::vec3>> loops;
+    for (int l = 0; l < nl; ++l, ++loop) {
+      if (loop >= nverts.size() || nverts[loop] < 3 ||
+          at + static_cast<size_t>(nverts[loop]) > verts.size()) {
+        warn("PointsGeneralPolygons: nloops, nverts and verts do not match");
+        return;
+      }
+      loops.emplace_back();
+      for (int k = 0; k < nverts[loop]; ++k) {
+        int idx = verts[at++];
+        if (idx < 0 || static_cast<size_t>(idx) >= P.size()) {
+          warn("PointsGeneralPolygons: vertex index " + std::to_string(idx) + " is not in \"P\"");
+          return;
+        }
+        loops.back().push_back(P[static_cast<size_t>(idx)]);
+      }
+    }
+    if (!loops.empty()) generalLoops(loops);
   }
 }
 

@@ -125,6 +125,10 @@ class Scene {
   // Convex polygons sharing vertices: nverts[i] indices into "P" per face.
   void pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
                       const ParamList& params);
+  // Concave polygons with holes: nverts per loop, the first loop the outline.
+  void generalPolygon(const std::vector<int>& nverts, const ParamList& params);
+  void pointsGeneralPolygons(const std::vector<int>& nloops, const std::vector<int>& nverts,
+                             const std::vector<int>& verts, const ParamList& params);
   // Retained geometry: primitives between objectBegin and objectEnd are kept, then
   // placed by each objectInstance with the current transform.
   void objectBegin(int id);
@@ -152,6 +156,7 @@ class Scene {
   Attributes& attr();
   void addPrimitive(std::shared_ptr<const geom::Surface> s);
   void polygonPoints(const std::vector<glm::vec3>& P);
+  void generalLoops(const std::vector<std::vector<glm::vec3>>& loops);
   std::shared_ptr<const Instance> makeInstance(const std::string& name, slc::ShaderClass cls,
                                                const ParamList& params);
 

@@ -424,11 +424,18 @@ class RibReader {
       float R = c.num(), r = c.num(), p0 = c.num(), p1 = c.num(), t = c.num();
       c.params();
       if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t));
-    } else if (req == "PointsPolygons" || req == "PointsGeneralPolygons") {
-      if (req == "PointsGeneralPolygons") {
-        error(line, "PointsGeneralPolygons (polygons with holes) is not supported yet; ignored");
-        return;
-      }
+    } else if (req == "GeneralPolygon") {
+      auto nv = c.nums(0);
+      ParamList p = c.params();
+      if (c.ok) s.generalPolygon(std::vector<int>(nv.begin(), nv.end()), p);
+    } else if (req == "PointsGeneralPolygons") {
+      auto nl = c.nums(0), nv = c.nums(0), vi = c.nums(0);
+      ParamList p = c.params();
+      if (c.ok)
+        s.pointsGeneralPolygons(std::vector<int>(nl.begin(), nl.end()),
+                                std::vector<int>(nv.begin(), nv.end()),
+                                std::vector<int>(vi.begin(), vi.end()), p);
+    } else if (req == "PointsPolygons") {
       auto nv = c.nums(0), vi = c.nums(0);
       ParamList p = c.params();
       if (c.ok) {
