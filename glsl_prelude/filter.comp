@@ -52,8 +52,8 @@ float weight(float dx, float dy) {
 }
 
 vec3 unpackColor(uint c) {
-  return vec3(float(c >> 21), float((c >> 10) & 2047u), float(c & 1023u)) /
-         vec3(2047.0, 2047.0, 1023.0);
+  return vec3(float(c >> 21), float((c >> 10) & 2047u), float((c >> 1) & 511u)) /
+         vec3(2047.0, 2047.0, 511.0);
 }
 
 void main() {
@@ -74,7 +74,9 @@ void main() {
           if (w == 0.0) continue;
           uint idx = (uint(qy) * pc.width + uint(qx)) * pc.sx * pc.sy + b * pc.sx + a;
           uint64_t s = samples[idx];
-          if (s != ~uint64_t(0)) sum += w * vec4(unpackColor(uint(s & 0xffffffffUL)), 1.0);
+          uint c = uint(s & 0xffffffffUL);
+          // Empty and matte samples count with colour 0 and alpha 0.
+          if (s != ~uint64_t(0) && (c & 1u) == 0u) sum += w * vec4(unpackColor(c), 1.0);
           wsum += w;
         }
     }

@@ -32,10 +32,13 @@ vec3 load3(uint plane, uint i) {
               var[(plane + 2u) * pc.stride + i]);
 }
 
-uint packColor(vec3 c) {
-  uvec3 q = uvec3(clamp(c, 0.0, 1.0) * vec3(2047.0, 2047.0, 1023.0) + 0.5);
-  return (q.r << 21) | (q.g << 10) | q.b;
+// 11 bits red, 11 green, 9 blue, and bit 0 for matte samples (they hide what is
+// behind them but add neither colour nor coverage).
+uint packColor(vec3 c, bool matte) {
+  uvec3 q = uvec3(clamp(c, 0.0, 1.0) * vec3(2047.0, 2047.0, 511.0) + 0.5);
+  return matte ? 1u : (q.r << 21) | (q.g << 10) | (q.b << 1);
 }
+bool gMatte = false;
 
 void rasterTriangle(vec3 a, vec3 b, vec3 c, vec3 ca, vec3 cb, vec3 cc) {
   float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -57,7 +60,7 @@ void rasterTriangle(vec3 a, vec3 b, vec3 c, vec3 ca, vec3 cb, vec3 cc) {
           if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
           float z = w0 * a.z + w1 * b.z + w2 * c.z;
           vec3 col = w0 * ca + w1 * cb + w2 * cc;
-          uint64_t key = (uint64_t(floatBitsToUint(z)) << 32) | uint64_t(packColor(col));
+          uint64_t key = (uint64_t(floatBitsToUint(z)) << 32) | uint64_t(packColor(col, gMatte));
           uint idx = (uint(py) * pc.width + uint(px)) * pc.sx * pc.sy + sb * pc.sx + sa;
           atomicMin(samples[idx], key);
         }
@@ -93,6 +96,8 @@ void main() {
   }
   vec3 C00 = load3(CI_PLANE, k00), C10 = load3(CI_PLANE, k10);
   vec3 C01 = load3(CI_PLANE, k01), C11 = load3(CI_PLANE, k11);
+  gMatte = (flags & 4u) != 0u;
+  if ((flags & 8u) != 0u) C10 = C01 = C11 = C00;  // ShadingInterpolation "constant"
   rasterTriangle(r[0], r[1], r[3], C00, C10, C11);
   rasterTriangle(r[0], r[3], r[2], C00, C11, C01);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "render/demo_scene.h"
 #include "render/renderer.h"
@@ -284,6 +285,42 @@ TEST(Render, GeneralPolygonsAreConcaveAndHaveHoles) {
                        "-1 -0.5 0 -1 0.5 0 -0.2 0.5 0 -0.2 -0.5 0 "
                        "0.2 -0.5 0 0.2 0.5 0 1 0.5 0 1 -0.5 0]"),
               6.0 - 0.8 - 0.8, 0.05);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Render, MatteObjectsHideWithoutShowing) {
+  // A matte disk in front of half of a visible disk: the covered area is what the
+  // matte disk leaves of the one behind.
+  std::string behind = "AttributeBegin Translate 0 0 1 Disk 0 1 360 AttributeEnd";
+  EXPECT_NEAR(coverage(behind), M_PI, 0.01 * M_PI);
+  double left = coverage("AttributeBegin Matte 1 Disk 0 1 180 AttributeEnd " + behind);
+  EXPECT_NEAR(left, M_PI / 2, 0.01 * M_PI);
+}
+
+TEST(Render, ConstantShadingInterpolationIsFlatPerMicropolygon) {
+  // With ShadingRate 400 each micropolygon spans about 20 pixels: constant shading
+  // makes many neighbouring pixels identical, smooth shading does not.
+  auto distinct = [](const std::string& mode) {
+    slvk::ShaderLibrary shaders;
+    slvk::Renderer renderer(slvk::test::context(), shaders);
+    slvk::Scene scene(shaders, nullptr);
+    slvk::RenderedImage img;
+    scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
+    slvk::readRibText(scene, "interp.rib",
+                      "Format 128 128 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+                      "PixelSamples 1 1\nPixelFilter \"box\" 1 1\nQuantize \"rgba\" 0 0 0 0\n"
+                      "Translate 0 0 5\nWorldBegin\nShadingRate 400\nShadingInterpolation \"" +
+                          mode +
+                          "\"\nSurface \"defaultsurface\"\nSphere 1.5 -1.5 1.5 360\nWorldEnd\n");
+    std::set<float> values;
+    for (int x = 0; x < 128; ++x) values.insert(img.rgba[(64 * 128 + x) * 4]);
+    return values.size();
+  };
+  size_t flat = distinct("constant"), smooth = distinct("smooth");
+  EXPECT_LT(flat * 3, smooth) << flat << " vs " << smooth;
 }
 
 }  // namespace

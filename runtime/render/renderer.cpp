@@ -428,7 +428,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
         rec[slc::layout::kGridObjectBase] = j.objectBase;
         rec[slc::layout::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
         rec[slc::layout::kGridFlags] =
-            (j.prim->attrs->sides == 1 ? 1u : 0u) | (j.prim->attrs->flipOrientation ? 2u : 0u);
+            (j.prim->attrs->sides == 1 ? 1u : 0u) | (j.prim->attrs->flipOrientation ? 2u : 0u) |
+            (j.prim->attrs->matte ? 4u : 0u) | (j.prim->attrs->constantShading ? 8u : 0u);
         for (size_t l = 0; l < j.lights.size(); ++l)
           rec[slc::layout::kGridLightBases + l] = instanceBase[j.lights[l]];
         ++used;

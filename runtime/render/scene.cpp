@@ -245,6 +245,13 @@ void Scene::illuminate(int light, bool on) {
   if (!on && present) v.erase(it);
 }
 
+void Scene::shadingInterpolation(const std::string& type) {
+  if (type == "constant" || type == "smooth")
+    attr().constantShading = type == "constant";
+  else
+    warn("unknown shading interpolation '" + type + "'");
+}
+
 void Scene::orientation(const std::string& o) {
   // "outside" (= "lh", the default of left-handed camera space) keeps dPdu x dPdv.
   if (o == "outside" || o == "lh")

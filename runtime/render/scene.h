@@ -55,6 +55,8 @@ struct Attributes {
   int ustep = 3, vstep = 3;
   bool flipOrientation = false;
   int sides = 2;
+  bool matte = false;
+  bool constantShading = false;  // ShadingInterpolation "constant" (else "smooth")
 };
 
 struct Primitive {
@@ -117,6 +119,8 @@ class Scene {
   void reverseOrientation() { attr().flipOrientation = !attr().flipOrientation; }
   void orientation(const std::string& o);
   void sides(int n) { attr().sides = n == 1 ? 1 : 2; }
+  void matte(bool on) { attr().matte = on; }
+  void shadingInterpolation(const std::string& type);
   // Geometry.
   void sphere(float radius, float zmin, float zmax, float thetamax);
   // The other quadrics; any of them as a parametric surface.

@@ -90,6 +90,8 @@ RtVoid RiBasis(RtBasis ubasis, RtInt ustep, RtBasis vbasis, RtInt vstep);
 RtVoid RiReverseOrientation(void);
 RtVoid RiOrientation(RtToken orientation);
 RtVoid RiSides(RtInt sides);
+RtVoid RiMatte(RtBoolean onoff);
+RtVoid RiShadingInterpolation(RtToken type);
 
 RtVoid RiSphere(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
 RtVoid RiSphereV(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,

@@ -370,6 +370,12 @@ RtVoid RiOrientation(RtToken o) {
 RtVoid RiSides(RtInt n) {
   if (auto* s = scene()) s->sides(n);
 }
+RtVoid RiMatte(RtBoolean on) {
+  if (auto* s = scene()) s->matte(on != 0);
+}
+RtVoid RiShadingInterpolation(RtToken type) {
+  if (auto* s = scene(); s && type) s->shadingInterpolation(type);
+}
 RtVoid RiReverseOrientation(void) {
   if (auto* s = scene()) s->reverseOrientation();
 }

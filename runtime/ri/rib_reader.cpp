@@ -490,11 +490,17 @@ class RibReader {
     } else if (req == "Orientation") {
       std::string o = c.str();
       if (c.ok) s.orientation(o);
+    } else if (req == "Matte") {
+      float on = c.num();
+      if (c.ok) s.matte(on != 0);
+    } else if (req == "ShadingInterpolation") {
+      std::string t = c.str();
+      if (c.ok) s.shadingInterpolation(t);
     } else if (req == "Sides") {
       float n = c.num();
       if (c.ok) s.sides(static_cast<int>(n));
     } else if (req == "version" || req == "Option" || req == "Attribute" || req == "Declare" ||
-               req == "Matte") {
+               req == "Detail") {
       return;  // accepted; these take effect in later versions of slvk
     } else {
       error(line, "unknown RIB request '" + req + "' ignored");
