@@ -10,7 +10,8 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/glsl_prelude/filter.comp
           ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_pattern.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/noise.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/color.glsl
-          ${PROJECT_SOURCE_DIR}/glsl_prelude/derivs.glsl ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/derivs.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/hash.glsl
+          ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding glsl_prelude")
 
 add_library(slc STATIC

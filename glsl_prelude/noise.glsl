@@ -3,14 +3,7 @@
 // noise, cell noise and random. Values lie in [0,1] around 0.5, as RSL defines.
 // tests/noise_reference.h is the C++ twin the tests compare against.
 
-uint slvk_mix32(uint x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
+#include_hash
 uint slvk_lattice_hash(ivec4 c, uint seed) {
   uvec4 u = uvec4(c);
   return slvk_mix32(u.x * 0x8da6b343u ^ slvk_mix32(u.y * 0xd8163841u ^

@@ -3,10 +3,10 @@
 #define PATTERNS_H
 
 #define MINFILTWIDTH 1.0e-6
-#define filterwidth(x)  max(abs(Du(x) * du) + abs(Dv(x) * dv), MINFILTWIDTH)
+#define filterwidth(x) max(abs(Du(x) * du) + abs(Dv(x) * dv), MINFILTWIDTH)
 #define boxstep(a, b, x) clamp(((x) - (a)) / ((b) - (a)), 0, 1)
-#define pulse(a, b, fuzz, x) (smoothstep((a) - (fuzz), (a), (x)) - \
-                              smoothstep((b) - (fuzz), (b), (x)))
+#define pulse(a, b, fuzz, x) \
+  (smoothstep((a) - (fuzz), (a), (x)) - smoothstep((b) - (fuzz), (b), (x)))
 #define repeat(x, freq) (mod((x) * (freq), 1.0))
 #define snoise(p) (2 * noise(p) - 1)
 #define vsnoise(p) (2 * (vector noise(p)) - 1)
