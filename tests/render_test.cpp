@@ -1,4 +1,5 @@
 // Whole renders against analytic results, and the RIB reader's error handling.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -321,6 +322,51 @@ TEST(Render, ConstantShadingInterpolationIsFlatPerMicropolygon) {
   };
   size_t flat = distinct("constant"), smooth = distinct("smooth");
   EXPECT_LT(flat * 3, smooth) << flat << " vs " << smooth;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Render, ExposureQuantizeAndFileFormats) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "slvk_output_test";
+  fs::create_directories(dir);
+  // A constant 0.25 grey filling the frame, exposed with gain 2 and gamma 1: 0.5.
+  slvk::RenderedImage img;
+  img.width = 8;
+  img.height = 4;
+  img.rgba.assign(8 * 4 * 4, 0.25f);
+  for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 1;
+  slvk::Options opt;
+  opt.gain = 2;
+  std::string png = (dir / "grey.png").string(), tif = (dir / "grey.tif").string();
+  EXPECT_EQ(slvk::writeImage(img, opt, png), "");
+  auto in = OIIO::ImageInput::open(png);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+  std::vector<uint8_t> bytes(8 * 4 * 4);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, bytes.data()));
+  in->close();
+  for (size_t i = 0; i < bytes.size(); i += 4) {
+    EXPECT_NEAR(bytes[i], 128, 1);  // 0.5 * 255 with dither of half a step
+    EXPECT_EQ(bytes[i + 3], 255);
+  }
+  // Quantize "rgba" 0 0 0 0: float output, no dither; gamma 2 gives sqrt.
+  opt.quantOne = 0;
+  opt.gain = 1;
+  opt.gamma = 2;
+  EXPECT_EQ(slvk::writeImage(img, opt, tif), "");
+  auto tin = OIIO::ImageInput::open(tif);
+  ASSERT_TRUE(tin);
+  EXPECT_EQ(tin->spec().format, OIIO::TypeDesc::FLOAT);
+  std::vector<float> f(8 * 4 * 4);
+  ASSERT_TRUE(tin->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, f.data()));
+  tin->close();
+  EXPECT_FLOAT_EQ(f[0], 0.5f);
+  EXPECT_FLOAT_EQ(f[3], 1.f);
+  // A file that cannot be written is a clear message, not a crash.
+  EXPECT_NE(slvk::writeImage(img, opt, "/nonexistent/dir/x.png"), "");
 }
 
 }  // namespace
