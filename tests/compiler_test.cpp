@@ -16,22 +16,28 @@ slc::CompileResult compile(const std::string& text, slc::CompileOptions opts = {
   return slc::compileSource("test.sl", text, opts, st);
 }
 
-TEST(Compiler, EveryStandardShaderCompilesAndValidates) {
+// Every .sl file of the folder compiles, emits GLSL that glslang accepts and SPIR-V
+// that validates; returns how many there were.
+int expectFolderCompiles(const std::string& dir) {
   slc::StringTable st;
   int count = 0;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::string(SLVK_SOURCE_DIR) + "/shaders")) {
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
     if (e.path().extension() != ".sl") continue;
     ++count;
     auto r = slc::compileFile(e.path().string(), {}, st);
-    ASSERT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
+    EXPECT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
+    if (!r.shader) continue;
     auto k = slc::emitKernel(*r.shader, {}, st);
     std::vector<uint32_t> spv;
     std::string log;
-    ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log << k.glsl;
+    EXPECT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log << k.glsl;
     EXPECT_TRUE(slc::validateSpirv(spv, log)) << e.path() << "\n" << log;
   }
-  EXPECT_GE(count, 9);
+  return count;
+}
+
+TEST(Compiler, EveryStandardShaderCompilesAndValidates) {
+  EXPECT_GE(expectFolderCompiles(std::string(SLVK_SOURCE_DIR) + "/shaders"), 9);
 }
 
 TEST(Compiler, SurfaceWithLightsValidates) {
@@ -129,21 +135,7 @@ namespace {
 // The repository's own real-style shaders (tests/shaders): every one compiles,
 // emits GLSL that glslang accepts and SPIR-V that validates.
 TEST(Compiler, RealStyleShadersCompile) {
-  slc::StringTable st;
-  int count = 0;
-  std::string dir = std::string(SLVK_SOURCE_DIR) + "/tests/shaders";
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() != ".sl") continue;
-    ++count;
-    auto r = slc::compileFile(e.path().string(), {}, st);
-    ASSERT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
-    auto k = slc::emitKernel(*r.shader, {}, st);
-    std::vector<uint32_t> spv;
-    std::string log;
-    ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log;
-    EXPECT_TRUE(slc::validateSpirv(spv, log)) << e.path() << "\n" << log;
-  }
-  EXPECT_GE(count, 18);
+  EXPECT_GE(expectFolderCompiles(std::string(SLVK_SOURCE_DIR) + "/tests/shaders"), 18);
 }
 
 }  // namespace

@@ -297,13 +297,15 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   float* var = varBuf.as<float>();
   // A run of grids shaded by one dispatch: same kernel and same instances; displaced
   // first when the primitive has a displacement shader.
+  struct Stage {  // a shader run on the same grids with its own instance record
+    vk::ComputePipeline* pipeline = nullptr;
+    uint32_t base = 0;
+    bool operator!=(const Stage& o) const { return pipeline != o.pipeline || base != o.base; }
+  };
   struct Range {
     vk::ComputePipeline* pipeline;
     ShadePush push;
-    vk::ComputePipeline* displace;
-    uint32_t displaceBase;
-    vk::ComputePipeline* atmos;
-    uint32_t atmosBase;
+    Stage displace, atmos;
   };
   std::vector<Range> ranges;
   uint32_t used = 0;
@@ -311,31 +313,27 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     if (used == 0) return;
     auto t0 = Clock::now();
     ctx_.run([&](VkCommandBuffer cmd) {
-      bool displaced = false;
-      for (const Range& r : ranges)
-        if (r.displace) {
-          ShadePush dp = r.push;
-          dp.surfaceBase = r.displaceBase;
-          r.displace->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &dp,
-                               dp.gridCount);
-          displaced = true;
+      // Every range's displacement, then surfaces, then atmospheres (Ci, Oi before the
+      // hider); a barrier after each stage that ran.
+      auto runStage = [&](Stage Range::*stage) {
+        bool ran = false;
+        for (const Range& r : ranges) {
+          const Stage& st = r.*stage;
+          if (!st.pipeline) continue;
+          ShadePush sp = r.push;
+          sp.surfaceBase = st.base;
+          st.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &sp,
+                                sp.gridCount);
+          ran = true;
         }
-      if (displaced) vk::Context::computeBarrier(cmd);
+        if (ran) vk::Context::computeBarrier(cmd);
+      };
+      runStage(&Range::displace);
       for (const Range& r : ranges)
         r.pipeline->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &r.push,
                              r.push.gridCount);
       vk::Context::computeBarrier(cmd);
-      // Atmospheres change Ci and Oi between the surface and the hider.
-      bool atmos = false;
-      for (const Range& r : ranges)
-        if (r.atmos) {
-          ShadePush ap = r.push;
-          ap.surfaceBase = r.atmosBase;
-          r.atmos->dispatch(cmd, {&gridBuf, &paramBuf, &varBuf, &prints_.buffer()}, &ap,
-                            ap.gridCount);
-          atmos = true;
-        }
-      if (atmos) vk::Context::computeBarrier(cmd);
+      runStage(&Range::atmos);
       HidePush hp{};
       std::memcpy(hp.toRaster, &toRaster[0][0], 64);
       hp.stride = stride;
@@ -351,8 +349,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     });
     for (const Range& r : ranges) {
       r.pipeline->resetDescriptors();
-      if (r.displace) r.displace->resetDescriptors();
-      if (r.atmos) r.atmos->resetDescriptors();
+      for (const Stage* st : {&r.displace, &r.atmos})
+        if (st->pipeline) st->pipeline->resetDescriptors();
     }
     hide.resetDescriptors();
     stats_.shadeSeconds += since(t0);
@@ -407,13 +405,13 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
           flush();
           t0 = Clock::now();
         }
-        uint32_t displaceBase = j.displacement ? instanceBase[j.displacement] : 0u;
-        uint32_t atmosBase = j.atmosphere ? instanceBase[j.atmosphere] : 0u;
+        Stage displace{displacePipe, j.displacement ? instanceBase[j.displacement] : 0u};
+        Stage atmos{atmosPipe, j.atmosphere ? instanceBase[j.atmosphere] : 0u};
         if (ranges.empty() || ranges.back().pipeline != pipe ||
-            ranges.back().displaceBase != displaceBase || ranges.back().atmosBase != atmosBase ||
+            ranges.back().displace != displace || ranges.back().atmos != atmos ||
             std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
                         sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
-          ranges.push_back({pipe, push, displacePipe, displaceBase, atmosPipe, atmosBase});
+          ranges.push_back({pipe, push, displace, atmos});
           ranges.back().push.firstGrid = used;
         }
         ++ranges.back().push.gridCount;
