@@ -173,19 +173,25 @@ TEST(Render, AtmosphereAndImager) {
 
 namespace {
 
-// Covered area (in screen units) of one primitive seen orthographically from -z.
-double coverage(const std::string& primitive, const std::string& transform = "") {
+// Renders RIB text; the messages it caused go to msgs.
+slvk::RenderedImage renderRibText(const std::string& rib, std::vector<std::string>& msgs) {
   slvk::ShaderLibrary shaders;
   slvk::Renderer renderer(slvk::test::context(), shaders);
-  std::vector<std::string> msgs;
   slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
   slvk::RenderedImage img;
   scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
-  std::string rib =
+  slvk::readRibText(scene, "test.rib", rib);
+  return img;
+}
+
+// Covered area (in screen units) of one primitive seen orthographically from -z.
+double coverage(const std::string& primitive, const std::string& transform = "") {
+  std::vector<std::string> msgs;
+  slvk::RenderedImage img = renderRibText(
       "Format 256 256 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2\n"
       "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nTranslate 0 0 5\nWorldBegin\n" +
-      transform + "\nSurface \"constant\"\n" + primitive + "\nWorldEnd\n";
-  slvk::readRibText(scene, "quadric.rib", rib);
+          transform + "\nSurface \"constant\"\n" + primitive + "\nWorldEnd\n",
+      msgs);
   EXPECT_TRUE(msgs.empty()) << msgs.front();
   double sum = 0;
   for (size_t i = 0; i < img.rgba.size(); i += 4) sum += img.rgba[i + 3];
@@ -305,17 +311,14 @@ TEST(Render, ConstantShadingInterpolationIsFlatPerMicropolygon) {
   // With ShadingRate 400 each micropolygon spans about 20 pixels: constant shading
   // makes many neighbouring pixels identical, smooth shading does not.
   auto distinct = [](const std::string& mode) {
-    slvk::ShaderLibrary shaders;
-    slvk::Renderer renderer(slvk::test::context(), shaders);
-    slvk::Scene scene(shaders, nullptr);
-    slvk::RenderedImage img;
-    scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
-    slvk::readRibText(scene, "interp.rib",
-                      "Format 128 128 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
-                      "PixelSamples 1 1\nPixelFilter \"box\" 1 1\nQuantize \"rgba\" 0 0 0 0\n"
-                      "Translate 0 0 5\nWorldBegin\nShadingRate 400\nShadingInterpolation \"" +
-                          mode +
-                          "\"\nSurface \"defaultsurface\"\nSphere 1.5 -1.5 1.5 360\nWorldEnd\n");
+    std::vector<std::string> msgs;
+    slvk::RenderedImage img = renderRibText(
+        "Format 128 128 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+        "PixelSamples 1 1\nPixelFilter \"box\" 1 1\nQuantize \"rgba\" 0 0 0 0\n"
+        "Translate 0 0 5\nWorldBegin\nShadingRate 400\nShadingInterpolation \"" +
+            mode + "\"\nSurface \"defaultsurface\"\nSphere 1.5 -1.5 1.5 360\nWorldEnd\n",
+        msgs);
+    EXPECT_TRUE(msgs.empty()) << msgs.front();
     std::set<float> values;
     for (int x = 0; x < 128; ++x) values.insert(img.rgba[(64 * 128 + x) * 4]);
     return values.size();
