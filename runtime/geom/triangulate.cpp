@@ -36,17 +36,20 @@ bool segmentsCross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c
 
 }  // namespace
 
+glm::vec3 newellNormal(const std::vector<glm::vec3>& loop) {
+  glm::vec3 n(0.f);
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const glm::vec3 &a = loop[i], &b = loop[(i + 1) % loop.size()];
+    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  return n;
+}
+
 std::vector<std::array<int, 3>> triangulate(const std::vector<std::vector<glm::vec3>>& loops) {
   std::vector<std::array<int, 3>> tris;
   if (loops.empty() || loops[0].size() < 3) return tris;
   // Project onto the plane that the outline's Newell normal is most aligned with.
-  glm::dvec3 n(0.0);
-  const auto& outer = loops[0];
-  for (size_t i = 0; i < outer.size(); ++i) {
-    glm::dvec3 a = outer[i], b = outer[(i + 1) % outer.size()];
-    n +=
-        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-  }
+  glm::dvec3 n(newellNormal(loops[0]));
   int axis = std::abs(n.x) > std::abs(n.y) ? (std::abs(n.x) > std::abs(n.z) ? 0 : 2)
                                            : (std::abs(n.y) > std::abs(n.z) ? 1 : 2);
   std::vector<glm::dvec2> p;

@@ -7,6 +7,9 @@
 
 namespace slvk::geom {
 
+// Newell's normal of a planar polygon (its length is twice the area).
+glm::vec3 newellNormal(const std::vector<glm::vec3>& loop);
+
 // loops[0] is the outline, the others holes. Returns triangles as indices into the
 // concatenation of the loops (outline first). Empty when the input is degenerate.
 std::vector<std::array<int, 3>> triangulate(const std::vector<std::vector<glm::vec3>>& loops);

@@ -336,12 +336,7 @@ void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops) {
     warn("GeneralPolygon: the polygon is degenerate or its holes cannot be bridged");
     return;
   }
-  glm::vec3 n(0.f);  // the outline's Newell normal, shared by every triangle
-  const auto& o = loops[0];
-  for (size_t i = 0; i < o.size(); ++i) {
-    const glm::vec3 &a = o[i], &b = o[(i + 1) % o.size()];
-    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-  }
+  glm::vec3 n = geom::newellNormal(loops[0]);  // shared by every triangle
   for (const auto& t : tris)
     addPrimitive(std::make_shared<geom::PolygonTriangle>(all[static_cast<size_t>(t[0])],
                                                          all[static_cast<size_t>(t[1])],
@@ -421,11 +416,7 @@ void Scene::polygonPoints(const std::vector<glm::vec3>& P) {
         std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}));
     return;
   }
-  glm::vec3 n(0.f);  // Newell's normal of the (planar, convex) polygon
-  for (size_t i = 0; i < P.size(); ++i) {
-    const glm::vec3 &a = P[i], &b = P[(i + 1) % P.size()];
-    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-  }
+  glm::vec3 n = geom::newellNormal(P);  // of the (planar, convex) polygon
   for (size_t i = 1; i + 1 < P.size(); ++i)
     addPrimitive(std::make_shared<geom::PolygonTriangle>(P[0], P[i], P[i + 1], n));
 }
