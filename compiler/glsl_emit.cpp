@@ -868,6 +868,7 @@ class Emitter {
     for (size_t i = 1; i < e.kids.size(); ++i)
       h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
     h << ") {\n  if (gl_LocalInvocationID.x >= slvk_npts) return;\n"
+      << "  if ((slvk_grids[slvk_rec + 7u] & 16u) != 0u) return;  // shaded again: silent\n"
       << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
       << "  uint w = r * " << kPrintRecordWords << "u;\n"
       << "  if (w + " << kPrintRecordWords << "u > uint(slvk_print_words.length())) return;\n"

@@ -27,8 +27,10 @@ constexpr uint32_t kGridNv = 3;
 constexpr uint32_t kGridSurfaceBase = 4;
 constexpr uint32_t kGridObjectBase = 5;
 constexpr uint32_t kGridLightCount = 6;
-// bit 0: one-sided (Sides 1), 1: orientation flipped, 2: Matte, 3: constant shading
+// bit 0: one-sided (Sides 1), 1: orientation flipped, 2: Matte, 3: constant shading,
 constexpr uint32_t kGridFlags = 7;
+// Flag bit 4: the grid is being shaded again (its bucket is not its first): printf is silent.
+constexpr uint32_t kGridQuiet = 16;
 constexpr uint32_t kGridLightBases = 8;
 
 // An object record: object->current, current->object, then the primitive's uniform

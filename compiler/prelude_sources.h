@@ -7,4 +7,5 @@ const char* stdlibSl();
 // The hider and pixel-filter kernels of the runtime.
 const char* hideKernel();
 const char* filterKernel();
+const char* resolveKernel();
 }  // namespace slc::prelude

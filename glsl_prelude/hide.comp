@@ -1,75 +1,172 @@
 #version 450
-// The hider: one invocation per micropolygon of a shaded grid (one grid per workgroup).
-// Each micropolygon is split into two triangles; every covered, jittered sample keeps
-// the nearest hit with a 64-bit atomicMin on (depth bits << 32 | packed colour).
+// The hider: one invocation per micropolygon of a shaded grid (one grid per workgroup),
+// split into two triangles and tested against the stratified, jittered samples of
+// the bucket's region (keys: sample_keys.glsl).
+//   pass 0 (depth): opaque hits keep the nearest per sample with a 64-bit atomicMin;
+//     transparent hits (Oi < 1) are appended to the sample's fragment list with their
+//     full-float Ci and Oi.
+//   pass 1 (write, full-float mode only): the hit whose key won writes its Ci and the
+//     output variables (AOV planes) into the sample's channels.
+// The resolve kernel then composites each sample's fragments front to back.
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 layout(local_size_x = 256) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Grids { uint grids[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Varying { float var[]; };
-layout(std430, set = 0, binding = 2) buffer Samples { uint64_t samples[]; };
+layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
+// Per sample: rgba (the winner's Ci and its kind, then the resolved colour), and the
+// output variables, one plane of samples per channel.
+layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
+layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
+// Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
+// [1] capacity, then 8 words per fragment: depth, next, Ci rgb, Oi rgb.
+layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
+layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
 layout(push_constant) uniform Push {
   mat4 toRaster;  // current (camera) space to raster, with perspective
   uint stride;
   uint gridWords;
   uint gridCount;
-  uint width;
-  uint height;
-  uint sx;
-  uint sy;
+  uint regionOrigin;  // x | y << 16: the region's first pixel
+  uint regionSize;    // w | h << 16
+  uint samplesXY;     // sx | sy << 16
   uint seed;
   float near;
+  uint passTag;     // bit 0: the pass; the rest tag this batch's hit ids
+  uint aovCount;    // output variable channels
+  uint aovPlanes[4];  // their varying planes, 8 bits each
+  uint packed;        // 1: the colour is packed into the key (no write pass)
 } pc;
 
 #include_sample_pattern
+#include_sample_keys
 
 const uint P_PLANE = 0u;
 const uint CI_PLANE = 30u;
+const uint OI_PLANE = 33u;
+const uint FRAGMENT_WORDS = 8u;
+
+uint gFlags;
+// The current triangle's corners: varying slots, Ci and Oi (separate variables, not
+// arrays: lavapipe keeps private arrays in memory).
+uint gK0, gK1, gK2;
+vec3 gCi0, gCi1, gCi2, gOi0, gOi1, gOi2;
+bool gOpaque;  // every corner has Oi >= 1 (or the grid is matte)
 
 vec3 load3(uint plane, uint i) {
   return vec3(var[plane * pc.stride + i], var[(plane + 1u) * pc.stride + i],
               var[(plane + 2u) * pc.stride + i]);
 }
+float load1(uint plane, uint i) { return var[plane * pc.stride + i]; }
+uint aovPlane(uint c) { return (pc.aovPlanes[c / 4u] >> (8u * (c % 4u))) & 255u; }
 
-// 11 bits red, 11 green, 9 blue, and bit 0 for matte samples (they hide what is
-// behind them but add neither colour nor coverage).
-uint packColor(vec3 c, bool matte) {
-  uvec3 q = uvec3(clamp(c, 0.0, 1.0) * vec3(2047.0, 2047.0, 511.0) + 0.5);
-  return matte ? 1u : (q.r << 21) | (q.g << 10) | (q.b << 1);
+// The corners' colours, loaded once per triangle (ShadingInterpolation "constant"
+// gives all three the first corner's).
+void loadCorners(uint k0, uint k1, uint k2) {
+  if ((gFlags & 8u) != 0u) k1 = k2 = k0;
+  gK0 = k0, gK1 = k1, gK2 = k2;
+  gCi0 = load3(CI_PLANE, k0), gCi1 = load3(CI_PLANE, k1), gCi2 = load3(CI_PLANE, k2);
+  gOi0 = load3(OI_PLANE, k0), gOi1 = load3(OI_PLANE, k1), gOi2 = load3(OI_PLANE, k2);
+  gOpaque = (gFlags & 4u) != 0u || all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
 }
-bool gMatte = false;
 
-void rasterTriangle(vec3 a, vec3 b, vec3 c, vec3 ca, vec3 cb, vec3 cc) {
-  float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  if (abs(area) < 1e-12) return;
-  vec2 lo = min(a.xy, min(b.xy, c.xy));
-  vec2 hi = max(a.xy, max(b.xy, c.xy));
-  if (hi.x < 0.0 || hi.y < 0.0 || lo.x >= float(pc.width) || lo.y >= float(pc.height)) return;
-  int x0 = max(int(floor(lo.x)), 0), y0 = max(int(floor(lo.y)), 0);
-  int x1 = min(int(floor(hi.x)), int(pc.width) - 1), y1 = min(int(floor(hi.y)), int(pc.height) - 1);
-  float inv = 1.0 / area;
-  for (int py = y0; py <= y1; ++py)
-    for (int px = x0; px <= x1; ++px)
-      for (uint sb = 0u; sb < pc.sy; ++sb)
-        for (uint sa = 0u; sa < pc.sx; ++sa) {
-          vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, pc.sx, pc.sy, pc.seed);
-          float w0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) * inv;
-          float w1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) * inv;
-          float w2 = 1.0 - w0 - w1;
-          if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
-          float z = w0 * a.z + w1 * b.z + w2 * c.z;
-          vec3 col = w0 * ca + w1 * cb + w2 * cc;
-          uint64_t key = (uint64_t(floatBitsToUint(z)) << 32) | uint64_t(packColor(col, gMatte));
-          uint idx = (uint(py) * pc.width + uint(px)) * pc.sx * pc.sy + sb * pc.sx + sa;
-          atomicMin(samples[idx], key);
-        }
+uint64_t opaqueKey(uint zbits, vec3 w, uint hitId) {
+  if (pc.packed == 0u) return (uint64_t(zbits) << 32) | uint64_t(hitId);
+  bool matte = (gFlags & 4u) != 0u;
+  uint c = matte ? 0u : slvk_rgb9e5(w.x * gCi0 + w.y * gCi1 + w.z * gCi2);
+  return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
+}
+
+void opaqueHit(uint s, float z, vec3 w, uint hitId) {
+  atomicMin(keys[s], opaqueKey(floatBitsToUint(max(z, 0.0)), w, hitId));
+}
+
+void transparentHit(uint s, float z, vec3 w, uint hitId) {
+  uint zbits = floatBitsToUint(max(z, 0.0));
+  vec3 Oi = w.x * gOi0 + w.y * gOi1 + w.z * gOi2;
+  if (all(greaterThanEqual(Oi, vec3(1.0)))) {
+    atomicMin(keys[s], opaqueKey(zbits, w, hitId));
+  } else if (zbits < slvk_key_depth(keys[s], pc.packed != 0u)) {  // else behind an opaque hit
+    uint n = atomicAdd(pool[0], 1u);
+    if (n < pool[1]) {
+      uint f = 2u + n * FRAGMENT_WORDS;
+      vec3 Ci = w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
+      pool[f] = zbits;
+      pool[f + 2u] = floatBitsToUint(Ci.r);
+      pool[f + 3u] = floatBitsToUint(Ci.g);
+      pool[f + 4u] = floatBitsToUint(Ci.b);
+      pool[f + 5u] = floatBitsToUint(Oi.r);
+      pool[f + 6u] = floatBitsToUint(Oi.g);
+      pool[f + 7u] = floatBitsToUint(Oi.b);
+      pool[f + 1u] = atomicExchange(heads[s], n);
+    }
+  }
+}
+
+uint gSamples;  // in the region
+
+void writeHit(uint s, float z, vec3 w, uint hitId) {
+  uint64_t key = (uint64_t(floatBitsToUint(max(z, 0.0))) << 32) | uint64_t(hitId);
+  if (keys[s] == key) {
+    bool matte = (gFlags & 4u) != 0u;
+    vec3 Ci = matte ? vec3(0.0) : w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
+    colors[s] = vec4(Ci, matte ? 2.0 : 1.0);  // the resolve kernel reads the kind
+    for (uint c = 0u; c < pc.aovCount; ++c) {
+      uint p = aovPlane(c);
+      float v = w.x * load1(p, gK0) + w.y * load1(p, gK1) + w.z * load1(p, gK2);
+      aovs[c * gSamples + s] = v;
+    }
+  }
+}
+
+// The samples of the region inside triangle (a, b, c), each passed to HIT. One loop per
+// kind of hit: lavapipe runs both sides of a divergent branch, so a branch inside the
+// loop would cost every sample the atomics of the transparent path.
+#define RASTER(NAME, HIT)                                                              \
+  void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                     \
+    float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);               \
+    if (abs(area) < 1e-12) return;                                                    \
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);       \
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);             \
+    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                        \
+    vec2 lo = min(a.xy, min(b.xy, c.xy)), hi = max(a.xy, max(b.xy, c.xy));            \
+    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);            \
+    int x1 = min(int(floor(hi.x)), rx0 + rw - 1);                                     \
+    int y1 = min(int(floor(hi.y)), ry0 + rh - 1);                                     \
+    float inv = 1.0 / area;                                                           \
+    for (int py = y0; py <= y1; ++py)                                                 \
+      for (int px = x0; px <= x1; ++px)                                               \
+        for (uint sb = 0u; sb < sy; ++sb)                                             \
+          for (uint sa = 0u; sa < sx; ++sa) {                                         \
+            vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, sx, sy, pc.seed);    \
+            float w0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) * inv; \
+            float w1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) * inv; \
+            float w2 = 1.0 - w0 - w1;                                                 \
+            if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;                           \
+            uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;        \
+            HIT(s, w0 * a.z + w1 * b.z + w2 * c.z, vec3(w0, w1, w2), hitId);          \
+          }                                                                           \
+  }
+RASTER(rasterOpaque, opaqueHit)
+RASTER(rasterTransparent, transparentHit)
+RASTER(rasterWrite, writeHit)
+
+void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
+  if ((pc.passTag & 1u) != 0u)
+    rasterWrite(a, b, c, hitId);
+  else if (gOpaque)
+    rasterOpaque(a, b, c, hitId);
+  else
+    rasterTransparent(a, b, c, hitId);
 }
 
 void main() {
   uint g = gl_WorkGroupID.x;
   if (g >= pc.gridCount) return;
   uint rec = g * pc.gridWords;
+  gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
+             (pc.samplesXY >> 16);
   uint first = grids[rec], nu = grids[rec + 2u], nv = grids[rec + 3u];
   uint m = gl_LocalInvocationID.x;
   if (nu < 2u || nv < 2u || m >= (nu - 1u) * (nv - 1u)) return;
@@ -87,17 +184,17 @@ void main() {
   }
   // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
-  uint flags = grids[rec + 7u];
-  if ((flags & 1u) != 0u) {
+  gFlags = grids[rec + 7u];
+  if ((gFlags & 1u) != 0u) {
     vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;
     float w = e1.x * e2.y - e1.y * e2.x;
-    bool front = (flags & 2u) != 0u ? w < 0.0 : w > 0.0;
+    bool front = (gFlags & 2u) != 0u ? w < 0.0 : w > 0.0;
     if (!front && abs(w) > 1e-12) return;
   }
-  vec3 C00 = load3(CI_PLANE, k00), C10 = load3(CI_PLANE, k10);
-  vec3 C01 = load3(CI_PLANE, k01), C11 = load3(CI_PLANE, k11);
-  gMatte = (flags & 4u) != 0u;
-  if ((flags & 8u) != 0u) C10 = C01 = C11 = C00;  // ShadingInterpolation "constant"
-  rasterTriangle(r[0], r[1], r[3], C00, C10, C11);
-  rasterTriangle(r[0], r[3], r[2], C00, C11, C01);
+  // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
+  uint hitId = ((pc.passTag >> 1) << 19) | (g << 9) | (m << 1);
+  loadCorners(k00, k10, k11);
+  rasterTriangle(r[0], r[1], r[3], hitId);
+  loadCorners(k00, k11, k01);
+  rasterTriangle(r[0], r[3], r[2], hitId | 1u);
 }

@@ -344,7 +344,7 @@ TEST(Render, ExposureQuantizeAndFileFormats) {
   slvk::Options opt;
   opt.gain = 2;
   std::string png = (dir / "grey.png").string(), tif = (dir / "grey.tif").string();
-  EXPECT_EQ(slvk::writeImage(img, opt, png), "");
+  EXPECT_EQ(slvk::writeImage(img, opt, opt.displays[0], png), "");
   auto in = OIIO::ImageInput::open(png);
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
@@ -359,7 +359,7 @@ TEST(Render, ExposureQuantizeAndFileFormats) {
   opt.quantOne = 0;
   opt.gain = 1;
   opt.gamma = 2;
-  EXPECT_EQ(slvk::writeImage(img, opt, tif), "");
+  EXPECT_EQ(slvk::writeImage(img, opt, opt.displays[0], tif), "");
   auto tin = OIIO::ImageInput::open(tif);
   ASSERT_TRUE(tin);
   EXPECT_EQ(tin->spec().format, OIIO::TypeDesc::FLOAT);
@@ -369,7 +369,7 @@ TEST(Render, ExposureQuantizeAndFileFormats) {
   EXPECT_FLOAT_EQ(f[0], 0.5f);
   EXPECT_FLOAT_EQ(f[3], 1.f);
   // A file that cannot be written is a clear message, not a crash.
-  EXPECT_NE(slvk::writeImage(img, opt, "/nonexistent/dir/x.png"), "");
+  EXPECT_NE(slvk::writeImage(img, opt, opt.displays[0], "/nonexistent/dir/x.png"), "");
 }
 
 }  // namespace

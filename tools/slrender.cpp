@@ -1,4 +1,5 @@
 // slrender: renders a RIB file (or the built-in demo) headless through Vulkan.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,6 +15,13 @@
 namespace {
 
 // The paper's Tables 1 and 2 for the frame: time per life-cycle stage, and the caches.
+// Peak resident memory of the process (host and, on lavapipe, device memory).
+double peakRssMb() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
 void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
                 const slvk::Scene& scene, const std::string& device) {
   struct Row {
@@ -55,8 +63,11 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
                              : 0.0);
   std::printf(
       "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
-      "\"kernels\": %d, \"frame_s\": %.4f}\n",
-      device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.totalSeconds);
+      "\"kernels\": %d, \"buckets\": %d, \"bucket_retries\": %d, \"grids_reshaded\": %lld, "
+      "\"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",
+      device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
+      st.bucketRetries, st.gridsReshaded, static_cast<double>(st.hiderBytes) / (1 << 20),
+      peakRssMb(), st.totalSeconds);
   std::fflush(stdout);
 }
 
@@ -128,8 +139,8 @@ int main(int argc, char** argv) {
     scene.setRenderer([&](const slvk::Scene& s) {
       slvk::Scene& mut = const_cast<slvk::Scene&>(s);
       if (resX) mut.options.xres = resX, mut.options.yres = resY;
-      std::string path = output.empty() ? s.options.displayName : output;
-      renderer.render(s, path);
+      std::string path = output.empty() ? s.options.displays.front().name : output;
+      renderer.render(s, output);
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;
       ++frames;

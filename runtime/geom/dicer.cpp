@@ -139,6 +139,29 @@ void split(const Surface& s, const glm::mat4& objToCamera, const View& view, flo
   splitRect(s, objToCamera, view, side, maxPoints, GridSpec{0, 1, 0, 1, 0, 0}, 0, out);
 }
 
+RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
+                        const View& view, float displacement) {
+  RasterBound b{{1e30f, 1e30f}, {-1e30f, -1e30f}};
+  bool perspective = view.toRaster[2][3] != 0.f;
+  float scale = std::max(std::abs(view.toRaster[0][0]), std::abs(view.toRaster[1][1]));
+  float du = (g.u1 - g.u0) / static_cast<float>(g.nu - 1);
+  float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
+  for (int j = 0; j < g.nv; ++j)
+    for (int i = 0; i < g.nu; ++i) {
+      glm::vec3 p =
+          glm::vec3(objToCamera * glm::vec4(s.evaluate(g.u0 + du * i, g.v0 + dv * j).P, 1.f));
+      if (p.z < view.near) continue;
+      glm::vec3 r = project(view.toRaster, p);
+      float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;
+      float pad = 1.f + displacement * scale / depth;
+      b.lo[0] = std::min(b.lo[0], r.x - pad);
+      b.lo[1] = std::min(b.lo[1], r.y - pad);
+      b.hi[0] = std::max(b.hi[0], r.x + pad);
+      b.hi[1] = std::max(b.hi[1], r.y + pad);
+    }
+  return b;
+}
+
 void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
           const DiceAttributes& attrs, const PlaneWriter& out) {
   glm::mat3 m3(objToCamera);

@@ -29,6 +29,16 @@ bool culled(const Bound& b, const glm::mat4& objToCamera, const View& view, floa
 void split(const Surface& s, const glm::mat4& objToCamera, const View& view, float shadingRate,
            int maxPoints, std::vector<GridSpec>& out);
 
+// The raster bound of a grid's micropolygons (exact: they are bilinear between the
+// diced points), grown by a pixel and by `displacement` (a camera-space distance the
+// points may move). Points in front of the near plane are left out (the hider drops
+// their micropolygons).
+struct RasterBound {
+  float lo[2], hi[2];
+};
+RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
+                        const View& view, float displacement);
+
 // Per-point values written by dice(), in the kernel's plane layout.
 struct PlaneWriter {
   float* base;      // the varying buffer

@@ -12,6 +12,7 @@
 #include "globals.h"
 #include "layout.h"
 #include "prelude_sources.h"
+#include "render/aov.h"
 #include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
 
@@ -28,16 +29,6 @@ constexpr uint32_t kBatchGrids = 1024;
 constexpr uint32_t kGridPoints = slc::kGridMaxPoints;
 
 using slc::ShadePush;
-struct HidePush {
-  float toRaster[16];
-  uint32_t stride, gridWords, gridCount, width, height, sx, sy, seed;
-  float near;
-};
-struct FilterPush {
-  uint32_t width, height, sx, sy, seed, filter;
-  float xwidth, ywidth;
-};
-
 std::vector<uint32_t> compileGlsl(const std::string& glsl, const std::string& what) {
   std::vector<uint32_t> spv;
   std::string log;
@@ -124,19 +115,6 @@ Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
   return *(kernels_[key] = std::move(k));
 }
 
-vk::ComputePipeline& Renderer::utilityPipeline(int which) {
-  if (which == 0) {
-    if (!hide_)
-      hide_ = std::make_unique<vk::ComputePipeline>(
-          ctx_, compileGlsl(slc::prelude::hideKernel(), "hider"), 3, sizeof(HidePush));
-    return *hide_;
-  }
-  if (!filter_)
-    filter_ = std::make_unique<vk::ComputePipeline>(
-        ctx_, compileGlsl(slc::prelude::filterKernel(), "filter"), 2, sizeof(FilterPush));
-  return *filter_;
-}
-
 // The imager runs over the filtered pixels as grids of 256: P is the pixel centre in
 // raster space, Ci the colour, Oi and alpha the coverage.
 void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
@@ -148,8 +126,10 @@ void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
   using G = slc::Global;
   for (uint32_t i = 0; i < n; ++i) {
     const float* px = &img.rgba[static_cast<size_t>(i) * 4];
-    k.plane(planeOf(G::P))[i] = static_cast<float>(i % static_cast<uint32_t>(img.width)) + 0.5f;
-    k.plane(planeOf(G::P) + 1)[i] = static_cast<float>(i / static_cast<uint32_t>(img.width)) + 0.5f;
+    uint32_t w = static_cast<uint32_t>(img.width);
+    k.plane(planeOf(G::P))[i] = static_cast<float>(img.originX + static_cast<int>(i % w)) + 0.5f;
+    k.plane(planeOf(G::P) + 1)[i] =
+        static_cast<float>(img.originY + static_cast<int>(i / w)) + 0.5f;
     for (int c = 0; c < 3; ++c) {
       k.plane(planeOf(G::Ci) + c)[i] = px[c];
       k.plane(planeOf(G::Oi) + c)[i] = px[3];
@@ -165,6 +145,84 @@ void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
   }
   if (!k.printed().empty()) printOutput(k.printed());
 }
+
+namespace {
+
+// Pixels x with ceil(xres * xmin) <= x < ceil(xres * xmax) (RI spec 3.2, CropWindow).
+PixelRect cropRect(const Options& o) {
+  auto edge = [](int res, float f) {
+    return std::clamp(static_cast<int>(std::ceil(static_cast<float>(res) * f)), 0, res);
+  };
+  PixelRect r;
+  r.x0 = edge(o.xres, o.crop[0]);
+  r.y0 = edge(o.yres, o.crop[2]);
+  r.w = std::max(edge(o.xres, o.crop[1]) - r.x0, 1);
+  r.h = std::max(edge(o.yres, o.crop[3]) - r.y0, 1);
+  return r;
+}
+
+// Device memory the samples of one bucket may take, and the most one binding holds.
+constexpr size_t kSampleBudget = size_t(192) << 20;
+constexpr size_t kBindingBytes = size_t(120) << 20;
+
+// The buckets: tiles of the crop window in rows. One tile when its samples fit the
+// budget (nothing is shaded twice), else square tiles that do; Option "limits"
+// "bucketsize" picks the size.
+std::vector<PixelRect> planTiles(const PixelRect& crop, const Options& o, const HiderSettings& hs) {
+  int mx = Hider::marginX(hs), my = Hider::marginY(hs);
+  size_t spp = static_cast<size_t>(hs.samplesX * hs.samplesY);
+  size_t maxSamples = std::min(kSampleBudget / Hider::bytesPerSample(hs),
+                               kBindingBytes / (4 * (4 + hs.aovPlanes.size())));
+  int tw = o.bucketSize[0], th = o.bucketSize[1];
+  if (tw <= 0 || th <= 0) {
+    size_t whole = static_cast<size_t>(crop.w + 2 * mx) * (crop.h + 2 * my) * spp;
+    if (whole <= maxSamples) {
+      tw = crop.w, th = crop.h;
+    } else {
+      int side =
+          static_cast<int>(std::sqrt(static_cast<double>(maxSamples / spp))) - 2 * std::max(mx, my);
+      tw = th = std::max(16, side / 16 * 16);
+    }
+  }
+  std::vector<PixelRect> tiles;
+  for (int y = crop.y0; y < crop.y0 + crop.h; y += th)
+    for (int x = crop.x0; x < crop.x0 + crop.w; x += tw)
+      tiles.push_back(
+          {x, y, std::min(tw, crop.x0 + crop.w - x), std::min(th, crop.y0 + crop.h - y)});
+  return tiles;
+}
+
+// A tile's region: the tile and the samples its filter reaches, inside the frame.
+PixelRect regionOf(const PixelRect& t, const Options& o, const HiderSettings& hs) {
+  int mx = Hider::marginX(hs), my = Hider::marginY(hs);
+  PixelRect r;
+  r.x0 = std::max(t.x0 - mx, 0);
+  r.y0 = std::max(t.y0 - my, 0);
+  r.w = std::min(t.x0 + t.w + mx, o.xres) - r.x0;
+  r.h = std::min(t.y0 + t.h + my, o.yres) - r.y0;
+  return r;
+}
+
+uint32_t filterIndex(const std::string& name) {
+  static const char* filters[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
+  for (uint32_t i = 0; i < 5; ++i)
+    if (name == filters[i]) return i;
+  return 3;
+}
+
+// How far a displacement bound reaches in camera space.
+float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
+                         const glm::mat4& worldToCamera) {
+  if (a.displacementBound <= 0) return 0;
+  const glm::mat4& m = a.boundSpace == "camera"  ? glm::mat4(1.f)
+                       : a.boundSpace == "world" ? worldToCamera
+                                                 : objectToCamera;
+  float scale = std::max(
+      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+  return a.displacementBound * scale;
+}
+
+}  // namespace
 
 RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath) {
   auto tStart = Clock::now();
@@ -230,6 +288,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     const Instance* atmosphere;    // may be null
     std::vector<const Instance*> lights;
     uint32_t objectBase;
+    // Filled per group: the kernels, and what every grid of the job shares.
+    vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
+    ShadePush push{};
+    uint32_t flags = 0;
   };
   std::map<std::string, std::vector<Job>> groups;
   size_t maxLights = 0;
@@ -282,17 +344,96 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     stats_.elaborateSeconds = since(t0);
     stats_.instancesElaborated = static_cast<int>(todo.size());
   }
+
+  // The hider and its buckets.
+  HiderSettings hs;
+  hs.toRaster = toRaster;
+  hs.near = opt.near;
+  hs.samplesX = opt.samplesX;
+  hs.samplesY = opt.samplesY;
+  hs.filterType = filterIndex(opt.filter);
+  hs.filterWidth[0] = opt.filterWidth[0];
+  hs.filterWidth[1] = opt.filterWidth[1];
+  RenderedImage img;
+  for (const auto& d : opt.displays) {
+    auto [first, comps] = aovPlanes(d.mode);
+    if (first < 0 || img.aov(d.mode)) continue;
+    img.aovs.push_back({d.mode, comps, {}});
+    for (int c = 0; c < comps; ++c) hs.aovPlanes.push_back(first + c);
+  }
+  // Colour packed into the sample keys is enough for 8-bit files; anything finer, and
+  // output variables, take full-float samples.
+  hs.fullFloat = !hs.aovPlanes.empty() || opt.quantOne <= 0 || opt.quantMax > 255;
+  for (const auto& d : opt.displays)
+    if (d.mode.find('z') != std::string::npos) hs.fullFloat = true;  // a float file
+  PixelRect crop = cropRect(opt);
+  std::vector<PixelRect> tiles = planTiles(crop, opt, hs);
+  bool bucketed = tiles.size() > 1;
+  int maxRegionW = 0, maxRegionH = 0;
+  for (const auto& t : tiles) {
+    PixelRect r = regionOf(t, opt, hs);
+    maxRegionW = std::max(maxRegionW, r.w);
+    maxRegionH = std::max(maxRegionH, r.h);
+  }
+  Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH);
+  stats_.hiderBytes = hider.deviceBytes();
+  stats_.buckets = static_cast<int>(tiles.size());
+
+  // Split every primitive into grids; with several buckets each grid keeps its raster
+  // bound, so a bucket dices and shades only the grids that reach into it.
+  struct GridRef {
+    const Job* job;
+    geom::GridSpec spec;
+    geom::RasterBound bound;
+    bool shaded = false;  // printf speaks only the first time a grid is shaded
+  };
+  std::vector<GridRef> refs;
+  {
+    auto t0 = Clock::now();
+    std::vector<geom::GridSpec> specs;
+    for (auto& [key, jobs] : groups) {
+      const slc::CompiledShader& surf = *jobs.front().surface->shader;
+      std::vector<const slc::CompiledShader*> lightShaders;
+      for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
+      Kernel& kern = kernel(surf, lightShaders);
+      const Instance* disp = jobs.front().displacement;
+      vk::ComputePipeline* displacePipe = disp ? kernel(*disp->shader, {}).pipeline.get() : nullptr;
+      const Instance* atm = jobs.front().atmosphere;
+      vk::ComputePipeline* atmosPipe = atm ? kernel(*atm->shader, {}).pipeline.get() : nullptr;
+      for (Job& j : jobs) {
+        j.pipeline = kern.pipeline.get();
+        j.displacePipe = displacePipe;
+        j.atmosPipe = atmosPipe;
+        j.push.stride = stride;
+        j.push.gridWords = gridWords;
+        j.push.surfaceBase = instanceBase[j.surface];
+        j.push.objectBase = j.objectBase;
+        j.push.lightCount = static_cast<uint32_t>(j.lights.size());
+        j.push.kernelId = kern.id;
+        for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
+          j.push.lightBase[l] = instanceBase[j.lights[l]];
+        const Attributes& a = *j.prim->attrs;
+        j.flags = (a.sides == 1 ? 1u : 0u) | (a.flipOrientation ? 2u : 0u) | (a.matte ? 4u : 0u) |
+                  (a.constantShading ? 8u : 0u);
+        const geom::Surface& s = *j.prim->surface;
+        if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0]))
+          continue;
+        specs.clear();
+        geom::split(s, j.prim->objectToCamera, view, a.shadingRate,
+                    std::min(opt.gridSize, static_cast<int>(kGridPoints)), specs);
+        float reach = j.displacement ? cameraDisplacement(a, j.prim->objectToCamera, w2c) : 0.f;
+        for (const auto& g : specs) {
+          GridRef ref{&j, g, {{0, 0}, {1e30f, 1e30f}}};
+          if (bucketed) ref.bound = geom::rasterBound(s, g, j.prim->objectToCamera, view, reach);
+          refs.push_back(ref);
+        }
+      }
+    }
+    stats_.diceSeconds += since(t0);
+  }
+
   vk::Buffer gridBuf(ctx_, static_cast<VkDeviceSize>(kBatchGrids) * gridWords * 4);
   vk::Buffer varBuf(ctx_, static_cast<VkDeviceSize>(planes) * stride * 4);
-  uint32_t spp = static_cast<uint32_t>(opt.samplesX * opt.samplesY);
-  VkDeviceSize sampleBytes = static_cast<VkDeviceSize>(opt.xres) * opt.yres * spp * 8;
-  vk::Buffer sampleBuf(ctx_, sampleBytes);
-  vk::Buffer pixelBuf(ctx_, static_cast<VkDeviceSize>(opt.xres) * opt.yres * 16);
-  ctx_.run([&](VkCommandBuffer cmd) {
-    vkCmdFillBuffer(cmd, sampleBuf.handle(), 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
-  });
-
-  vk::ComputePipeline& hide = utilityPipeline(0);
   uint32_t* grid = gridBuf.as<uint32_t>();
   float* var = varBuf.as<float>();
   // A run of grids shaded by one dispatch: same kernel and same instances; displaced
@@ -308,7 +449,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     Stage displace, atmos;
   };
   std::vector<Range> ranges;
-  uint32_t used = 0;
+  uint32_t used = 0, batchTag = 0;
   auto flush = [&] {
     if (used == 0) return;
     auto t0 = Clock::now();
@@ -334,25 +475,14 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
                              r.push.gridCount);
       vk::Context::computeBarrier(cmd);
       runStage(&Range::atmos);
-      HidePush hp{};
-      std::memcpy(hp.toRaster, &toRaster[0][0], 64);
-      hp.stride = stride;
-      hp.gridWords = gridWords;
-      hp.gridCount = used;
-      hp.width = static_cast<uint32_t>(opt.xres);
-      hp.height = static_cast<uint32_t>(opt.yres);
-      hp.sx = static_cast<uint32_t>(opt.samplesX);
-      hp.sy = static_cast<uint32_t>(opt.samplesY);
-      hp.seed = 0x5eed;
-      hp.near = opt.near;
-      hide.dispatch(cmd, {&gridBuf, &varBuf, &sampleBuf}, &hp, used);
+      hider.record(cmd, gridBuf, varBuf, stride, gridWords, used, batchTag++);
     });
     for (const Range& r : ranges) {
       r.pipeline->resetDescriptors();
       for (const Stage* st : {&r.displace, &r.atmos})
         if (st->pipeline) st->pipeline->resetDescriptors();
     }
-    hide.resetDescriptors();
+    hider.resetDescriptors();
     stats_.shadeSeconds += since(t0);
     ranges.clear();
     // printf output of this batch, in point order.
@@ -363,111 +493,109 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     used = 0;
   };
 
-  std::vector<geom::GridSpec> specs;
-  size_t primsDone = 0, primsTotal = std::max<size_t>(scene.primitives().size(), 1);
-  for (auto& [key, jobs] : groups) {
-    const slc::CompiledShader& surf = *jobs.front().surface->shader;
-    std::vector<const slc::CompiledShader*> lightShaders;
-    for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
-    Kernel& kern = kernel(surf, lightShaders);
-    vk::ComputePipeline* pipe = kern.pipeline.get();
-    const Instance* disp = jobs.front().displacement;
-    vk::ComputePipeline* displacePipe = disp ? kernel(*disp->shader, {}).pipeline.get() : nullptr;
-    const Instance* atm = jobs.front().atmosphere;
-    vk::ComputePipeline* atmosPipe = atm ? kernel(*atm->shader, {}).pipeline.get() : nullptr;
-    for (const Job& j : jobs) {
-      if (progress && (++primsDone % 16 == 0 || primsDone == primsTotal))
-        progress(static_cast<double>(primsDone) / static_cast<double>(primsTotal));
-      auto t0 = Clock::now();
-      const geom::Surface& s = *j.prim->surface;
-      if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0])) continue;
-      specs.clear();
-      geom::split(s, j.prim->objectToCamera, view, j.prim->attrs->shadingRate,
-                  static_cast<int>(kGridPoints), specs);
-      ShadePush push{};
-      push.stride = stride;
-      push.gridWords = gridWords;
-      push.surfaceBase = instanceBase[j.surface];
-      push.objectBase = j.objectBase;
-      push.lightCount = static_cast<uint32_t>(j.lights.size());
-      push.kernelId = kern.id;
-      for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
-        push.lightBase[l] = instanceBase[j.lights[l]];
-      geom::DiceAttributes da;
-      da.Cs = j.prim->attrs->color;
-      da.Os = j.prim->attrs->opacity;
-      da.flipNormals = j.prim->attrs->flipOrientation;
-      da.colorPlanes = false;  // the kernels read the uniform Cs and Os from the object record
-      da.ngPlane = false;      // and Ng from N
-      for (const auto& g : specs) {
-        if (used == kBatchGrids) {
-          stats_.diceSeconds += since(t0);
-          flush();
-          t0 = Clock::now();
-        }
-        Stage displace{displacePipe, j.displacement ? instanceBase[j.displacement] : 0u};
-        Stage atmos{atmosPipe, j.atmosphere ? instanceBase[j.atmosphere] : 0u};
-        if (ranges.empty() || ranges.back().pipeline != pipe ||
-            ranges.back().displace != displace || ranges.back().atmos != atmos ||
-            std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
-                        sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
-          ranges.push_back({pipe, push, displace, atmos});
-          ranges.back().push.firstGrid = used;
-        }
-        ++ranges.back().push.gridCount;
-        uint32_t slot = used * kGridPoints;
-        geom::dice(s, g, j.prim->objectToCamera, da, geom::PlaneWriter{var, stride, slot});
-        uint32_t* rec = grid + static_cast<size_t>(used) * gridWords;
-        rec[slc::layout::kGridFirstPoint] = slot;
-        rec[slc::layout::kGridPointCount] = static_cast<uint32_t>(g.nu * g.nv);
-        rec[slc::layout::kGridNu] = static_cast<uint32_t>(g.nu);
-        rec[slc::layout::kGridNv] = static_cast<uint32_t>(g.nv);
-        rec[slc::layout::kGridSurfaceBase] = instanceBase[j.surface];
-        rec[slc::layout::kGridObjectBase] = j.objectBase;
-        rec[slc::layout::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
-        rec[slc::layout::kGridFlags] =
-            (j.prim->attrs->sides == 1 ? 1u : 0u) | (j.prim->attrs->flipOrientation ? 2u : 0u) |
-            (j.prim->attrs->matte ? 4u : 0u) | (j.prim->attrs->constantShading ? 8u : 0u);
-        for (size_t l = 0; l < j.lights.size(); ++l)
-          rec[slc::layout::kGridLightBases + l] = instanceBase[j.lights[l]];
-        ++used;
-        ++stats_.grids;
-        stats_.points += g.nu * g.nv;
-        stats_.micropolygons += (g.nu - 1) * (g.nv - 1);
-      }
-      stats_.diceSeconds += since(t0);
+  // Dices a grid into the batch, behind the run of grids it can share a dispatch with.
+  auto addGrid = [&](GridRef& ref) {
+    if (used == kBatchGrids) flush();
+    const Job& j = *ref.job;
+    auto t0 = Clock::now();
+    Stage displace{j.displacePipe, j.displacement ? instanceBase[j.displacement] : 0u};
+    Stage atmos{j.atmosPipe, j.atmosphere ? instanceBase[j.atmosphere] : 0u};
+    if (ranges.empty() || ranges.back().pipeline != j.pipeline ||
+        ranges.back().displace != displace || ranges.back().atmos != atmos ||
+        std::memcmp(&ranges.back().push.surfaceBase, &j.push.surfaceBase,
+                    sizeof(ShadePush) - offsetof(ShadePush, surfaceBase)) != 0) {
+      ranges.push_back({j.pipeline, j.push, displace, atmos});
+      ranges.back().push.firstGrid = used;
     }
-    flush();
-  }
+    ++ranges.back().push.gridCount;
+    geom::DiceAttributes da;
+    da.Cs = j.prim->attrs->color;
+    da.Os = j.prim->attrs->opacity;
+    da.flipNormals = j.prim->attrs->flipOrientation;
+    da.colorPlanes = false;  // the kernels read the uniform Cs and Os from the object record
+    da.ngPlane = false;      // and Ng from N
+    const geom::GridSpec& g = ref.spec;
+    uint32_t slot = used * kGridPoints;
+    geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
+               geom::PlaneWriter{var, stride, slot});
+    uint32_t* rec = grid + static_cast<size_t>(used) * gridWords;
+    rec[slc::layout::kGridFirstPoint] = slot;
+    rec[slc::layout::kGridPointCount] = static_cast<uint32_t>(g.nu * g.nv);
+    rec[slc::layout::kGridNu] = static_cast<uint32_t>(g.nu);
+    rec[slc::layout::kGridNv] = static_cast<uint32_t>(g.nv);
+    rec[slc::layout::kGridSurfaceBase] = j.push.surfaceBase;
+    rec[slc::layout::kGridObjectBase] = j.objectBase;
+    rec[slc::layout::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
+    rec[slc::layout::kGridFlags] = j.flags | (ref.shaded ? slc::layout::kGridQuiet : 0u);
+    for (size_t l = 0; l < j.lights.size(); ++l)
+      rec[slc::layout::kGridLightBases + l] = instanceBase[j.lights[l]];
+    ++used;
+    if (ref.shaded) {
+      ++stats_.gridsReshaded;
+    } else {
+      ref.shaded = true;
+      ++stats_.grids;
+      stats_.points += g.nu * g.nv;
+      stats_.micropolygons += (g.nu - 1) * (g.nv - 1);
+    }
+    stats_.diceSeconds += since(t0);
+  };
 
-  // Filter the samples into pixels.
-  auto tf = Clock::now();
-  vk::ComputePipeline& filt = utilityPipeline(1);
-  static const char* filters[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
-  uint32_t filterIndex = 3;
-  for (uint32_t i = 0; i < 5; ++i)
-    if (opt.filter == filters[i]) filterIndex = i;
-  FilterPush fp{static_cast<uint32_t>(opt.xres),
-                static_cast<uint32_t>(opt.yres),
-                static_cast<uint32_t>(opt.samplesX),
-                static_cast<uint32_t>(opt.samplesY),
-                0x5eed,
-                filterIndex,
-                opt.filterWidth[0],
-                opt.filterWidth[1]};
-  ctx_.run([&](VkCommandBuffer cmd) {
-    filt.dispatch(cmd, {&sampleBuf, &pixelBuf}, &fp, (fp.width + 7) / 8, (fp.height + 7) / 8);
-  });
-  filt.resetDescriptors();
-  RenderedImage img;
-  img.width = opt.xres;
-  img.height = opt.yres;
-  img.rgba.assign(pixelBuf.as<float>(),
-                  pixelBuf.as<float>() + static_cast<size_t>(opt.xres) * opt.yres * 4);
-  stats_.filterSeconds = since(tf);
+  size_t pixels = static_cast<size_t>(crop.w) * crop.h;
+  img.width = crop.w;
+  img.height = crop.h;
+  img.originX = crop.x0;
+  img.originY = crop.y0;
+  img.rgba.assign(pixels * 4, 0.f);
+  img.z.assign(pixels, 0.f);
+  for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
+  std::vector<float> tilePixels;
+  size_t channels = 5 + hs.aovPlanes.size();
+  for (size_t t = 0; t < tiles.size(); ++t) {
+    const PixelRect& tile = tiles[t];
+    PixelRect region = regionOf(tile, opt, hs);
+    for (;;) {
+      hider.begin(region, tile);
+      size_t done = 0;
+      for (GridRef& ref : refs) {
+        ++done;
+        if (bucketed &&
+            !region.overlaps(ref.bound.lo[0], ref.bound.lo[1], ref.bound.hi[0], ref.bound.hi[1]))
+          continue;
+        addGrid(ref);
+        if (progress && used == kBatchGrids)
+          progress((static_cast<double>(t) + static_cast<double>(done) / refs.size()) /
+                   static_cast<double>(tiles.size()));
+      }
+      flush();
+      if (hider.poolHeld()) break;
+      ++stats_.bucketRetries;  // more transparent layers than the pool held: once more
+    }
+    auto tf = Clock::now();
+    hider.finish(tilePixels);
+    for (int y = 0; y < tile.h; ++y)
+      for (int x = 0; x < tile.w; ++x) {
+        const float* px = &tilePixels[(static_cast<size_t>(y) * tile.w + x) * channels];
+        size_t o = static_cast<size_t>(tile.y0 - crop.y0 + y) * crop.w + (tile.x0 - crop.x0 + x);
+        std::memcpy(&img.rgba[o * 4], px, 16);
+        img.z[o] = px[4];
+        size_t c = 5;
+        for (auto& a : img.aovs)
+          for (int k = 0; k < a.comps; ++k) a.data[o * a.comps + k] = px[c++];
+      }
+    stats_.filterSeconds += since(tf);
+    if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
+  }
+  stats_.fragmentsDropped = hider.fragmentsDropped();
+  if (stats_.fragmentsDropped > 0)
+    messages.push_back(std::to_string(stats_.fragmentsDropped) +
+                       " transparent fragments did not fit the hider's pool and were dropped; "
+                       "a smaller Option \"limits\" \"bucketsize\" lowers the layers per bucket");
   if (opt.imager) applyImager(*opt.imager, img);
-  if (!outputPath.empty()) {
-    std::string e = writeImage(img, opt, outputPath);
+  for (size_t d = 0; d < opt.displays.size(); ++d) {
+    std::string path = d == 0 && !outputPath.empty() ? outputPath : opt.displays[d].name;
+    if (path.empty()) continue;
+    std::string e = writeImage(img, opt, opt.displays[d], path);
     if (!e.empty()) messages.push_back(e);
   }
   stats_.totalSeconds = since(tStart);

@@ -7,10 +7,24 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "geom/triangulate.h"
+#include "render/aov.h"
 #include "shade/instance_record.h"
 #include "shade/shader_library.h"
 
 namespace slvk {
+
+namespace {
+
+// Display modes: rgb, rgba, z, a and their combinations, or one global variable (an
+// output variable of the shading, "N", "P", "s", ...).
+bool displayModeKnown(const std::string& mode) {
+  static const char* modes[] = {"rgb", "rgba", "rgbz", "rgbaz", "z", "a", "az"};
+  for (const char* m : modes)
+    if (mode == m) return true;
+  return aovPlanes(mode).first >= 0;
+}
+
+}  // namespace
 
 Scene::Scene(ShaderLibrary& shaders, MessageSink warn) : shaders_(shaders), warn_(std::move(warn)) {
   attrStack_.push_back(std::make_shared<Attributes>());
@@ -87,14 +101,58 @@ void Scene::pixelFilter(const std::string& name, float xw, float yw) {
 }
 
 void Scene::display(const std::string& name, const std::string& type, const std::string& mode) {
-  options.displayName = name;
-  if (mode != "rgb" && mode != "rgba") {
-    warn("display mode '" + mode + "' is not supported yet, using rgba");
-    options.displayMode = "rgba";
-  } else {
-    options.displayMode = mode;
+  Options::Display d;
+  bool add = !name.empty() && name[0] == '+';
+  d.name = add ? name.substr(1) : name;
+  d.type = type;
+  d.mode = mode;
+  if (!displayModeKnown(mode)) {
+    warn("display mode '" + mode + "' is not supported, using rgba");
+    d.mode = "rgba";
   }
-  (void)type;
+  if (!add) options.displays.clear();
+  options.displays.push_back(d);
+}
+
+void Scene::cropWindow(float xmin, float xmax, float ymin, float ymax) {
+  xmin = std::clamp(xmin, 0.f, 1.f), xmax = std::clamp(xmax, 0.f, 1.f);
+  ymin = std::clamp(ymin, 0.f, 1.f), ymax = std::clamp(ymax, 0.f, 1.f);
+  if (xmin >= xmax || ymin >= ymax) {
+    warn("CropWindow is empty, ignored");
+    return;
+  }
+  options.crop[0] = xmin, options.crop[1] = xmax, options.crop[2] = ymin, options.crop[3] = ymax;
+}
+
+void Scene::option(const std::string& name, const ParamList& params) {
+  for (const ParamValue& p : params) {
+    std::string key = name + ":" + p.name;
+    if (key == "limits:bucketsize" && p.floats.size() >= 2) {
+      options.bucketSize[0] = std::max(0, static_cast<int>(p.floats[0]));
+      options.bucketSize[1] = std::max(0, static_cast<int>(p.floats[1]));
+    } else if (key == "limits:gridsize" && !p.floats.empty()) {
+      options.gridSize = std::clamp(static_cast<int>(p.floats[0]), 4, 256);
+    } else if (key == "searchpath:shader" && !p.strings.empty()) {
+      shaders_.setSearchPath(p.strings[0]);
+    } else {
+      warn("Option \"" + name + "\" \"" + p.name + "\" is not known to slvk, ignored");
+    }
+  }
+}
+
+void Scene::attribute(const std::string& name, const ParamList& params) {
+  for (const ParamValue& p : params) {
+    std::string key = name + ":" + p.name;
+    if (key == "displacementbound:sphere" && !p.floats.empty()) {
+      attr().displacementBound = std::max(0.f, p.floats[0]);
+    } else if (key == "displacementbound:coordinatesystem" && !p.strings.empty()) {
+      attr().boundSpace = p.strings[0];
+    } else if (name == "identifier") {
+      // Names for messages; nothing to render.
+    } else {
+      warn("Attribute \"" + name + "\" \"" + p.name + "\" is not known to slvk, ignored");
+    }
+  }
 }
 
 void Scene::exposure(float gain, float gamma) {

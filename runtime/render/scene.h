@@ -31,8 +31,14 @@ struct Options {
   float filterWidth[2] = {2, 2};
   float gain = 1.f, gamma = 1.f;
   float quantOne = 255, quantMin = 0, quantMax = 255, dither = 0.5f;
-  std::string displayName = "slvk.tif";
-  std::string displayMode = "rgba";
+  // Display: the first is the main image; "+name" adds more (other modes, AOVs).
+  struct Display {
+    std::string name = "slvk.tif", type = "file", mode = "rgba";
+  };
+  std::vector<Display> displays{Display{}};
+  float crop[4] = {0, 1, 0, 1};  // CropWindow xmin xmax ymin ymax (NDC)
+  int bucketSize[2] = {0, 0};    // Option "limits" "bucketsize"; 0: as large as memory allows
+  int gridSize = 256;            // Option "limits" "gridsize": points per grid (at most 256)
   std::shared_ptr<const struct Instance> imager;  // runs over the filtered pixels
 };
 
@@ -57,6 +63,9 @@ struct Attributes {
   int sides = 2;
   bool matte = false;
   bool constantShading = false;  // ShadingInterpolation "constant" (else "smooth")
+  // Attribute "displacementbound": how far displacement may move points, in `boundSpace`.
+  float displacementBound = 0.f;
+  std::string boundSpace = "object";
 };
 
 struct Primitive {
@@ -91,6 +100,9 @@ class Scene {
   void display(const std::string& name, const std::string& type, const std::string& mode);
   void exposure(float gain, float gamma);
   void quantize(const std::string& type, float one, float mn, float mx, float dither);
+  void cropWindow(float xmin, float xmax, float ymin, float ymax);
+  void option(const std::string& name, const ParamList& params);
+  void attribute(const std::string& name, const ParamList& params);
   // Structure.
   void worldBegin();
   void worldEnd();

@@ -65,7 +65,7 @@ struct RiState {
   std::vector<std::unique_ptr<int>> handles;
   RiState() {
     scene.setRenderer([this](const slvk::Scene& s) {
-      renderer.render(s, s.options.displayName);
+      renderer.render(s, "");
       for (auto& m : renderer.messages) std::fprintf(stderr, "slvk: %s\n", m.c_str());
     });
   }

@@ -23,6 +23,17 @@ ShaderLibrary::ShaderLibrary(std::vector<std::string> searchPath) : path_(std::m
   path_.push_back(SLVK_BUILTIN_SHADER_DIR);
 }
 
+void ShaderLibrary::setSearchPath(const std::string& list) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::stringstream ss(list);
+  std::string dir;
+  std::vector<std::string> dirs;
+  while (std::getline(ss, dir, ':'))
+    if (!dir.empty() && dir != "&" && dir != "@") dirs.push_back(dir);
+  path_.insert(path_.begin(), dirs.begin(), dirs.end());
+  failures_.clear();  // a shader missing before may be found now
+}
+
 std::shared_ptr<const slc::CompiledShader> ShaderLibrary::find(const std::string& name,
                                                                std::string& error) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -20,6 +20,9 @@ class ShaderLibrary {
   std::shared_ptr<const slc::CompiledShader> find(const std::string& name, std::string& error);
   slc::StringTable& strings() { return strings_; }
   void addSearchDir(const std::string& dir) { path_.insert(path_.begin(), dir); }
+  // Option "searchpath" "shader": ':'-separated folders searched before the current
+  // path ("&" and "@", the current and the default path, are already on it).
+  void setSearchPath(const std::string& list);
   int probes() const { return probes_; }
   int misses() const { return misses_; }
   double compileSeconds() const { return compileSeconds_; }

@@ -1,0 +1,76 @@
+#version 450
+// Resolves each sample of a bucket's region: the transparent fragments in front of the
+// nearest opaque hit are sorted by depth and composited front to back over it
+// (Porter-Duff "over" with premultiplied Ci and per-channel Oi), so the result does not
+// depend on the order the surfaces were submitted in. Writes premultiplied rgba into
+// its colour; samples without an opaque hit get zero output variables.
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+layout(local_size_x = 256) in;
+
+layout(std430, set = 0, binding = 0) readonly buffer Keys { uint64_t keys[]; };
+layout(std430, set = 0, binding = 1) buffer Colors { vec4 colors[]; };
+layout(std430, set = 0, binding = 4) buffer Aovs { float aovs[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Pool { uint pool[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Heads { uint heads[]; };
+layout(push_constant) uniform Push {
+  uint samples;   // in the region
+  uint aovCount;  // output variable channels after rgba
+  uint packed;    // the winner's colour is in its key (sample_keys.glsl)
+} pc;
+
+#include_sample_keys
+
+const uint FRAGMENT_WORDS = 8u;
+// The nearest fragments kept per sample; farther ones are dropped (rare: it takes
+// more than this many transparent layers in front of one sample).
+const int MAX_LAYERS = 16;
+
+void main() {
+  uint s = gl_GlobalInvocationID.x;
+  if (s >= pc.samples) return;
+  uint64_t key = keys[s];
+  bool opaque = key != ~uint64_t(0);
+  bool packed = pc.packed != 0u;
+  uint zOpaque = opaque ? slvk_key_depth(key, packed) : 0xffffffffu;
+  vec4 winner = packed ? vec4(slvk_rgb9e5_decode(uint(key)), (key & (uint64_t(1) << 32)) != 0 ? 2.0 : 1.0)
+                       : colors[s];
+  uint kind = opaque ? uint(winner.a) : 0u;  // 1 surface, 2 matte
+
+  uint order[MAX_LAYERS];
+  uint depth[MAX_LAYERS];
+  int n = 0;
+  uint capacity = pool[1];
+  for (uint f = heads[s]; f != 0xffffffffu && f < capacity; f = pool[2u + f * FRAGMENT_WORDS + 1u]) {
+    uint z = pool[2u + f * FRAGMENT_WORDS];
+    if (z >= zOpaque) continue;
+    // Insertion into the depth-sorted list of the nearest MAX_LAYERS.
+    int at = n < MAX_LAYERS ? n : MAX_LAYERS - 1;
+    if (n == MAX_LAYERS && z >= depth[at]) continue;
+    while (at > 0 && depth[at - 1] > z) {
+      depth[at] = depth[at - 1];
+      order[at] = order[at - 1];
+      --at;
+    }
+    depth[at] = z;
+    order[at] = f;
+    n = min(n + 1, MAX_LAYERS);
+  }
+
+  vec3 C = vec3(0.0), T = vec3(1.0);
+  for (int i = 0; i < n; ++i) {
+    uint w = 2u + order[i] * FRAGMENT_WORDS;
+    vec3 Ci = uintBitsToFloat(uvec3(pool[w + 2u], pool[w + 3u], pool[w + 4u]));
+    vec3 Oi = uintBitsToFloat(uvec3(pool[w + 5u], pool[w + 6u], pool[w + 7u]));
+    C += T * Ci;
+    T *= clamp(vec3(1.0) - Oi, 0.0, 1.0);
+  }
+  if (kind == 1u) {
+    C += T * winner.rgb;
+    T = vec3(0.0);
+  }
+  // A matte hit hides what is behind it and leaves no colour or coverage of its own.
+  float alpha = 1.0 - (T.r + T.g + T.b) / 3.0;
+  colors[s] = vec4(C, alpha);
+  if (!opaque)
+    for (uint c = 0u; c < pc.aovCount; ++c) aovs[c * pc.samples + s] = 0.0;
+}

@@ -1,0 +1,194 @@
+#include "render/hider.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "compiler.h"
+#include "globals.h"
+#include "prelude_sources.h"
+
+namespace slvk {
+
+namespace {
+
+struct HidePush {
+  float toRaster[16];
+  uint32_t stride, gridWords, gridCount, regionOrigin, regionSize, samplesXY, seed;
+  float near;
+  uint32_t passTag, aovCount, aovPlanes[4], packed;
+};
+static_assert(sizeof(HidePush) <= 128, "push constants");
+struct ResolvePush {
+  uint32_t samples, aovCount, packed;
+};
+struct FilterPush {
+  uint32_t regionOrigin, regionSize, tileOrigin, tileSize, samplesXY, seed, filterType;
+  float xwidth, ywidth;
+  uint32_t aovCount, packed;
+};
+
+constexpr uint32_t kFragmentWords = 8;
+constexpr uint32_t kFirstPoolCapacity = 1u << 16;
+// A storage buffer binding holds at most 128 MiB on lavapipe.
+constexpr uint32_t kMaxPoolCapacity = (128u << 20) / (kFragmentWords * 4) - 1;
+constexpr uint32_t kMaxAovChannels = 16;
+
+uint32_t pack16(int a, int b) {
+  return static_cast<uint32_t>(a) | (static_cast<uint32_t>(b) << 16);
+}
+
+std::unique_ptr<vk::ComputePipeline> pipeline(vk::Context& ctx, const char* glsl, const char* what,
+                                              uint32_t buffers, uint32_t push) {
+  std::vector<uint32_t> spv;
+  std::string log;
+  if (!slc::glslToSpirv(glsl, spv, log))
+    throw std::runtime_error(std::string("internal: the ") + what + " kernel does not compile:\n" +
+                             log);
+  return std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, push);
+}
+
+}  // namespace
+
+void HiderKernels::build(vk::Context& ctx) {
+  if (hide) return;
+  hide = pipeline(ctx, slc::prelude::hideKernel(), "hider", 7, sizeof(HidePush));
+  resolve = pipeline(ctx, slc::prelude::resolveKernel(), "resolve", 5, sizeof(ResolvePush));
+  filter = pipeline(ctx, slc::prelude::filterKernel(), "filter", 4, sizeof(FilterPush));
+}
+
+int Hider::marginX(const HiderSettings& s) {
+  return static_cast<int>(std::ceil(s.filterWidth[0] * 0.5f));
+}
+int Hider::marginY(const HiderSettings& s) {
+  return static_cast<int>(std::ceil(s.filterWidth[1] * 0.5f));
+}
+size_t Hider::bytesPerSample(const HiderSettings& s) {
+  return 8 + 4 + 4 * (4 + s.aovPlanes.size());
+}
+
+Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
+             int maxRegionH)
+    : ctx_(ctx), settings_(settings), kernels_(kernels) {
+  if (settings_.aovPlanes.size() > kMaxAovChannels)
+    throw std::runtime_error("more than 16 output variable channels");
+  kernels_.build(ctx);
+  size_t samples =
+      static_cast<size_t>(maxRegionW) * maxRegionH * settings.samplesX * settings.samplesY;
+  samples = std::max<size_t>(samples, 1);
+  keys_ = std::make_unique<vk::Buffer>(ctx, samples * 8);
+  heads_ = std::make_unique<vk::Buffer>(ctx, samples * 4);
+  colors_ = std::make_unique<vk::Buffer>(ctx, samples * 16);
+  aovs_ = std::make_unique<vk::Buffer>(
+      ctx, std::max<size_t>(samples * 4 * settings.aovPlanes.size(), 4));
+  pixels_ = std::make_unique<vk::Buffer>(
+      ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
+  allocatePool(kFirstPoolCapacity);
+}
+
+Hider::~Hider() = default;
+
+void Hider::allocatePool(uint32_t capacity) {
+  pool_ =
+      std::make_unique<vk::Buffer>(ctx_, (2 + static_cast<size_t>(capacity) * kFragmentWords) * 4);
+  poolCapacity_ = capacity;
+}
+
+size_t Hider::deviceBytes() const {
+  return keys_->size() + heads_->size() + colors_->size() + aovs_->size() + pixels_->size() +
+         pool_->size();
+}
+
+void Hider::begin(const PixelRect& region, const PixelRect& tile) {
+  region_ = region;
+  tile_ = tile;
+  uint32_t* pool = pool_->as<uint32_t>();
+  pool[0] = 0;
+  pool[1] = poolCapacity_;
+  VkDeviceSize samples =
+      static_cast<VkDeviceSize>(region.w) * region.h * settings_.samplesX * settings_.samplesY;
+  ctx_.run([&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, keys_->handle(), 0, samples * 8, 0xFFFFFFFFu);
+    vkCmdFillBuffer(cmd, heads_->handle(), 0, samples * 4, 0xFFFFFFFFu);
+  });
+}
+
+void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
+                   uint32_t stride, uint32_t gridWords, uint32_t gridCount, uint32_t batchTag) {
+  HidePush hp{};
+  std::memcpy(hp.toRaster, &settings_.toRaster[0][0], 64);
+  hp.stride = stride;
+  hp.gridWords = gridWords;
+  hp.gridCount = gridCount;
+  hp.regionOrigin = pack16(region_.x0, region_.y0);
+  hp.regionSize = pack16(region_.w, region_.h);
+  hp.samplesXY = pack16(settings_.samplesX, settings_.samplesY);
+  hp.seed = settings_.seed;
+  hp.near = settings_.near;
+  hp.aovCount = static_cast<uint32_t>(settings_.aovPlanes.size());
+  for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
+    hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
+  std::vector<const vk::Buffer*> bufs{&grids,      &var,         keys_.get(), colors_.get(),
+                                      pool_.get(), heads_.get(), aovs_.get()};
+  hp.packed = settings_.fullFloat ? 0u : 1u;
+  for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
+    hp.passTag = pass | (batchTag << 1);
+    kernels_.hide->dispatch(cmd, bufs, &hp, gridCount);
+    vk::Context::computeBarrier(cmd);
+  }
+}
+
+void Hider::resetDescriptors() { kernels_.hide->resetDescriptors(); }
+
+bool Hider::poolHeld() {
+  uint32_t appended = pool_->as<uint32_t>()[0];
+  if (appended <= poolCapacity_) return true;
+  if (!poolCanGrow()) {
+    dropped_ += appended - poolCapacity_;
+    return true;
+  }
+  uint64_t want = std::max<uint64_t>(static_cast<uint64_t>(appended) * 5 / 4, poolCapacity_ * 2ull);
+  allocatePool(static_cast<uint32_t>(std::min<uint64_t>(want, kMaxPoolCapacity)));
+  return false;
+}
+
+bool Hider::poolCanGrow() const { return poolCapacity_ < kMaxPoolCapacity; }
+
+void Hider::finish(std::vector<float>& tilePixels) {
+  uint32_t aovs = static_cast<uint32_t>(settings_.aovPlanes.size());
+  ResolvePush rp{
+      static_cast<uint32_t>(region_.w * region_.h * settings_.samplesX * settings_.samplesY), aovs,
+      settings_.fullFloat ? 0u : 1u};
+  FilterPush fp{pack16(region_.x0, region_.y0),
+                pack16(region_.w, region_.h),
+                pack16(tile_.x0, tile_.y0),
+                pack16(tile_.w, tile_.h),
+                pack16(settings_.samplesX, settings_.samplesY),
+                settings_.seed,
+                settings_.filterType,
+                settings_.filterWidth[0],
+                settings_.filterWidth[1],
+                aovs,
+                settings_.fullFloat ? 0u : 1u};
+  // Without transparent fragments the filter reads the winning hits as they are.
+  bool resolve = pool_->as<uint32_t>()[0] > 0;
+  if (!resolve) fp.packed |= 2u;
+  ctx_.run([&](VkCommandBuffer cmd) {
+    if (resolve) {
+      kernels_.resolve->dispatch(
+          cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get()}, &rp,
+          (rp.samples + 255) / 256);
+      vk::Context::computeBarrier(cmd);
+    }
+    kernels_.filter->dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get()}, &fp,
+                              (static_cast<uint32_t>(tile_.w) + 7) / 8,
+                              (static_cast<uint32_t>(tile_.h) + 7) / 8);
+  });
+  kernels_.resolve->resetDescriptors();
+  kernels_.filter->resetDescriptors();
+  size_t n = static_cast<size_t>(tile_.w) * tile_.h * (5 + aovs);
+  tilePixels.assign(pixels_->as<float>(), pixels_->as<float>() + n);
+}
+
+}  // namespace slvk

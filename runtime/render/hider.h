@@ -1,0 +1,86 @@
+#pragma once
+// The hider of one frame, bucket by bucket: a bucket's tile of pixels is filtered from
+// the samples of its region (the tile with a margin of the filter's half width). Per
+// sample it keeps the nearest opaque hit (64-bit atomicMin on depth and hit id, then
+// the winner writes its float colour and output variables) and a list of transparent
+// fragments, which the resolve pass sorts and composites front to back.
+//
+// Device memory is bounded by the largest region: per sample 8 bytes of key, 4 of list
+// head and 4 per channel (rgba and the output variables), plus the fragment pool,
+// which starts small and grows when a bucket overflows it (the bucket is then redone).
+#include <glm/glm.hpp>
+#include <memory>
+#include <vector>
+
+#include "vk/context.h"
+
+namespace slvk {
+
+struct PixelRect {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  bool overlaps(float lx, float ly, float hx, float hy) const {
+    return hx >= static_cast<float>(x0) && hy >= static_cast<float>(y0) &&
+           lx < static_cast<float>(x0 + w) && ly < static_cast<float>(y0 + h);
+  }
+};
+
+struct HiderSettings {
+  glm::mat4 toRaster{1.f};
+  float near = 1e-4f;
+  int samplesX = 2, samplesY = 2;
+  uint32_t filterType = 3;  // box, triangle, catmull-rom, gaussian, sinc
+  float filterWidth[2] = {2, 2};
+  std::vector<int> aovPlanes;  // varying planes sampled as output variables
+  // Full-float colour per sample (a second pass per batch); else the colour is packed
+  // into the sample key as RGB9E5, enough for 8-bit output. Output variables need it.
+  bool fullFloat = true;
+  uint32_t seed = 0x5eed;
+};
+
+// The hider's kernels, built once and shared by the frames of a renderer.
+struct HiderKernels {
+  std::unique_ptr<vk::ComputePipeline> hide, resolve, filter;
+  void build(vk::Context& ctx);
+};
+
+class Hider {
+ public:
+  // `maxRegion` is the largest region of any bucket of the frame.
+  Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
+        int maxRegionH);
+  ~Hider();
+
+  // Pixel margins of a tile's region (the filter's reach).
+  static int marginX(const HiderSettings& s);
+  static int marginY(const HiderSettings& s);
+  // Bytes of device memory per sample (keys, heads, channels).
+  static size_t bytesPerSample(const HiderSettings& s);
+
+  // Starts a bucket: clears its samples and the fragment pool.
+  void begin(const PixelRect& region, const PixelRect& tile);
+  // Records both passes over a shaded batch of grids (their records and varying planes).
+  void record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var, uint32_t stride,
+              uint32_t gridWords, uint32_t gridCount, uint32_t batchTag);
+  void resetDescriptors();
+  // After the bucket's batches: false when transparent fragments overflowed the pool;
+  // the pool has then grown (if it could) and the bucket must be rendered again.
+  bool poolHeld();
+  bool poolCanGrow() const;
+  // Resolves and filters the bucket; per tile pixel: rgba, z, the output variables.
+  void finish(std::vector<float>& tilePixels);
+  size_t deviceBytes() const;
+  uint32_t fragmentsDropped() const { return dropped_; }
+
+ private:
+  void allocatePool(uint32_t capacity);
+
+  vk::Context& ctx_;
+  HiderSettings settings_;
+  PixelRect region_, tile_;
+  HiderKernels& kernels_;
+  std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
+  uint32_t poolCapacity_ = 0;
+  uint32_t dropped_ = 0;
+};
+
+}  // namespace slvk
