@@ -120,13 +120,33 @@ void writeHit(uint s, float z, vec3 w, uint hitId) {
   }
 }
 
+// Edge function of p against the edge from v0 to v1. `precise`: the neighbouring
+// triangle evaluates the same edge reversed and must get exactly the negated value.
+float edgeFn(vec2 v0, vec2 v1, vec2 p) {
+  precise float e = (v0.x - p.x) * (v1.y - p.y) - (v0.y - p.y) * (v1.x - p.x);
+  return e;
+}
+// A sample exactly on an edge belongs to one triangle only (the other sees the edge
+// reversed): the edge's owner is the triangle to which it runs "up", or left when flat.
+bool owns(float e, vec2 v0, vec2 v1) {
+  return e > 0.0 || (e == 0.0 && (v1.y > v0.y || (v1.y == v0.y && v1.x < v0.x)));
+}
+
 // The samples of the region inside triangle (a, b, c), each passed to HIT. One loop per
 // kind of hit: lavapipe runs both sides of a divergent branch, so a branch inside the
-// loop would cost every sample the atomics of the transparent path.
+// loop would cost every sample the atomics of the transparent path. Triangles are
+// wound one way first, so that shared edges are owned by exactly one of them.
 #define RASTER(NAME, HIT)                                                              \
   void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                     \
-    float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);               \
+    float area = edgeFn(b.xy, c.xy, a.xy);                                            \
     if (abs(area) < 1e-12) return;                                                    \
+    bool flip = area < 0.0;                                                           \
+    if (flip) {                                                                       \
+      vec3 t = b;                                                                     \
+      b = c;                                                                          \
+      c = t;                                                                          \
+      area = -area;                                                                   \
+    }                                                                                 \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);       \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);             \
     uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                        \
@@ -140,12 +160,14 @@ void writeHit(uint s, float z, vec3 w, uint hitId) {
         for (uint sb = 0u; sb < sy; ++sb)                                             \
           for (uint sa = 0u; sa < sx; ++sa) {                                         \
             vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, sx, sy, pc.seed);    \
-            float w0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) * inv; \
-            float w1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) * inv; \
-            float w2 = 1.0 - w0 - w1;                                                 \
-            if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;                           \
+            float e0 = edgeFn(b.xy, c.xy, p), e1 = edgeFn(c.xy, a.xy, p);             \
+            float e2 = edgeFn(a.xy, b.xy, p);                                         \
+            if (!owns(e0, b.xy, c.xy) || !owns(e1, c.xy, a.xy) || !owns(e2, a.xy, b.xy)) \
+              continue;                                                               \
+            float w0 = e0 * inv, w1 = e1 * inv, w2 = e2 * inv;                        \
             uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;        \
-            HIT(s, w0 * a.z + w1 * b.z + w2 * c.z, vec3(w0, w1, w2), hitId);          \
+            vec3 w = flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);                      \
+            HIT(s, w0 * a.z + w1 * b.z + w2 * c.z, w, hitId);                         \
           }                                                                           \
   }
 RASTER(rasterOpaque, opaqueHit)

@@ -25,6 +25,7 @@ struct Render {
   slvk::FrameStats stats;
   void rib(const std::string& file) {
     slvk::Renderer r(slvk::test::context(), shaders);
+    r.writeFiles = false;
     slvk::Scene scene(shaders, [&](const std::string& m) { messages.push_back(m); });
     scene.setRenderer([&](const slvk::Scene& s) {
       image = r.render(s, "");
@@ -75,16 +76,15 @@ TEST(Render, RibErrorsAreNamedAndTheRestRenders) {
   r.rib("errors.rib");
   ASSERT_EQ(r.frames, 1);
   std::string m = r.allMessages();
-  EXPECT_NE(m.find("errors.rib:4: warning: unknown RIB request 'Bogus'"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:4: error: unknown RIB request 'Bogus'"), std::string::npos) << m;
   EXPECT_NE(m.find("errors.rib:7: warning: shader 'no_such_shader' not found"), std::string::npos)
       << m;
-  EXPECT_NE(m.find("errors.rib:9: warning: Color expects 3 numbers"), std::string::npos) << m;
+  EXPECT_NE(m.find("errors.rib:9: error: Color expects 3 numbers"), std::string::npos) << m;
   EXPECT_NE(m.find("errors.rib:10: warning: parameter 'Kd' of 'plastic' is float and needs 1"),
             std::string::npos)
       << m;
   EXPECT_NE(m.find("has no parameter 'nonexistent'"), std::string::npos) << m;
-  EXPECT_NE(m.find("errors.rib:8: warning: Sphere expects a number as argument 4"),
-            std::string::npos)
+  EXPECT_NE(m.find("errors.rib:8: error: Sphere expects a number as argument 4"), std::string::npos)
       << m;
   // The well-formed sphere still renders, with plastic.
   float centre = r.image.rgba[(24 * 64 + 32) * 4 + 3];
@@ -102,12 +102,13 @@ TEST(Render, TruncatedRibStillRendersWhatItHas) {
   EXPECT_GE(errors, 1);
   EXPECT_EQ(frames, 0);
   ASSERT_FALSE(msgs.empty());
-  EXPECT_NE(msgs[0].find("cut.rib:3: warning: unterminated string"), std::string::npos) << msgs[0];
+  EXPECT_NE(msgs[0].find("cut.rib:3: error: unterminated string"), std::string::npos) << msgs[0];
 }
 
 TEST(Render, DemoSceneRendersTheTeapot) {
   slvk::ShaderLibrary shaders;
   slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = false;
   slvk::Scene scene(shaders, nullptr);
   slvk::RenderedImage img;
   scene.setRenderer([&](const slvk::Scene& s) {
@@ -177,6 +178,7 @@ namespace {
 slvk::RenderedImage renderRibText(const std::string& rib, std::vector<std::string>& msgs) {
   slvk::ShaderLibrary shaders;
   slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = false;
   slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
   slvk::RenderedImage img;
   scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
@@ -262,6 +264,7 @@ TEST(Render, ReadArchiveAndGzippedRib) {
   gzclose(f);
   slvk::ShaderLibrary shaders;
   slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = false;
   std::vector<std::string> msgs;
   slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
   slvk::RenderedImage img;

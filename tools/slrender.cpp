@@ -72,8 +72,10 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
 }
 
 void usage() {
-  std::cerr << "usage: slrender [scene.rib | --demo] [-o image] [--res WxH] [-s shaderdir]\n"
-               "                [--stats] [--progress]\n";
+  std::cerr
+      << "usage: slrender [scene.rib | --demo] [-o image] [--res WxH] [-s shaderdir]\n"
+         "                [--stats] [--progress]\n"
+         "  -o image   replaces the main Display's file; '#' in it becomes the frame number\n";
 }
 }  // namespace
 
@@ -139,8 +141,18 @@ int main(int argc, char** argv) {
     scene.setRenderer([&](const slvk::Scene& s) {
       slvk::Scene& mut = const_cast<slvk::Scene&>(s);
       if (resX) mut.options.xres = resX, mut.options.yres = resY;
-      std::string path = output.empty() ? s.options.displays.front().name : output;
-      renderer.render(s, output);
+      // -o with '#' numbers the frames of a sequence (FrameBegin n): out.#.png.
+      std::string out = output;
+      if (size_t hash = out.find('#'); hash != std::string::npos) {
+        char num[16];
+        std::snprintf(num, sizeof num, "%04d", s.frameNumber());
+        out.replace(hash, 1, num);
+      } else if (!out.empty() && frames > 0) {
+        std::cerr << "slrender: warning: frame " << s.frameNumber() << " overwrites " << out
+                  << " (put '#' in -o to number the frames)\n";
+      }
+      std::string path = out.empty() ? s.options.displays.front().name : out;
+      renderer.render(s, out);
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;
       ++frames;
@@ -150,6 +162,10 @@ int main(int argc, char** argv) {
       slvk::buildDemoScene(scene, output.empty() ? "slvk_demo.png" : output);
     else
       slvk::readRib(scene, rib);
+    if (scene.aborted()) {
+      std::cerr << "slrender: stopped by ErrorHandler \"abort\"\n";
+      return 1;
+    }
     if (frames == 0) {
       std::cerr << "slrender: the scene has no WorldEnd: nothing rendered\n";
       return 1;

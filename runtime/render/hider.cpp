@@ -79,7 +79,9 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   samples = std::max<size_t>(samples, 1);
   keys_ = std::make_unique<vk::Buffer>(ctx, samples * 8);
   heads_ = std::make_unique<vk::Buffer>(ctx, samples * 4);
-  colors_ = std::make_unique<vk::Buffer>(ctx, samples * 16);
+  maxSamples_ = samples;
+  // Packed samples need the colour buffer only to resolve transparency: made on demand.
+  colors_ = std::make_unique<vk::Buffer>(ctx, settings.fullFloat ? samples * 16 : 16);
   aovs_ = std::make_unique<vk::Buffer>(
       ctx, std::max<size_t>(samples * 4 * settings.aovPlanes.size(), 4));
   pixels_ = std::make_unique<vk::Buffer>(
@@ -174,6 +176,8 @@ void Hider::finish(std::vector<float>& tilePixels) {
   // Without transparent fragments the filter reads the winning hits as they are.
   bool resolve = pool_->as<uint32_t>()[0] > 0;
   if (!resolve) fp.packed |= 2u;
+  if (resolve && colors_->size() < maxSamples_ * 16)
+    colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   ctx_.run([&](VkCommandBuffer cmd) {
     if (resolve) {
       kernels_.resolve->dispatch(

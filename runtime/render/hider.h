@@ -79,6 +79,7 @@ class Hider {
   PixelRect region_, tile_;
   HiderKernels& kernels_;
   std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
+  size_t maxSamples_ = 0;
   uint32_t poolCapacity_ = 0;
   uint32_t dropped_ = 0;
 };

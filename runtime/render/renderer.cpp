@@ -368,7 +368,6 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     if (d.mode.find('z') != std::string::npos) hs.fullFloat = true;  // a float file
   PixelRect crop = cropRect(opt);
   std::vector<PixelRect> tiles = planTiles(crop, opt, hs);
-  bool bucketed = tiles.size() > 1;
   int maxRegionW = 0, maxRegionH = 0;
   for (const auto& t : tiles) {
     PixelRect r = regionOf(t, opt, hs);
@@ -379,8 +378,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   stats_.hiderBytes = hider.deviceBytes();
   stats_.buckets = static_cast<int>(tiles.size());
 
-  // Split every primitive into grids; with several buckets each grid keeps its raster
-  // bound, so a bucket dices and shades only the grids that reach into it.
+  // Split every primitive into grids, each with its raster bound, so that a bucket
+  // dices and shades only the grids that reach into it (and none off screen).
   struct GridRef {
     const Job* job;
     geom::GridSpec spec;
@@ -423,9 +422,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
                     std::min(opt.gridSize, static_cast<int>(kGridPoints)), specs);
         float reach = j.displacement ? cameraDisplacement(a, j.prim->objectToCamera, w2c) : 0.f;
         for (const auto& g : specs) {
-          GridRef ref{&j, g, {{0, 0}, {1e30f, 1e30f}}};
-          if (bucketed) ref.bound = geom::rasterBound(s, g, j.prim->objectToCamera, view, reach);
-          refs.push_back(ref);
+          refs.push_back({&j, g, geom::rasterBound(s, g, j.prim->objectToCamera, view, reach)});
         }
       }
     }
@@ -559,8 +556,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       size_t done = 0;
       for (GridRef& ref : refs) {
         ++done;
-        if (bucketed &&
-            !region.overlaps(ref.bound.lo[0], ref.bound.lo[1], ref.bound.hi[0], ref.bound.hi[1]))
+        if (!region.overlaps(ref.bound.lo[0], ref.bound.lo[1], ref.bound.hi[0], ref.bound.hi[1]))
           continue;
         addGrid(ref);
         if (progress && used == kBatchGrids)
@@ -586,13 +582,14 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     stats_.filterSeconds += since(tf);
     if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
   }
+  stats_.hiderBytes = hider.deviceBytes();  // the colour buffer may have been added
   stats_.fragmentsDropped = hider.fragmentsDropped();
   if (stats_.fragmentsDropped > 0)
     messages.push_back(std::to_string(stats_.fragmentsDropped) +
                        " transparent fragments did not fit the hider's pool and were dropped; "
                        "a smaller Option \"limits\" \"bucketsize\" lowers the layers per bucket");
   if (opt.imager) applyImager(*opt.imager, img);
-  for (size_t d = 0; d < opt.displays.size(); ++d) {
+  for (size_t d = 0; writeFiles && d < opt.displays.size(); ++d) {
     std::string path = d == 0 && !outputPath.empty() ? outputPath : opt.displays[d].name;
     if (path.empty()) continue;
     std::string e = writeImage(img, opt, opt.displays[d], path);

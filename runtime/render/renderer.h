@@ -60,6 +60,8 @@ class Renderer {
   std::function<void(double)> progress;
   // Where printf output goes (stdout unless replaced).
   std::function<void(const std::string&)> printOutput;
+  // Whether render() writes the displays' files (tests and benchmarks turn it off).
+  bool writeFiles = true;
   // Messages (warnings) from the last frame.
   std::vector<std::string> messages;
 

@@ -34,6 +34,41 @@ void Scene::warn(const std::string& msg) const {
   if (warn_) warn_((where.empty() ? "" : where + ": ") + "warning: " + msg);
 }
 
+void Scene::error(const std::string& msg) {
+  ++errors_;
+  if (policy_ != Policy::Ignore && warn_)
+    warn_((where.empty() ? "" : where + ": ") + "error: " + msg);
+  if (policy_ == Policy::Abort && !aborted_) {
+    aborted_ = true;
+    if (warn_) warn_("ErrorHandler \"abort\": the rest of the scene is not rendered");
+  }
+}
+
+void Scene::errorHandler(const std::string& policy) {
+  if (policy == "ignore")
+    policy_ = Policy::Ignore;
+  else if (policy == "print")
+    policy_ = Policy::Print;
+  else if (policy == "abort")
+    policy_ = Policy::Abort;
+  else
+    warn("unknown ErrorHandler '" + policy + "', using print");
+}
+
+void Scene::frameBegin(int number) {
+  frameOptions_.push_back(options);
+  frame_ = number;
+}
+
+void Scene::frameEnd() {
+  if (frameOptions_.empty()) {
+    error("FrameEnd without FrameBegin");
+    return;
+  }
+  options = frameOptions_.back();
+  frameOptions_.pop_back();
+}
+
 Attributes& Scene::attr() {
   // Primitives keep the attributes they were made with: copy before a change.
   auto& top = attrStack_.back();
@@ -185,7 +220,7 @@ void Scene::worldEnd() {
     return;
   }
   inWorld_ = false;
-  if (render_) render_(*this);
+  if (render_ && !aborted_) render_(*this);
   prims_.clear();
   lights_.clear();
   attrStack_.resize(1);

@@ -101,6 +101,22 @@ class Scene {
   void exposure(float gain, float gamma);
   void quantize(const std::string& type, float one, float mn, float mx, float dither);
   void cropWindow(float xmin, float xmax, float ymin, float ymax);
+  // FrameBegin/FrameEnd: options set inside a frame are restored at its end.
+  void frameBegin(int number);
+  void frameEnd();
+  int frameNumber() const { return frame_; }
+  // Declare: the type of a parameter or primitive variable name ("uniform float").
+  void declare(const std::string& name, const std::string& decl) { declared_[name] = decl; }
+  const std::string* declaration(const std::string& name) const {
+    auto it = declared_.find(name);
+    return it == declared_.end() ? nullptr : &it->second;
+  }
+  // ErrorHandler "ignore" | "print" | "abort": what error() does. After an abort the
+  // rest of the scene is not read and nothing more renders.
+  void errorHandler(const std::string& policy);
+  void error(const std::string& msg);
+  bool aborted() const { return aborted_; }
+  int errorCount() const { return errors_; }
   void option(const std::string& name, const ParamList& params);
   void attribute(const std::string& name, const ParamList& params);
   // Structure.
@@ -194,6 +210,12 @@ class Scene {
   };
   std::map<int, ObjectDef> objects_;
   int defining_ = -1;
+  std::vector<Options> frameOptions_;
+  int frame_ = 0;
+  std::map<std::string, std::string> declared_;
+  enum class Policy { Ignore, Print, Abort } policy_ = Policy::Print;
+  bool aborted_ = false;
+  int errors_ = 0;
   int instanceProbes_ = 0;
   double instanceSeconds_ = 0;
 };

@@ -20,6 +20,7 @@ typedef void* RtPointer;
 typedef void RtVoid;
 typedef RtPointer RtLightHandle;
 typedef RtFloat (*RtFilterFunc)(RtFloat, RtFloat, RtFloat, RtFloat);
+typedef RtVoid (*RtErrorHandler)(RtInt code, RtInt severity, char* message);
 
 #define RI_NULL ((RtToken)0)
 #define RI_TRUE 1
@@ -43,6 +44,18 @@ RtFloat RiSincFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
 RtVoid RiBegin(RtToken name);
 RtVoid RiEnd(void);
 RtToken RiDeclare(const char* name, const char* declaration);
+
+RtVoid RiErrorHandler(RtErrorHandler handler);
+RtVoid RiErrorIgnore(RtInt code, RtInt severity, char* message);
+RtVoid RiErrorPrint(RtInt code, RtInt severity, char* message);
+RtVoid RiErrorAbort(RtInt code, RtInt severity, char* message);
+RtVoid RiFrameBegin(RtInt number);
+RtVoid RiFrameEnd(void);
+RtVoid RiCropWindow(RtFloat xmin, RtFloat xmax, RtFloat ymin, RtFloat ymax);
+RtVoid RiOption(RtToken name, ...);
+RtVoid RiOptionV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiAttribute(RtToken name, ...);
+RtVoid RiAttributeV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
 
 RtVoid RiFormat(RtInt xres, RtInt yres, RtFloat aspect);
 RtVoid RiProjection(RtToken name, ...);

@@ -86,6 +86,7 @@ slvk::Scene* scene() {
 struct Decl {
   int per = 1;
   bool isString = false;
+  bool isInt = false;  // RtInt values, converted to floats
   bool perVertex = false;
   bool known = false;
 };
@@ -104,8 +105,10 @@ Decl parseDecl(const std::string& text) {
       d.perVertex = true;
     else if (w == "uniform" || w == "constant")
       d.perVertex = false;
-    else if (w == "float" || w == "integer" || w == "int")
+    else if (w == "float")
       d.per = n, d.known = true;
+    else if (w == "integer" || w == "int")
+      d.per = n, d.isInt = true, d.known = true;
     else if (w == "color" || w == "point" || w == "vector" || w == "normal")
       d.per = 3 * n, d.known = true;
     else if (w == "hpoint")
@@ -119,10 +122,22 @@ Decl parseDecl(const std::string& text) {
 }
 
 Decl standardDecl(const std::string& name) {
-  static const std::map<std::string, std::string> table = {
-      {"P", "vertex point"},      {"N", "varying normal"}, {"Cs", "varying color"},
-      {"Os", "varying color"},    {"s", "varying float"},  {"t", "varying float"},
-      {"st", "varying float[2]"}, {"Pw", "vertex hpoint"}, {"fov", "float"}};
+  static const std::map<std::string, std::string> table = {{"P", "vertex point"},
+                                                           {"N", "varying normal"},
+                                                           {"Cs", "varying color"},
+                                                           {"Os", "varying color"},
+                                                           {"s", "varying float"},
+                                                           {"t", "varying float"},
+                                                           {"st", "varying float[2]"},
+                                                           {"Pw", "vertex hpoint"},
+                                                           {"fov", "float"},
+                                                           // Options and attributes slvk knows.
+                                                           {"bucketsize", "integer[2]"},
+                                                           {"gridsize", "integer"},
+                                                           {"shader", "string"},
+                                                           {"sphere", "float"},
+                                                           {"coordinatesystem", "string"},
+                                                           {"name", "string"}};
   auto it = table.find(name);
   return it == table.end() ? Decl{} : parseDecl(it->second);
 }
@@ -157,6 +172,9 @@ slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], int verti
     if (d.isString) {
       auto* s = static_cast<RtString*>(values[i]);
       for (int k = 0; k < count; ++k) p.strings.emplace_back(s[k] ? s[k] : "");
+    } else if (d.isInt) {
+      auto* k = static_cast<RtInt*>(values[i]);
+      for (int j = 0; j < count; ++j) p.floats.push_back(static_cast<float>(k[j]));
     } else {
       auto* f = static_cast<RtFloat*>(values[i]);
       p.floats.assign(f, f + count);
@@ -222,6 +240,42 @@ RtVoid RiEnd(void) { g.reset(); }
 RtToken RiDeclare(const char* name, const char* declaration) {
   if (g && name && declaration) g->declared[name] = declaration;
   return const_cast<RtToken>(name);
+}
+
+RtVoid RiFrameBegin(RtInt number) {
+  if (auto* s = scene()) s->frameBegin(number);
+}
+RtVoid RiFrameEnd(void) {
+  if (auto* s = scene()) s->frameEnd();
+}
+RtVoid RiCropWindow(RtFloat xmin, RtFloat xmax, RtFloat ymin, RtFloat ymax) {
+  if (auto* s = scene()) s->cropWindow(xmin, xmax, ymin, ymax);
+}
+RtVoid RiOption(RtToken name, ...) {
+  SLVK_VARARGS(name, RiOptionV(name, n, toks.data(), vals.data()));
+}
+RtVoid RiOptionV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (auto* s = scene(); s && name) s->option(name, convert(n, t, v, 1, nullptr));
+}
+RtVoid RiAttribute(RtToken name, ...) {
+  SLVK_VARARGS(name, RiAttributeV(name, n, toks.data(), vals.data()));
+}
+RtVoid RiAttributeV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (auto* s = scene(); s && name) s->attribute(name, convert(n, t, v, 1, nullptr));
+}
+// The standard handlers are told apart by address: the scene applies the policy.
+RtVoid RiErrorIgnore(RtInt, RtInt, char*) {}
+RtVoid RiErrorPrint(RtInt, RtInt, char*) {}
+RtVoid RiErrorAbort(RtInt, RtInt, char*) {}
+RtVoid RiErrorHandler(RtErrorHandler handler) {
+  auto* s = scene();
+  if (!s) return;
+  if (handler == RiErrorIgnore)
+    s->errorHandler("ignore");
+  else if (handler == RiErrorAbort)
+    s->errorHandler("abort");
+  else
+    s->errorHandler("print");
 }
 
 RtVoid RiFormat(RtInt x, RtInt y, RtFloat a) {

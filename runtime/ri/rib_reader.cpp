@@ -50,6 +50,7 @@ class RibReader {
       skipSpace();
       if (pos_ >= text_.size()) break;
       char c = text_[pos_];
+      if (scene_.aborted()) break;
       if (std::isalpha(static_cast<unsigned char>(c))) {
         std::string word = readWord();
         if (!request.empty()) execute(request, requestLine, args);
@@ -75,7 +76,7 @@ class RibReader {
   void error(int line, const std::string& msg) {
     ++errors_;
     scene_.where = name_ + ":" + std::to_string(line);
-    scene_.warn(msg);
+    scene_.error(msg);
   }
   void skipSpace() {
     while (pos_ < text_.size()) {
@@ -311,8 +312,30 @@ class RibReader {
       s.worldBegin();
     } else if (req == "WorldEnd") {
       s.worldEnd();
-    } else if (req == "FrameBegin" || req == "FrameEnd") {
-      // Frames group options; a single frame per file renders the same.
+    } else if (req == "FrameBegin") {
+      float n = c.num();
+      if (c.ok) s.frameBegin(static_cast<int>(n));
+    } else if (req == "FrameEnd") {
+      s.frameEnd();
+    } else if (req == "CropWindow") {
+      float x0 = c.num(), x1 = c.num(), y0 = c.num(), y1 = c.num();
+      if (c.ok) s.cropWindow(x0, x1, y0, y1);
+    } else if (req == "Option" || req == "Attribute") {
+      std::string n = c.str();
+      ParamList p = c.params();
+      if (c.ok) req == "Option" ? s.option(n, p) : s.attribute(n, p);
+    } else if (req == "Declare") {
+      std::string n = c.str(), d = c.str();
+      if (c.ok) s.declare(n, d);
+    } else if (req == "ErrorHandler") {
+      std::string n = c.str();
+      if (c.ok) s.errorHandler(n);
+    } else if (req == "DisplayChannel") {
+      // Channels are named by the Display modes that use them; the declaration only
+      // has to be well formed.
+      std::string n = c.str();
+      c.params();
+      if (c.ok) s.declare(makeParam(n).name, makeParam(n).decl);
     } else if (req == "AttributeBegin") {
       s.attributeBegin();
     } else if (req == "AttributeEnd") {
@@ -499,9 +522,12 @@ class RibReader {
     } else if (req == "Sides") {
       float n = c.num();
       if (c.ok) s.sides(static_cast<int>(n));
-    } else if (req == "version" || req == "Option" || req == "Attribute" || req == "Declare" ||
-               req == "Detail") {
-      return;  // accepted; these take effect in later versions of slvk
+    } else if (req == "ColorSamples") {
+      error(line, "ColorSamples: slvk colours have 3 components (rgb); ignored");
+      return;
+    } else if (req == "version" || req == "Detail" || req == "DetailRange" ||
+               req == "RelativeDetail") {
+      return;  // accepted; level of detail and spectral colour come in later versions
     } else {
       error(line, "unknown RIB request '" + req + "' ignored");
     }

@@ -251,6 +251,7 @@ int main() {
   }
   double frame[2];
   slvk::Renderer renderer(ctx, lib);
+  renderer.writeFiles = false;
   for (int k = 0; k < 2; ++k) {
     slvk::Scene scene(lib, nullptr);
     scene.setRenderer([&](const slvk::Scene& s) { renderer.render(s, ""); });

@@ -1,0 +1,260 @@
+// The hider against analytic results: transparency composited in depth order, depth
+// of a tilted plane, output variables, float and 16-bit files, crop windows, buckets,
+// and the RIB requests that steer them (ErrorHandler, FrameBegin).
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "shade/shader_library.h"
+#include "test_util.h"
+
+namespace {
+
+struct Frame {
+  slvk::RenderedImage image;
+  slvk::FrameStats stats;
+  std::vector<std::string> messages;
+  int frames = 0;
+  std::vector<int> widths;
+};
+
+Frame render(const std::string& rib, bool writeFiles = false) {
+  Frame f;
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = writeFiles;
+  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
+  scene.setRenderer([&](const slvk::Scene& s) {
+    f.image = renderer.render(s, "");
+    f.stats = renderer.stats();
+    for (auto& m : renderer.messages) f.messages.push_back(m);
+    f.widths.push_back(s.options.xres);
+    ++f.frames;
+  });
+  slvk::readRibText(scene, "test.rib", rib);
+  return f;
+}
+
+const char* kOrtho =
+    "Format 32 32 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+    "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n";
+
+std::string square(float z, const std::string& color, float opacity) {
+  std::string o = std::to_string(opacity);
+  std::string zs = std::to_string(z);
+  return "AttributeBegin\nColor [" + color + "]\nOpacity [" + o + " " + o + " " + o +
+         "]\nPolygon \"P\" [-2 -2 " + zs + " 2 -2 " + zs + " 2 2 " + zs + " -2 2 " + zs +
+         "]\nAttributeEnd\n";
+}
+
+void expectEverywhere(const slvk::RenderedImage& img, float r, float g, float b, float a,
+                      float tol) {
+  ASSERT_GT(img.width, 0);
+  for (size_t i = 0; i < img.rgba.size(); i += 4) {
+    ASSERT_NEAR(img.rgba[i], r, tol) << "pixel " << i / 4;
+    ASSERT_NEAR(img.rgba[i + 1], g, tol) << "pixel " << i / 4;
+    ASSERT_NEAR(img.rgba[i + 2], b, tol) << "pixel " << i / 4;
+    ASSERT_NEAR(img.rgba[i + 3], a, tol) << "pixel " << i / 4;
+  }
+}
+
+TEST(Hider, HalfTransparentPlanesCompositeInEitherOrder) {
+  // Red over blue, both with opacity 0.5 (Ci = Os * Cs): Porter-Duff "over" gives
+  // 0.5 red + 0.25 blue with alpha 0.75, whichever plane comes first in the file.
+  std::string red = square(2, "1 0 0", 0.5f), blue = square(3, "0 0 1", 0.5f);
+  for (const std::string& body : {red + blue, blue + red}) {
+    Frame f =
+        render(std::string(kOrtho) + "WorldBegin\nSurface \"constant\"\n" + body + "WorldEnd\n");
+    ASSERT_EQ(f.frames, 1);
+    expectEverywhere(f.image, 0.5f, 0.f, 0.25f, 0.75f, 1e-5f);
+  }
+  // An opaque white plane behind both shows through the remaining quarter.
+  std::string white = square(4, "1 1 1", 1.f);
+  for (const std::string& body : {white + red + blue, blue + white + red}) {
+    Frame f =
+        render(std::string(kOrtho) + "WorldBegin\nSurface \"constant\"\n" + body + "WorldEnd\n");
+    expectEverywhere(f.image, 0.75f, 0.25f, 0.5f, 1.f, 1e-3f);
+  }
+  // In front of the opaque plane nothing behind it counts.
+  Frame f = render(std::string(kOrtho) + "WorldBegin\nSurface \"constant\"\n" + blue +
+                   square(2.5f, "0 1 0", 1.f) + red + "WorldEnd\n");
+  expectEverywhere(f.image, 0.5f, 0.5f, 0.f, 1.f, 1e-3f);
+}
+
+TEST(Hider, ManyLayersGrowTheFragmentPool) {
+  // Twelve planes of opacity 0.1 over every sample: 196608 fragments, three times the
+  // first pool. The bucket is redone with a larger pool and composites all twelve.
+  std::string body;
+  for (int k = 0; k < 12; ++k) body += square(2.f + 0.1f * static_cast<float>(k), "1 1 1", 0.1f);
+  Frame f =
+      render(std::string(kOrtho) + "WorldBegin\nSurface \"constant\"\n" + body + "WorldEnd\n");
+  EXPECT_GE(f.stats.bucketRetries, 1);
+  EXPECT_EQ(f.stats.fragmentsDropped, 0u);
+  float a = 1.f - std::pow(0.9f, 12.f);
+  expectEverywhere(f.image, a, a, a, a, 1e-4f);
+}
+
+TEST(Hider, DepthOfATiltedPlaneFollowsItsEquation) {
+  // The plane z = 3 + x/2 seen in perspective (fov 90): along the ray through screen
+  // x = X, z = 3 / (1 - X/2). The "min" depth of a pixel lies between the values at
+  // its left and right edges.
+  Frame f = render(
+      "Format 64 64 1\nProjection \"perspective\" \"fov\" [90]\nPixelSamples 3 3\n"
+      "Display \"z.tif\" \"file\" \"z\"\nWorldBegin\nSurface \"constant\"\n"
+      "Polygon \"P\" [-3 -3 1.5  3 -3 4.5  3 3 4.5  -3 3 1.5]\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  int checked = 0;
+  for (int py = 0; py < 64; ++py)
+    for (int px = 0; px < 64; ++px) {
+      double X0 = 2.0 * px / 64 - 1, X1 = 2.0 * (px + 1) / 64 - 1;
+      double Y = 1 - 2.0 * (py + 0.5) / 64;
+      if (X1 > 0.6 || std::abs(Y) > 0.6) continue;
+      double z0 = 3 / (1 - X0 / 2), z1 = 3 / (1 - X1 / 2);
+      float z = f.image.z[static_cast<size_t>(py) * 64 + px];
+      ASSERT_GE(z, z0 * (1 - 1e-4)) << px << "," << py;
+      ASSERT_LE(z, z1 * (1 + 1e-4)) << px << "," << py;
+      ++checked;
+    }
+  EXPECT_GT(checked, 1500);
+  // Where nothing is hit the depth is the largest float.
+  Frame empty = render("Format 8 8 1\nWorldBegin\nWorldEnd\n");
+  EXPECT_EQ(empty.image.z[0], 3.402823466e38f);
+}
+
+TEST(Hider, OutputVariablesSampleTheShadedGlobals) {
+  // A bilinear patch filling the frame: s = u rises left to right, and N faces the eye.
+  Frame f = render(std::string(kOrtho) +
+                   "Display \"+s.tif\" \"file\" \"s\"\nDisplay \"+n.tif\" \"file\" \"N\"\n"
+                   "WorldBegin\nSurface \"constant\"\n"
+                   "Patch \"bilinear\" \"P\" [-1.5 1.5 2  1.5 1.5 2  -1.5 -1.5 2  1.5 -1.5 2]\n"
+                   "WorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  const auto* s = f.image.aov("s");
+  const auto* n = f.image.aov("N");
+  ASSERT_TRUE(s && n);
+  ASSERT_EQ(s->comps, 1);
+  ASSERT_EQ(n->comps, 3);
+  for (int py = 0; py < 32; ++py)
+    for (int px = 0; px < 32; ++px) {
+      size_t i = static_cast<size_t>(py) * 32 + px;
+      // x = 2 (px + 0.5) / 32 - 1 covers u = (x + 1.5) / 3; a quarter pixel of jitter.
+      double x = 2.0 * (px + 0.5) / 32 - 1;
+      EXPECT_NEAR(s->data[i], (x + 1.5) / 3, 0.25 * 2.0 / 32 / 3) << px << "," << py;
+      const float* N = &n->data[i * 3];
+      float len = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+      ASSERT_GT(len, 0);
+      EXPECT_NEAR(N[2] / len, -1.f, 1e-5f);
+    }
+}
+
+TEST(Hider, FloatAndSixteenBitFilesKeepTheirRange) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "slvk_hider_test";
+  fs::create_directories(dir);
+  std::string exr = (dir / "hdr.exr").string(), tif16 = (dir / "sixteen.tif").string();
+  // Colours above one survive a float file exactly (full-float samples).
+  render(std::string(kOrtho) + "Display \"" + exr +
+             "\" \"file\" \"rgba\"\nQuantize \"rgba\" 0 0 0 0\nWorldBegin\n"
+             "Surface \"constant\"\nColor [4 2 0.5]\nPolygon \"P\" [-2 -2 2 2 -2 2 2 2 2 -2 2 2]\n"
+             "WorldEnd\n",
+         true);
+  auto in = OIIO::ImageInput::open(exr);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  std::vector<float> px(32 * 32 * 4);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  in->close();
+  EXPECT_NEAR(px[0], 4.f, 4e-3f);  // EXR stores half floats
+  EXPECT_NEAR(px[1], 2.f, 2e-3f);
+  EXPECT_NEAR(px[2], 0.5f, 1e-3f);
+  EXPECT_NEAR(px[3], 1.f, 1e-3f);
+  // Quantize "rgba" 65535: a 16-bit file holding round(65535 v).
+  render(
+      std::string(kOrtho) + "Display \"" + tif16 +
+          "\" \"file\" \"rgb\"\nQuantize \"rgba\" 65535 0 65535 0\nWorldBegin\n"
+          "Surface \"constant\"\nColor [0.5 0.25 1]\nPolygon \"P\" [-2 -2 2 2 -2 2 2 2 2 -2 2 2]\n"
+          "WorldEnd\n",
+      true);
+  auto in16 = OIIO::ImageInput::open(tif16);
+  ASSERT_TRUE(in16);
+  EXPECT_EQ(in16->spec().format, OIIO::TypeDesc::UINT16);
+  EXPECT_EQ(in16->spec().nchannels, 3);
+  std::vector<uint16_t> v(32 * 32 * 3);
+  ASSERT_TRUE(in16->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, v.data()));
+  in16->close();
+  EXPECT_EQ(v[0], 32768);
+  EXPECT_EQ(v[1], 16384);
+  EXPECT_EQ(v[2], 65535);
+}
+
+const char* kLitSphere =
+    "Format 48 48 1\nProjection \"perspective\" \"fov\" [40]\nPixelSamples 2 2\n"
+    "Translate 0 0 4\nWorldBegin\nLightSource \"distantlight\" 1 \"from\" [-1 1 -1] "
+    "\"to\" [0 0 0]\nLightSource \"ambientlight\" 2 \"intensity\" [0.1]\n"
+    "Surface \"plastic\"\nColor [0.8 0.5 0.2]\nSphere 1 -1 1 360\n"
+    "AttributeBegin\nTranslate 0 -1 0\nRotate 90 1 0 0\nDisk 0 3 360\nAttributeEnd\nWorldEnd\n";
+
+TEST(Hider, CropWindowRendersThatPartOfTheFrame) {
+  Frame full = render(kLitSphere);
+  Frame crop = render(std::string("CropWindow 0.25 0.75 0.5 1\n") + kLitSphere);
+  ASSERT_EQ(crop.image.width, 24);
+  ASSERT_EQ(crop.image.height, 24);
+  EXPECT_EQ(crop.image.originX, 12);
+  EXPECT_EQ(crop.image.originY, 24);
+  double worst = 0;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 24; ++x)
+      for (int c = 0; c < 4; ++c)
+        worst = std::max(
+            worst, std::abs(static_cast<double>(
+                       crop.image.rgba[(static_cast<size_t>(y) * 24 + x) * 4 + c] -
+                       full.image.rgba[(static_cast<size_t>(y + 24) * 48 + x + 12) * 4 + c])));
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(Hider, BucketsGiveTheImageOfOneBucket) {
+  Frame one = render(kLitSphere);
+  Frame many = render(std::string("Option \"limits\" \"bucketsize\" [16 16]\n") + kLitSphere);
+  EXPECT_EQ(one.stats.buckets, 1);
+  EXPECT_EQ(many.stats.buckets, 9);
+  EXPECT_GT(many.stats.gridsReshaded, 0);  // grids reaching into several buckets
+  EXPECT_EQ(many.stats.grids, one.stats.grids);
+  ASSERT_EQ(many.image.rgba.size(), one.image.rgba.size());
+  double worst = 0, sum = 0;
+  for (size_t i = 0; i < one.image.rgba.size(); ++i) {
+    double d = std::abs(static_cast<double>(many.image.rgba[i] - one.image.rgba[i]));
+    worst = std::max(worst, d);
+    sum += d;
+  }
+  // Only samples on an edge shared by two micropolygons may pick the other one.
+  EXPECT_LT(sum / static_cast<double>(one.image.rgba.size()), 1e-4);
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(Hider, ErrorHandlerPolicies) {
+  Frame ignored = render("ErrorHandler \"ignore\"\nBogus 1\nFormat 8 8 1\nWorldBegin\nWorldEnd\n");
+  EXPECT_EQ(ignored.frames, 1);
+  for (auto& m : ignored.messages) EXPECT_EQ(m.find("Bogus"), std::string::npos) << m;
+  Frame printed = render("Bogus 1\nFormat 8 8 1\nWorldBegin\nWorldEnd\n");
+  ASSERT_FALSE(printed.messages.empty());
+  EXPECT_NE(printed.messages[0].find("test.rib:1: error: unknown RIB request 'Bogus'"),
+            std::string::npos)
+      << printed.messages[0];
+  Frame aborted = render(
+      "ErrorHandler \"abort\"\nFormat 8 8 1\nWorldBegin\nBogus 1\nSphere 1 -1 1 360\nWorldEnd\n");
+  EXPECT_EQ(aborted.frames, 0);
+}
+
+TEST(Hider, FrameBlocksRestoreTheirOptions) {
+  Frame f = render(
+      "Format 20 10 1\nFrameBegin 1\nFormat 16 16 1\nWorldBegin\nWorldEnd\nFrameEnd\n"
+      "FrameBegin 2\nWorldBegin\nWorldEnd\nFrameEnd\n");
+  ASSERT_EQ(f.frames, 2);
+  EXPECT_EQ(f.widths[0], 16);
+  EXPECT_EQ(f.widths[1], 20);  // the option set before the frames
+}
+
+}  // namespace
