@@ -25,3 +25,6 @@ target_link_libraries(sltell PRIVATE slvk_runtime)
 
 add_executable(slvk_compile_bench bench/compile_bench.cpp)
 target_link_libraries(slvk_compile_bench PRIVATE slc)
+
+add_executable(slvk_scale_bench bench/scale_bench.cpp)
+target_link_libraries(slvk_scale_bench PRIVATE slvk_runtime)
