@@ -216,6 +216,33 @@ TEST(Render, QuadricCoverageMatchesAnalyticAreas) {
   EXPECT_NEAR(coverage("Hyperboloid 1 0 -0.5 1 0 0.5 360", "Rotate 90 1 0 0"), 2.0, 0.02);
 }
 
+TEST(Render, BicubicPatchesCoverTheirAnalyticSquares) {
+  // Control points on a 4x4 lattice of spacing 1 around the origin. A B-spline patch
+  // spans the middle cell only: the unit square. A Bezier patch spans the whole
+  // lattice (its corners are control points): a 3x3 square. Catmull-Rom passes through
+  // the inner points: the unit square again. With step 1, a 5x5 B-spline mesh gives
+  // 2x2 patches spanning the middle 2x2.
+  std::string lattice = "\"P\" [";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      lattice += std::to_string(i - 1.5) + " " + std::to_string(1.5 - j) + " 0 ";
+  lattice += "]";
+  EXPECT_NEAR(coverage("Basis \"b-spline\" 1 \"b-spline\" 1\nPatch \"bicubic\" " + lattice), 1.0,
+              0.01);
+  EXPECT_NEAR(coverage("Patch \"bicubic\" " + lattice), 9.0, 0.05);
+  EXPECT_NEAR(coverage("Basis \"catmull-rom\" 1 \"catmull-rom\" 1\nPatch \"bicubic\" " + lattice),
+              1.0, 0.01);
+  std::string mesh = "\"P\" [";
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i) mesh += std::to_string(i - 2) + " " + std::to_string(2 - j) + " 0 ";
+  mesh += "]";
+  EXPECT_NEAR(
+      coverage("Basis \"b-spline\" 1 \"b-spline\" 1\nPatchMesh \"bicubic\" 5 \"nonperiodic\" "
+               "5 \"nonperiodic\" " +
+               mesh),
+      4.0, 0.04);
+}
+
 }  // namespace
 
 namespace {
