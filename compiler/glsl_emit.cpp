@@ -107,12 +107,19 @@ class Emitter {
   // default is already in the record; other defaults are evaluated here when the
   // parameter was not given. The initialisation kernel (init = true) evaluates the
   // per-instance defaults and writes them into the record.
-  std::string loadParams(const std::string& base, bool init = false) {
+  std::string loadParams(const std::string& base, bool init = false,
+                         const KernelVariant* variant = nullptr) {
     std::ostringstream o;
     for (size_t i = 0; i < cs_.params.size(); ++i) {
       const ParamInfo& p = cs_.params[i];
       std::string name = symName(p.sym);
       int n = std::max(1, p.type.arrayLen);
+      // A varying parameter given per point by the primitive: read from its plane.
+      if (int plane = variant ? planeOf(*variant, p) : -1; plane >= 0) {
+        o << "  " << name << " = "
+          << (componentCount(p.type.base) == 1 ? "slvk_load1(" : "slvk_load3(") << plane << "u);\n";
+        continue;
+      }
       auto element = [&](int k) {
         return name + (p.type.isArray() ? "[" + std::to_string(k) + "]" : "");
       };
@@ -150,6 +157,17 @@ class Emitter {
       o << "  }\n";
     }
     return o.str();
+  }
+
+  static int planeOf(const KernelVariant& v, const ParamInfo& p) {
+    if (!p.varying || p.type.isArray() || p.type.base == Base::String ||
+        p.type.base == Base::Matrix)
+      return -1;
+    int comps = componentCount(p.type.base);
+    if (comps != 1 && comps != 3) return -1;
+    for (const auto& [n, plane] : v.paramPlanes)
+      if (n == p.name) return plane;
+    return -1;
   }
 
   // GLSL functions for every user/library function the shader uses (callees first).
@@ -1461,7 +1479,7 @@ KernelSource emitKernel(const CompiledShader& shader,
         << "u), g_P, L, Cl, Ol); C += Cl; }\n";
   o << "  return C;\n}\n";
   std::string body = em.shaderBody("slvk_body");
-  std::string params = em.loadParams("slvk_sbase");
+  std::string params = em.loadParams("slvk_sbase", false, &variant);
   o << em.functions();
   o << body;
   o << "void main() {\n  slvk_begin();\n";

@@ -45,8 +45,11 @@ struct KernelSource {
 struct KernelVariant {
   bool uniformColors = false;  // Cs and Os come from the object record, not from planes
   bool ngIsN = false;          // the diced N is the geometric normal: read one plane for both
+  // Varying parameters bound to primitive variables: (parameter, its varying plane).
+  std::vector<std::pair<std::string, int>> paramPlanes;
   bool operator<(const KernelVariant& o) const {
-    return std::tie(uniformColors, ngIsN) < std::tie(o.uniformColors, o.ngIsN);
+    return std::tie(uniformColors, ngIsN, paramPlanes) <
+           std::tie(o.uniformColors, o.ngIsN, o.paramPlanes);
   }
 };
 

@@ -3,7 +3,7 @@ add_library(slvk_runtime STATIC
   geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp
   shade/shader_library.cpp shade/instance_record.cpp shade/instance_init.cpp shade/kernel_runner.cpp
   shade/print_buffer.cpp
-  render/params.cpp render/scene.cpp render/renderer.cpp render/hider.cpp render/demo_scene.cpp
+  render/params.cpp render/scene.cpp render/renderer.cpp render/hider.cpp render/primvars.cpp render/demo_scene.cpp
   image/write_image.cpp
   ri/rib_reader.cpp ri/ri_api.cpp
   scene/teapot_data.cpp)

@@ -139,6 +139,48 @@ void split(const Surface& s, const glm::mat4& objToCamera, const View& view, flo
   splitRect(s, objToCamera, view, side, maxPoints, GridSpec{0, 1, 0, 1, 0, 0}, 0, out);
 }
 
+namespace {
+
+void writeVars(const Surface& s, const PrimVars& vars,
+               const std::vector<std::pair<std::string, int>>* userPlanes, float u, float v,
+               const glm::mat4& objToCamera, const glm::mat3& normalMatrix, uint32_t k,
+               const PlaneWriter& out) {
+  using G = slc::Global;
+  float x[16];
+  for (const PrimVar& var : vars) {
+    if (var.comps > 16) continue;
+    s.interpolate(var, u, v, x);
+    int target = -1;
+    if (var.name == "Cs" && var.comps == 3)
+      target = plane(G::Cs);
+    else if (var.name == "Os" && var.comps == 3)
+      target = plane(G::Os);
+    else if (var.name == "s" && var.comps == 1)
+      target = plane(G::s);
+    else if (var.name == "t" && var.comps == 1)
+      target = plane(G::t);
+    if (var.name == "N" && var.comps == 3) {
+      out.set3(plane(G::N), k, normalMatrix * glm::vec3(x[0], x[1], x[2]));
+      continue;
+    }
+    if (target < 0 && userPlanes)
+      for (const auto& [name, p] : *userPlanes)
+        if (name == var.name) target = p;
+    if (target < 0) continue;
+    if (var.space) {
+      // Points, vectors and normals are given in object space; shaders see camera space.
+      glm::vec3 p(x[0], x[1], x[2]);
+      p = var.space == 'p'   ? glm::vec3(objToCamera * glm::vec4(p, 1.f))
+          : var.space == 'v' ? glm::mat3(objToCamera) * p
+                             : normalMatrix * p;
+      x[0] = p.x, x[1] = p.y, x[2] = p.z;
+    }
+    for (int c = 0; c < var.comps; ++c) out.set(target + c, k, x[c]);
+  }
+}
+
+}  // namespace
+
 RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
                         const View& view, float displacement) {
   RasterBound b{{1e30f, 1e30f}, {-1e30f, -1e30f}};
@@ -203,6 +245,7 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
         out.set3(plane(G::Cs), k, attrs.Cs);
         out.set3(plane(G::Os), k, attrs.Os);
       }
+      if (attrs.vars) writeVars(s, *attrs.vars, attrs.userPlanes, u, v, objToCamera, nm, k, out);
     }
 }
 

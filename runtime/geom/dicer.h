@@ -60,6 +60,10 @@ struct DiceAttributes {
   bool flipNormals = false;
   bool colorPlanes = true;  // write Cs and Os per point
   bool ngPlane = true;      // write Ng (else kernels take it from N)
+  // Primitive variables: Cs, Os, s, t and N replace the diced values; the others go to
+  // the planes named for them (user variables read by shader parameters).
+  const PrimVars* vars = nullptr;
+  const std::vector<std::pair<std::string, int>>* userPlanes = nullptr;
 };
 
 // Dices one grid: P, N, Ng, dPdu, dPdv (camera space), u, v, du, dv, s, t, Cs, Os.

@@ -95,6 +95,33 @@ void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
 }
 }  // namespace
 
+void Surface::interpolate(const PrimVar& var, float u, float v, float* out) const {
+  const std::vector<float>& c = var.values;
+  size_t n = static_cast<size_t>(var.comps);
+  for (size_t k = 0; k < n; ++k) {
+    float a = c[k] + (c[n + k] - c[k]) * u;
+    float b = c[2 * n + k] + (c[3 * n + k] - c[2 * n + k]) * u;
+    out[k] = a + (b - a) * v;
+  }
+}
+
+void BicubicPatch::interpolate(const PrimVar& var, float u, float v, float* out) const {
+  size_t n = static_cast<size_t>(var.comps);
+  if (var.values.size() != 16 * n) {
+    Surface::interpolate(var, u, v, out);
+    return;
+  }
+  float wu[4], dwu[4], wv[4], dwv[4];
+  weights(ub_, u, wu, dwu);
+  weights(vb_, v, wv, dwv);
+  for (size_t k = 0; k < n; ++k) {
+    float sum = 0;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) sum += wu[i] * wv[j] * var.values[(j * 4 + i) * n + k];
+    out[k] = sum;
+  }
+}
+
 SurfacePoint BicubicPatch::evaluate(float u, float v) const {
   float wu[4], dwu[4], wv[4], dwv[4];
   weights(ub_, u, wu, dwu);

@@ -5,6 +5,7 @@
 #include <array>
 #include <glm/glm.hpp>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace slvk::geom {
@@ -24,9 +25,22 @@ struct Bound {
   }
 };
 
+// A primitive variable on one surface: its values at the four parametric corners
+// (u,v) = (0,0), (1,0), (0,1), (1,1), interpolated bilinearly, or 16 control values
+// interpolated like P by a bicubic patch ("vertex" variables).
+struct PrimVar {
+  std::string name;  // "Cs", "Os", "s", "t", "N", or a user variable
+  int comps = 1;
+  std::vector<float> values;
+  char space = 0;  // 'p' point, 'v' vector, 'n' normal: transformed to camera space
+};
+using PrimVars = std::vector<PrimVar>;
+
 class Surface {
  public:
   virtual ~Surface() = default;
+  // The value of `var` at (u, v) into out[0 .. comps).
+  virtual void interpolate(const PrimVar& var, float u, float v, float* out) const;
   virtual SurfacePoint evaluate(float u, float v) const = 0;
   virtual Bound bound() const = 0;
   // Texture coordinates at (u, v); by default s = u, t = v.
@@ -73,6 +87,7 @@ class BicubicPatch : public Surface {
                const BasisMatrix& vbasis);
   SurfacePoint evaluate(float u, float v) const override;
   Bound bound() const override;
+  void interpolate(const PrimVar& var, float u, float v, float* out) const override;
 
  private:
   std::array<glm::vec3, 16> p_;

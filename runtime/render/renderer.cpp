@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <list>
 #include <stdexcept>
 
 #include "geom/dicer.h"
@@ -88,17 +89,22 @@ Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
 }
 Renderer::~Renderer() = default;
 
+namespace {
+std::string variantKey(const slc::KernelVariant& v) {
+  std::string key = std::to_string(v.uniformColors) + std::to_string(v.ngIsN);
+  for (const auto& [name, plane] : v.paramPlanes) key += "/" + name + "@" + std::to_string(plane);
+  return key;
+}
+}  // namespace
+
 Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
-                                   const std::vector<const slc::CompiledShader*>& lights) {
+                                   const std::vector<const slc::CompiledShader*>& lights,
+                                   const slc::KernelVariant& variant) {
   // Pipelines are specialised by the surface, the ordered light shaders and what the
-  // grids let the kernel assume, so new instances and parameter values never need a
-  // new kernel. Primitives have no primitive variables yet: Cs and Os are uniform
-  // and the diced N is the geometric normal.
-  slc::KernelVariant variant;
-  variant.uniformColors = true;
-  variant.ngIsN = true;
-  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surface)) + ":" +
-                    std::to_string(variant.uniformColors) + std::to_string(variant.ngIsN);
+  // grids let the kernel assume (uniform Cs and Os, N = Ng, parameters given per
+  // point), so new instances and parameter values never need a new kernel.
+  std::string key =
+      std::to_string(reinterpret_cast<uintptr_t>(&surface)) + ":" + variantKey(variant);
   for (auto* l : lights) key += "," + std::to_string(reinterpret_cast<uintptr_t>(l));
   ++stats_.kernelProbes;
   auto it = kernels_.find(key);
@@ -222,6 +228,69 @@ float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
   return a.displacementBound * scale;
 }
 
+// Binds a primitive's variables: Cs and Os make the colours per point, N replaces the
+// diced normal (Ng stays geometric), and the others feed the shaders' parameters of
+// their name. Varying parameters read them per point from a plane of their own; a
+// uniform float or color parameter of the surface takes a value that is the same at
+// every corner through a copy of the instance record made for the primitive.
+void bindPrimVars(const geom::PrimVars& vars, slc::KernelVariant& variant,
+                  std::vector<std::pair<std::string, int>>& userPlanes, const Instance*& surface,
+                  const Instance* displacement, const Instance* atmosphere,
+                  std::map<std::string, int>& userPlaneOf, int& planes,
+                  std::list<Instance>& overridden) {
+  Instance* copy = nullptr;
+  for (const geom::PrimVar& var : vars) {
+    if (var.name == "Cs" || var.name == "Os") {
+      variant.uniformColors = false;
+      continue;
+    }
+    if (var.name == "N") {
+      variant.ngIsN = false;
+      continue;
+    }
+    if (var.name == "s" || var.name == "t") continue;
+    bool perPoint = false;
+    for (const Instance* inst : {surface, displacement, atmosphere}) {
+      if (!inst) continue;
+      const slc::CompiledShader& sh = *inst->shader;
+      int idx = sh.paramIndex(var.name);
+      if (idx < 0) continue;
+      const slc::ParamInfo& pi = sh.params[static_cast<size_t>(idx)];
+      int comps = slc::componentCount(pi.type.base);
+      bool numeric = pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix;
+      if (!numeric || pi.type.isArray() || comps != var.comps) continue;
+      if (pi.varying) {
+        perPoint = true;
+        continue;
+      }
+      bool same = true;
+      for (int k = 1; k < 4; ++k)
+        for (int c = 0; c < comps; ++c)
+          same &=
+              var.values[static_cast<size_t>(k * comps + c)] == var.values[static_cast<size_t>(c)];
+      bool colorOrFloat = pi.type.base == slc::Base::Float || pi.type.base == slc::Base::Color;
+      if (inst != surface || !same || !colorOrFloat || var.values.size() != 4u * comps) continue;
+      if (!copy) {
+        overridden.push_back(*surface);
+        copy = &overridden.back();
+        surface = copy;
+      }
+      std::memcpy(&copy->record[pi.offset], var.values.data(), 4 * static_cast<size_t>(comps));
+      copy->record[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+    }
+    if (!perPoint) continue;
+    std::string key = var.name + ":" + std::to_string(var.comps);
+    auto it = userPlaneOf.find(key);
+    if (it == userPlaneOf.end()) {
+      it = userPlaneOf.emplace(key, planes).first;
+      planes += var.comps;
+    }
+    variant.paramPlanes.emplace_back(var.name, it->second);
+    userPlanes.emplace_back(var.name, it->second);
+  }
+  std::sort(variant.paramPlanes.begin(), variant.paramPlanes.end());
+}
+
 }  // namespace
 
 RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath) {
@@ -288,6 +357,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     const Instance* atmosphere;    // may be null
     std::vector<const Instance*> lights;
     uint32_t objectBase;
+    // What the primitive's variables let the kernels assume, and where user
+    // variables go.
+    slc::KernelVariant variant;
+    std::vector<std::pair<std::string, int>> userPlanes;
     // Filled per group: the kernels, and what every grid of the job shares.
     vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
     ShadePush push{};
@@ -295,13 +368,24 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   };
   std::map<std::string, std::vector<Job>> groups;
   size_t maxLights = 0;
+  // User variables' planes follow the globals' (one set for the frame).
+  int planes = slc::globalPlaneCount();
+  std::map<std::string, int> userPlaneOf;
+  // Instances copied for primitives whose uniform variables override parameters.
+  std::list<Instance> overridden;
   for (const auto& p : scene.primitives()) {
     Job j;
     j.prim = &p;
     j.surface = p.attrs->surface ? p.attrs->surface.get() : defaultInst.get();
     j.displacement = p.attrs->displacement.get();
     j.atmosphere = p.attrs->atmosphere.get();
-    std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get()));
+    j.variant.uniformColors = true;
+    j.variant.ngIsN = true;
+    if (p.vars)
+      bindPrimVars(*p.vars, j.variant, j.userPlanes, j.surface, j.displacement, j.atmosphere,
+                   userPlaneOf, planes, overridden);
+    std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get())) + "|" +
+                      variantKey(j.variant);
     if (j.displacement)
       key += "/d" + std::to_string(reinterpret_cast<uintptr_t>(j.displacement->shader.get()));
     if (j.atmosphere)
@@ -332,7 +416,6 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   uint32_t gridWords =
       slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
   uint32_t stride = kBatchGrids * kGridPoints;
-  int planes = slc::globalPlaneCount();
   vk::Buffer paramBuf(ctx_, std::max<size_t>(words.size(), 1) * 4);
   std::memcpy(paramBuf.data(), words.data(), words.size() * 4);
   {
@@ -392,13 +475,16 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     std::vector<geom::GridSpec> specs;
     for (auto& [key, jobs] : groups) {
       const slc::CompiledShader& surf = *jobs.front().surface->shader;
+      const slc::KernelVariant& variant = jobs.front().variant;
       std::vector<const slc::CompiledShader*> lightShaders;
       for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
-      Kernel& kern = kernel(surf, lightShaders);
+      Kernel& kern = kernel(surf, lightShaders, variant);
       const Instance* disp = jobs.front().displacement;
-      vk::ComputePipeline* displacePipe = disp ? kernel(*disp->shader, {}).pipeline.get() : nullptr;
+      vk::ComputePipeline* displacePipe =
+          disp ? kernel(*disp->shader, {}, variant).pipeline.get() : nullptr;
       const Instance* atm = jobs.front().atmosphere;
-      vk::ComputePipeline* atmosPipe = atm ? kernel(*atm->shader, {}).pipeline.get() : nullptr;
+      vk::ComputePipeline* atmosPipe =
+          atm ? kernel(*atm->shader, {}, variant).pipeline.get() : nullptr;
       for (Job& j : jobs) {
         j.pipeline = kern.pipeline.get();
         j.displacePipe = displacePipe;
@@ -509,8 +595,12 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     da.Cs = j.prim->attrs->color;
     da.Os = j.prim->attrs->opacity;
     da.flipNormals = j.prim->attrs->flipOrientation;
-    da.colorPlanes = false;  // the kernels read the uniform Cs and Os from the object record
-    da.ngPlane = false;      // and Ng from N
+    // The kernels read uniform Cs and Os from the object record, and Ng from N, unless
+    // the primitive's variables say otherwise.
+    da.colorPlanes = !j.variant.uniformColors;
+    da.ngPlane = !j.variant.ngIsN;
+    da.vars = j.prim->vars.get();
+    da.userPlanes = &j.userPlanes;
     const geom::GridSpec& g = ref.spec;
     uint32_t slot = used * kGridPoints;
     geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,

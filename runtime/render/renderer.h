@@ -68,7 +68,8 @@ class Renderer {
  private:
   struct Kernel;
   Kernel& kernel(const slc::CompiledShader& surface,
-                 const std::vector<const slc::CompiledShader*>& lights);
+                 const std::vector<const slc::CompiledShader*>& lights,
+                 const slc::KernelVariant& variant);
   void applyImager(const Instance& imager, RenderedImage& img);
 
   vk::Context& ctx_;

@@ -363,20 +363,38 @@ void Scene::basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix
   a.vstep = std::max(1, vstep);
 }
 
-void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s) {
+void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s,
+                         std::shared_ptr<const geom::PrimVars> vars) {
   if (defining_ >= 0) {
-    objects_[defining_].prims.push_back({std::move(s), ctm_, attrStack_.back()});
+    objects_[defining_].prims.push_back({std::move(s), ctm_, attrStack_.back(), std::move(vars)});
     return;
   }
   if (!inWorld_) {
     warn("geometry outside WorldBegin/WorldEnd ignored");
     return;
   }
-  prims_.push_back({std::move(s), ctm_, attrStack_.back()});
+  prims_.push_back({std::move(s), ctm_, attrStack_.back(), std::move(vars)});
 }
 
 void Scene::sphere(float radius, float zmin, float zmax, float thetamax) {
   addPrimitive(std::make_shared<geom::Sphere>(radius, zmin, zmax, thetamax));
+}
+
+void Scene::quadric(std::shared_ptr<const geom::Surface> s, const ParamList& params) {
+  // A quadric's varying variables sit at its parametric corners.
+  auto vars = primVars(params, VarCounts{1, 4, 4, 4}, "quadric");
+  Corners c;
+  c.varying = c.vertex = c.faceVarying = {0, 1, 2, 3};
+  addPrimitive(std::move(s), pickCorners(vars, c));
+}
+
+std::vector<VarInput> Scene::primVars(const ParamList& params, const VarCounts& counts,
+                                      const std::string& what) {
+  auto vars = readPrimVars(
+      params, [this](const std::string& n) { return declaration(n); },
+      [this](const std::string& m) { warn(m); });
+  checkCounts(vars, counts, what, [this](const std::string& m) { warn(m); });
+  return vars;
 }
 
 namespace {
@@ -395,33 +413,43 @@ void Scene::polygon(const ParamList& params) {
     warn("Polygon needs \"P\" with at least 3 points");
     return;
   }
-  polygonPoints(P);
+  auto vars = primVars(params, VarCounts{1, P.size(), P.size(), P.size()}, "Polygon");
+  std::vector<int> vidx(P.size());
+  for (size_t i = 0; i < P.size(); ++i) vidx[i] = static_cast<int>(i);
+  polygonPoints(P, vars, vidx, 0, 0);
 }
 
 void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
                            const ParamList& params) {
   auto P = points(findParam(params, "P"));
+  auto vars = primVars(params, VarCounts{nverts.size(), P.size(), P.size(), verts.size()},
+                       "PointsPolygons");
   size_t at = 0;
+  int face = 0;
   for (int n : nverts) {
     if (n < 3 || at + static_cast<size_t>(n) > verts.size()) {
       warn("PointsPolygons: a face needs at least 3 vertices and nverts must match verts");
       return;
     }
-    std::vector<glm::vec3> face;
+    std::vector<glm::vec3> pts;
     for (int k = 0; k < n; ++k) {
       int idx = verts[at + static_cast<size_t>(k)];
       if (idx < 0 || static_cast<size_t>(idx) >= P.size()) {
         warn("PointsPolygons: vertex index " + std::to_string(idx) + " is not in \"P\"");
         return;
       }
-      face.push_back(P[static_cast<size_t>(idx)]);
+      pts.push_back(P[static_cast<size_t>(idx)]);
     }
+    std::vector<int> vidx(verts.begin() + static_cast<long>(at),
+                          verts.begin() + static_cast<long>(at) + n);
+    polygonPoints(pts, vars, vidx, static_cast<int>(at), face++);
     at += static_cast<size_t>(n);
-    polygonPoints(face);
   }
 }
 
-void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops) {
+void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops,
+                         const std::vector<VarInput>& vars, const std::vector<int>& vidx, int fv,
+                         int face) {
   std::vector<glm::vec3> all;
   for (const auto& l : loops) all.insert(all.end(), l.begin(), l.end());
   auto tris = geom::triangulate(loops);
@@ -430,10 +458,18 @@ void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops) {
     return;
   }
   glm::vec3 n = geom::newellNormal(loops[0]);  // shared by every triangle
-  for (const auto& t : tris)
+  for (const auto& t : tris) {
+    // A triangle's corners (0,0), (1,0), (0,1), (1,1) are its vertices a, b, a, c.
+    Corners c;
+    c.uniform = face;
+    c.varying = c.vertex = {vidx[static_cast<size_t>(t[0])], vidx[static_cast<size_t>(t[1])],
+                            vidx[static_cast<size_t>(t[0])], vidx[static_cast<size_t>(t[2])]};
+    c.faceVarying = {fv + t[0], fv + t[1], fv + t[0], fv + t[2]};
     addPrimitive(std::make_shared<geom::PolygonTriangle>(all[static_cast<size_t>(t[0])],
                                                          all[static_cast<size_t>(t[1])],
-                                                         all[static_cast<size_t>(t[2])], n));
+                                                         all[static_cast<size_t>(t[2])], n),
+                 pickCorners(vars, c));
+  }
 }
 
 void Scene::generalPolygon(const std::vector<int>& nverts, const ParamList& params) {
@@ -448,15 +484,23 @@ void Scene::generalPolygon(const std::vector<int>& nverts, const ParamList& para
     loops.emplace_back(P.begin() + static_cast<long>(at), P.begin() + static_cast<long>(at + n));
     at += static_cast<size_t>(n);
   }
-  if (!loops.empty()) generalLoops(loops);
+  auto vars = primVars(params, VarCounts{1, P.size(), P.size(), P.size()}, "GeneralPolygon");
+  std::vector<int> vidx(P.size());
+  for (size_t i = 0; i < P.size(); ++i) vidx[i] = static_cast<int>(i);
+  if (!loops.empty()) generalLoops(loops, vars, vidx, 0, 0);
 }
 
 void Scene::pointsGeneralPolygons(const std::vector<int>& nloops, const std::vector<int>& nverts,
                                   const std::vector<int>& verts, const ParamList& params) {
   auto P = points(findParam(params, "P"));
+  auto vars = primVars(params, VarCounts{nloops.size(), P.size(), P.size(), verts.size()},
+                       "PointsGeneralPolygons");
   size_t loop = 0, at = 0;
+  int face = 0;
   for (int nl : nloops) {
     std::vector<std::vector<glm::vec3>> loops;
+    std::vector<int> vidx;
+    size_t first = at;
     for (int l = 0; l < nl; ++l, ++loop) {
       if (loop >= nverts.size() || nverts[loop] < 3 ||
           at + static_cast<size_t>(nverts[loop]) > verts.size()) {
@@ -471,9 +515,11 @@ void Scene::pointsGeneralPolygons(const std::vector<int>& nloops, const std::vec
           return;
         }
         loops.back().push_back(P[static_cast<size_t>(idx)]);
+        vidx.push_back(idx);
       }
     }
-    if (!loops.empty()) generalLoops(loops);
+    if (!loops.empty()) generalLoops(loops, vars, vidx, static_cast<int>(first), face);
+    ++face;
   }
 }
 
@@ -499,19 +545,30 @@ void Scene::objectInstance(int id) {
   }
   glm::mat4 rel = ctm_ * glm::inverse(it->second.base);
   for (const Primitive& p : it->second.prims)
-    prims_.push_back({p.surface, rel * p.objectToCamera, p.attrs});
+    prims_.push_back({p.surface, rel * p.objectToCamera, p.attrs, p.vars});
 }
 
-void Scene::polygonPoints(const std::vector<glm::vec3>& P) {
+void Scene::polygonPoints(const std::vector<glm::vec3>& P, const std::vector<VarInput>& vars,
+                          const std::vector<int>& vidx, int fv, int face) {
+  Corners c;
+  c.uniform = face;
   if (P.size() == 4) {
     // A quad dices best as a bilinear patch: corners 0 1 3 2 in patch order.
+    c.varying = c.vertex = {vidx[0], vidx[1], vidx[3], vidx[2]};
+    c.faceVarying = {fv, fv + 1, fv + 3, fv + 2};
     addPrimitive(
-        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}));
+        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[3], P[2]}),
+        pickCorners(vars, c));
     return;
   }
   glm::vec3 n = geom::newellNormal(P);  // of the (planar, convex) polygon
-  for (size_t i = 1; i + 1 < P.size(); ++i)
-    addPrimitive(std::make_shared<geom::PolygonTriangle>(P[0], P[i], P[i + 1], n));
+  for (size_t i = 1; i + 1 < P.size(); ++i) {
+    int k = static_cast<int>(i);
+    c.varying = c.vertex = {vidx[0], vidx[i], vidx[0], vidx[i + 1]};
+    c.faceVarying = {fv, fv + k, fv, fv + k + 1};
+    addPrimitive(std::make_shared<geom::PolygonTriangle>(P[0], P[i], P[i + 1], n),
+                 pickCorners(vars, c));
+  }
 }
 
 void Scene::patch(const std::string& type, const ParamList& params) {
@@ -521,8 +578,12 @@ void Scene::patch(const std::string& type, const ParamList& params) {
       warn("bilinear Patch needs 4 points in \"P\", not " + std::to_string(P.size()));
       return;
     }
+    auto vars = primVars(params, VarCounts{1, 4, 4, 4}, "Patch");
+    Corners c;
+    c.varying = c.vertex = c.faceVarying = {0, 1, 2, 3};
     addPrimitive(
-        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[2], P[3]}));
+        std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{P[0], P[1], P[2], P[3]}),
+        pickCorners(vars, c));
   } else if (type == "bicubic") {
     if (P.size() != 16) {
       warn("bicubic Patch needs 16 points in \"P\", not " + std::to_string(P.size()));
@@ -530,8 +591,15 @@ void Scene::patch(const std::string& type, const ParamList& params) {
     }
     std::array<glm::vec3, 16> cp;
     std::copy(P.begin(), P.end(), cp.begin());
+    // Varying variables at the 4 corners; vertex ones at the 16 control points.
+    auto vars = primVars(params, VarCounts{1, 4, 16, 4}, "Patch");
+    static const std::array<int, 16> controls{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+    Corners c;
+    c.varying = c.faceVarying = {0, 1, 2, 3};
+    c.vertex16 = &controls;
     addPrimitive(std::make_shared<geom::BicubicPatch>(cp, attrStack_.back()->ubasis,
-                                                      attrStack_.back()->vbasis));
+                                                      attrStack_.back()->vbasis),
+                 pickCorners(vars, c));
   } else {
     warn("unknown patch type '" + type + "'");
   }
@@ -549,12 +617,24 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
   auto at = [&](int i, int j) -> const glm::vec3& {
     return P[static_cast<size_t>(((j % nv + nv) % nv) * nu + ((i % nu) + nu) % nu)];
   };
+  auto index = [&](int i, int j, int w, int h) {
+    return ((j % h + h) % h) * w + ((i % w) + w) % w;
+  };
   if (type == "bilinear") {
     int pu = uper ? nu : nu - 1, pv = vper ? nv : nv - 1;
+    size_t points = static_cast<size_t>(nu * nv), patches = static_cast<size_t>(pu * pv);
+    auto vars = primVars(params, VarCounts{patches, points, points, 4 * patches}, "PatchMesh");
     for (int j = 0; j < pv; ++j)
-      for (int i = 0; i < pu; ++i)
-        addPrimitive(std::make_shared<geom::BilinearPatch>(
-            std::array<glm::vec3, 4>{at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)}));
+      for (int i = 0; i < pu; ++i) {
+        Corners c;
+        c.uniform = j * pu + i;
+        c.varying = c.vertex = {index(i, j, nu, nv), index(i + 1, j, nu, nv),
+                                index(i, j + 1, nu, nv), index(i + 1, j + 1, nu, nv)};
+        c.faceVarying = {4 * c.uniform, 4 * c.uniform + 1, 4 * c.uniform + 2, 4 * c.uniform + 3};
+        addPrimitive(std::make_shared<geom::BilinearPatch>(std::array<glm::vec3, 4>{
+                         at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)}),
+                     pickCorners(vars, c));
+      }
     return;
   }
   if (type != "bicubic") {
@@ -569,13 +649,33 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
          " points do not fit the basis steps");
     return;
   }
+  // Varying variables sit on the patches' corners: (pu + 1) x (pv + 1) of them, or
+  // pu x pv when wrapped; vertex ones on the control points.
+  int vu = uper ? pu : pu + 1, vv = vper ? pv : pv + 1;
+  size_t patches = static_cast<size_t>(pu * pv);
+  auto vars = primVars(
+      params,
+      VarCounts{patches, static_cast<size_t>(vu * vv), static_cast<size_t>(nu * nv), 4 * patches},
+      "PatchMesh");
   for (int j = 0; j < pv; ++j)
     for (int i = 0; i < pu; ++i) {
       std::array<glm::vec3, 16> cp;
+      std::array<int, 16> controls;
       for (int b = 0; b < 4; ++b)
-        for (int c = 0; c < 4; ++c)
+        for (int c = 0; c < 4; ++c) {
           cp[static_cast<size_t>(b * 4 + c)] = at(i * a.ustep + c, j * a.vstep + b);
-      addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis));
+          controls[static_cast<size_t>(b * 4 + c)] =
+              index(i * a.ustep + c, j * a.vstep + b, nu, nv);
+        }
+      Corners corners;
+      corners.uniform = j * pu + i;
+      corners.varying = {index(i, j, vu, vv), index(i + 1, j, vu, vv), index(i, j + 1, vu, vv),
+                         index(i + 1, j + 1, vu, vv)};
+      corners.faceVarying = {4 * corners.uniform, 4 * corners.uniform + 1, 4 * corners.uniform + 2,
+                             4 * corners.uniform + 3};
+      corners.vertex16 = &controls;
+      addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis),
+                   pickCorners(vars, corners));
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "geom/surface.h"
 #include "render/params.h"
+#include "render/primvars.h"
 #include "shader.h"
 #include "string_table.h"
 
@@ -72,6 +73,7 @@ struct Primitive {
   std::shared_ptr<const geom::Surface> surface;
   glm::mat4 objectToCamera;
   std::shared_ptr<const Attributes> attrs;
+  std::shared_ptr<const geom::PrimVars> vars;  // may be null
 };
 
 struct Light {
@@ -151,8 +153,8 @@ class Scene {
   void shadingInterpolation(const std::string& type);
   // Geometry.
   void sphere(float radius, float zmin, float zmax, float thetamax);
-  // The other quadrics; any of them as a parametric surface.
-  void quadric(std::shared_ptr<const geom::Surface> s) { addPrimitive(std::move(s)); }
+  // The other quadrics; any of them as a parametric surface, with its variables.
+  void quadric(std::shared_ptr<const geom::Surface> s, const ParamList& params = {});
   void polygon(const ParamList& params);
   // Convex polygons sharing vertices: nverts[i] indices into "P" per face.
   void pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
@@ -186,9 +188,17 @@ class Scene {
 
  private:
   Attributes& attr();
-  void addPrimitive(std::shared_ptr<const geom::Surface> s);
-  void polygonPoints(const std::vector<glm::vec3>& P);
-  void generalLoops(const std::vector<std::vector<glm::vec3>>& loops);
+  void addPrimitive(std::shared_ptr<const geom::Surface> s,
+                    std::shared_ptr<const geom::PrimVars> vars = nullptr);
+  std::vector<VarInput> primVars(const ParamList& params, const VarCounts& counts,
+                                 const std::string& what);
+  // A convex face: vidx are its vertices' indices (varying, vertex), fv its first
+  // face-varying index, face its uniform index.
+  void polygonPoints(const std::vector<glm::vec3>& P, const std::vector<VarInput>& vars,
+                     const std::vector<int>& vidx, int fv, int face);
+  void generalLoops(const std::vector<std::vector<glm::vec3>>& loops,
+                    const std::vector<VarInput>& vars, const std::vector<int>& vidx, int fv,
+                    int face);
   std::shared_ptr<const Instance> makeInstance(const std::string& name, slc::ShaderClass cls,
                                                const ParamList& params);
 

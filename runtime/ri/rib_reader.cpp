@@ -409,25 +409,25 @@ class RibReader {
       }
     } else if (req == "Sphere") {
       float r = c.num(), zmin = c.num(), zmax = c.num(), t = c.num();
-      c.params();
-      if (c.ok) s.sphere(r, zmin, zmax, t);
+      ParamList p = c.params();
+      if (c.ok) s.quadric(std::make_shared<geom::Sphere>(r, zmin, zmax, t), p);
     } else if (req == "Cylinder" || req == "Paraboloid") {
       float a = c.num(), b = c.num(), d = c.num(), t = c.num();
-      c.params();
+      ParamList p = c.params();
       if (c.ok) {
         if (req == "Cylinder")
-          s.quadric(std::make_shared<geom::Cylinder>(a, b, d, t));
+          s.quadric(std::make_shared<geom::Cylinder>(a, b, d, t), p);
         else
-          s.quadric(std::make_shared<geom::Paraboloid>(a, b, d, t));
+          s.quadric(std::make_shared<geom::Paraboloid>(a, b, d, t), p);
       }
     } else if (req == "Cone" || req == "Disk") {
       float h = c.num(), r = c.num(), t = c.num();
-      c.params();
+      ParamList p = c.params();
       if (c.ok) {
         if (req == "Cone")
-          s.quadric(std::make_shared<geom::Cone>(h, r, t));
+          s.quadric(std::make_shared<geom::Cone>(h, r, t), p);
         else
-          s.quadric(std::make_shared<geom::Disk>(h, r, t));
+          s.quadric(std::make_shared<geom::Disk>(h, r, t), p);
       }
     } else if (req == "Hyperboloid") {
       std::vector<float> p1, p2;
@@ -439,14 +439,15 @@ class RibReader {
         for (int k = 0; k < 3; ++k) p2.push_back(c.num());
       }
       float t = c.num();
-      c.params();
+      ParamList p = c.params();
       if (c.ok)
         s.quadric(std::make_shared<geom::Hyperboloid>(glm::vec3(p1[0], p1[1], p1[2]),
-                                                      glm::vec3(p2[0], p2[1], p2[2]), t));
+                                                      glm::vec3(p2[0], p2[1], p2[2]), t),
+                  p);
     } else if (req == "Torus") {
       float R = c.num(), r = c.num(), p0 = c.num(), p1 = c.num(), t = c.num();
-      c.params();
-      if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t));
+      ParamList p = c.params();
+      if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t), p);
     } else if (req == "GeneralPolygon") {
       auto nv = c.nums(0);
       ParamList p = c.params();

@@ -1,0 +1,139 @@
+// Primitive variables interpolated onto the grids: per-vertex colours, texture
+// coordinates, normals and user variables read by shader parameters (varying ones per
+// point, uniform ones per primitive), each against its bilinear interpolation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "shade/shader_library.h"
+#include "test_util.h"
+
+namespace {
+
+struct Frame {
+  slvk::RenderedImage image;
+  std::vector<std::string> messages;
+};
+
+Frame render(const std::string& body, const std::string& display = "") {
+  Frame f;
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = false;
+  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
+  scene.setRenderer([&](const slvk::Scene& s) { f.image = renderer.render(s, ""); });
+  std::string rib = "Option \"searchpath\" \"shader\" [\"" + std::string(SLVK_SOURCE_DIR) +
+                    "/tests/shaders\"]\nFormat 32 32 1\nProjection \"orthographic\"\n"
+                    "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n" +
+                    display + "WorldBegin\n" + body + "WorldEnd\n";
+  slvk::readRibText(scene, "test.rib", rib);
+  return f;
+}
+
+// Screen [-1, 1]^2; a square from -1.5 to 1.5 with corner values c00 c10 c01 c11 at
+// (u, v) = (0,0) top left, (1,0) top right, (0,1), (1,1); the value at a pixel centre.
+double bilinear(int px, int py, const double c[4]) {
+  double x = 2.0 * (px + 0.5) / 32 - 1, y = 1 - 2.0 * (py + 0.5) / 32;
+  double u = (x + 1.5) / 3, v = (1.5 - y) / 3;
+  return (1 - v) * ((1 - u) * c[0] + u * c[1]) + v * ((1 - u) * c[2] + u * c[3]);
+}
+
+const char* kPatch = "Patch \"bilinear\" \"P\" [-1.5 1.5 2  1.5 1.5 2  -1.5 -1.5 2  1.5 -1.5 2]";
+
+// Pixel values are averages of 16 jittered samples of a bilinear function: within a
+// small fraction of its change over one pixel of the one at the centre.
+constexpr double kTol = 0.02;
+
+TEST(PrimVars, VaryingColoursInterpolateOverAPatch) {
+  Frame f = render(std::string("Surface \"constant\"\n") + kPatch +
+                   " \"Cs\" [1 0 0  0 1 0  0 0 1  1 1 1]\n");
+  ASSERT_TRUE(f.messages.empty()) << f.messages[0];
+  const double r[4] = {1, 0, 0, 1}, g[4] = {0, 1, 0, 1}, b[4] = {0, 0, 1, 1};
+  for (int py = 0; py < 32; ++py)
+    for (int px = 0; px < 32; ++px) {
+      const float* c = &f.image.rgba[(static_cast<size_t>(py) * 32 + px) * 4];
+      ASSERT_NEAR(c[0], bilinear(px, py, r), kTol) << px << "," << py;
+      ASSERT_NEAR(c[1], bilinear(px, py, g), kTol) << px << "," << py;
+      ASSERT_NEAR(c[2], bilinear(px, py, b), kTol) << px << "," << py;
+    }
+}
+
+TEST(PrimVars, PolygonVertexColoursAndOpacity) {
+  // A quad polygon (vertices in order around it) and a triangle fan of a pentagon:
+  // with the same colour at every vertex the result is that colour; Os per vertex
+  // makes the polygon see-through where it is below one.
+  Frame f = render(
+      "Surface \"constant\"\nPolygon \"P\" [-2 2 2  2 2 2  2 -2 2  -2 -2 2] "
+      "\"Cs\" [0.2 0.4 0.6  0.2 0.4 0.6  0.2 0.4 0.6  0.2 0.4 0.6] "
+      "\"Os\" [0.5 0.5 0.5  0.5 0.5 0.5  0.5 0.5 0.5  0.5 0.5 0.5]\n");
+  ASSERT_TRUE(f.messages.empty()) << f.messages[0];
+  const float* c = &f.image.rgba[(16 * 32 + 16) * 4];
+  EXPECT_NEAR(c[0], 0.1f, 1e-3f);
+  EXPECT_NEAR(c[1], 0.2f, 1e-3f);
+  EXPECT_NEAR(c[2], 0.3f, 1e-3f);
+  EXPECT_NEAR(c[3], 0.5f, 1e-3f);
+  Frame pent = render(
+      "Surface \"constant\"\nPolygon \"P\" [0 2 2  2 0.5 2  1.2 -2 2  -1.2 -2 2  -2 0.5 2] "
+      "\"varying color Cs\" [0 0 1  0 0 1  0 0 1  0 0 1  0 0 1]\n");
+  ASSERT_TRUE(pent.messages.empty()) << pent.messages[0];
+  const float* p = &pent.image.rgba[(16 * 32 + 16) * 4];
+  EXPECT_NEAR(p[2], 1.f, 1e-3f);
+  EXPECT_NEAR(p[0], 0.f, 1e-3f);
+}
+
+TEST(PrimVars, TextureCoordinatesAndNormals) {
+  // st given per corner; N given per corner, tilted, and reported in camera space.
+  Frame f = render(std::string("Surface \"constant\"\n") + kPatch +
+                       " \"st\" [2 10  4 10  2 20  4 20] \"N\" [0 0 -1  0 0 -1  1 0 -1  1 0 -1]\n",
+                   "Display \"+s.tif\" \"file\" \"s\"\nDisplay \"+t.tif\" \"file\" \"t\"\n"
+                   "Display \"+n.tif\" \"file\" \"N\"\n");
+  ASSERT_TRUE(f.messages.empty()) << f.messages[0];
+  const auto *s = f.image.aov("s"), *t = f.image.aov("t"), *n = f.image.aov("N");
+  ASSERT_TRUE(s && t && n);
+  const double sc[4] = {2, 4, 2, 4}, tc[4] = {10, 10, 20, 20}, nx[4] = {0, 0, 1, 1};
+  for (int py = 2; py < 30; ++py)
+    for (int px = 2; px < 30; ++px) {
+      size_t i = static_cast<size_t>(py) * 32 + px;
+      ASSERT_NEAR(s->data[i], bilinear(px, py, sc), 2 * kTol) << px << "," << py;
+      ASSERT_NEAR(t->data[i], bilinear(px, py, tc), 10 * kTol) << px << "," << py;
+      ASSERT_NEAR(n->data[i * 3], bilinear(px, py, nx), kTol) << px << "," << py;
+      ASSERT_NEAR(n->data[i * 3 + 2], -1.f, 1e-4f);
+    }
+}
+
+TEST(PrimVars, UserVariablesFeedShaderParameters) {
+  // "foo" and "tint" are varying parameters of primvar_probe: given per corner they
+  // vary over the patch; "gain" is uniform: given as a constant it scales this
+  // primitive only.
+  Frame f = render(std::string("Surface \"primvar_probe\"\n") + kPatch +
+                   " \"varying float foo\" [0 1 1 0] \"constant float gain\" [0.5]"
+                   " \"varying color tint\" [1 1 1  1 1 1  1 0 0  1 0 0]\n");
+  ASSERT_TRUE(f.messages.empty()) << f.messages[0];
+  const double foo[4] = {0, 1, 1, 0}, tintG[4] = {1, 1, 0, 0};
+  for (int py = 0; py < 32; ++py)
+    for (int px = 0; px < 32; ++px) {
+      const float* c = &f.image.rgba[(static_cast<size_t>(py) * 32 + px) * 4];
+      ASSERT_NEAR(c[0], 0.5 * bilinear(px, py, foo), kTol) << px << "," << py;
+      // foo * tint.g is not bilinear: check it against the product of both.
+      double g = 0.5 * bilinear(px, py, foo) * bilinear(px, py, tintG);
+      ASSERT_NEAR(c[1], g, kTol) << px << "," << py;
+    }
+  // Without the variables the defaults apply: foo 0.5, gain 1, tint 1.
+  Frame d = render(std::string("Surface \"primvar_probe\"\n") + kPatch + "\n");
+  EXPECT_NEAR(d.image.rgba[(16 * 32 + 16) * 4], 0.5f, 1e-3f);
+}
+
+TEST(PrimVars, WrongCountsAndUndeclaredNamesAreNamedAndIgnored) {
+  Frame f = render(std::string("Surface \"constant\"\n") + kPatch +
+                   " \"Cs\" [1 0 0  0 1 0] \"bogus\" [1]\n");
+  ASSERT_EQ(f.messages.size(), 2u);
+  EXPECT_NE(f.messages[0].find("\"bogus\" has no declaration"), std::string::npos) << f.messages[0];
+  EXPECT_NE(f.messages[1].find("\"Cs\" needs 12 values, not 6"), std::string::npos)
+      << f.messages[1];
+  // The patch still renders, in the default colour.
+  EXPECT_NEAR(f.image.rgba[(16 * 32 + 16) * 4], 1.f, 1e-3f);
+}
+
+}  // namespace
