@@ -4,7 +4,7 @@ include(GoogleTest)
 add_executable(slvk_tests
   compiler_test.cpp derivative_test.cpp diagnostics_test.cpp kernel_test.cpp language_test.cpp
   noise_test.cpp
-  render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp
+  render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp
   test_util.cpp)
 target_link_libraries(slvk_tests PRIVATE slvk_runtime GTest::gtest GTest::gtest_main)

@@ -61,3 +61,28 @@ TEST(RiApi, CallsOutsideBeginAreIgnored) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RiApi, TransformPointsBetweenNamedSpaces) {
+  RiBegin(RI_NULL);
+  RiTranslate(0, 0, 5);  // world -> camera
+  RiWorldBegin();
+  RiTranslate(1, 2, 3);
+  RiCoordinateSystem((RtToken) "here");
+  RtPoint p[2] = {{0, 0, 0}, {1, 0, 0}};
+  // "here" origin in world space: (1, 2, 3); in camera space (1, 2, 8).
+  ASSERT_NE(RiTransformPoints((RtToken) "here", (RtToken) "world", 2, p), nullptr);
+  EXPECT_NEAR(p[0][0], 1.f, 1e-6f);
+  EXPECT_NEAR(p[0][1], 2.f, 1e-6f);
+  EXPECT_NEAR(p[0][2], 3.f, 1e-6f);
+  EXPECT_NEAR(p[1][0], 2.f, 1e-6f);
+  RtPoint q[1] = {{0, 0, 0}};
+  ASSERT_NE(RiTransformPoints((RtToken) "object", (RtToken) "camera", 1, q), nullptr);
+  EXPECT_NEAR(q[0][2], 8.f, 1e-6f);
+  EXPECT_EQ(RiTransformPoints((RtToken) "nowhere", (RtToken) "world", 1, q), nullptr);
+  RiWorldEnd();
+  RiEnd();
+}
+
+}  // namespace

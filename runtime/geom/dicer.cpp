@@ -239,6 +239,12 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       out.set(plane(G::du), k, du);
       out.set(plane(G::dv), k, dv);
       glm::vec2 st = s.st(u, v);
+      if (attrs.textureCoordinates) {
+        // TextureCoordinates: the corners' s and t, bilinear over the surface's own.
+        const float* c = attrs.textureCoordinates;
+        glm::vec2 c00(c[0], c[1]), c10(c[2], c[3]), c01(c[4], c[5]), c11(c[6], c[7]);
+        st = glm::mix(glm::mix(c00, c10, st.x), glm::mix(c01, c11, st.x), st.y);
+      }
       out.set(plane(G::s), k, st.x);
       out.set(plane(G::t), k, st.y);
       if (attrs.colorPlanes) {

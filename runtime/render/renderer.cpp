@@ -45,7 +45,9 @@ void putMatrix(std::vector<uint32_t>& w, uint32_t at, const glm::mat4& m) {
 
 // Camera -> screen and screen -> raster for the options.
 void cameraMatrices(const Options& o, glm::mat4& toScreen, glm::mat4& toRaster) {
-  float frame = static_cast<float>(o.xres) * o.pixelAspect / static_cast<float>(o.yres);
+  float frame = o.frameAspect > 0
+                    ? o.frameAspect
+                    : static_cast<float>(o.xres) * o.pixelAspect / static_cast<float>(o.yres);
   float l, r, b, t;
   if (o.screenWindowSet) {
     l = o.screen[0], r = o.screen[1], b = o.screen[2], t = o.screen[3];
@@ -593,6 +595,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     ++ranges.back().push.gridCount;
     geom::DiceAttributes da;
     da.Cs = j.prim->attrs->color;
+    if (j.prim->attrs->textureCoordinatesSet)
+      da.textureCoordinates = j.prim->attrs->textureCoordinates;
     da.Os = j.prim->attrs->opacity;
     da.flipNormals = j.prim->attrs->flipOrientation;
     // The kernels read uniform Cs and Os from the object record, and Ng from N, unless

@@ -270,6 +270,64 @@ void Scene::rotate(float a, float x, float y, float z) {
 void Scene::scale(float x, float y, float z) { ctm_ = glm::scale(ctm_, {x, y, z}); }
 void Scene::coordinateSystem(const std::string& name) { coordSys_[name] = ctm_; }
 
+void Scene::coordSysTransform(const std::string& name) {
+  if (name == "camera") {
+    ctm_ = glm::mat4(1.f);
+  } else if (auto it = coordSys_.find(name); it != coordSys_.end()) {
+    ctm_ = it->second;
+  } else {
+    error("CoordSysTransform: no coordinate system \"" + name + "\"");
+  }
+}
+
+bool Scene::transformPoints(const std::string& from, const std::string& to,
+                            std::vector<glm::vec3>& pts) {
+  // Each named space as its matrix to camera space; "object" is the current transform.
+  auto toCamera = [&](const std::string& n, glm::mat4& m) {
+    if (n == "camera")
+      m = glm::mat4(1.f);
+    else if (n == "object")
+      m = ctm_;
+    else if (n == "current")
+      m = glm::mat4(1.f);  // slvk's current space is camera space
+    else if (auto it = coordSys_.find(n); it != coordSys_.end())
+      m = it->second;
+    else
+      return false;
+    return true;
+  };
+  glm::mat4 a, b;
+  if (!toCamera(from, a) || !toCamera(to, b)) return false;
+  glm::mat4 m = glm::inverse(b) * a;
+  for (auto& p : pts) p = glm::vec3(m * glm::vec4(p, 1.f));
+  return true;
+}
+
+void Scene::textureCoordinates(const float st[8]) {
+  attr().textureCoordinatesSet = true;
+  std::copy(st, st + 8, attr().textureCoordinates);
+}
+
+void Scene::shutter(float open, float close) {
+  options.shutter[0] = open;
+  options.shutter[1] = close;
+}
+
+void Scene::depthOfField(float fstop, float focalLength, float focalDistance) {
+  options.fstop = fstop;
+  options.focalLength = focalLength;
+  options.focalDistance = focalDistance;
+  if (fstop < 1e29f) warn("depth of field is not rendered yet: the camera is a pinhole");
+}
+
+void Scene::frameAspectRatio(float aspect) {
+  if (aspect <= 0) {
+    error("FrameAspectRatio must be positive");
+    return;
+  }
+  options.frameAspect = aspect;
+}
+
 std::shared_ptr<const Instance> Scene::makeInstance(const std::string& name, slc::ShaderClass cls,
                                                     const ParamList& params) {
   std::string error;

@@ -22,6 +22,7 @@ class Renderer;
 struct Options {
   int xres = 640, yres = 480;
   float pixelAspect = 1.f;
+  float frameAspect = 0.f;  // FrameAspectRatio; 0: xres * pixelAspect / yres
   bool perspective = false;
   float fov = 90.f;
   float near = 1e-4f, far = 1e30f;
@@ -40,6 +41,10 @@ struct Options {
   float crop[4] = {0, 1, 0, 1};  // CropWindow xmin xmax ymin ymax (NDC)
   int bucketSize[2] = {0, 0};    // Option "limits" "bucketsize"; 0: as large as memory allows
   int gridSize = 256;            // Option "limits" "gridsize": points per grid (at most 256)
+  // Shutter and DepthOfField are kept; slvk renders at the shutter's opening and with a
+  // pinhole (motion blur and depth of field come in a later version).
+  float shutter[2] = {0, 0};
+  float fstop = 1e30f, focalLength = 0, focalDistance = 0;
   std::shared_ptr<const struct Instance> imager;  // runs over the filtered pixels
 };
 
@@ -64,6 +69,9 @@ struct Attributes {
   int sides = 2;
   bool matte = false;
   bool constantShading = false;  // ShadingInterpolation "constant" (else "smooth")
+  // TextureCoordinates: s and t at the parametric corners (0,0), (1,0), (0,1), (1,1).
+  bool textureCoordinatesSet = false;
+  float textureCoordinates[8] = {0, 0, 1, 0, 0, 1, 1, 1};
   // Attribute "displacementbound": how far displacement may move points, in `boundSpace`.
   float displacementBound = 0.f;
   std::string boundSpace = "object";
@@ -136,6 +144,13 @@ class Scene {
   void rotate(float angleDeg, float x, float y, float z);
   void scale(float x, float y, float z);
   void coordinateSystem(const std::string& name);
+  void coordSysTransform(const std::string& name);
+  // Points from one named space to another (RiTransformPoints); false if unknown.
+  bool transformPoints(const std::string& from, const std::string& to, std::vector<glm::vec3>& p);
+  void textureCoordinates(const float st[8]);
+  void frameAspectRatio(float aspect);
+  void shutter(float open, float close);
+  void depthOfField(float fstop, float focalLength, float focalDistance);
   // Attributes.
   void color(const glm::vec3& c) { attr().color = c; }
   void opacity(const glm::vec3& c) { attr().opacity = c; }

@@ -99,6 +99,16 @@ RtVoid RiImagerV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
 RtLightHandle RiLightSource(RtToken name, ...);
 RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiIlluminate(RtLightHandle light, RtBoolean onoff);
+RtLightHandle RiAreaLightSource(RtToken name, ...);
+RtLightHandle RiAreaLightSourceV(RtToken name, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiCoordSysTransform(RtToken space);
+// Transforms the points in place from one named space to another; null if unknown.
+RtPoint* RiTransformPoints(RtToken fromspace, RtToken tospace, RtInt n, RtPoint points[]);
+RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFloat s3, RtFloat t3,
+                            RtFloat s4, RtFloat t4);
+RtVoid RiFrameAspectRatio(RtFloat aspect);
+RtVoid RiShutter(RtFloat open, RtFloat close);
+RtVoid RiDepthOfField(RtFloat fstop, RtFloat focallength, RtFloat focaldistance);
 RtVoid RiBasis(RtBasis ubasis, RtInt ustep, RtBasis vbasis, RtInt vstep);
 RtVoid RiReverseOrientation(void);
 RtVoid RiOrientation(RtToken orientation);

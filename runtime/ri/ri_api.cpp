@@ -405,6 +405,40 @@ RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) 
   g->lights[h] = id;
   return h;
 }
+RtLightHandle RiAreaLightSource(RtToken name, ...) {
+  SLVK_VARARGS(name, return RiAreaLightSourceV(name, n, toks.data(), vals.data()));
+}
+RtLightHandle RiAreaLightSourceV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  // No area sampling: an ordinary light source, as the spec allows.
+  return RiLightSourceV(name, n, t, v);
+}
+RtVoid RiCoordSysTransform(RtToken space) {
+  if (auto* s = scene(); s && space) s->coordSysTransform(space);
+}
+RtPoint* RiTransformPoints(RtToken from, RtToken to, RtInt n, RtPoint points[]) {
+  auto* s = scene();
+  if (!s || !from || !to || n < 0) return nullptr;
+  std::vector<glm::vec3> p(static_cast<size_t>(n));
+  for (RtInt i = 0; i < n; ++i) p[i] = glm::vec3(points[i][0], points[i][1], points[i][2]);
+  if (!s->transformPoints(from, to, p)) return nullptr;
+  for (RtInt i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) points[i][k] = p[static_cast<size_t>(i)][k];
+  return points;
+}
+RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFloat s3, RtFloat t3,
+                            RtFloat s4, RtFloat t4) {
+  const float st[8] = {s1, t1, s2, t2, s3, t3, s4, t4};
+  if (auto* s = scene()) s->textureCoordinates(st);
+}
+RtVoid RiFrameAspectRatio(RtFloat aspect) {
+  if (auto* s = scene()) s->frameAspectRatio(aspect);
+}
+RtVoid RiShutter(RtFloat open, RtFloat close) {
+  if (auto* s = scene()) s->shutter(open, close);
+}
+RtVoid RiDepthOfField(RtFloat fstop, RtFloat focallength, RtFloat focaldistance) {
+  if (auto* s = scene()) s->depthOfField(fstop, focallength, focaldistance);
+}
 RtVoid RiIlluminate(RtLightHandle light, RtBoolean on) {
   auto* s = scene();
   if (!s) return;

@@ -272,8 +272,28 @@ class RibReader {
 
   void execute(const std::string& req, int line, std::vector<Arg>& args) {
     scene_.where = name_ + ":" + std::to_string(line);
+    if (!recording_.empty()) {
+      if (req == "ArchiveEnd")
+        recording_.clear();
+      else
+        archives_[recording_].push_back({req, line, args});
+      return;
+    }
+    if (motion_ == 2 && req != "MotionEnd") {
+      if (!motionWarned_)
+        scene_.warn(
+            "motion blur is not rendered yet: each MotionBegin block takes its first "
+            "time sample");
+      motionWarned_ = true;
+      return;
+    }
+    if (motion_ == 1 && req != "MotionEnd") motion_ = 2;
     Call c{*this, req, line, args};
     Scene& s = scene_;
+    if (req == "ArchiveEnd") {
+      error(line, "ArchiveEnd without ArchiveBegin");
+      return;
+    }
     if (req == "Format") {
       float x = c.num(), y = c.num(), a = c.num();
       if (c.ok) s.format(static_cast<int>(x), static_cast<int>(y), a);
@@ -391,7 +411,57 @@ class RibReader {
     } else if (req == "Interior" || req == "Exterior") {
       c.str();
       c.params();
-      error(line, req + " shaders are not run yet (they need ray tracing); ignored");
+      if (c.ok) s.warn(req + " shaders are not run yet (they need ray tracing); ignored");
+    } else if (req == "AreaLightSource") {
+      // The area's geometry is not sampled: the light acts as an ordinary light source,
+      // as the spec allows for renderers without area lights.
+      std::string n = c.str();
+      int id = static_cast<int>(c.num());
+      ParamList p = c.params();
+      if (c.ok) {
+        s.warn("AreaLightSource \"" + n + "\" is treated as a LightSource (no area sampling)");
+        lightIds_[id] = s.lightSource(n, p);
+      }
+    } else if (req == "CoordSysTransform") {
+      std::string n = c.str();
+      if (c.ok) s.coordSysTransform(n);
+    } else if (req == "TextureCoordinates") {
+      std::vector<float> v = c.nums(8);
+      if (c.ok) s.textureCoordinates(v.data());
+    } else if (req == "FrameAspectRatio") {
+      float a = c.num();
+      if (c.ok) s.frameAspectRatio(a);
+    } else if (req == "Bound") {
+      c.nums(6);  // a hint: slvk bounds every primitive itself
+    } else if (req == "Hider") {
+      std::string n = c.str();
+      c.params();
+      if (c.ok && n != "hidden")
+        s.warn("Hider \"" + n + "\" is not known; slvk's hider is \"hidden\"");
+    } else if (req == "Shutter") {
+      float a = c.num(), b = c.num();
+      if (c.ok) s.shutter(a, b);
+    } else if (req == "DepthOfField") {
+      // DepthOfField with no arguments turns it off.
+      if (args.empty()) {
+        s.depthOfField(1e30f, 0, 0);
+      } else {
+        float f = c.num(), l = c.num(), d = c.num();
+        if (c.ok) s.depthOfField(f, l, d);
+      }
+    } else if (req == "MotionBegin") {
+      c.nums(0);
+      if (c.ok) motion_ = 1;
+    } else if (req == "MotionEnd") {
+      if (motion_ == 0) error(line, "MotionEnd without MotionBegin");
+      motion_ = 0;
+    } else if (req == "ArchiveBegin") {
+      std::string n = c.str();
+      c.params();
+      if (c.ok) {
+        recording_ = n;
+        archives_[n].clear();
+      }
     } else if (req == "LightSource") {
       std::string n = c.str();
       int id = static_cast<int>(c.num());
@@ -476,7 +546,20 @@ class RibReader {
       if (c.ok) s.objectInstance(id);
     } else if (req == "ReadArchive") {
       std::string file = c.str();
-      if (c.ok) readArchive(file, line);
+      if (c.ok) {
+        auto it = archives_.find(file);
+        if (it == archives_.end()) {
+          readArchive(file, line);
+        } else if (replaying_ > 32) {
+          error(line, "ReadArchive nested too deeply");
+        } else {
+          // An archive defined in this file by ArchiveBegin: play its requests back.
+          ++replaying_;
+          std::vector<Recorded> calls = it->second;
+          for (Recorded& r : calls) execute(r.req, r.line, r.args);
+          --replaying_;
+        }
+      }
     } else if (req == "Polygon") {
       ParamList p = c.params();
       if (c.ok) s.polygon(p);
@@ -565,6 +648,19 @@ class RibReader {
   int line_ = 1;
   int errors_ = 0;
   std::map<int, int> lightIds_;
+  // Inside MotionBegin/MotionEnd: 1 before the first request, 2 after it (the later
+  // time samples are skipped: no motion blur yet).
+  int motion_ = 0;
+  bool motionWarned_ = false;
+  // ArchiveBegin "name" ... ArchiveEnd: the requests recorded for ReadArchive "name".
+  struct Recorded {
+    std::string req;
+    int line;
+    std::vector<Arg> args;
+  };
+  std::string recording_;
+  std::map<std::string, std::vector<Recorded>> archives_;
+  int replaying_ = 0;
 };
 
 }  // namespace

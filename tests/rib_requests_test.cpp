@@ -1,0 +1,102 @@
+// RIB requests that shape a scene without new geometry: inline archives, named
+// coordinate systems, texture coordinates, motion blocks, frame aspect ratio.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "shade/shader_library.h"
+#include "test_util.h"
+
+namespace {
+
+struct Frame {
+  slvk::RenderedImage image;
+  std::vector<std::string> messages;
+  int frames = 0;
+  double coverage() const {
+    double sum = 0;
+    for (size_t i = 3; i < image.rgba.size(); i += 4) sum += image.rgba[i];
+    return sum;
+  }
+};
+
+Frame render(const std::string& rib) {
+  Frame f;
+  slvk::ShaderLibrary shaders;
+  slvk::Renderer renderer(slvk::test::context(), shaders);
+  renderer.writeFiles = false;
+  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
+  scene.setRenderer([&](const slvk::Scene& s) {
+    f.image = renderer.render(s, "");
+    ++f.frames;
+  });
+  slvk::readRibText(scene, "test.rib", rib);
+  return f;
+}
+
+// 64x64 pixels over the screen [-2, 2]^2: a pixel is 1/16 by 1/16.
+const char* kHead =
+    "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2\nPixelSamples 4 4\n"
+    "PixelFilter \"box\" 1 1\nTranslate 0 0 5\n";
+constexpr double kPixelArea = 1.0 / 256;
+
+TEST(RibRequests, InlineArchivesPlayBackWhereTheyAreRead) {
+  Frame f = render(std::string(kHead) +
+                   "ArchiveBegin \"dot\"\nDisk 0 0.5 360\nArchiveEnd\nWorldBegin\n"
+                   "Surface \"constant\"\nTranslate -1 0 0\nReadArchive \"dot\"\nTranslate 2 0 0\n"
+                   "ReadArchive \"dot\"\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  EXPECT_TRUE(f.messages.empty()) << f.messages[0];
+  double area = 2 * M_PI * 0.25;
+  EXPECT_NEAR(f.coverage() * kPixelArea, area, 0.01 * area);
+}
+
+TEST(RibRequests, CoordSysTransformReturnsToANamedSpace) {
+  // The disk drawn in "left" lands where "left" was made, not at the current place.
+  Frame f = render(std::string(kHead) +
+                   "WorldBegin\nSurface \"constant\"\nTransformBegin\nTranslate -1.5 0 0\n"
+                   "CoordinateSystem \"left\"\nTransformEnd\nTranslate 1 1 0\n"
+                   "CoordSysTransform \"left\"\nDisk 0 0.25 360\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  // Pixel (8, 32) is at screen (-1.47, -0.03): inside the disk around (-1.5, 0).
+  EXPECT_NEAR(f.image.rgba[(32 * 64 + 8) * 4 + 3], 1.f, 1e-6f);
+  EXPECT_NEAR(f.image.rgba[(16 * 64 + 48) * 4 + 3], 0.f, 1e-6f);
+}
+
+TEST(RibRequests, TextureCoordinatesMapTheCorners) {
+  Frame f = render(std::string(kHead) +
+                   "Display \"+s.tif\" \"file\" \"s\"\nWorldBegin\nSurface \"constant\"\n"
+                   "TextureCoordinates 10 0 12 0 10 1 12 1\n"
+                   "Patch \"bilinear\" \"P\" [-2 2 0  2 2 0  -2 -2 0  2 -2 0]\nWorldEnd\n");
+  const auto* s = f.image.aov("s");
+  ASSERT_TRUE(s);
+  // s runs from 10 at the left edge to 12 at the right: 10 + 2 (x + 0.5) / 64.
+  for (int x = 1; x < 63; ++x)
+    EXPECT_NEAR(s->data[32 * 64 + static_cast<size_t>(x)], 10 + 2 * (x + 0.5) / 64, 0.01) << x;
+}
+
+TEST(RibRequests, MotionBlocksTakeTheirFirstSample) {
+  Frame f = render(std::string(kHead) +
+                   "Shutter 0 1\nWorldBegin\nSurface \"constant\"\nMotionBegin [0 1]\n"
+                   "Translate -1 0 0\nTranslate 1 0 0\nMotionEnd\nDisk 0 0.25 360\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  ASSERT_EQ(f.messages.size(), 1u);
+  EXPECT_NE(f.messages[0].find("motion blur is not rendered yet"), std::string::npos);
+  EXPECT_NEAR(f.image.rgba[(32 * 64 + 16) * 4 + 3], 1.f, 1e-6f);  // at x = -1
+  EXPECT_NEAR(f.image.rgba[(32 * 64 + 48) * 4 + 3], 0.f, 1e-6f);  // not at x = +1
+}
+
+TEST(RibRequests, FrameAspectRatioWidensTheScreenWindow) {
+  // Aspect 2 on a square image: the screen spans x in [-2, 2], y in [-1, 1], so a
+  // unit disk covers a quarter of the width and half of the height.
+  Frame f = render(
+      "Format 64 64 1\nFrameAspectRatio 2\nProjection \"orthographic\"\nPixelSamples 4 4\n"
+      "PixelFilter \"box\" 1 1\nTranslate 0 0 5\nWorldBegin\nSurface \"constant\"\n"
+      "Disk 0 1 360\nWorldEnd\n");
+  double area = M_PI / (4.0 * 2.0) * 64 * 64;  // of pi in an 8 square-unit screen
+  EXPECT_NEAR(f.coverage(), area, 0.01 * area);
+}
+
+}  // namespace
