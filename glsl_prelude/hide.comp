@@ -33,10 +33,11 @@ layout(push_constant) uniform Push {
   uint samplesXY;     // sx | sy << 16
   uint seed;
   float near;
-  uint passTag;     // bit 0: the pass; the rest tag this batch's hit ids
+  uint passTag;     // bit 0: the pass; bit 1: packed keys; the rest tag this batch's hit ids
   uint aovCount;    // output variable channels
   uint aovPlanes[4];  // their varying planes, 8 bits each
-  uint packed;        // 1: the colour is packed into the key (no write pass)
+  float lensRadius;   // depth of field: focallength / (2 fstop), 0 for a pinhole
+  float invFocus;     // 1 / focaldistance
 } pc;
 
 #include_sample_pattern
@@ -48,6 +49,7 @@ const uint OI_PLANE = 33u;
 const uint FRAGMENT_WORDS = 8u;
 
 uint gFlags;
+bool gPacked;  // the colour is packed into the key (sample_keys.glsl): no write pass
 // The current triangle's corners: varying slots, Ci and Oi (separate variables, not
 // arrays: lavapipe keeps private arrays in memory).
 uint gK0, gK1, gK2;
@@ -72,7 +74,7 @@ void loadCorners(uint k0, uint k1, uint k2) {
 }
 
 uint64_t opaqueKey(uint zbits, vec3 w, uint hitId) {
-  if (pc.packed == 0u) return (uint64_t(zbits) << 32) | uint64_t(hitId);
+  if (!gPacked) return (uint64_t(zbits) << 32) | uint64_t(hitId);
   bool matte = (gFlags & 4u) != 0u;
   uint c = matte ? 0u : slvk_rgb9e5(w.x * gCi0 + w.y * gCi1 + w.z * gCi2);
   return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
@@ -87,7 +89,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
   vec3 Oi = w.x * gOi0 + w.y * gOi1 + w.z * gOi2;
   if (all(greaterThanEqual(Oi, vec3(1.0)))) {
     atomicMin(keys[s], opaqueKey(zbits, w, hitId));
-  } else if (zbits < slvk_key_depth(keys[s], pc.packed != 0u)) {  // else behind an opaque hit
+  } else if (zbits < slvk_key_depth(keys[s], gPacked)) {  // else behind an opaque hit
     uint n = atomicAdd(pool[0], 1u);
     if (n < pool[1]) {
       uint f = 2u + n * FRAGMENT_WORDS;
@@ -174,13 +176,66 @@ RASTER(rasterOpaque, opaqueHit)
 RASTER(rasterTransparent, transparentHit)
 RASTER(rasterWrite, writeHit)
 
+// Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
+// moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
+// projection's scale. Each sample has its own lens point, so every sample moves the
+// triangle's corners by their own amounts and tests the moved triangle.
+float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
+
+#define RASTER_LENS(NAME, HIT)                                                              \
+  void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                          \
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);            \
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                  \
+    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                             \
+    vec2 scale = vec2(pc.toRaster[0][0], pc.toRaster[1][1]);                               \
+    float ka = lensShift(a.z), kb = lensShift(b.z), kc = lensShift(c.z);                   \
+    vec2 reach = max(abs(ka), max(abs(kb), abs(kc))) * abs(scale);                         \
+    vec2 lo = min(a.xy, min(b.xy, c.xy)) - reach, hi = max(a.xy, max(b.xy, c.xy)) + reach; \
+    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);                 \
+    int x1 = min(int(floor(hi.x)), rx0 + rw - 1);                                          \
+    int y1 = min(int(floor(hi.y)), ry0 + rh - 1);                                          \
+    for (int py = y0; py <= y1; ++py)                                                      \
+      for (int px = x0; px <= x1; ++px)                                                    \
+        for (uint sb = 0u; sb < sy; ++sb)                                                  \
+          for (uint sa = 0u; sa < sx; ++sa) {                                              \
+            vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, sx, sy, pc.seed);         \
+            vec2 l = slvk_lens_pos(uint(px), uint(py), sa, sb, sx, pc.seed) * scale;       \
+            vec2 A = a.xy + ka * l, B = b.xy + kb * l, C = c.xy + kc * l;                  \
+            float area = edgeFn(B, C, A);                                                  \
+            if (abs(area) < 1e-12) continue;                                               \
+            bool flip = area < 0.0;                                                        \
+            vec2 Bf = flip ? C : B, Cf = flip ? B : C;                                     \
+            float e0 = edgeFn(Bf, Cf, p), e1 = edgeFn(Cf, A, p), e2 = edgeFn(A, Bf, p);    \
+            if (!owns(e0, Bf, Cf) || !owns(e1, Cf, A) || !owns(e2, A, Bf)) continue;       \
+            float inv = 1.0 / abs(area);                                                   \
+            float w0 = e0 * inv, w1 = e1 * inv, w2 = e2 * inv;                             \
+            vec3 w = flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);                           \
+            uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;             \
+            HIT(s, w.x * a.z + w.y * b.z + w.z * c.z, w, hitId);                           \
+          }                                                                                \
+  }
+RASTER_LENS(lensOpaque, opaqueHit)
+RASTER_LENS(lensTransparent, transparentHit)
+RASTER_LENS(lensWrite, writeHit)
+
 void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
-  if ((pc.passTag & 1u) != 0u)
-    rasterWrite(a, b, c, hitId);
-  else if (gOpaque)
-    rasterOpaque(a, b, c, hitId);
-  else
-    rasterTransparent(a, b, c, hitId);
+  bool lens = pc.lensRadius > 0.0;
+  if ((pc.passTag & 1u) != 0u) {
+    if (lens)
+      lensWrite(a, b, c, hitId);
+    else
+      rasterWrite(a, b, c, hitId);
+  } else if (gOpaque) {
+    if (lens)
+      lensOpaque(a, b, c, hitId);
+    else
+      rasterOpaque(a, b, c, hitId);
+  } else {
+    if (lens)
+      lensTransparent(a, b, c, hitId);
+    else
+      rasterTransparent(a, b, c, hitId);
+  }
 }
 
 void main() {
@@ -207,6 +262,7 @@ void main() {
   // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
   gFlags = grids[rec + 7u];
+  gPacked = (pc.passTag & 2u) != 0u;
   if ((gFlags & 1u) != 0u) {
     vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;
     float w = e1.x * e2.y - e1.y * e2.x;
@@ -214,7 +270,7 @@ void main() {
     if (!front && abs(w) > 1e-12) return;
   }
   // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
-  uint hitId = ((pc.passTag >> 1) << 19) | (g << 9) | (m << 1);
+  uint hitId = ((pc.passTag >> 2) << 19) | (g << 9) | (m << 1);
   loadCorners(k00, k10, k11);
   rasterTriangle(r[0], r[1], r[3], hitId);
   loadCorners(k00, k11, k01);

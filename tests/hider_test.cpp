@@ -258,3 +258,55 @@ TEST(Hider, FrameBlocksRestoreTheirOptions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Hider, DepthOfFieldBlursByTheCircleOfConfusion) {
+  // A white square of half-width 0.5 at depth 5, fov 40 on 64x64: 8.79 pixels wide
+  // on each side of the centre (raster scale 87.9 per screen unit). Focused at 2.5
+  // with a lens of radius 0.5 / (2 * 2) = 0.125, a point at depth 5 blurs over a
+  // circle of 0.125 * (1/2.5 - 1/5) * 87.9 = 2.2 pixels.
+  auto scene = [](const std::string& dof) {
+    return "Format 64 64 1\nProjection \"perspective\" \"fov\" [40]\nPixelSamples 6 6\n"
+           "PixelFilter \"box\" 1 1\n" +
+           dof +
+           "WorldBegin\nSurface \"constant\"\n"
+           "Polygon \"P\" [-0.5 -0.5 5  0.5 -0.5 5  0.5 0.5 5  -0.5 0.5 5]\nWorldEnd\n";
+  };
+  Frame sharp = render(scene(""));
+  Frame focused = render(scene("DepthOfField 2 0.5 5\n"));
+  Frame blurred = render(scene("DepthOfField 2 0.5 2.5\n"));
+  ASSERT_TRUE(blurred.messages.empty()) << blurred.messages[0];
+  double f = 1 / std::tan(20 * M_PI / 180) * 32, half = 0.5 / 5 * f, coc = 0.125 * 0.2 * f;
+  auto alpha = [](const Frame& fr, int x, int y) { return fr.image.rgba[(y * 64 + x) * 4 + 3]; };
+  double sumSharp = 0, sumBlur = 0, sumFocused = 0;
+  int ring = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      double d = std::max(std::abs(x + 0.5 - 32), std::abs(y + 0.5 - 32));
+      sumSharp += alpha(sharp, x, y);
+      sumBlur += alpha(blurred, x, y);
+      sumFocused += alpha(focused, x, y);
+      // In focus the lens changes nothing.
+      ASSERT_NEAR(alpha(focused, x, y), alpha(sharp, x, y), 0.2) << x << "," << y;
+      if (d < half - coc - 1) {
+        ASSERT_NEAR(alpha(blurred, x, y), 1.f, 1e-6f) << x << "," << y;
+      }
+      if (d > half + coc + 1) {
+        ASSERT_EQ(alpha(blurred, x, y), 0.f) << x << "," << y;
+      }
+      // Outside the pinhole image but within the blur: some of the lens sees the square.
+      if (d > half + 0.5 && d < half + coc - 0.5 && alpha(sharp, x, y) == 0.f) {
+        ASSERT_GT(alpha(blurred, x, y), 0.f) << x << "," << y;
+        ++ring;
+      }
+    }
+  EXPECT_GT(ring, 20);
+  // Blur moves coverage around but keeps it: the square's area in pixels.
+  double area = 4 * half * half;
+  EXPECT_NEAR(sumSharp, area, 0.01 * area);
+  EXPECT_NEAR(sumFocused, area, 0.01 * area);
+  EXPECT_NEAR(sumBlur, area, 0.02 * area);
+}
+
+}  // namespace

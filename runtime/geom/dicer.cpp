@@ -196,6 +196,9 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
       glm::vec3 r = project(view.toRaster, p);
       float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;
       float pad = 1.f + displacement * scale / depth;
+      if (view.lensRadius > 0)
+        pad += view.lensRadius *
+               std::abs(view.invFocus - 1.f / std::max(p.z - displacement, view.near)) * scale;
       b.lo[0] = std::min(b.lo[0], r.x - pad);
       b.lo[1] = std::min(b.lo[1], r.y - pad);
       b.hi[0] = std::max(b.hi[0], r.x + pad);

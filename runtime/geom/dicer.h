@@ -15,6 +15,8 @@ struct View {
   float far = 1e30f;
   int width = 0;
   int height = 0;
+  // Depth of field: points move on the screen by up to lensRadius |invFocus - 1/z|.
+  float lensRadius = 0, invFocus = 0;
 };
 
 struct GridSpec {

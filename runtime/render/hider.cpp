@@ -17,7 +17,8 @@ struct HidePush {
   float toRaster[16];
   uint32_t stride, gridWords, gridCount, regionOrigin, regionSize, samplesXY, seed;
   float near;
-  uint32_t passTag, aovCount, aovPlanes[4], packed;
+  uint32_t passTag, aovCount, aovPlanes[4];
+  float lensRadius, invFocus;
 };
 static_assert(sizeof(HidePush) <= 128, "push constants");
 struct ResolvePush {
@@ -133,9 +134,10 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
   std::vector<const vk::Buffer*> bufs{&grids,      &var,         keys_.get(), colors_.get(),
                                       pool_.get(), heads_.get(), aovs_.get()};
-  hp.packed = settings_.fullFloat ? 0u : 1u;
+  hp.lensRadius = settings_.lensRadius;
+  hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
-    hp.passTag = pass | (batchTag << 1);
+    hp.passTag = pass | (settings_.fullFloat ? 0u : 2u) | (batchTag << 2);
     kernels_.hide->dispatch(cmd, bufs, &hp, gridCount);
     vk::Context::computeBarrier(cmd);
   }

@@ -34,6 +34,8 @@ struct HiderSettings {
   // Full-float colour per sample (a second pass per batch); else the colour is packed
   // into the sample key as RGB9E5, enough for 8-bit output. Output variables need it.
   bool fullFloat = true;
+  // Depth of field: the lens radius in camera units (0: a pinhole) and 1 / focal distance.
+  float lensRadius = 0, invFocus = 0;
   uint32_t seed = 0x5eed;
 };
 

@@ -439,6 +439,11 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   hs.filterType = filterIndex(opt.filter);
   hs.filterWidth[0] = opt.filterWidth[0];
   hs.filterWidth[1] = opt.filterWidth[1];
+  if (opt.perspective && opt.fstop < 1e29f && opt.fstop > 0 && opt.focalLength > 0 &&
+      opt.focalDistance > 0) {
+    hs.lensRadius = view.lensRadius = opt.focalLength / (2.f * opt.fstop);
+    hs.invFocus = view.invFocus = 1.f / opt.focalDistance;
+  }
   RenderedImage img;
   for (const auto& d : opt.displays) {
     auto [first, comps] = aovPlanes(d.mode);

@@ -317,7 +317,6 @@ void Scene::depthOfField(float fstop, float focalLength, float focalDistance) {
   options.fstop = fstop;
   options.focalLength = focalLength;
   options.focalDistance = focalDistance;
-  if (fstop < 1e29f) warn("depth of field is not rendered yet: the camera is a pinhole");
 }
 
 void Scene::frameAspectRatio(float aspect) {
