@@ -159,6 +159,8 @@ class Emitter {
     return o.str();
   }
 
+  std::string paramSymbol(size_t i) const { return symName(cs_.params[i].sym); }
+
   static int planeOf(const KernelVariant& v, const ParamInfo& p) {
     if (!p.varying || p.type.isArray() || p.type.base == Base::String ||
         p.type.base == Base::Matrix)
@@ -1503,6 +1505,18 @@ KernelSource emitKernel(const CompiledShader& shader,
     if (!out || gi.plane < 0) continue;
     o << "  slvk_store" << (componentCount(gi.type) == 3 ? "3" : "1") << "(" << gi.plane << "u, "
       << pre << gi.name << ");\n";
+  }
+  // Output parameters the hider samples as output variables.
+  for (const auto& [name, plane] : variant.outputPlanes) {
+    int idx = shader.paramIndex(name);
+    if (idx < 0) continue;
+    const ParamInfo& p = shader.params[static_cast<size_t>(idx)];
+    int comps = componentCount(p.type.base);
+    if (!p.output || p.type.isArray() || (comps != 1 && comps != 3) ||
+        p.type.base == Base::String || p.type.base == Base::Matrix)
+      continue;
+    o << "  slvk_store" << comps << "(" << plane << "u, "
+      << em.paramSymbol(static_cast<size_t>(idx)) << ");\n";
   }
   o << "}\n";
   for (auto& w : em.warnings) ks.warnings.push_back(w);

@@ -47,9 +47,11 @@ struct KernelVariant {
   bool ngIsN = false;          // the diced N is the geometric normal: read one plane for both
   // Varying parameters bound to primitive variables: (parameter, its varying plane).
   std::vector<std::pair<std::string, int>> paramPlanes;
+  // Output parameters stored per point for the hider (arbitrary output variables).
+  std::vector<std::pair<std::string, int>> outputPlanes;
   bool operator<(const KernelVariant& o) const {
-    return std::tie(uniformColors, ngIsN, paramPlanes) <
-           std::tie(o.uniformColors, o.ngIsN, o.paramPlanes);
+    return std::tie(uniformColors, ngIsN, paramPlanes, outputPlanes) <
+           std::tie(o.uniformColors, o.ngIsN, o.paramPlanes, o.outputPlanes);
   }
 };
 

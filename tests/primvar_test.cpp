@@ -23,7 +23,10 @@ Frame render(const std::string& body, const std::string& display = "") {
   slvk::Renderer renderer(slvk::test::context(), shaders);
   renderer.writeFiles = false;
   slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
-  scene.setRenderer([&](const slvk::Scene& s) { f.image = renderer.render(s, ""); });
+  scene.setRenderer([&](const slvk::Scene& s) {
+    f.image = renderer.render(s, "");
+    for (auto& m : renderer.messages) f.messages.push_back(m);
+  });
   std::string rib = "Option \"searchpath\" \"shader\" [\"" + std::string(SLVK_SOURCE_DIR) +
                     "/tests/shaders\"]\nFormat 32 32 1\nProjection \"orthographic\"\n"
                     "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n" +
@@ -134,6 +137,68 @@ TEST(PrimVars, WrongCountsAndUndeclaredNamesAreNamedAndIgnored) {
       << f.messages[1];
   // The patch still renders, in the default colour.
   EXPECT_NEAR(f.image.rgba[(16 * 32 + 16) * 4], 1.f, 1e-3f);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PrimVars, ShaderOutputParametersAreOutputVariables) {
+  // The patch's shader writes height = v; the disk in front of its right half has a
+  // shader without that output: its pixels hold zero there.
+  Frame f =
+      render(std::string("Surface \"aov_probe\"\nColor [0.25 0.5 0.75]\n") + kPatch +
+                 "\nAttributeBegin\nSurface \"constant\"\nTranslate 0.75 0 1\n"
+                 "Disk 0 0.25 360\nAttributeEnd\n",
+             "Display \"+h.tif\" \"file\" \"height\"\nDisplay \"+b.tif\" \"file\" \"base\"\n");
+  ASSERT_TRUE(f.messages.empty()) << f.messages[0];
+  const auto *h = f.image.aov("height"), *b = f.image.aov("base");
+  ASSERT_TRUE(h && b);
+  ASSERT_EQ(h->comps, 1);
+  ASSERT_EQ(b->comps, 3);
+  const double v[4] = {0, 0, 1, 1};
+  for (int py = 1; py < 31; ++py)
+    for (int px = 1; px < 16; ++px) {
+      size_t i = static_cast<size_t>(py) * 32 + px;
+      ASSERT_NEAR(h->data[i], bilinear(px, py, v), kTol) << px << "," << py;
+      ASSERT_NEAR(b->data[i * 3 + 1], 0.5f, 1e-5f);
+    }
+  // Pixel (28, 16) is at screen (0.78, -0.03): inside the disk.
+  EXPECT_EQ(h->data[16 * 32 + 28], 0.f);
+  // A mode naming nothing is reported, and the rest renders.
+  Frame g = render(std::string("Surface \"constant\"\n") + kPatch + "\n",
+                   "Display \"+x.tif\" \"file\" \"nosuchvariable\"\n");
+  ASSERT_EQ(g.messages.size(), 1u);
+  EXPECT_NE(g.messages[0].find("'nosuchvariable' is neither a global"), std::string::npos)
+      << g.messages[0];
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PrimVars, HomogeneousAndHeightPositions) {
+  // Pw divides by w: the square from (-1.5, -1.5) to (1.5, 1.5) given with w = 2.
+  Frame pw =
+      render("Surface \"constant\"\nPolygon \"Pw\" [-3 3 4 2  3 3 4 2  3 -3 4 2  -3 -3 4 2]\n");
+  ASSERT_TRUE(pw.messages.empty()) << pw.messages[0];
+  EXPECT_NEAR(pw.image.rgba[(1 * 32 + 1) * 4 + 3], 1.f, 1e-6f);
+  EXPECT_NEAR(pw.image.z[16 * 32 + 16], 2.f, 1e-5f);
+  // Pz: heights over the unit square of (u, v); here x, y in [0, 1] at depth 3.
+  Frame pz = render("Surface \"constant\"\nPatch \"bilinear\" \"Pz\" [3 3 3 3]\n");
+  ASSERT_TRUE(pz.messages.empty()) << pz.messages[0];
+  EXPECT_NEAR(pz.image.rgba[(8 * 32 + 24) * 4 + 3], 1.f, 1e-6f);  // screen (0.53, 0.47)
+  EXPECT_EQ(pz.image.rgba[(24 * 32 + 8) * 4 + 3], 0.f);           // screen (-0.47, -0.53)
+  EXPECT_NEAR(pz.image.z[8 * 32 + 24], 3.f, 1e-5f);
+  // Np: one normal per polygon, reported through N.
+  Frame np =
+      render(std::string("Surface \"constant\"\nPolygon \"P\" [-2 2 2  2 2 2  2 -2 2  -2 -2 2] "
+                         "\"Np\" [0 1 0]\n"),
+             "Display \"+n.tif\" \"file\" \"N\"\n");
+  ASSERT_TRUE(np.messages.empty()) << np.messages[0];
+  const auto* n = np.image.aov("N");
+  ASSERT_TRUE(n);
+  EXPECT_NEAR(n->data[(16 * 32 + 16) * 3 + 1], 1.f, 1e-5f);
 }
 
 }  // namespace

@@ -254,6 +254,8 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
         out.set3(plane(G::Cs), k, attrs.Cs);
         out.set3(plane(G::Os), k, attrs.Os);
       }
+      if (attrs.zeroPlanes)
+        for (int p : *attrs.zeroPlanes) out.set(p, k, 0.f);
       if (attrs.vars) writeVars(s, *attrs.vars, attrs.userPlanes, u, v, objToCamera, nm, k, out);
     }
 }

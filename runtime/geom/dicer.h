@@ -65,7 +65,8 @@ struct DiceAttributes {
   // Primitive variables: Cs, Os, s, t and N replace the diced values; the others go to
   // the planes named for them (user variables read by shader parameters).
   const PrimVars* vars = nullptr;
-  const float* textureCoordinates = nullptr;  // TextureCoordinates s1 t1 ... s4 t4
+  const float* textureCoordinates = nullptr;     // TextureCoordinates s1 t1 ... s4 t4
+  const std::vector<int>* zeroPlanes = nullptr;  // planes set to 0 (unused output variables)
   const std::vector<std::pair<std::string, int>>* userPlanes = nullptr;
 };
 

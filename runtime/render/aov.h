@@ -8,6 +8,14 @@
 
 namespace slvk {
 
+// Modes made of the colour, alpha and depth channels.
+inline bool isColorMode(const std::string& mode) {
+  static const char* modes[] = {"rgb", "rgba", "rgbz", "rgbaz", "z", "a", "az"};
+  for (const char* m : modes)
+    if (mode == m) return true;
+  return false;
+}
+
 // The first varying plane and the channel count of the global `mode` names, or {-1, 0}.
 inline std::pair<int, int> aovPlanes(const std::string& mode) {
   int g = slc::findGlobal(mode);

@@ -62,6 +62,11 @@ std::vector<VarInput> readPrimVars(
   std::vector<VarInput> out;
   for (const ParamValue& p : params) {
     if (p.name == "P" || p.name == "Pw" || p.name == "Pz") continue;
+    if (p.name == "Np") {
+      // A polygon's normal: one per face.
+      out.push_back({"N", 3, VarInput::Class::Uniform, p.floats, 'n'});
+      continue;
+    }
     Decl d = parseDecl(p.decl);
     if (!d.known) {
       if (const std::string* text = declared(p.name)) d = parseDecl(*text);

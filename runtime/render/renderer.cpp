@@ -95,6 +95,7 @@ namespace {
 std::string variantKey(const slc::KernelVariant& v) {
   std::string key = std::to_string(v.uniformColors) + std::to_string(v.ngIsN);
   for (const auto& [name, plane] : v.paramPlanes) key += "/" + name + "@" + std::to_string(plane);
+  for (const auto& [name, plane] : v.outputPlanes) key += "/>" + name + "@" + std::to_string(plane);
   return key;
 }
 }  // namespace
@@ -363,6 +364,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     // variables go.
     slc::KernelVariant variant;
     std::vector<std::pair<std::string, int>> userPlanes;
+    std::vector<int> zeroPlanes;  // output variables this primitive's shader does not have
     // Filled per group: the kernels, and what every grid of the job shares.
     vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
     ShadePush push{};
@@ -375,6 +377,41 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   std::map<std::string, int> userPlaneOf;
   // Instances copied for primitives whose uniform variables override parameters.
   std::list<Instance> overridden;
+  // Display modes that name a surface shader's output parameter: a plane each, which
+  // the shaders having it store into and the other primitives' grids leave at zero.
+  struct OutputVar {
+    std::string name;
+    int comps = 0, plane = -1;
+  };
+  std::vector<OutputVar> outputVars;
+  for (const auto& d : opt.displays) {
+    if (aovPlanes(d.mode).first >= 0 || isColorMode(d.mode)) continue;
+    bool seen = false;
+    for (const auto& o : outputVars) seen |= o.name == d.mode;
+    if (seen) continue;
+    OutputVar ov{d.mode};
+    for (const auto& p : scene.primitives()) {
+      const Instance* s = p.attrs->surface.get();
+      if (!s || ov.comps) continue;
+      if (int idx = s->shader->paramIndex(d.mode); idx >= 0) {
+        const slc::ParamInfo& pi = s->shader->params[static_cast<size_t>(idx)];
+        int comps = slc::componentCount(pi.type.base);
+        if (pi.output && !pi.type.isArray() && (comps == 1 || comps == 3) &&
+            pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix)
+          ov.comps = comps;
+      }
+    }
+    if (ov.comps == 0) {
+      messages.push_back("display mode '" + d.mode +
+                         "' is neither a global variable nor an output parameter of a surface "
+                         "shader in the scene; '" +
+                         d.name + "' is not written");
+      continue;
+    }
+    ov.plane = planes;
+    planes += ov.comps;
+    outputVars.push_back(ov);
+  }
   for (const auto& p : scene.primitives()) {
     Job j;
     j.prim = &p;
@@ -386,6 +423,16 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     if (p.vars)
       bindPrimVars(*p.vars, j.variant, j.userPlanes, j.surface, j.displacement, j.atmosphere,
                    userPlaneOf, planes, overridden);
+    for (const OutputVar& ov : outputVars) {
+      int idx = j.surface->shader->paramIndex(ov.name);
+      bool has = idx >= 0 && j.surface->shader->params[static_cast<size_t>(idx)].output &&
+                 slc::componentCount(
+                     j.surface->shader->params[static_cast<size_t>(idx)].type.base) == ov.comps;
+      if (has)
+        j.variant.outputPlanes.emplace_back(ov.name, ov.plane);
+      else
+        for (int c = 0; c < ov.comps; ++c) j.zeroPlanes.push_back(ov.plane + c);
+    }
     std::string key = std::to_string(reinterpret_cast<uintptr_t>(j.surface->shader.get())) + "|" +
                       variantKey(j.variant);
     if (j.displacement)
@@ -447,6 +494,8 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   RenderedImage img;
   for (const auto& d : opt.displays) {
     auto [first, comps] = aovPlanes(d.mode);
+    for (const OutputVar& ov : outputVars)
+      if (ov.name == d.mode) first = ov.plane, comps = ov.comps;
     if (first < 0 || img.aov(d.mode)) continue;
     img.aovs.push_back({d.mode, comps, {}});
     for (int c = 0; c < comps; ++c) hs.aovPlanes.push_back(first + c);
@@ -610,6 +659,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     da.ngPlane = !j.variant.ngIsN;
     da.vars = j.prim->vars.get();
     da.userPlanes = &j.userPlanes;
+    da.zeroPlanes = &j.zeroPlanes;
     const geom::GridSpec& g = ref.spec;
     uint32_t slot = used * kGridPoints;
     geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,

@@ -1,6 +1,7 @@
 #include "render/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -15,13 +16,15 @@ namespace slvk {
 
 namespace {
 
-// Display modes: rgb, rgba, z, a and their combinations, or one global variable (an
-// output variable of the shading, "N", "P", "s", ...).
+// Display modes: rgb, rgba, z, a and their combinations, or the name of an output
+// variable: a global ("N", "P", "s", ...) or a surface shader's output parameter (the
+// renderer looks for it).
 bool displayModeKnown(const std::string& mode) {
-  static const char* modes[] = {"rgb", "rgba", "rgbz", "rgbaz", "z", "a", "az"};
-  for (const char* m : modes)
-    if (mode == m) return true;
-  return aovPlanes(mode).first >= 0;
+  if (isColorMode(mode) || aovPlanes(mode).first >= 0) return true;
+  if (mode.empty() || std::isdigit(static_cast<unsigned char>(mode[0]))) return false;
+  for (char c : mode)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
 }
 
 }  // namespace
@@ -455,17 +458,32 @@ std::vector<VarInput> Scene::primVars(const ParamList& params, const VarCounts& 
 }
 
 namespace {
-std::vector<glm::vec3> points(const ParamValue* p) {
+// The positions of a primitive: "P", or "Pw" (homogeneous, divided by w), or "Pz"
+// (heights over the unit square, on a grid of `nu` by `nv` points; patches only).
+// Rational bicubic patches are approximated by dividing their control points.
+std::vector<glm::vec3> points(const ParamList& params, int nu = 0, int nv = 0) {
   std::vector<glm::vec3> v;
-  if (!p) return v;
-  for (size_t i = 0; i + 2 < p->floats.size(); i += 3)
-    v.emplace_back(p->floats[i], p->floats[i + 1], p->floats[i + 2]);
+  if (const ParamValue* p = findParam(params, "P")) {
+    for (size_t i = 0; i + 2 < p->floats.size(); i += 3)
+      v.emplace_back(p->floats[i], p->floats[i + 1], p->floats[i + 2]);
+  } else if (const ParamValue* pw = findParam(params, "Pw")) {
+    for (size_t i = 0; i + 3 < pw->floats.size(); i += 4) {
+      float w = pw->floats[i + 3] != 0 ? pw->floats[i + 3] : 1.f;
+      v.emplace_back(pw->floats[i] / w, pw->floats[i + 1] / w, pw->floats[i + 2] / w);
+    }
+  } else if (const ParamValue* pz = findParam(params, "Pz"); pz && nu > 1 && nv > 1) {
+    for (size_t i = 0; i < pz->floats.size(); ++i) {
+      int x = static_cast<int>(i) % nu, y = static_cast<int>(i) / nu;
+      v.emplace_back(static_cast<float>(x) / static_cast<float>(nu - 1),
+                     static_cast<float>(y) / static_cast<float>(nv - 1), pz->floats[i]);
+    }
+  }
   return v;
 }
 }  // namespace
 
 void Scene::polygon(const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  auto P = points(params);
   if (P.size() < 3) {
     warn("Polygon needs \"P\" with at least 3 points");
     return;
@@ -478,7 +496,7 @@ void Scene::polygon(const ParamList& params) {
 
 void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int>& verts,
                            const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  auto P = points(params);
   auto vars = primVars(params, VarCounts{nverts.size(), P.size(), P.size(), verts.size()},
                        "PointsPolygons");
   size_t at = 0;
@@ -530,7 +548,7 @@ void Scene::generalLoops(const std::vector<std::vector<glm::vec3>>& loops,
 }
 
 void Scene::generalPolygon(const std::vector<int>& nverts, const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  auto P = points(params);
   std::vector<std::vector<glm::vec3>> loops;
   size_t at = 0;
   for (int n : nverts) {
@@ -549,7 +567,7 @@ void Scene::generalPolygon(const std::vector<int>& nverts, const ParamList& para
 
 void Scene::pointsGeneralPolygons(const std::vector<int>& nloops, const std::vector<int>& nverts,
                                   const std::vector<int>& verts, const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  auto P = points(params);
   auto vars = primVars(params, VarCounts{nloops.size(), P.size(), P.size(), verts.size()},
                        "PointsGeneralPolygons");
   size_t loop = 0, at = 0;
@@ -629,7 +647,8 @@ void Scene::polygonPoints(const std::vector<glm::vec3>& P, const std::vector<Var
 }
 
 void Scene::patch(const std::string& type, const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  int side = type == "bicubic" ? 4 : 2;
+  auto P = points(params, side, side);
   if (type == "bilinear") {
     if (P.size() != 4) {
       warn("bilinear Patch needs 4 points in \"P\", not " + std::to_string(P.size()));
@@ -664,7 +683,7 @@ void Scene::patch(const std::string& type, const ParamList& params) {
 
 void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
                       const std::string& vwrap, const ParamList& params) {
-  auto P = points(findParam(params, "P"));
+  auto P = points(params, nu, nv);
   if (nu <= 0 || nv <= 0 || P.size() != static_cast<size_t>(nu) * static_cast<size_t>(nv)) {
     warn("PatchMesh needs nu*nv = " + std::to_string(nu * nv) + " points in \"P\", got " +
          std::to_string(P.size()));
