@@ -130,6 +130,9 @@ std::string exprText(const Expr& e);
 struct Program {
   std::vector<std::shared_ptr<Function>> functions;  // in source order
   std::shared_ptr<Function> shader;                  // the one shader definition
+  // What the optimiser took out of the tree, kept alive for the checker's tables.
+  std::vector<ExprPtr> foldedAway;
+  std::vector<StmtPtr> removed;
 };
 
 }  // namespace slc

@@ -13,7 +13,7 @@ namespace slc {
 namespace {
 
 CompileResult finish(std::shared_ptr<CompiledShader> cs, Preprocessor& pp, Diagnostics& diags,
-                     std::vector<Token> tokens, StringTable& st, bool hoist) {
+                     std::vector<Token> tokens, StringTable& st, bool hoist, bool optimise) {
   CompileResult r;
   if (diags.errorCount() == 0) {
     cs->program = parse(tokens, diags);
@@ -23,7 +23,7 @@ CompileResult finish(std::shared_ptr<CompiledShader> cs, Preprocessor& pp, Diagn
     cs->library = std::make_shared<Program>(parse(libTokens, libDiags, true));
     if (libDiags.errorCount())
       diags.error({}, "internal: stdlib.sl does not parse:\n" + libDiags.formatAll());
-    if (diags.errorCount() == 0) check(*cs, diags, st, hoist);
+    if (diags.errorCount() == 0) check(*cs, diags, st, hoist, optimise);
   }
   r.errors = diags.errorCount();
   for (auto& d : diags.all()) r.warnings += d.severity == Severity::Warning;
@@ -42,7 +42,7 @@ CompileResult compileSource(const std::string& name, const std::string& text,
   Preprocessor pp(*cs->sources, diags, opts.includeDirs);
   for (auto& [n, v] : opts.defines) pp.define(n, v);
   auto tokens = pp.runText(name, text);
-  return finish(cs, pp, diags, std::move(tokens), st, opts.hoistUniforms);
+  return finish(cs, pp, diags, std::move(tokens), st, opts.hoistUniforms, opts.fold);
 }
 
 CompileResult compileFile(const std::string& path, const CompileOptions& opts, StringTable& st) {

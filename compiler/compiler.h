@@ -17,6 +17,7 @@ struct CompileOptions {
   std::vector<std::pair<std::string, std::string>> defines;
   // Compute uniform, instance-only declarations once per instance (see HoistedDecl).
   bool hoistUniforms = true;
+  bool fold = true;  // constant folding and dead code removal (compiler/fold.h)
 };
 
 struct CompileResult {

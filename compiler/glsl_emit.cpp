@@ -812,6 +812,7 @@ class Emitter {
   std::string expr(const Expr& e) {
     switch (e.kind) {
       case ExprKind::Number:
+        if (e.type.base == Base::Bool) return e.number != 0 ? "true" : "false";  // folded
         return num(e.number);
       case ExprKind::String:
         return std::to_string(st_.intern(e.name)) + "u";

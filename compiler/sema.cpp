@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "builtins.h"
+#include "fold.h"
 #include "globals.h"
 
 namespace slc {
@@ -63,8 +64,8 @@ Type letterType(const std::string& l) {
 
 class Checker {
  public:
-  Checker(CompiledShader& cs, Diagnostics& d, StringTable& st, bool hoist)
-      : cs_(cs), d_(d), st_(st), hoist_(hoist) {}
+  Checker(CompiledShader& cs, Diagnostics& d, StringTable& st, bool hoist, bool optimise)
+      : cs_(cs), d_(d), st_(st), hoist_(hoist), fold_(optimise) {}
 
   void run() {
     Function* shader = cs_.program.shader.get();
@@ -227,6 +228,14 @@ class Checker {
                static_cast<size_t>(s->paramIndex) < i &&
                cs_.params[static_cast<size_t>(s->paramIndex)].perInstanceDefault;
       });
+    }
+    // Fold before hoisting, so that constants do not take record slots. Only a tree
+    // without errors is folded.
+    if (fold_ && d_.errorCount() == 0) {
+      FoldStats a = fold(cs_.program);
+      FoldStats b = cs_.library ? fold(*cs_.library) : FoldStats{};
+      cs_.constantsFolded = a.folded + b.folded;
+      cs_.branchesRemoved = a.branchesRemoved + b.branchesRemoved;
     }
     if (hoist_) hoistUniforms(f);
     if (cls_ == ShaderClass::Light) cs_.categoryWord = cs_.recordWords++;
@@ -1413,6 +1422,7 @@ class Checker {
   int lightDepth_ = 0;
   int loopDepth_ = 0;
   bool hoist_ = true;
+  bool fold_ = true;
   int fnCounter_ = 0;
   std::map<const Function*, std::vector<std::unordered_map<std::string, Symbol*>>> defScopes_;
   std::vector<Symbol*> shaderParams_;
@@ -1450,8 +1460,9 @@ bool instanceConstant(const Expr& e, const std::function<bool(const Symbol*)>& s
   return true;
 }
 
-void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist) {
-  Checker(shader, diags, strings, hoist).run();
+void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist,
+           bool optimise) {
+  Checker(shader, diags, strings, hoist, optimise).run();
 }
 
 }  // namespace slc

@@ -8,7 +8,10 @@
 
 namespace slc {
 
-void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist = true);
+// hoist: uniform expressions move to the instance record; optimise: constant folding
+// and dead code removal (fold.h) before that.
+void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, bool hoist = true,
+           bool optimise = true);
 
 // Is the expression the same for every point of an instance: no globals, no "object"
 // space, no varying builtins, and only symbols that symbolOk accepts?

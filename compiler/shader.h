@@ -65,8 +65,9 @@ struct CompiledShader {
   std::string name;
   ShaderClass cls = ShaderClass::None;
   std::shared_ptr<SourceManager> sources;
-  Program program;                   // the shader's file
-  std::shared_ptr<Program> library;  // stdlib.sl, shared
+  Program program;                               // the shader's file
+  std::shared_ptr<Program> library;              // stdlib.sl, shared
+  int constantsFolded = 0, branchesRemoved = 0;  // by the optimiser (fold.h)
   std::deque<Symbol> symbols;
   std::vector<Function*> usedFunctions;  // callees before callers
   std::vector<ParamInfo> params;

@@ -36,7 +36,10 @@ std::string shaderInfoJson(const CompiledShader& s, StringTable& st) {
   o << "{\n  \"name\": " << quote(s.name) << ",\n  \"class\": " << quote(className(s.cls))
     << ",\n  \"compiler\": " << quote(kCompilerVersion) << ",\n  \"entry\": \"main\",\n"
     << "  \"ambientLight\": " << (s.ambientLight ? "true" : "false") << ",\n"
-    << "  \"recordWords\": " << s.recordWords << ",\n  \"parameters\": [";
+    << "  \"recordWords\": " << s.recordWords << ",\n"
+    << "  \"optimiser\": {\"constantsFolded\": " << s.constantsFolded
+    << ", \"removed\": " << s.branchesRemoved << ", \"hoisted\": " << s.hoisted.size() << "},\n"
+    << "  \"parameters\": [";
   for (size_t i = 0; i < s.params.size(); ++i) {
     const ParamInfo& p = s.params[i];
     o << (i ? "," : "") << "\n    {\"name\": " << quote(p.name)

@@ -381,4 +381,52 @@ TEST(Optimiser, HoistedUniformsGiveTheSameResult) {
   EXPECT_NEAR(got[1][1], 1 / std::sqrt(14.f), 1e-5f);
 }
 
+TEST(Optimiser, ConstantFoldingAndDeadCodeKeepTheResult) {
+  // Constants through arithmetic, builtins, PI and a never-reassigned local; a branch
+  // that can never run, holding a derivative, disappears with its barrier.
+  const char* src = R"(
+    surface f(float Kd = 0.5;) {
+      float a = sin(PI / 2) * 2 + 1;          /* 3 */
+      float b = pow(2, 3) - sqrt(16) + a;     /* 7 */
+      float c = b > 5 ? mix(0, 10, 0.25) : 1; /* 2.5 */
+      Ci = color(a, b, c) * Kd + u;
+      if (a > 5) {
+        Ci = Du(u);
+      }
+      while (0 > 1) { Ci = 0; }
+      Oi = 1;
+    })";
+  slc::StringTable st;
+  float got[2][3];
+  std::string glsl[2];
+  for (int opt = 0; opt < 2; ++opt) {
+    slc::CompileOptions o;
+    o.fold = opt == 1;
+    auto r = slc::compileSource("f.sl", src, o, st);
+    ASSERT_TRUE(r.shader) << r.diagnostics;
+    if (opt) {
+      EXPECT_GE(r.shader->constantsFolded, 8);
+      EXPECT_EQ(r.shader->branchesRemoved, 6);  // ?:, if, while, and locals a, b, c
+    } else {
+      EXPECT_EQ(r.shader->constantsFolded, 0);
+    }
+    glsl[opt] = slc::emitKernel(*r.shader, {}, st).glsl;
+    slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+    k.plane(plane(Global::u))[0] = 0.25f;
+    k.run();
+    for (int c = 0; c < 3; ++c) got[opt][c] = k.plane(plane(Global::Ci) + c)[0];
+  }
+  const float want[3] = {3 * 0.5f + 0.25f, 7 * 0.5f + 0.25f, 2.5f * 0.5f + 0.25f};
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(got[0][c], want[c], 1e-5f) << c;
+    EXPECT_NEAR(got[1][c], want[c], 1e-5f) << c;
+  }
+  // The derivative is no longer called in the optimised kernel (the library function
+  // stays defined, unused), and the folded locals take no record slots.
+  auto body = [](const std::string& text) { return text.substr(text.find("void slvk_body()")); };
+  EXPECT_NE(body(glsl[0]).find("slvk_Du("), std::string::npos);
+  EXPECT_EQ(body(glsl[1]).find("slvk_Du("), std::string::npos);
+  EXPECT_EQ(body(glsl[1]).find("g_v_a_"), std::string::npos);
+}
+
 }  // namespace
