@@ -203,9 +203,13 @@ class Emitter {
       ++indent_;
       const Function* savedFn = fn_;
       fn_ = f;
-      stmt(*f->body);
+      if (returnInMasked(*f->body, false)) {
+        predicatedReturns(*f->body, f->ret);
+      } else {
+        stmt(*f->body);
+        if (f->ret.base != Base::Void) line("return " + zero(f->ret) + ";");
+      }
       fn_ = savedFn;
-      if (f->ret.base != Base::Void) line("return " + zero(f->ret) + ";");
       --indent_;
       line("}");
       defs += text + "\n";
@@ -257,7 +261,10 @@ class Emitter {
     indent_ = 0;
     line("void " + name + "() {");
     ++indent_;
-    stmt(*cs_.program.shader->body);
+    if (returnInMasked(*cs_.program.shader->body, false))
+      predicatedReturns(*cs_.program.shader->body, T(Base::Void));
+    else
+      stmt(*cs_.program.shader->body);
     --indent_;
     line("}");
     return text;
@@ -378,6 +385,50 @@ class Emitter {
         break;
     }
   }
+  // ---- predicated returns: a body with a return inside predicated code runs as a
+  // whole under a mask of the points that have not returned yet; a return records the
+  // value for its points and clears them from every mask that is open.
+  static bool returnInMasked(const Stmt& s, bool inside) {
+    bool in = inside || s.masked;
+    if (in && s.kind == StmtKind::Return) return true;
+    for (const auto& b : s.body)
+      if (b && returnInMasked(*b, in)) return true;
+    return false;
+  }
+  struct ReturnMode {
+    std::string live, result;
+  };
+  std::vector<ReturnMode> returns_;
+  std::vector<std::string> openMasks_;  // mask variables of the enclosing predicated code
+
+  void predicatedReturns(const Stmt& body, const Type& ret) {
+    ReturnMode r{tmp("live"), ret.base == Base::Void ? "" : tmp("result")};
+    line("bool " + r.live + " = true;");
+    if (!r.result.empty()) line(glslType(ret) + " " + r.result + " = " + zero(ret) + ";");
+    std::string savedMask = mask_;
+    auto savedOpen = std::move(openMasks_);
+    auto savedLoops = std::move(mloops_);
+    openMasks_ = {r.live};
+    mloops_.clear();
+    returns_.push_back(r);
+    mask_ = r.live;
+    maskedStmt(body);
+    returns_.pop_back();
+    mask_ = savedMask;
+    openMasks_ = std::move(savedOpen);
+    mloops_ = std::move(savedLoops);
+    if (!r.result.empty()) line("return " + r.result + ";");
+  }
+
+  void maskedReturn(const Stmt& s) {
+    const ReturnMode& r = returns_.back();
+    std::string m = tmp("ret");
+    line("bool " + m + " = " + activeMask() + ";");
+    if (!r.result.empty() && !s.exprs.empty())
+      line(r.result + " = " + select(m, conv(*s.exprs[0], fn_->ret), r.result) + ";");
+    for (const std::string& v : openMasks_) line(v + " = " + v + " && !" + m + ";");
+  }
+
   // ---- predicated code (varying control flow around derivatives)
   // mask_ names the bool of the points a statement acts for; inside predicated loops
   // each loop has the points still looping (run) and those active in this iteration
@@ -519,14 +570,18 @@ class Emitter {
         line("{");
         ++indent_;
         mask_ = mt;
+        openMasks_.push_back(mt);
         maskedStmt(*s.body[0]);
+        openMasks_.pop_back();
         --indent_;
         line("}");
         if (s.body.size() > 1) {
           line("{");
           ++indent_;
           mask_ = me;
+          openMasks_.push_back(me);
           maskedStmt(*s.body[1]);
+          openMasks_.pop_back();
           --indent_;
           line("}");
         }
@@ -556,7 +611,11 @@ class Emitter {
         line("bool " + iter + " = " + run + ";");
         mloops_.push_back({run, iter, false});
         mask_ = "true";
+        openMasks_.push_back(run);
+        openMasks_.push_back(iter);
         maskedStmt(*s.body[0]);
+        openMasks_.pop_back();
+        openMasks_.pop_back();
         // The increment runs for every point still in the loop (continue included).
         if (s.kind == StmtKind::For && s.exprs[2]) {
           mloops_.back().iter = run;
@@ -581,6 +640,10 @@ class Emitter {
         break;
       }
       case StmtKind::Illuminance: {
+        if (s.masked) {
+          maskedIlluminance(s);
+          break;
+        }
         // Its body runs per light under real control flow (no barriers in it), each
         // write still predicated by the enclosing mask.
         mloops_.push_back({"", "", true});
@@ -589,11 +652,17 @@ class Emitter {
         break;
       }
       case StmtKind::Return:
+        if (!returns_.empty()) {
+          maskedReturn(s);
+          break;
+        }
+        stmt(s);  // a plain return (the body has none inside predicated code)
+        break;
       case StmtKind::FuncDef:
       case StmtKind::Empty:
       case StmtKind::Illuminate:
       case StmtKind::Solar:
-        stmt(s);  // returns are refused by the checker; the rest has nothing to predicate
+        stmt(s);  // nothing to predicate
         break;
     }
   }
@@ -730,6 +799,72 @@ class Emitter {
     --indent_;
     line("}");
     afterLoop(frame);
+  }
+
+  // An illuminance whose body takes derivatives: every point runs the body for every
+  // light, its writes predicated on the point being lit (light, category and cone),
+  // so the body's barriers stay in uniform control flow. The lights are the
+  // iterations of a predicated loop: break and continue clear the point's flags.
+  void maskedIlluminance(const Stmt& s) {
+    size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
+    std::string pos = tmp("ipos"), axis = tmp("iaxis"), cosA = tmp("icos");
+    std::string run = tmp("irun"), iter = tmp("iiter"), outer = mask_;
+    line("{");
+    ++indent_;
+    line("vec3 " + pos + " = " + conv(*s.exprs[first], T(Base::Point)) + ";");
+    bool cone = s.exprs.size() == first + 3;
+    if (cone) {
+      line("vec3 " + axis + " = " + conv(*s.exprs[first + 1], T(Base::Vector)) + ";");
+      line("float " + cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
+    }
+    line("bool " + run + " = " + activeMask() + ";");
+    std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
+    int n = lights_ ? static_cast<int>(lights_->size()) : 0;
+    std::string category;
+    if (first == 1 && s.exprs[0]->kind == ExprKind::String) {
+      std::string c = s.exprs[0]->name;
+      bool exclude = !c.empty() && c[0] == '-';
+      if (exclude) c.erase(0, 1);
+      int bit = st_.categoryBit(c);
+      std::string m = bit < 0 ? "0u" : std::to_string(1u << bit) + "u";
+      category =
+          "((slvk_params[slvk_light_base(%u) + %w] & " + m + ") " + (exclude ? "== 0u)" : "!= 0u)");
+    }
+    for (int j = 0; j < n; ++j) {
+      if ((*lights_)[j]->ambientLight) continue;
+      std::string js = std::to_string(j);
+      std::string lt = "slvk_light_" + std::to_string(lightTypes_[j]);
+      line("{");
+      ++indent_;
+      line("bool " + iter + js + " = " + lt + "(slvk_light_base(" + js + "u), " + pos + ", " + L +
+           ", " + Cl + ", " + Ol + ");");
+      line(L + " = -" + L + ";");
+      std::string it = iter + js;
+      if (!category.empty()) {
+        std::string c = category;
+        c.replace(c.find("%u"), 2, js + "u");
+        c.replace(c.find("%w"), 2, std::to_string((*lights_)[j]->categoryWord) + "u");
+        line(it + " = " + it + " && " + c + ";");
+      }
+      if (cone) line(it + " = " + it + " && slvk_in_cone(" + L + ", " + axis + ", " + cosA + ");");
+      line(it + " = " + it + " && " + run + ";");
+      mloops_.push_back({run, it, false});
+      mask_ = "true";
+      openMasks_.push_back(run);
+      openMasks_.push_back(it);
+      int savedLight = currentLight_;
+      currentLight_ = j;
+      maskedStmt(*s.body[0]);
+      currentLight_ = savedLight;
+      openMasks_.pop_back();
+      openMasks_.pop_back();
+      mloops_.pop_back();
+      mask_ = outer;
+      --indent_;
+      line("}");
+    }
+    --indent_;
+    line("}");
   }
 
   // illuminate/solar in a light: set L and mark the point lit inside the cone.

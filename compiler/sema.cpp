@@ -368,7 +368,7 @@ class Checker {
   struct FlowEntry {
     Stmt* stmt;
     Expr* expr;
-    bool hard;  // a light statement or illuminance body: cannot be predicated yet
+    bool hard;  // a light statement's body: cannot be predicated yet
   };
   struct Flow {
     Checker& c;
@@ -539,7 +539,9 @@ class Checker {
     if (currentFunction_) currentFunction_->usesIlluminance = true;
     ++illumDepth_;
     {
-      Flow flow(*this, true, true, nullptr, nullptr, true);
+      // The body runs for the lit points only: varying flow, predicated when it takes
+      // derivatives.
+      Flow flow(*this, true, true, &s);
       checkScoped(*s.body[0]);
     }
     --illumDepth_;
@@ -1367,7 +1369,7 @@ class Checker {
     if (currentFunction_) currentFunction_->usesDerivatives = true;
     for (const FlowEntry& f : flowStack_)
       if (f.hard) {
-        d_.error(e.loc, what + " in an illuminance, illuminate or solar body is not supported yet");
+        d_.error(e.loc, what + " in an illuminate or solar body is not supported yet");
         return;
       }
     // Every enclosing varying branch and loop becomes predicated code.
@@ -1377,13 +1379,10 @@ class Checker {
     }
   }
 
-  // What predicated code cannot hold yet: returns, and exits of more than one loop.
+  // What predicated code cannot hold yet: exits of more than one loop. (Returns are
+  // predicated: see the code generator's predicatedReturns.)
   void validateMasked(const Stmt& s, bool inside) {
     bool in = inside || s.masked;
-    if (in && s.kind == StmtKind::Return)
-      d_.error(s.loc,
-               "return inside a varying branch or loop that takes derivatives is not "
-               "supported yet");
     if (in && (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) && s.level > 1)
       d_.error(s.loc,
                "break/continue with a level inside a varying loop that takes derivatives "

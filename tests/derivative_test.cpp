@@ -134,8 +134,113 @@ TEST(Derivatives, InALightStatementIsAClearError) {
   auto r = slc::compileSource(
       "l.sl", "light l() {\n  illuminate(point(0, 0, 0))\n    Cl = Du(s);\n}\n", {}, st);
   EXPECT_FALSE(r.shader);
-  EXPECT_NE(r.diagnostics.find("l.sl:3:10: error: Du in an illuminance, illuminate or solar body"),
+  EXPECT_NE(r.diagnostics.find("l.sl:3:10: error: Du in an illuminate or solar body"),
             std::string::npos)
       << r.diagnostics;
 }
+
+TEST(Derivatives, InAnIlluminanceBodyArePredicatedPerLight) {
+  // Two point lights, one far left and one far right; N tilts with u, so the cone of
+  // illuminance(P, N, PI/2) lets the left light reach u < 0.5 and the right one u > 0.5.
+  // A derivative inside the body must equal the same derivative taken outside.
+  slc::StringTable st;
+  auto light = slvk::test::standardShader("pointlight", st);
+  auto inside = [&](const std::string& exit) {
+    return shader("color c = 0; illuminance(P, N, PI / 2) { c += Cl * Du(u * u); " + exit +
+                      " } Ci = c; Oi = 1;",
+                  st);
+  };
+  auto outside = [&](const std::string& exit) {
+    return shader("float d = Du(u * u); color c = 0; illuminance(P, N, PI / 2) { c += Cl * d; " +
+                      exit + " } Ci = c; Oi = 1;",
+                  st);
+  };
+  for (const std::string exit : {"", "break;"}) {
+    auto a = inside(exit), b = outside(exit);
+    ASSERT_TRUE(a && b && light);
+    // The body with the derivative is predicated (every point runs it per light).
+    std::string glsl = slc::emitKernel(*a, {light.get(), light.get()}, st).glsl;
+    EXPECT_NE(glsl.find("_irun"), std::string::npos);
+    EXPECT_EQ(slc::emitKernel(*b, {light.get(), light.get()}, st).glsl.find("_irun"),
+              std::string::npos);
+    std::vector<float> got[2];
+    int k = 0;
+    for (auto* sh : {a.get(), b.get()}) {
+      slvk::KernelRunner run(slvk::test::context(), st, *sh, {light.get(), light.get()}, 1);
+      fillParams(run);
+      for (int p = 0; p < 256; ++p) {
+        float u = run.plane(plane(Global::u))[p], v = run.plane(plane(Global::v))[p];
+        float P[3] = {u, v, 0}, N[3] = {u - 0.5f, 0, -0.3f};
+        for (int c = 0; c < 3; ++c) {
+          run.plane(plane(Global::P) + c)[p] = P[c];
+          run.plane(plane(Global::N) + c)[p] = N[c];
+          run.plane(plane(Global::Ng) + c)[p] = N[c];
+        }
+      }
+      run.setInstances({}, {{slvk::ParamValue{"from", "", {-10, 0.5f, 0}, {}},
+                             slvk::ParamValue{"intensity", "", {100}, {}}},
+                            {slvk::ParamValue{"from", "", {10, 0.5f, 0}, {}},
+                             slvk::ParamValue{"intensity", "", {200}, {}}}});
+      run.run();
+      got[k++].assign(run.plane(plane(Global::Ci)), run.plane(plane(Global::Ci)) + 256);
+    }
+    int lit = 0;
+    for (int p = 0; p < 256; ++p) {
+      ASSERT_NEAR(got[0][p], got[1][p], 1e-4f * std::max(1.f, std::abs(got[1][p])))
+          << "point " << p << " " << exit;
+      lit += got[1][p] != 0;
+    }
+    EXPECT_GT(lit, 100);  // both lights reach some of the points, each only some
+  }
+}
+TEST(Derivatives, ReturnsInsidePredicatedCodeKeepEachPointsResult) {
+  // Early returns under varying conditions that also take derivatives: each point
+  // gets the value of the first return it reaches, as if it ran alone.
+  slc::StringTable st;
+  auto r = slc::compileSource("r.sl", R"(
+    float f(float x) {
+      if (x > 0.5) return Du(x * x);
+      float y = x * 3;
+      if (x < 0.35) return y;
+      return -1;
+    }
+    float g(float x) {
+      float i;
+      for (i = 0; i < 10; i += 1) {
+        if (i >= x * 8) return i + Du(x);
+      }
+      return 100;
+    }
+    surface ret() {
+      Ci = color(f(u), g(u), 7);
+      Oi = 1;
+      if (v > 0.5) {
+        setcomp(Ci, 2, Dv(v) * 5);
+        return;
+      }
+      setcomp(Ci, 2, -3);
+    })",
+                              {}, st);
+  ASSERT_TRUE(r.shader) << r.diagnostics;
+  // f, g and the shader body run predicated, with a mask of the points still live.
+  std::string glsl = slc::emitKernel(*r.shader, {}, st).glsl;
+  size_t lives = 0;
+  for (size_t at = glsl.find("_live = true;"); at != std::string::npos;
+       at = glsl.find("_live = true;", at + 1))
+    ++lives;
+  EXPECT_EQ(lives, 3u);
+  slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+  fillParams(k);
+  k.run();
+  for (int p = 0; p < 256; ++p) {
+    float u = k.plane(plane(Global::u))[p], v = k.plane(plane(Global::v))[p];
+    float want0 = u > 0.5f ? 2 * u : u < 0.35f ? 3 * u : -1.f;
+    float want1 = std::ceil(u * 8 - 1e-5f) + 1;
+    float want2 = v > 0.5f ? 5.f : -3.f;
+    EXPECT_NEAR(k.plane(plane(Global::Ci))[p], want0, 2e-4) << "point " << p;
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 1)[p], want1, 2e-4) << "point " << p;
+    EXPECT_NEAR(k.plane(plane(Global::Ci) + 2)[p], want2, 2e-4) << "point " << p;
+  }
+}
+
 }  // namespace
