@@ -52,8 +52,9 @@ struct Expr {
   // ?: && || whose branches take derivatives under a varying condition: both sides are
   // evaluated and the result selected, so every point reaches the barriers.
   bool masked = false;
-  Type hint;  // the type the context wants (casts, assignments): picks the
-              // result type of noise(), random(), ...
+  Type hint;                   // the type the context wants (casts, assignments): picks the
+                               // result type of noise(), random(), ...
+  bool uniformRandom = false;  // random() for a uniform variable: one value per grid
 };
 
 struct Stmt;

@@ -1317,7 +1317,8 @@ class Emitter {
     }
     if (b.polyReturn) {
       // slvk_noise / slvk_vnoise, ... with the arguments as the signature has them.
-      std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") + n;
+      std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") +
+                       (e.uniformRandom ? "u" + n : n);
       std::string s = fn + "(";
       for (size_t i = 0; i < e.kids.size(); ++i)
         s += (i ? ", " : "") + argAs(i, sig.params[i] == "f" ? T(Base::Float) : T(Base::Point));

@@ -313,6 +313,7 @@ class Checker {
       checkExpr(e);
       expectConvertible(e, v.type, "initialiser of '" + v.name + "'");
     }
+    if (!s.varying && e.varying && canBeUniform(e)) makeUniform(e);
     if (!s.varying && e.varying)
       d_.error(e.loc, "cannot initialise uniform '" + v.name + "' with a varying value");
   }
@@ -585,9 +586,18 @@ class Checker {
                  std::string("a ") + className(cls_) + " shader cannot write '" + s->name + "'");
       cs_.globalsWritten |= globalBit(g);
     } else {
-      if (!classReads(cls_, g))
+      if (cls_ == ShaderClass::Imager && (g == Global::s || g == Global::t)) {
+        // Not an imager variable in RI spec 3.2, but older renderers offered it and
+        // imagers use it: the pixel's position in NDC.
+        if (!imagerStWarned_)
+          d_.warning(loc, std::string("'") + s->name +
+                              "' is not an imager variable in RI spec 3.2; slvk gives the "
+                              "pixel's NDC coordinate");
+        imagerStWarned_ = true;
+      } else if (!classReads(cls_, g)) {
         d_.error(loc, std::string("'") + s->name + "' is not available in " + className(cls_) +
                           " shaders");
+      }
       cs_.globalsRead |= globalBit(g);
       if (currentFunction_ && s->varying) currentFunction_->readsVarying = true;
     }
@@ -850,6 +860,9 @@ class Checker {
     if (s->kind == SymKind::Constant) d_.error(loc, "cannot assign to the constant " + s->name);
     if (s->kind == SymKind::Global) markGlobal(s, true, loc);
     if (!s->varying && !s->maybeVarying) {
+      // random() takes the storage of what it is assigned to: a uniform variable gets
+      // one value per grid.
+      if (rhs.varying && &rhs != &lhs && canBeUniform(rhs)) makeUniform(rhs);
       if (rhs.varying)
         d_.error(loc, "cannot assign a varying value to uniform variable '" + s->name + "'");
       else if (varyingDepth_ > 0)
@@ -1379,6 +1392,25 @@ class Checker {
     }
   }
 
+  // Is `e` varying only through random() calls (which can be made uniform)?
+  static bool canBeUniform(const Expr& e) {
+    if (!e.varying) return true;
+    if (e.kind == ExprKind::Call && e.builtin && e.name == "random") return true;
+    if (e.kind == ExprKind::Ident || e.kind == ExprKind::Assign ||
+        (e.kind == ExprKind::Call && (e.func || (e.builtin && e.builtin->varying))))
+      return false;
+    for (const auto& k : e.kids)
+      if (k && !canBeUniform(*k)) return false;
+    return true;
+  }
+  static void makeUniform(Expr& e) {
+    if (!e.varying) return;
+    if (e.kind == ExprKind::Call && e.name == "random") e.uniformRandom = true;
+    for (auto& k : e.kids)
+      if (k) makeUniform(*k);
+    e.varying = false;
+  }
+
   // What predicated code cannot hold yet: exits of more than one loop. (Returns are
   // predicated: see the code generator's predicatedReturns.)
   void validateMasked(const Stmt& s, bool inside) {
@@ -1421,6 +1453,7 @@ class Checker {
   int lightDepth_ = 0;
   int loopDepth_ = 0;
   bool hoist_ = true;
+  bool imagerStWarned_ = false;
   bool fold_ = true;
   int fnCounter_ = 0;
   std::map<const Function*, std::vector<std::unordered_map<std::string, Symbol*>>> defScopes_;

@@ -184,3 +184,12 @@ float slvk_random() {
   return float(slvk_rng >> 8) / 16777216.0;
 }
 vec3 slvk_vrandom() { return vec3(slvk_random(), slvk_random(), slvk_random()); }
+// random() assigned to a uniform variable: a sequence of the grid, the same at every
+// point (all of them call it together: the assignment is in uniform code).
+uint slvk_urng = 0u;
+float slvk_urandom() {
+  if (slvk_urng == 0u) slvk_urng = slvk_mix32(slvk_rec * 0x85EBCA77u + 0x27D4EB2Fu) | 1u;
+  slvk_urng = slvk_mix32(slvk_urng + 0x6D2B79F5u);
+  return float(slvk_urng >> 8) / 16777216.0;
+}
+vec3 slvk_vurandom() { return vec3(slvk_urandom(), slvk_urandom(), slvk_urandom()); }

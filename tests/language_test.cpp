@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "globals.h"
 #include "shade/kernel_runner.h"
@@ -289,6 +290,35 @@ TEST(Language, UnsizedArrayParametersGetACopyPerLength) {
     EXPECT_FLOAT_EQ(ci[i].y, 2 * (4 + u));
     EXPECT_FLOAT_EQ(ci[i].z, 5.f);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Language, RandomTakesTheStorageOfWhatItIsAssignedTo) {
+  // A uniform variable gets one random value for the grid; a varying one a value per
+  // point. Both lie in [0, 1).
+  auto ci = runShader(R"(
+    surface rnd() {
+      uniform color c = color(random(), random(), random());
+      uniform float k;
+      k = random();
+      float x = random();
+      Ci = color(comp(c, 0), k, x);
+      Oi = 1;
+    })");
+  ASSERT_EQ(ci.size(), 256u);
+  std::set<float> perPoint;
+  for (const auto& c : ci) {
+    EXPECT_EQ(c.x, ci[0].x);
+    EXPECT_EQ(c.y, ci[0].y);
+    EXPECT_GE(c.z, 0.f);
+    EXPECT_LT(c.z, 1.f);
+    perPoint.insert(c.z);
+  }
+  EXPECT_NE(ci[0].x, ci[0].y);
+  EXPECT_GT(perPoint.size(), 250u);
 }
 
 }  // namespace

@@ -126,7 +126,8 @@ Renderer::Kernel& Renderer::kernel(const slc::CompiledShader& surface,
 
 // The imager runs over the filtered pixels as grids of 256: P is the pixel centre in
 // raster space, Ci the colour, Oi and alpha the coverage.
-void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
+void Renderer::applyImager(const Instance& imager, RenderedImage& img, int fullWidth,
+                           int fullHeight) {
   uint32_t n = static_cast<uint32_t>(img.width * img.height);
   uint32_t grids = (n + kGridPoints - 1) / kGridPoints;
   KernelRunner k(ctx_, shaders_.strings(), *imager.shader, {}, grids, false);
@@ -139,6 +140,9 @@ void Renderer::applyImager(const Instance& imager, RenderedImage& img) {
     k.plane(planeOf(G::P))[i] = static_cast<float>(img.originX + static_cast<int>(i % w)) + 0.5f;
     k.plane(planeOf(G::P) + 1)[i] =
         static_cast<float>(img.originY + static_cast<int>(i / w)) + 0.5f;
+    // s and t (not imager variables in the spec; older imagers read them): NDC.
+    k.plane(planeOf(G::s))[i] = k.plane(planeOf(G::P))[i] / static_cast<float>(fullWidth);
+    k.plane(planeOf(G::t))[i] = k.plane(planeOf(G::P) + 1)[i] / static_cast<float>(fullHeight);
     for (int c = 0; c < 3; ++c) {
       k.plane(planeOf(G::Ci) + c)[i] = px[c];
       k.plane(planeOf(G::Oi) + c)[i] = px[3];
@@ -737,7 +741,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     messages.push_back(std::to_string(stats_.fragmentsDropped) +
                        " transparent fragments did not fit the hider's pool and were dropped; "
                        "a smaller Option \"limits\" \"bucketsize\" lowers the layers per bucket");
-  if (opt.imager) applyImager(*opt.imager, img);
+  if (opt.imager) applyImager(*opt.imager, img, opt.xres, opt.yres);
   for (size_t d = 0; writeFiles && d < opt.displays.size(); ++d) {
     std::string path = d == 0 && !outputPath.empty() ? outputPath : opt.displays[d].name;
     if (path.empty()) continue;

@@ -70,7 +70,7 @@ class Renderer {
   Kernel& kernel(const slc::CompiledShader& surface,
                  const std::vector<const slc::CompiledShader*>& lights,
                  const slc::KernelVariant& variant);
-  void applyImager(const Instance& imager, RenderedImage& img);
+  void applyImager(const Instance& imager, RenderedImage& img, int fullWidth, int fullHeight);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;
