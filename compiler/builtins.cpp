@@ -47,7 +47,7 @@ std::vector<Builtin> makeTable() {
   add("mod", {"f x(f,f)"}, "mod");
   add("round", {"f x(f)"}, "slvk_round");
   add("step", {"f x(f,f)"}, "step");
-  add("smoothstep", {"f x(f,f,f)"}, "smoothstep");
+  add("smoothstep", {"f x(f,f,f)"}, "slvk_smoothstep");
   add("min", {"T x(T,T...)"}, "min");
   add("max", {"T x(T,T...)"}, "max");
   add("clamp", {"T x(T,T,T)"}, "clamp");

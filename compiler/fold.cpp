@@ -56,8 +56,10 @@ std::optional<double> evalBuiltin(const std::string& n, const std::vector<double
   }
   if (n == "clamp" && a.size() == 3) return std::min(std::max(a[0], a[1]), a[2]);
   if (n == "step" && a.size() == 2) return a[1] < a[0] ? 0.0 : 1.0;
-  if (n == "smoothstep" && a.size() == 3 && a[1] > a[0]) {
-    double t = std::min(std::max((a[2] - a[0]) / (a[1] - a[0]), 0.0), 1.0);
+  if (n == "smoothstep" && a.size() == 3) {
+    if (a[2] < a[0]) return 0.0;
+    if (a[2] >= a[1]) return 1.0;
+    double t = (a[2] - a[0]) / (a[1] - a[0]);
     return t * t * (3 - 2 * t);
   }
   if (n == "mix" && a.size() == 3) return a[0] * (1 - a[2]) + a[1] * a[2];

@@ -163,6 +163,13 @@ float slvk_pow(float x, float y) {
   float zero = mix(mix(1.0 / 0.0, 0.0, y > 0.0), 1.0, y == 0.0);
   return mix(r, zero, x == 0.0);
 }
+// smoothstep(min, max, x): 0 below min, 1 from max on (also when min >= max, where
+// GLSL's smoothstep is undefined), Hermite in between.
+float slvk_smoothstep(float a, float b, float x) {
+  float t = clamp((x - a) / max(b - a, 1e-30), 0.0, 1.0);
+  float h = t * t * (3.0 - 2.0 * t);
+  return x < a ? 0.0 : (x >= b ? 1.0 : h);
+}
 float slvk_log(float x) { return log(x); }
 float slvk_log(float x, float b) { return log(x) / log(b); }
 float slvk_round(float x) { return sign(x) * floor(abs(x) + 0.5); }

@@ -2,6 +2,7 @@
 // continue n, and varying control flow compared point by point with a scalar run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -319,6 +320,27 @@ TEST(Language, RandomTakesTheStorageOfWhatItIsAssignedTo) {
   }
   EXPECT_NE(ci[0].x, ci[0].y);
   EXPECT_GT(perPoint.size(), 250u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Language, SmoothstepWithEqualEdgesIsAStep) {
+  // RSL: 0 below min, 1 from max on; GLSL leaves min >= max undefined.
+  auto ci = runShader(R"(
+    surface ss() {
+      Ci = color(smoothstep(0.5, 0.5, u), smoothstep(0.2, 0.6, u), smoothstep(0.9, 0.1, u));
+      Oi = 1;
+    })");
+  ASSERT_EQ(ci.size(), 256u);
+  for (int i = 0; i < 256; ++i) {
+    float u = i / 255.f;
+    EXPECT_EQ(ci[i].x, u < 0.5f ? 0.f : 1.f) << u;
+    float t = std::clamp((u - 0.2f) / 0.4f, 0.f, 1.f);
+    EXPECT_NEAR(ci[i].y, t * t * (3 - 2 * t), 1e-5f) << u;
+    EXPECT_EQ(ci[i].z, u < 0.9f ? 0.f : 1.f) << u;
+  }
 }
 
 }  // namespace
