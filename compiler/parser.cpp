@@ -203,6 +203,12 @@ class Parser {
     return f;
   }
 
+  bool startsParamGroup(const Token& t) const {
+    Base b;
+    return t.isIdent("output") || t.isIdent("uniform") || t.isIdent("varying") ||
+           (typeKeyword(t, b) && b != Base::Void);
+  }
+
   void formals(Function& f) {
     while (!is(")") && cur().kind != Tok::Eof) {
       bool output = false;
@@ -245,7 +251,14 @@ class Parser {
         }
         if (accept("=")) v.init = initializer();
         f.params.push_back(std::move(v));
+        // C-style "float a, float b" (a comma before a new type, as some compilers
+        // accept): the next group starts here.
+        if (is(",") && startsParamGroup(at(1))) {
+          ++i_;
+          break;
+        }
       } while (accept(","));
+      if (is(")") || (i_ > 0 && t_[i_ - 1].is(","))) continue;
       if (!accept(";") && !is(")"))
         fail("expected ';' or ')' after parameter, not " + describe(cur()));
     }

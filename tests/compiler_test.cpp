@@ -90,6 +90,8 @@ TEST(Parser, ClassicStyleCodeParses) {
   auto r = compile(R"(
     float sqr(float x) { return x * x; }
     color blend(color a; color b; float t) { return mix(a, b, t); }
+    /* C-style commas between typed parameters, as some compilers accept */
+    float avg3(float a, float b, output float c) { c = a + b; return c / 2; }
     surface classic(float Ka = 1, Kd = .5; color tint = color "rgb" (1, .5, .25);
                     point origin = point "shader" (0, 0, 0); string sp = "world";)
     {
@@ -104,6 +106,8 @@ TEST(Parser, ClassicStyleCodeParses) {
       vector dir = vtransform("shader", "world", vector (1, 0, 0));
       float dd = depth(P) + ptlined(origin, Pw, P) + xcomp(dir);
       Oi = Os;
+      float sum;
+      d += avg3(1, 2, sum) * 0 + sum * 0;
       Ci = Os * blend(Cs, tint, clamp(d, 0, 1)) * (Ka * ambient() + Kd * diffuse(Nf))
            + (dd > 100 ? color 0 : color (0, 0, 0)) + (Nf . V) * 0;
     }
