@@ -498,6 +498,7 @@ class Checker {
         // Nested functions are visible from here on in the enclosing scope, and see
         // its variables through extern.
         nestedFunctions_[s.func->name].push_back(s.func.get());
+        nestedParent_[s.func.get()] = currentFunction_;
         defScopes_[s.func.get()] = scopes_;
         if (currentFunction_) defScopes_[s.func.get()].push_back({});
         break;
@@ -1012,10 +1013,19 @@ class Checker {
     }
   }
 
+  // Nested functions are visible in the function that defines them (and in what it
+  // nests), innermost first: two functions may each nest their own "integral".
   std::vector<Function*> findFunctions(const std::string& name) {
     std::vector<Function*> r;
     auto it = nestedFunctions_.find(name);
-    if (it != nestedFunctions_.end()) r = it->second;
+    if (it != nestedFunctions_.end()) {
+      for (const Function* scope = currentFunction_; scope;) {
+        for (Function* f : it->second)
+          if (nestedParent_[f] == scope) r.push_back(f);
+        auto p = nestedParent_.find(scope);
+        scope = p == nestedParent_.end() ? nullptr : p->second;
+      }
+    }
     auto jt = topFunctions_.find(name);
     if (jt != topFunctions_.end()) r.insert(r.end(), jt->second.begin(), jt->second.end());
     return r;
@@ -1443,6 +1453,7 @@ class Checker {
   std::vector<std::unordered_map<std::string, Symbol*>> scopes_;
   std::map<std::string, std::vector<Function*>> topFunctions_;
   std::map<std::string, std::vector<Function*>> nestedFunctions_;
+  std::map<const Function*, const Function*> nestedParent_;  // nested function -> definer
   Symbol* globals_[kGlobalCount] = {};
   Symbol* pi_ = nullptr;
   Function* currentFunction_ = nullptr;

@@ -344,3 +344,28 @@ TEST(Language, SmoothstepWithEqualEdgesIsAStep) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Language, NestedFunctionsOfTheSameNameStayInTheirOwnFunctions) {
+  // Two functions each nest an "integral" (as patterns.h-style libraries do); each
+  // call reaches its own, and only the second needs the extern.
+  auto ci = runShader(R"(
+    float twice(float x) {
+      float integral(float t) { return t * 2; }
+      return integral(x);
+    }
+    float shifted(float x) {
+      float k = 10;
+      float integral(float t) { extern float k; return t + k; }
+      return integral(x);
+    }
+    surface nn() { Ci = color(twice(u), shifted(u), 0); Oi = 1; })");
+  ASSERT_EQ(ci.size(), 256u);
+  for (int i = 0; i < 256; ++i) {
+    EXPECT_FLOAT_EQ(ci[i].x, 2 * (i / 255.f));
+    EXPECT_FLOAT_EQ(ci[i].y, i / 255.f + 10);
+  }
+}
+
+}  // namespace
