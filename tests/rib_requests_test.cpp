@@ -99,4 +99,28 @@ TEST(RibRequests, FrameAspectRatioWidensTheScreenWindow) {
   EXPECT_NEAR(f.coverage(), area, 0.01 * area);
 }
 
+TEST(RibRequests, DetailRangePicksTheRepresentationBySize) {
+  // One object in two representations: red below 2000 square pixels of its Detail
+  // bound (the transitions switch at their midpoints), green above.
+  auto scene = [](float depth, float relative) {
+    return std::string(kHead).replace(std::string(kHead).find("Translate 0 0 5"), 15,
+                                      "Translate 0 0 " + std::to_string(depth)) +
+           "RelativeDetail " + std::to_string(relative) +
+           "\nWorldBegin\nSurface \"constant\"\nAttributeBegin\nDetail [-1 1 -1 1 0 0]\n"
+           "DetailRange [0 0 1000 3000]\nColor [1 0 0]\nDisk 0 0.5 360\n"
+           "DetailRange [1000 3000 1e30 1e30]\nColor [0 1 0]\nDisk 0 0.5 360\n"
+           "AttributeEnd\nWorldEnd\n";
+  };
+  // Orthographic at 16 pixels per unit: the bound [-1, 1]^2 is 32x32 = 1024 pixels.
+  Frame lowDetail = render(scene(5, 1));
+  const float* c = &lowDetail.image.rgba[(32 * 64 + 32) * 4];
+  EXPECT_NEAR(c[0], 1.f, 1e-5f);
+  EXPECT_NEAR(c[1], 0.f, 1e-5f);
+  // RelativeDetail 4 makes it count as 4096 pixels: the green one.
+  Frame highDetail = render(scene(5, 4));
+  const float* d = &highDetail.image.rgba[(32 * 64 + 32) * 4];
+  EXPECT_NEAR(d[0], 0.f, 1e-5f);
+  EXPECT_NEAR(d[1], 1.f, 1e-5f);
+}
+
 }  // namespace

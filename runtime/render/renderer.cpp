@@ -223,6 +223,39 @@ uint32_t filterIndex(const std::string& name) {
   return 3;
 }
 
+// Level of detail: the raster area of the Detail bound, times RelativeDetail, against
+// the DetailRange. A representation is drawn where it is at least half visible: the
+// transitions switch at their midpoints (no dissolve between representations).
+bool detailVisible(const Attributes& a, const glm::mat4& toRaster, const Options& o) {
+  float detail = 1e38f;  // a bound reaching behind the eye is as near as can be
+  if (a.detailSet) {
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    bool behind = false;
+    for (const glm::vec3& c : a.detailCorners) {
+      if (c.z <= o.near) {
+        behind = true;
+        break;
+      }
+      glm::vec4 h = toRaster * glm::vec4(c, 1.f);
+      glm::vec2 r(h.x / h.w, h.y / h.w);
+      lo = glm::min(lo, r);
+      hi = glm::max(hi, r);
+    }
+    if (!behind) detail = (hi.x - lo.x) * (hi.y - lo.y) * o.relativeDetail;
+  }
+  const float* r = a.detailRange;
+  float w = 0;
+  if (detail < r[0] || detail > r[3])
+    w = 0;
+  else if (detail < r[1])
+    w = (detail - r[0]) / std::max(r[1] - r[0], 1e-30f);
+  else if (detail <= r[2])
+    w = 1;
+  else
+    w = (r[3] - detail) / std::max(r[3] - r[2], 1e-30f);
+  return w >= 0.5f;
+}
+
 // How far a displacement bound reaches in camera space.
 float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
                          const glm::mat4& worldToCamera) {
@@ -563,6 +596,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
         const geom::Surface& s = *j.prim->surface;
         if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0]))
           continue;
+        if (a.detailRangeSet && !detailVisible(a, toRaster, opt)) continue;
         specs.clear();
         geom::split(s, j.prim->objectToCamera, view, a.shadingRate,
                     std::min(opt.gridSize, static_cast<int>(kGridPoints)), specs);

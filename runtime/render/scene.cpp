@@ -311,6 +311,27 @@ void Scene::textureCoordinates(const float st[8]) {
   std::copy(st, st + 8, attr().textureCoordinates);
 }
 
+void Scene::detail(const float b[6]) {
+  Attributes& a = attr();
+  a.detailSet = true;
+  for (int k = 0; k < 8; ++k)
+    a.detailCorners[k] = glm::vec3(
+        ctm_ * glm::vec4(b[(k & 1) ? 1 : 0], b[(k & 2) ? 3 : 2], b[(k & 4) ? 5 : 4], 1.f));
+}
+
+void Scene::detailRange(float minVisible, float lowerTransition, float upperTransition,
+                        float maxVisible) {
+  if (!(minVisible <= lowerTransition && lowerTransition <= upperTransition &&
+        upperTransition <= maxVisible)) {
+    error("DetailRange needs minvisible <= lowertransition <= uppertransition <= maxvisible");
+    return;
+  }
+  Attributes& a = attr();
+  a.detailRangeSet = true;
+  a.detailRange[0] = minVisible, a.detailRange[1] = lowerTransition;
+  a.detailRange[2] = upperTransition, a.detailRange[3] = maxVisible;
+}
+
 void Scene::shutter(float open, float close) {
   options.shutter[0] = open;
   options.shutter[1] = close;

@@ -45,6 +45,7 @@ struct Options {
   // pinhole (motion blur and depth of field come in a later version).
   float shutter[2] = {0, 0};
   float fstop = 1e30f, focalLength = 0, focalDistance = 0;
+  float relativeDetail = 1.f;                     // RelativeDetail: scales every detail estimate
   std::shared_ptr<const struct Instance> imager;  // runs over the filtered pixels
 };
 
@@ -69,6 +70,10 @@ struct Attributes {
   int sides = 2;
   bool matte = false;
   bool constantShading = false;  // ShadingInterpolation "constant" (else "smooth")
+  // Level of detail: the Detail bound (camera space corners) and the DetailRange.
+  bool detailSet = false, detailRangeSet = false;
+  glm::vec3 detailCorners[8];
+  float detailRange[4] = {0, 0, 1e38f, 1e38f};
   // TextureCoordinates: s and t at the parametric corners (0,0), (1,0), (0,1), (1,1).
   bool textureCoordinatesSet = false;
   float textureCoordinates[8] = {0, 0, 1, 0, 0, 1, 1, 1};
@@ -150,6 +155,11 @@ class Scene {
   void textureCoordinates(const float st[8]);
   void frameAspectRatio(float aspect);
   void shutter(float open, float close);
+  // Detail: the object-space bound (xmin xmax ymin ymax zmin zmax) whose raster area is
+  // the detail; DetailRange: the details at which what follows is drawn.
+  void detail(const float bound[6]);
+  void detailRange(float minVisible, float lowerTransition, float upperTransition,
+                   float maxVisible);
   void depthOfField(float fstop, float focalLength, float focalDistance);
   // Attributes.
   void color(const glm::vec3& c) { attr().color = c; }

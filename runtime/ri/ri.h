@@ -15,6 +15,7 @@ typedef RtFloat RtColor[3];
 typedef RtFloat RtPoint[3];
 typedef RtFloat RtMatrix[4][4];
 typedef RtFloat RtBasis[4][4];
+typedef RtFloat RtBound[6];
 typedef char* RtString;
 typedef void* RtPointer;
 typedef void RtVoid;
@@ -108,6 +109,10 @@ RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFl
                             RtFloat s4, RtFloat t4);
 RtVoid RiFrameAspectRatio(RtFloat aspect);
 RtVoid RiShutter(RtFloat open, RtFloat close);
+RtVoid RiDetail(RtBound bound);
+RtVoid RiDetailRange(RtFloat minvisible, RtFloat lowertransition, RtFloat uppertransition,
+                     RtFloat maxvisible);
+RtVoid RiRelativeDetail(RtFloat relativedetail);
 RtVoid RiDepthOfField(RtFloat fstop, RtFloat focallength, RtFloat focaldistance);
 RtVoid RiBasis(RtBasis ubasis, RtInt ustep, RtBasis vbasis, RtInt vstep);
 RtVoid RiReverseOrientation(void);

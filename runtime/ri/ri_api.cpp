@@ -433,6 +433,15 @@ RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFl
 RtVoid RiFrameAspectRatio(RtFloat aspect) {
   if (auto* s = scene()) s->frameAspectRatio(aspect);
 }
+RtVoid RiDetail(RtBound bound) {
+  if (auto* s = scene(); s && bound) s->detail(bound);
+}
+RtVoid RiDetailRange(RtFloat minvis, RtFloat lowtran, RtFloat uptran, RtFloat maxvis) {
+  if (auto* s = scene()) s->detailRange(minvis, lowtran, uptran, maxvis);
+}
+RtVoid RiRelativeDetail(RtFloat relativedetail) {
+  if (auto* s = scene()) s->options.relativeDetail = relativedetail;
+}
 RtVoid RiShutter(RtFloat open, RtFloat close) {
   if (auto* s = scene()) s->shutter(open, close);
 }

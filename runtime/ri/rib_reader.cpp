@@ -609,9 +609,17 @@ class RibReader {
     } else if (req == "ColorSamples") {
       error(line, "ColorSamples: slvk colours have 3 components (rgb); ignored");
       return;
-    } else if (req == "version" || req == "Detail" || req == "DetailRange" ||
-               req == "RelativeDetail") {
-      return;  // accepted; level of detail and spectral colour come in later versions
+    } else if (req == "Detail") {
+      std::vector<float> b = c.nums(6);
+      if (c.ok) s.detail(b.data());
+    } else if (req == "DetailRange") {
+      std::vector<float> r = c.nums(4);
+      if (c.ok) s.detailRange(r[0], r[1], r[2], r[3]);
+    } else if (req == "RelativeDetail") {
+      float r = c.num();
+      if (c.ok) s.options.relativeDetail = r;
+    } else if (req == "version") {
+      return;
     } else {
       error(line, "unknown RIB request '" + req + "' ignored");
     }
