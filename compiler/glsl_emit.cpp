@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "builtins.h"
 #include "compiler.h"
@@ -160,6 +161,28 @@ class Emitter {
   }
 
   std::string paramSymbol(size_t i) const { return symName(cs_.params[i].sym); }
+
+  // Does every illuminance of the shader (and its functions) gather at P itself?
+  bool illuminanceAllAtP() const {
+    std::function<bool(const Stmt&)> walk = [&](const Stmt& s) {
+      if (s.kind == StmtKind::Illuminance) {
+        size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
+        const Expr& w = *s.exprs[first];
+        if (!(w.kind == ExprKind::Ident && w.sym && w.sym->kind == SymKind::Global &&
+              w.sym->global == int(Global::P)))
+          return false;
+      }
+      for (const auto& b : s.body)
+        if (b && !walk(*b)) return false;
+      if (s.func && s.func->body && !walk(*s.func->body)) return false;
+      return true;
+    };
+    if (cs_.program.shader && cs_.program.shader->body && !walk(*cs_.program.shader->body))
+      return false;
+    for (const Function* f : cs_.usedFunctions)
+      if (f->body && !walk(*f->body)) return false;
+    return true;
+  }
 
   static int planeOf(const KernelVariant& v, const ParamInfo& p) {
     if (!p.varying || p.type.isArray() || p.type.base == Base::String ||
@@ -658,12 +681,13 @@ class Emitter {
         }
         stmt(s);  // a plain return (the body has none inside predicated code)
         break;
-      case StmtKind::FuncDef:
-      case StmtKind::Empty:
       case StmtKind::Illuminate:
       case StmtKind::Solar:
-        stmt(s);  // nothing to predicate
+        lightStatement(s);  // predicated by the cone and the enclosing mask
         break;
+      case StmtKind::FuncDef:
+      case StmtKind::Empty:
+        break;  // nothing to run
     }
   }
 
@@ -872,27 +896,40 @@ class Emitter {
     std::string L = pre_ + "L", Ps = pre_ + "Ps";
     line("{");
     ++indent_;
+    std::string test = "true";
     if (s.kind == StmtKind::Illuminate) {
       std::string from = tmp("from");
       line("vec3 " + from + " = " + conv(*s.exprs[0], T(Base::Point)) + ";");
       line(L + " = " + Ps + " - " + from + ";");
-      std::string test = "true";
       if (s.exprs.size() == 3)
         test = "slvk_in_cone(" + L + ", " + conv(*s.exprs[1], T(Base::Vector)) + ", cos(" +
                conv(*s.exprs[2], T(Base::Float)) + "))";
-      line("if (" + test + ") {");
     } else {
       if (s.exprs.size() == 2)
         line(L + " = " + conv(*s.exprs[0], T(Base::Vector)) + ";");
       else
         line(L + " = vec3(0.0);");
-      line("{");
     }
-    line("  " + pre_ + "lit = true;");
-    ++indent_;
-    branch(*s.body[0]);
-    --indent_;
-    line("}");
+    if (s.masked || !mask_.empty()) {
+      // The body takes derivatives (or sits in predicated code): every point runs it;
+      // writes are kept for the points inside the cone and active around it.
+      std::string m = tmp("lit"), outer = mask_;
+      line("bool " + m + " = " + (outer.empty() ? std::string("true") : activeMask()) + " && " +
+           test + ";");
+      line(pre_ + "lit = " + pre_ + "lit || " + m + ";");
+      mask_ = m;
+      openMasks_.push_back(m);
+      maskedStmt(*s.body[0]);
+      openMasks_.pop_back();
+      mask_ = outer;
+    } else {
+      line("if (" + test + ") {");
+      line("  " + pre_ + "lit = true;");
+      ++indent_;
+      branch(*s.body[0]);
+      --indent_;
+      line("}");
+    }
     --indent_;
     line("}");
   }
@@ -1488,6 +1525,16 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   return ks;
 }
 
+namespace {
+bool takesDerivatives(const Function& f, int depth = 0) {
+  if (f.usesDerivatives) return true;
+  if (depth > 64) return false;
+  for (const Function* c : f.callees)
+    if (c && takesDerivatives(*c, depth + 1)) return true;
+  return false;
+}
+}  // namespace
+
 KernelSource emitKernel(const CompiledShader& shader,
                         const std::vector<const CompiledShader*>& lights, StringTable& strings,
                         const KernelVariant& variant) {
@@ -1605,6 +1652,17 @@ KernelSource emitKernel(const CompiledShader& shader,
   bool cacheLights = shader.usesIlluminance && !shader.usesLightsource &&
                      !(shader.globalsWritten & globalBit(Global::P));
   em.cacheLightsAtP_ = cacheLights;
+  // Lights that take derivatives exchange values across the grid: they must run where
+  // every point runs them, which the light cache at the start of the kernel does.
+  for (const CompiledShader* l : lights) {
+    if (!l->program.shader || !takesDerivatives(*l->program.shader)) continue;
+    if (l->ambientLight || !cacheLights || !em.illuminanceAllAtP())
+      throw std::runtime_error(
+          "light shader '" + l->name +
+          "' takes derivatives: slvk runs such lights only for "
+          "illuminance at P, in surfaces that do not call lightsource() or move P, and not as "
+          "ambient lights");
+  }
   if (cacheLights)
     for (size_t j = 0; j < lights.size(); ++j)
       if (!lights[j]->ambientLight)

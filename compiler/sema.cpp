@@ -570,7 +570,9 @@ class Checker {
     if (currentFunction_) currentFunction_->usesLightStatement = true;
     ++lightDepth_;
     {
-      Flow flow(*this, true, true, nullptr, nullptr, true);
+      // The body runs for the points inside the cone: predicated when it takes
+      // derivatives.
+      Flow flow(*this, true, true, &s);
       checkScoped(*s.body[0]);
     }
     --lightDepth_;

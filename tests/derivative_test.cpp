@@ -129,14 +129,54 @@ TEST(Derivatives, UnderVaryingBranchesAndLoopsArePredicated) {
   }
 }
 
-TEST(Derivatives, InALightStatementIsAClearError) {
+TEST(Derivatives, InALightStatementArePredicatedByTheCone) {
+  // A light whose illuminate body takes a derivative (over the illuminated points Ps),
+  // lighting only the points in its cone (45 degrees about +x from the origin: those
+  // with v < u, P being (u, v, 0)).
   slc::StringTable st;
-  auto r = slc::compileSource(
-      "l.sl", "light l() {\n  illuminate(point(0, 0, 0))\n    Cl = Du(s);\n}\n", {}, st);
-  EXPECT_FALSE(r.shader);
-  EXPECT_NE(r.diagnostics.find("l.sl:3:10: error: Du in an illuminate or solar body"),
-            std::string::npos)
-      << r.diagnostics;
+  auto light = slc::compileSource("dl.sl", R"(
+    light dl(float intensity = 1;) {
+      illuminate(point(0, 0, 0), vector(1, 0, 0), PI / 4)
+        Cl = intensity * color(Du(xcomp(Ps) * xcomp(Ps)), 1, 0);
+    })",
+                                  {}, st);
+  ASSERT_TRUE(light.shader) << light.diagnostics;
+  auto surf = shader("color c = 0; illuminance(P) { c += Cl; } Ci = c; Oi = 1;", st);
+  ASSERT_TRUE(surf);
+  std::string glsl = slc::emitKernel(*surf, {light.shader.get()}, st).glsl;
+  EXPECT_NE(glsl.find("_lit = "), std::string::npos);  // the predicated light body
+  slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.shader.get()}, 1);
+  fillParams(k);
+  for (int p = 0; p < 256; ++p) {
+    k.plane(plane(Global::P))[p] = k.plane(plane(Global::u))[p];
+    k.plane(plane(Global::P) + 1)[p] = k.plane(plane(Global::v))[p];
+    k.plane(plane(Global::P) + 2)[p] = 0;
+  }
+  k.run();
+  int lit = 0;
+  for (int p = 0; p < 256; ++p) {
+    float u = k.plane(plane(Global::u))[p], v = k.plane(plane(Global::v))[p];
+    bool in = v<u - 1e-4f, out = v> u + 1e-4f;
+    if (in) {
+      EXPECT_NEAR(k.plane(plane(Global::Ci))[p], 2 * u, 2e-4) << "point " << p;
+      EXPECT_NEAR(k.plane(plane(Global::Ci) + 1)[p], 1.f, 1e-6) << "point " << p;
+      ++lit;
+    }
+    if (out) {
+      EXPECT_EQ(k.plane(plane(Global::Ci) + 1)[p], 0.f) << "point " << p;
+    }
+  }
+  EXPECT_GT(lit, 80);
+  // Such a light cannot be gathered at another position than P: a clear error.
+  auto elsewhere = shader("color c = 0; illuminance(P + N) { c += Cl; } Ci = c; Oi = 1;", st);
+  ASSERT_TRUE(elsewhere);
+  try {
+    slc::emitKernel(*elsewhere, {light.shader.get()}, st);
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("light shader 'dl' takes derivatives"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Derivatives, InAnIlluminanceBodyArePredicatedPerLight) {

@@ -571,13 +571,20 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
       const slc::KernelVariant& variant = jobs.front().variant;
       std::vector<const slc::CompiledShader*> lightShaders;
       for (auto* l : jobs.front().lights) lightShaders.push_back(l->shader.get());
-      Kernel& kern = kernel(surf, lightShaders, variant);
       const Instance* disp = jobs.front().displacement;
-      vk::ComputePipeline* displacePipe =
-          disp ? kernel(*disp->shader, {}, variant).pipeline.get() : nullptr;
       const Instance* atm = jobs.front().atmosphere;
-      vk::ComputePipeline* atmosPipe =
-          atm ? kernel(*atm->shader, {}, variant).pipeline.get() : nullptr;
+      Kernel* kp = nullptr;
+      vk::ComputePipeline *displacePipe = nullptr, *atmosPipe = nullptr;
+      try {
+        kp = &kernel(surf, lightShaders, variant);
+        if (disp) displacePipe = kernel(*disp->shader, {}, variant).pipeline.get();
+        if (atm) atmosPipe = kernel(*atm->shader, {}, variant).pipeline.get();
+      } catch (const std::exception& e) {
+        // A combination slvk cannot build (a limitation it names): the rest renders.
+        messages.push_back("'" + surf.name + "' with its lights is not rendered: " + e.what());
+        continue;
+      }
+      Kernel& kern = *kp;
       for (Job& j : jobs) {
         j.pipeline = kern.pipeline.get();
         j.displacePipe = displacePipe;
