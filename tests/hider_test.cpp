@@ -310,3 +310,23 @@ TEST(Hider, DepthOfFieldBlursByTheCircleOfConfusion) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Hider, GeometryThroughTheEyePlaneIsSplitAndBounded) {
+  // A wavy bicubic patch six units wide whose middle passes through the camera: the
+  // parts crossing the eye plane are split and dropped at the limit, the rest diced by
+  // what lies on the screen. It renders in a bounded number of grids and fills the frame.
+  Frame f = render(
+      "Format 64 64 1\nProjection \"perspective\" \"fov\" [30]\nPixelSamples 2 2\n"
+      "Translate 0 0 1\nWorldBegin\nSurface \"constant\"\nScale 3 3 3\n"
+      "Patch \"bicubic\" \"P\" [-3 -3 0  -1 -3 1  1 -3 -1  3 -3 0  -3 -1 1  -1 -1 -2  1 -1 2  "
+      "3 -1 1  -3 1 0  -1 1 2  1 1 -2  3 1 0  -3 3 0  -1 3 1  1 3 -1  3 3 0]\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  EXPECT_LT(f.stats.grids, 20000);
+  double covered = 0;
+  for (size_t i = 3; i < f.image.rgba.size(); i += 4) covered += f.image.rgba[i];
+  EXPECT_GT(covered, 0.5 * 64 * 64);
+}
+
+}  // namespace

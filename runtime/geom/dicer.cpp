@@ -44,7 +44,7 @@ namespace {
 // Longest projected extent, in pixels, of the sampled u and v lines of the surface.
 // Segments with an end in front of the near plane are skipped.
 glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const View& view,
-                       const GridSpec& g, bool& offscreen) {
+                       const GridSpec& g, bool& offscreen, bool& crossesEye) {
   constexpr int kSamples = 9;
   glm::vec3 r[kSamples][kSamples];
   bool ok[kSamples][kSamples];
@@ -69,16 +69,23 @@ glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const Vie
       lo = glm::min(lo, glm::vec2(r[j][i]));
       hi = glm::max(hi, glm::vec2(r[j][i]));
     }
+  crossesEye = anyBehind;
   glm::vec2 pad = 0.25f * (hi - lo) + 4.f;
   offscreen = !anyBehind && (hi.x + pad.x < 0 || hi.y + pad.y < 0 ||
                              lo.x - pad.x > static_cast<float>(view.width) ||
                              lo.y - pad.y > static_cast<float>(view.height));
+  // Lengths are measured on the screen (with a margin): what lies far off screen needs
+  // no fine dicing, and geometry near the eye plane projects without bound.
+  constexpr float kMargin = 64.f;
+  glm::vec2 wlo(-kMargin),
+      whi(static_cast<float>(view.width) + kMargin, static_cast<float>(view.height) + kMargin);
+  auto at = [&](int j, int i) { return glm::clamp(glm::vec2(r[j][i]), wlo, whi); };
   glm::vec2 len(0.f);
   for (int j = 0; j < kSamples; ++j) {
     float lu = 0, lv = 0;
     for (int i = 1; i < kSamples; ++i) {
-      if (ok[j][i] && ok[j][i - 1]) lu += glm::length(glm::vec2(r[j][i]) - glm::vec2(r[j][i - 1]));
-      if (ok[i][j] && ok[i - 1][j]) lv += glm::length(glm::vec2(r[i][j]) - glm::vec2(r[i - 1][j]));
+      if (ok[j][i] && ok[j][i - 1]) lu += glm::length(at(j, i) - at(j, i - 1));
+      if (ok[i][j] && ok[i - 1][j]) lv += glm::length(at(i, j) - at(i - 1, j));
     }
     len = glm::max(len, glm::vec2(lu, lv));
   }
@@ -96,14 +103,20 @@ void splitRect(const Surface& s, const glm::mat4& objToCamera, const View& view,
   // part one lattice is cut into grids that share their edge vertices, so there are
   // no cracks inside a part; between parts the lattices meet in T-junctions, which
   // leave no gap on flat parts and sub-pixel ones on curved parts.
+  // Eye splits: a part reaching behind the eye projects without bound near the eye
+  // plane; it is split further, and what still crosses the plane at the last split is
+  // dropped (as REYES does), rather than diced into millions of points.
   constexpr int kMaxPart = 60;
-  constexpr int kMaxLattice = 8192;
-  bool offscreen = false;
-  glm::vec2 len = rasterExtent(s, objToCamera, view, rect, offscreen);
+  constexpr int kMaxSplits = 16, kMaxEyeSplits = 22;
+  constexpr int kMaxLattice = 1024;  // points per side of a part diced at the split limit
+  bool offscreen = false, crossesEye = false;
+  glm::vec2 len = rasterExtent(s, objToCamera, view, rect, offscreen, crossesEye);
   if (offscreen) return;
   int nu = std::clamp(static_cast<int>(std::ceil(len.x / side)), 1, kMaxLattice);
   int nv = std::clamp(static_cast<int>(std::ceil(len.y / side)), 1, kMaxLattice);
-  if ((nu > kMaxPart || nv > kMaxPart) && depth < 16) {
+  bool large = nu > kMaxPart || nv > kMaxPart;
+  if (large && crossesEye && depth >= kMaxEyeSplits) return;
+  if (large && depth < (crossesEye ? kMaxEyeSplits : kMaxSplits)) {
     GridSpec a = rect, b = rect;
     if (nu >= nv) {
       a.u1 = b.u0 = 0.5f * (rect.u0 + rect.u1);
