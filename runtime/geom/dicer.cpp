@@ -52,7 +52,7 @@ glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const Vie
     for (int i = 0; i < kSamples; ++i) {
       float u = g.u0 + (g.u1 - g.u0) * static_cast<float>(i) / (kSamples - 1);
       float v = g.v0 + (g.v1 - g.v0) * static_cast<float>(j) / (kSamples - 1);
-      glm::vec3 p = glm::vec3(objToCamera * glm::vec4(s.evaluate(u, v).P, 1.f));
+      glm::vec3 p = glm::vec3(objToCamera * glm::vec4(s.position(u, v), 1.f));
       ok[j][i] = p.z >= view.near;
       r[j][i] = project(view.toRaster, p);
     }
@@ -204,7 +204,7 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
   for (int j = 0; j < g.nv; ++j)
     for (int i = 0; i < g.nu; ++i) {
       glm::vec3 p =
-          glm::vec3(objToCamera * glm::vec4(s.evaluate(g.u0 + du * i, g.v0 + dv * j).P, 1.f));
+          glm::vec3(objToCamera * glm::vec4(s.position(g.u0 + du * i, g.v0 + dv * j), 1.f));
       if (p.z < view.near) continue;
       glm::vec3 r = project(view.toRaster, p);
       float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;

@@ -122,6 +122,16 @@ void BicubicPatch::interpolate(const PrimVar& var, float u, float v, float* out)
   }
 }
 
+glm::vec3 BicubicPatch::position(float u, float v) const {
+  float wu[4], dwu[4], wv[4], dwv[4];
+  weights(ub_, u, wu, dwu);
+  weights(vb_, v, wv, dwv);
+  glm::vec3 P(0.f);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) P += wu[i] * wv[j] * p_[j * 4 + i];
+  return P;
+}
+
 SurfacePoint BicubicPatch::evaluate(float u, float v) const {
   float wu[4], dwu[4], wv[4], dwv[4];
   weights(ub_, u, wu, dwu);

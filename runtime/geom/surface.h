@@ -42,6 +42,8 @@ class Surface {
   // The value of `var` at (u, v) into out[0 .. comps).
   virtual void interpolate(const PrimVar& var, float u, float v, float* out) const;
   virtual SurfacePoint evaluate(float u, float v) const = 0;
+  // P alone (for bounds), cheaper than evaluate() where derivatives cost extra.
+  virtual glm::vec3 position(float u, float v) const { return evaluate(u, v).P; }
   virtual Bound bound() const = 0;
   // Texture coordinates at (u, v); by default s = u, t = v.
   virtual glm::vec2 st(float u, float v) const { return {u, v}; }
@@ -86,6 +88,7 @@ class BicubicPatch : public Surface {
   BicubicPatch(const std::array<glm::vec3, 16>& p, const BasisMatrix& ubasis,
                const BasisMatrix& vbasis);
   SurfacePoint evaluate(float u, float v) const override;
+  glm::vec3 position(float u, float v) const override;
   Bound bound() const override;
   void interpolate(const PrimVar& var, float u, float v, float* out) const override;
 
@@ -120,9 +123,7 @@ class PositionSurface : public Surface {
  public:
   SurfacePoint evaluate(float u, float v) const override;
   Bound bound() const override;
-
- protected:
-  virtual glm::vec3 position(float u, float v) const = 0;
+  glm::vec3 position(float u, float v) const override = 0;
 };
 
 // The other RenderMan quadrics (RI spec 3.2, 5.2), angles in degrees.
