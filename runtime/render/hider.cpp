@@ -87,7 +87,9 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       ctx, std::max<size_t>(samples * 4 * settings.aovPlanes.size(), 4));
   pixels_ = std::make_unique<vk::Buffer>(
       ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
-  allocatePool(kFirstPoolCapacity);
+  uint64_t first = settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity)
+                                               : kFirstPoolCapacity;
+  allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
 }
 
 Hider::~Hider() = default;

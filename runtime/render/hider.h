@@ -34,6 +34,9 @@ struct HiderSettings {
   // Full-float colour per sample (a second pass per batch); else the colour is packed
   // into the sample key as RGB9E5, enough for 8-bit output. Output variables need it.
   bool fullFloat = true;
+  // Some primitive's Opacity is below one: start with a pool of a fragment per four
+  // samples, rather than growing it (and redoing a bucket) at the first overflow.
+  bool expectTransparency = false;
   // Depth of field: the lens radius in camera units (0: a pinhole) and 1 / focal distance.
   float lensRadius = 0, invFocus = 0;
   uint32_t seed = 0x5eed;

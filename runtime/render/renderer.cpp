@@ -540,6 +540,10 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   // Colour packed into the sample keys is enough for 8-bit files; anything finer, and
   // output variables, take full-float samples.
   hs.fullFloat = !hs.aovPlanes.empty() || opt.quantOne <= 0 || opt.quantMax > 255;
+  for (const auto& p : scene.primitives()) {
+    const glm::vec3& os = p.attrs->opacity;
+    if (os.r < 1 || os.g < 1 || os.b < 1) hs.expectTransparency = true;
+  }
   for (const auto& d : opt.displays)
     if (d.mode.find('z') != std::string::npos) hs.fullFloat = true;  // a float file
   PixelRect crop = cropRect(opt);
