@@ -1,5 +1,6 @@
 #include "glsl_emit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -165,13 +166,8 @@ class Emitter {
   // Does every illuminance of the shader (and its functions) gather at P itself?
   bool illuminanceAllAtP() const {
     std::function<bool(const Stmt&)> walk = [&](const Stmt& s) {
-      if (s.kind == StmtKind::Illuminance) {
-        size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
-        const Expr& w = *s.exprs[first];
-        if (!(w.kind == ExprKind::Ident && w.sym && w.sym->kind == SymKind::Global &&
-              w.sym->global == int(Global::P)))
-          return false;
-      }
+      if (s.kind == StmtKind::Illuminance && !isGlobalP(*s.exprs[illuminancePosition(s)]))
+        return false;
       for (const auto& b : s.body)
         if (b && !walk(*b)) return false;
       if (s.func && s.func->body && !walk(*s.func->body)) return false;
@@ -757,45 +753,70 @@ class Emitter {
   }
 
   // illuminance: the body runs once per non-ambient light, unrolled in light order.
-  void illuminance(const Stmt& s) {
-    size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
-    std::string pos = tmp("ipos"), axis = tmp("iaxis"), cosA = tmp("icos"), brk = tmp("ibrk");
+  // The arguments of an illuminance: ([category,] position [, axis, angle]).
+  static size_t illuminancePosition(const Stmt& s) {
+    return (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
+  }
+  static bool isGlobalP(const Expr& e) {
+    return e.kind == ExprKind::Ident && e.sym && e.sym->kind == SymKind::Global &&
+           e.sym->global == int(Global::P);
+  }
+
+  // What both forms of illuminance start with: a block holding the position and the
+  // cone, and the category test of each light.
+  struct IlluminanceHead {
+    std::string pos, axis, cosA;
+    bool cone = false;
+    std::string categoryMask;  // empty: every light
+    bool exclude = false;      // "-name": the lights not in the category
+  };
+  IlluminanceHead illuminanceHead(const Stmt& s) {
+    size_t first = illuminancePosition(s);
+    IlluminanceHead h;
+    h.pos = tmp("ipos");
+    h.axis = tmp("iaxis");
+    h.cosA = tmp("icos");
     line("{");
     ++indent_;
-    line("vec3 " + pos + " = " + conv(*s.exprs[first], T(Base::Point)) + ";");
-    bool cone = s.exprs.size() == first + 3;
-    if (cone) {
-      line("vec3 " + axis + " = " + conv(*s.exprs[first + 1], T(Base::Vector)) + ";");
-      line("float " + cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
+    line("vec3 " + h.pos + " = " + conv(*s.exprs[first], T(Base::Point)) + ";");
+    h.cone = s.exprs.size() == first + 3;
+    if (h.cone) {
+      line("vec3 " + h.axis + " = " + conv(*s.exprs[first + 1], T(Base::Vector)) + ";");
+      line("float " + h.cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
     }
+    // illuminance("name", ...): lights whose __category lists name; "-name": the others.
+    if (first == 1 && s.exprs[0]->kind == ExprKind::String) {
+      std::string c = s.exprs[0]->name;
+      h.exclude = !c.empty() && c[0] == '-';
+      if (h.exclude) c.erase(0, 1);
+      int bit = st_.categoryBit(c);
+      h.categoryMask = bit < 0 ? "0u" : std::to_string(1u << bit) + "u";
+    }
+    return h;
+  }
+  // Light j's category test, or "" when the illuminance takes every light.
+  std::string categoryTest(const IlluminanceHead& h, int j) const {
+    if (h.categoryMask.empty()) return "";
+    return "((slvk_params[slvk_light_base(" + std::to_string(j) + "u) + " +
+           std::to_string((*lights_)[j]->categoryWord) + "u] & " + h.categoryMask + ") " +
+           (h.exclude ? "== 0u)" : "!= 0u)");
+  }
+
+  void illuminance(const Stmt& s) {
+    IlluminanceHead head = illuminanceHead(s);
+    const std::string &pos = head.pos, &axis = head.axis, &cosA = head.cosA;
+    std::string brk = tmp("ibrk");
     line("bool " + brk + " = false;");
     std::string cont = tmp("icont");
     line("bool " + cont + " = false;");
     std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
     int n = lights_ ? static_cast<int>(lights_->size()) : 0;
-    const Expr& where = *s.exprs[first];
-    bool cached = cacheLightsAtP_ && where.kind == ExprKind::Ident && where.sym &&
-                  where.sym->kind == SymKind::Global && where.sym->global == int(Global::P);
+    bool cached = cacheLightsAtP_ && isGlobalP(*s.exprs[illuminancePosition(s)]);
     LoopFrame frame{brk, cont, true, {}};
-    // illuminance("name", ...): lights whose __category lists name; "-name": the others.
-    std::string category;
-    if (first == 1 && s.exprs[0]->kind == ExprKind::String) {
-      std::string c = s.exprs[0]->name;
-      bool exclude = !c.empty() && c[0] == '-';
-      if (exclude) c.erase(0, 1);
-      int bit = st_.categoryBit(c);
-      std::string m = bit < 0 ? "0u" : std::to_string(1u << bit) + "u";
-      category = std::string(exclude ? "== 0u" : "!= 0u") + "|" + m;
-    }
     for (int j = 0; j < n; ++j) {
       if ((*lights_)[j]->ambientLight) continue;
       std::string js = std::to_string(j);
-      if (!category.empty()) {
-        size_t bar = category.find('|');
-        line("if ((slvk_params[slvk_light_base(" + js + "u) + " +
-             std::to_string((*lights_)[j]->categoryWord) + "u] & " + category.substr(bar + 1) +
-             ") " + category.substr(0, bar) + ")");
-      }
+      if (std::string c = categoryTest(head, j); !c.empty()) line("if " + c);
       if (cached) {
         // The lights at P were evaluated once at the start of the kernel.
         line("if (!" + brk + " && slvk_lc_lit_" + js + ") do {");
@@ -807,7 +828,7 @@ class Emitter {
              ", " + Cl + ", " + Ol + ")) do {");
       }
       line("  " + L + " = -" + L + ";");
-      if (cone) line("  if (!slvk_in_cone(" + L + ", " + axis + ", " + cosA + ")) break;");
+      if (head.cone) line("  if (!slvk_in_cone(" + L + ", " + axis + ", " + cosA + ")) break;");
       // The body once per light, so that lightsource() can name this light's values.
       ++indent_;
       loops_.push_back({brk, cont, true, {}});
@@ -830,47 +851,26 @@ class Emitter {
   // so the body's barriers stay in uniform control flow. The lights are the
   // iterations of a predicated loop: break and continue clear the point's flags.
   void maskedIlluminance(const Stmt& s) {
-    size_t first = (!s.exprs.empty() && s.exprs[0]->type.base == Base::String) ? 1 : 0;
-    std::string pos = tmp("ipos"), axis = tmp("iaxis"), cosA = tmp("icos");
     std::string run = tmp("irun"), iter = tmp("iiter"), outer = mask_;
-    line("{");
-    ++indent_;
-    line("vec3 " + pos + " = " + conv(*s.exprs[first], T(Base::Point)) + ";");
-    bool cone = s.exprs.size() == first + 3;
-    if (cone) {
-      line("vec3 " + axis + " = " + conv(*s.exprs[first + 1], T(Base::Vector)) + ";");
-      line("float " + cosA + " = cos(" + conv(*s.exprs[first + 2], T(Base::Float)) + ");");
-    }
+    IlluminanceHead head = illuminanceHead(s);
     line("bool " + run + " = " + activeMask() + ";");
     std::string L = pre_ + "L", Cl = pre_ + "Cl", Ol = pre_ + "Ol";
     int n = lights_ ? static_cast<int>(lights_->size()) : 0;
-    std::string category;
-    if (first == 1 && s.exprs[0]->kind == ExprKind::String) {
-      std::string c = s.exprs[0]->name;
-      bool exclude = !c.empty() && c[0] == '-';
-      if (exclude) c.erase(0, 1);
-      int bit = st_.categoryBit(c);
-      std::string m = bit < 0 ? "0u" : std::to_string(1u << bit) + "u";
-      category =
-          "((slvk_params[slvk_light_base(%u) + %w] & " + m + ") " + (exclude ? "== 0u)" : "!= 0u)");
-    }
     for (int j = 0; j < n; ++j) {
       if ((*lights_)[j]->ambientLight) continue;
       std::string js = std::to_string(j);
       std::string lt = "slvk_light_" + std::to_string(lightTypes_[j]);
       line("{");
       ++indent_;
-      line("bool " + iter + js + " = " + lt + "(slvk_light_base(" + js + "u), " + pos + ", " + L +
-           ", " + Cl + ", " + Ol + ");");
+      line("bool " + iter + js + " = " + lt + "(slvk_light_base(" + js + "u), " + head.pos + ", " +
+           L + ", " + Cl + ", " + Ol + ");");
       line(L + " = -" + L + ";");
       std::string it = iter + js;
-      if (!category.empty()) {
-        std::string c = category;
-        c.replace(c.find("%u"), 2, js + "u");
-        c.replace(c.find("%w"), 2, std::to_string((*lights_)[j]->categoryWord) + "u");
+      if (std::string c = categoryTest(head, j); !c.empty())
         line(it + " = " + it + " && " + c + ";");
-      }
-      if (cone) line(it + " = " + it + " && slvk_in_cone(" + L + ", " + axis + ", " + cosA + ");");
+      if (head.cone)
+        line(it + " = " + it + " && slvk_in_cone(" + L + ", " + head.axis + ", " + head.cosA +
+             ");");
       line(it + " = " + it + " && " + run + ";");
       mloops_.push_back({run, it, false});
       mask_ = "true";
@@ -1526,6 +1526,18 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
 }
 
 namespace {
+// Each shader's index among the distinct shaders of the list (in first-seen order).
+std::vector<int> distinctIndex(const std::vector<const CompiledShader*>& list,
+                               std::vector<const CompiledShader*>& distinct) {
+  std::vector<int> index;
+  for (const CompiledShader* l : list) {
+    auto it = std::find(distinct.begin(), distinct.end(), l);
+    if (it == distinct.end()) it = distinct.insert(distinct.end(), l);
+    index.push_back(static_cast<int>(it - distinct.begin()));
+  }
+  return index;
+}
+
 bool takesDerivatives(const Function& f, int depth = 0) {
   if (f.usesDerivatives) return true;
   if (depth > 64) return false;
@@ -1556,20 +1568,8 @@ KernelSource emitKernel(const CompiledShader& shader,
   // The surface's globals and parameters come first: lights may read them (surface()).
   bool isLightAlone = shader.cls == ShaderClass::Light;
   std::string surfacePre = isLightAlone ? "l0_" : "g_";
-  std::vector<int> typeOfAll;
-  {
-    std::vector<const CompiledShader*> seen;
-    for (auto* l : lights) {
-      int k = -1;
-      for (size_t i = 0; i < seen.size(); ++i)
-        if (seen[i] == l) k = static_cast<int>(i);
-      if (k < 0) {
-        k = static_cast<int>(seen.size());
-        seen.push_back(l);
-      }
-      typeOfAll.push_back(k);
-    }
-  }
+  std::vector<const CompiledShader*> lightTypes;
+  std::vector<int> typeOfAll = distinctIndex(lights, lightTypes);
   Emitter surfaceEm(shader, surfacePre, "slvk_sbase", strings, &lights, typeOfAll);
   surfaceEm.helpers_ = &helpers;
   surfaceEm.prints_ = &ks.prints;
@@ -1580,19 +1580,8 @@ KernelSource emitKernel(const CompiledShader& shader,
 
   // Distinct light shaders, each compiled once as a function.
   std::vector<const CompiledShader*> types;
-  std::vector<int> typeOf;
-  std::vector<const CompiledShader*> bound = lights;
-  if (shader.cls == ShaderClass::Light) bound = {&shader};
-  for (auto* l : bound) {
-    int k = -1;
-    for (size_t i = 0; i < types.size(); ++i)
-      if (types[i] == l) k = static_cast<int>(i);
-    if (k < 0) {
-      k = static_cast<int>(types.size());
-      types.push_back(l);
-    }
-    typeOf.push_back(k);
-  }
+  std::vector<int> typeOf = shader.cls == ShaderClass::Light ? distinctIndex({&shader}, types)
+                                                             : distinctIndex(lights, types);
   for (size_t k = 0; k < types.size(); ++k) {
     const CompiledShader& l = *types[k];
     std::string pre = "l" + std::to_string(k) + "_";
