@@ -14,6 +14,7 @@
 #include "globals.h"
 #include "layout.h"
 #include "prelude_sources.h"
+#include "sema.h"
 
 namespace slc {
 
@@ -464,13 +465,6 @@ class Emitter {
       return "(" + mask_ + " && " + mloops_.back().iter + ")";
     return "(" + mask_ + ")";
   }
-  static bool mayVaryExpr(const Expr& e) {
-    if (e.varying) return true;
-    if (e.kind == ExprKind::Ident && e.sym && e.sym->maybeVarying) return true;
-    for (const auto& k : e.kids)
-      if (k && mayVaryExpr(*k)) return true;
-    return false;
-  }
   static bool hasLoopExit(const Stmt& s) {
     if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) return true;
     if (s.kind == StmtKind::While || s.kind == StmtKind::For || s.kind == StmtKind::Illuminance)
@@ -566,7 +560,7 @@ class Emitter {
       }
       case StmtKind::If: {
         const Expr& c = *s.exprs[0];
-        if (!mayVaryExpr(c)) {
+        if (!mayVary(c)) {
           line("if (" + cond(c) + ") {");
           ++indent_;
           maskedStmt(*s.body[0]);
@@ -612,7 +606,7 @@ class Emitter {
         const Expr* c = s.kind == StmtKind::While ? s.exprs[0].get() : s.exprs[1].get();
         if (s.kind == StmtKind::For && s.exprs[0]) maskedExprStmt(*s.exprs[0]);
         // A uniform loop without exits stays a loop; its body is predicated.
-        if ((!c || !mayVaryExpr(*c)) && !hasLoopExit(*s.body[0])) {
+        if ((!c || !mayVary(*c)) && !hasLoopExit(*s.body[0])) {
           line("while (" + (c ? cond(*c) : std::string("true")) + ") {");
           ++indent_;
           maskedStmt(*s.body[0]);

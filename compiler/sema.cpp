@@ -386,13 +386,6 @@ class Checker {
       if (div) c.flowStack_.pop_back();
     }
   };
-  static bool mayVary(const Expr& e) {
-    if (e.varying) return true;
-    if (e.kind == ExprKind::Ident && e.sym && e.sym->maybeVarying) return true;
-    for (const auto& k : e.kids)
-      if (k && mayVary(*k)) return true;
-    return false;
-  }
 
   // ---- statements
   bool conditionVarying(Expr& c) {
@@ -1478,6 +1471,14 @@ class Checker {
 };
 
 }  // namespace
+
+bool mayVary(const Expr& e) {
+  if (e.varying) return true;
+  if (e.kind == ExprKind::Ident && e.sym && e.sym->maybeVarying) return true;
+  for (const auto& k : e.kids)
+    if (k && mayVary(*k)) return true;
+  return false;
+}
 
 bool instanceConstant(const Expr& e, const std::function<bool(const Symbol*)>& symbolOk) {
   if (e.kind == ExprKind::Ident && e.sym) {

@@ -17,6 +17,10 @@ void check(CompiledShader& shader, Diagnostics& diags, StringTable& strings, boo
 // space, no varying builtins, and only symbols that symbolOk accepts?
 bool instanceConstant(const Expr& e, const std::function<bool(const Symbol*)>& symbolOk);
 
+// May the expression differ between points: varying, or reading a function parameter
+// that takes its argument's storage (barriers must treat those as varying)?
+bool mayVary(const Expr& e);
+
 // Edit distance for did-you-mean suggestions.
 int editDistance(const std::string& a, const std::string& b);
 
