@@ -7,36 +7,14 @@
 #include <cmath>
 #include <filesystem>
 
-#include "render/renderer.h"
-#include "ri/rib_reader.h"
-#include "shade/shader_library.h"
 #include "test_util.h"
 
 namespace {
 
-struct Frame {
-  slvk::RenderedImage image;
-  slvk::FrameStats stats;
-  std::vector<std::string> messages;
-  int frames = 0;
-  std::vector<int> widths;
-};
+using Frame = slvk::test::RibFrame;
 
 Frame render(const std::string& rib, bool writeFiles = false) {
-  Frame f;
-  slvk::ShaderLibrary shaders;
-  slvk::Renderer renderer(slvk::test::context(), shaders);
-  renderer.writeFiles = writeFiles;
-  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
-  scene.setRenderer([&](const slvk::Scene& s) {
-    f.image = renderer.render(s, "");
-    f.stats = renderer.stats();
-    for (auto& m : renderer.messages) f.messages.push_back(m);
-    f.widths.push_back(s.options.xres);
-    ++f.frames;
-  });
-  slvk::readRibText(scene, "test.rib", rib);
-  return f;
+  return slvk::test::renderRib(rib, writeFiles);
 }
 
 const char* kOrtho =

@@ -5,34 +5,19 @@
 
 #include <cmath>
 
-#include "render/renderer.h"
-#include "ri/rib_reader.h"
-#include "shade/shader_library.h"
 #include "test_util.h"
 
 namespace {
 
-struct Frame {
-  slvk::RenderedImage image;
-  std::vector<std::string> messages;
-};
+using Frame = slvk::test::RibFrame;
 
+// The body inside a world of 32x32 orthographic pixels, with tests/shaders searched.
 Frame render(const std::string& body, const std::string& display = "") {
-  Frame f;
-  slvk::ShaderLibrary shaders;
-  slvk::Renderer renderer(slvk::test::context(), shaders);
-  renderer.writeFiles = false;
-  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
-  scene.setRenderer([&](const slvk::Scene& s) {
-    f.image = renderer.render(s, "");
-    for (auto& m : renderer.messages) f.messages.push_back(m);
-  });
-  std::string rib = "Option \"searchpath\" \"shader\" [\"" + std::string(SLVK_SOURCE_DIR) +
-                    "/tests/shaders\"]\nFormat 32 32 1\nProjection \"orthographic\"\n"
-                    "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n" +
-                    display + "WorldBegin\n" + body + "WorldEnd\n";
-  slvk::readRibText(scene, "test.rib", rib);
-  return f;
+  return slvk::test::renderRib("Option \"searchpath\" \"shader\" [\"" +
+                               std::string(SLVK_SOURCE_DIR) +
+                               "/tests/shaders\"]\nFormat 32 32 1\nProjection \"orthographic\"\n"
+                               "PixelSamples 4 4\nPixelFilter \"box\" 1 1\n" +
+                               display + "WorldBegin\n" + body + "WorldEnd\n");
 }
 
 // Screen [-1, 1]^2; a square from -1.5 to 1.5 with corner values c00 c10 c01 c11 at

@@ -176,14 +176,9 @@ namespace {
 
 // Renders RIB text; the messages it caused go to msgs.
 slvk::RenderedImage renderRibText(const std::string& rib, std::vector<std::string>& msgs) {
-  slvk::ShaderLibrary shaders;
-  slvk::Renderer renderer(slvk::test::context(), shaders);
-  renderer.writeFiles = false;
-  slvk::Scene scene(shaders, [&](const std::string& m) { msgs.push_back(m); });
-  slvk::RenderedImage img;
-  scene.setRenderer([&](const slvk::Scene& s) { img = renderer.render(s, ""); });
-  slvk::readRibText(scene, "test.rib", rib);
-  return img;
+  slvk::test::RibFrame f = slvk::test::renderRib(rib);
+  msgs.insert(msgs.end(), f.messages.begin(), f.messages.end());
+  return f.image;
 }
 
 // Covered area (in screen units) of one primitive seen orthographically from -z.

@@ -4,37 +4,13 @@
 
 #include <cmath>
 
-#include "render/renderer.h"
-#include "ri/rib_reader.h"
-#include "shade/shader_library.h"
 #include "test_util.h"
 
 namespace {
 
-struct Frame {
-  slvk::RenderedImage image;
-  std::vector<std::string> messages;
-  int frames = 0;
-  double coverage() const {
-    double sum = 0;
-    for (size_t i = 3; i < image.rgba.size(); i += 4) sum += image.rgba[i];
-    return sum;
-  }
-};
+using Frame = slvk::test::RibFrame;
 
-Frame render(const std::string& rib) {
-  Frame f;
-  slvk::ShaderLibrary shaders;
-  slvk::Renderer renderer(slvk::test::context(), shaders);
-  renderer.writeFiles = false;
-  slvk::Scene scene(shaders, [&](const std::string& m) { f.messages.push_back(m); });
-  scene.setRenderer([&](const slvk::Scene& s) {
-    f.image = renderer.render(s, "");
-    ++f.frames;
-  });
-  slvk::readRibText(scene, "test.rib", rib);
-  return f;
-}
+Frame render(const std::string& rib) { return slvk::test::renderRib(rib); }
 
 // 64x64 pixels over the screen [-2, 2]^2: a pixel is 1/16 by 1/16.
 const char* kHead =
