@@ -154,15 +154,20 @@ void split(const Surface& s, const glm::mat4& objToCamera, const View& view, flo
 
 namespace {
 
-void writeVars(const Surface& s, const PrimVars& vars,
-               const std::vector<std::pair<std::string, int>>* userPlanes, float u, float v,
-               const glm::mat4& objToCamera, const glm::mat3& normalMatrix, uint32_t k,
-               const PlaneWriter& out) {
+// Where each primitive variable goes, found once per grid: Cs, Os, s and t replace the
+// diced values, N the diced normal, the others the planes named for them.
+struct VarTarget {
+  const PrimVar* var;
+  int plane;
+  bool normal;  // N: transformed by the normal matrix
+};
+
+std::vector<VarTarget> varTargets(const PrimVars& vars,
+                                  const std::vector<std::pair<std::string, int>>* userPlanes) {
   using G = slc::Global;
-  float x[16];
+  std::vector<VarTarget> targets;
   for (const PrimVar& var : vars) {
     if (var.comps > 16) continue;
-    s.interpolate(var, u, v, x);
     int target = -1;
     if (var.name == "Cs" && var.comps == 3)
       target = plane(G::Cs);
@@ -173,13 +178,28 @@ void writeVars(const Surface& s, const PrimVars& vars,
     else if (var.name == "t" && var.comps == 1)
       target = plane(G::t);
     if (var.name == "N" && var.comps == 3) {
-      out.set3(plane(G::N), k, normalMatrix * glm::vec3(x[0], x[1], x[2]));
+      targets.push_back({&var, plane(G::N), true});
       continue;
     }
     if (target < 0 && userPlanes)
       for (const auto& [name, p] : *userPlanes)
         if (name == var.name) target = p;
-    if (target < 0) continue;
+    if (target >= 0) targets.push_back({&var, target, false});
+  }
+  return targets;
+}
+
+void writeVars(const Surface& s, const std::vector<VarTarget>& targets, float u, float v,
+               const glm::mat4& objToCamera, const glm::mat3& normalMatrix, uint32_t k,
+               const PlaneWriter& out) {
+  float x[16];
+  for (const VarTarget& t : targets) {
+    const PrimVar& var = *t.var;
+    s.interpolate(var, u, v, x);
+    if (t.normal) {
+      out.set3(t.plane, k, normalMatrix * glm::vec3(x[0], x[1], x[2]));
+      continue;
+    }
     if (var.space) {
       // Points, vectors and normals are given in object space; shaders see camera space.
       glm::vec3 p(x[0], x[1], x[2]);
@@ -188,7 +208,7 @@ void writeVars(const Surface& s, const PrimVars& vars,
                              : normalMatrix * p;
       x[0] = p.x, x[1] = p.y, x[2] = p.z;
     }
-    for (int c = 0; c < var.comps; ++c) out.set(target + c, k, x[c]);
+    for (int c = 0; c < var.comps; ++c) out.set(t.plane + c, k, x[c]);
   }
 }
 
@@ -228,6 +248,8 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
   bool hasFixedN = s.constantNormal(fixedN);
   float du = (g.u1 - g.u0) / static_cast<float>(g.nu - 1);
   float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
+  std::vector<VarTarget> targets;
+  if (attrs.vars) targets = varTargets(*attrs.vars, attrs.userPlanes);
   using G = slc::Global;
   for (int j = 0; j < g.nv; ++j)
     for (int i = 0; i < g.nu; ++i) {
@@ -269,7 +291,7 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       }
       if (attrs.zeroPlanes)
         for (int p : *attrs.zeroPlanes) out.set(p, k, 0.f);
-      if (attrs.vars) writeVars(s, *attrs.vars, attrs.userPlanes, u, v, objToCamera, nm, k, out);
+      if (!targets.empty()) writeVars(s, targets, u, v, objToCamera, nm, k, out);
     }
 }
 
