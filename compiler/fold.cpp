@@ -116,13 +116,7 @@ class Folder {
     size_t before = s.decls.size();
     s.decls.erase(std::remove_if(s.decls.begin(), s.decls.end(), dead), s.decls.end());
     stats.branchesRemoved += static_cast<int>(before - s.decls.size());
-    if (s.decls.empty()) {
-      auto empty = std::make_unique<Stmt>();
-      empty->kind = StmtKind::Empty;
-      empty->loc = s.loc;
-      graveStmts.push_back(std::move(slot));
-      slot = std::move(empty);
-    }
+    if (s.decls.empty()) replaceStmt(slot, nullptr);
   }
 
   static bool isConst(const Expr& e) {
@@ -255,7 +249,8 @@ class Folder {
     return true;
   }
 
-  void removeStmt(StmtPtr& slot, StmtPtr replacement) {
+  // Puts `replacement` (an empty statement when null) where the statement was.
+  void replaceStmt(StmtPtr& slot, StmtPtr replacement) {
     if (!replacement) {
       replacement = std::make_unique<Stmt>();
       replacement->kind = StmtKind::Empty;
@@ -263,6 +258,9 @@ class Folder {
     }
     graveStmts.push_back(std::move(slot));
     slot = std::move(replacement);
+  }
+  void removeStmt(StmtPtr& slot, StmtPtr replacement) {
+    replaceStmt(slot, std::move(replacement));
     ++stats.branchesRemoved;
   }
 
