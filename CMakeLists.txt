@@ -32,6 +32,7 @@ find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 
+add_subdirectory(abi)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(tools)

@@ -1,9 +1,9 @@
 set(PRELUDE_CPP ${CMAKE_CURRENT_BINARY_DIR}/prelude_sources.cpp)
 add_custom_command(
   OUTPUT ${PRELUDE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/glsl_prelude -DOUT=${PRELUDE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/glsl_prelude -DGENDIR=${PROJECT_BINARY_DIR}/abi -DOUT=${PRELUDE_CPP}
           -DHEADER=prelude_sources.h -DNAMESPACE=slc::prelude
-          "-DITEMS=glsl=prelude.glsl\;stdlibSl=stdlib.sl\;hideKernel=hide.comp\;filterKernel=filter.comp\;resolveKernel=resolve.comp"
+          "-DITEMS=glsl=prelude.glsl\;stdlibSl=stdlib.sl\;hideKernel=hide.comp\;filterKernel=filter.comp\;resolveKernel=resolve.comp\;abiGlsl=abi.glsl"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/glsl_prelude/hide.comp
@@ -11,12 +11,13 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_pattern.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_keys.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/noise.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/color.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/derivs.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/hash.glsl
-          ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+          ${PROJECT_SOURCE_DIR}/cmake/embed.cmake ${SLVK_ABI_GLSL}
   COMMENT "Embedding glsl_prelude")
 
 add_library(slc STATIC
   source.cpp ast_print.cpp lexer.cpp preprocessor.cpp parser.cpp types.cpp globals.cpp builtins.cpp
   string_table.cpp sema.cpp fold.cpp glsl_emit.cpp compiler.cpp spirv.cpp shader_info.cpp ${PRELUDE_CPP})
 target_include_directories(slc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slc PUBLIC glslang::glslang glslang::SPIRV
+target_link_libraries(slc PUBLIC slvk_abi glslang::glslang glslang::SPIRV
   glslang::glslang-default-resource-limits SPIRV-Tools-static)
+add_dependencies(slc slvk_abi_glsl_file)

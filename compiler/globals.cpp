@@ -1,25 +1,41 @@
 #include "globals.h"
 
+#include "slvk_abi.h"
+
 namespace slc {
 
 namespace {
-// Plane layout: triples take three consecutive planes (x, y, z).
+// Planes come from the ABI (slvk_abi.h); -1: not stored per point.
+using namespace slvk::abi;
 const GlobalInfo kGlobals[kGlobalCount] = {
-    {"P", Base::Point, true, 0},         {"N", Base::Normal, true, 3},
-    {"Ng", Base::Normal, true, 6},       {"dPdu", Base::Vector, true, 9},
-    {"dPdv", Base::Vector, true, 12},    {"I", Base::Vector, true, 15},
-    {"E", Base::Point, false, -1},       {"u", Base::Float, true, 18},
-    {"v", Base::Float, true, 19},        {"du", Base::Float, false, 20},
-    {"dv", Base::Float, false, 21},      {"s", Base::Float, true, 22},
-    {"t", Base::Float, true, 23},        {"Cs", Base::Color, true, 24},
-    {"Os", Base::Color, true, 27},       {"Ci", Base::Color, true, 30},
-    {"Oi", Base::Color, true, 33},       {"L", Base::Vector, true, -1},
-    {"Cl", Base::Color, true, -1},       {"Ol", Base::Color, true, -1},
-    {"Ps", Base::Point, true, -1},       {"ncomps", Base::Float, false, -1},
-    {"time", Base::Float, false, -1},    {"dtime", Base::Float, false, -1},
-    {"dPdtime", Base::Vector, true, 36}, {"alpha", Base::Float, true, 39},
+    {"P", Base::Point, true, kPlaneP},
+    {"N", Base::Normal, true, kPlaneN},
+    {"Ng", Base::Normal, true, kPlaneNg},
+    {"dPdu", Base::Vector, true, kPlaneDPdu},
+    {"dPdv", Base::Vector, true, kPlaneDPdv},
+    {"I", Base::Vector, true, kPlaneI},
+    {"E", Base::Point, false, -1},
+    {"u", Base::Float, true, kPlaneU},
+    {"v", Base::Float, true, kPlaneV},
+    {"du", Base::Float, false, kPlaneDu},
+    {"dv", Base::Float, false, kPlaneDv},
+    {"s", Base::Float, true, kPlaneS},
+    {"t", Base::Float, true, kPlaneT},
+    {"Cs", Base::Color, true, kPlaneCs},
+    {"Os", Base::Color, true, kPlaneOs},
+    {"Ci", Base::Color, true, kPlaneCi},
+    {"Oi", Base::Color, true, kPlaneOi},
+    {"L", Base::Vector, true, -1},
+    {"Cl", Base::Color, true, -1},
+    {"Ol", Base::Color, true, -1},
+    {"Ps", Base::Point, true, -1},
+    {"ncomps", Base::Float, false, -1},
+    {"time", Base::Float, false, -1},
+    {"dtime", Base::Float, false, -1},
+    {"dPdtime", Base::Vector, true, kPlaneDPdtime},
+    {"alpha", Base::Float, true, kPlaneAlpha},
 };
-constexpr int kPlaneCount = 40;
+constexpr int kPlaneCount = kGlobalPlanes;
 
 uint32_t mask(std::initializer_list<Global> gs) {
   uint32_t m = 0;

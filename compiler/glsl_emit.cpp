@@ -12,9 +12,9 @@
 #include "builtins.h"
 #include "compiler.h"
 #include "globals.h"
-#include "layout.h"
 #include "prelude_sources.h"
 #include "sema.h"
+#include "slvk_abi.h"
 
 namespace slc {
 
@@ -950,13 +950,24 @@ class Emitter {
     if (space.kind == ExprKind::String) {
       const std::string& n = space.name;
       if (n == "current" || n == "camera") return "";
-      if (n == "world") return toCurrent ? "slvk_pm(0u)" : "slvk_pm(16u)";
-      if (n == "object") return toCurrent ? "slvk_pm(slvk_obase)" : "slvk_pm(slvk_obase + 16u)";
+      if (n == "world")
+        return toCurrent ? "slvk_pm(SLVK_FRAME_WORLD_TO_CURRENT)"
+                         : "slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD)";
+      if (n == "object")
+        return toCurrent ? "slvk_pm(slvk_obase + SLVK_OBJECT_TO_CURRENT)"
+                         : "slvk_pm(slvk_obase + SLVK_OBJECT_FROM_CURRENT)";
       if (n == "shader")
-        return toCurrent ? "slvk_pm(" + ibase_ + ")" : "slvk_pm(" + ibase_ + " + 16u)";
-      if (n == "screen") return toCurrent ? "slvk_pm(48u)" : "slvk_pm(32u)";
-      if (n == "raster") return toCurrent ? "slvk_pm(80u)" : "slvk_pm(64u)";
-      if (n == "NDC") return toCurrent ? "slvk_pm(112u)" : "slvk_pm(96u)";
+        return toCurrent ? "slvk_pm(" + ibase_ + " + SLVK_INSTANCE_TO_CURRENT)"
+                         : "slvk_pm(" + ibase_ + " + SLVK_INSTANCE_FROM_CURRENT)";
+      if (n == "screen")
+        return toCurrent ? "slvk_pm(SLVK_FRAME_SCREEN_TO_CURRENT)"
+                         : "slvk_pm(SLVK_FRAME_CURRENT_TO_SCREEN)";
+      if (n == "raster")
+        return toCurrent ? "slvk_pm(SLVK_FRAME_RASTER_TO_CURRENT)"
+                         : "slvk_pm(SLVK_FRAME_CURRENT_TO_RASTER)";
+      if (n == "NDC")
+        return toCurrent ? "slvk_pm(SLVK_FRAME_NDC_TO_CURRENT)"
+                         : "slvk_pm(SLVK_FRAME_CURRENT_TO_NDC)";
       return std::string(toCurrent ? "slvk_to_cur(" : "slvk_from_cur(") +
              std::to_string(st_.intern(n)) + "u, " + ibase_ + ")";
     }
@@ -1055,14 +1066,14 @@ class Emitter {
     for (size_t i = 1; i < e.kids.size(); ++i)
       h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
     h << ") {\n  if (gl_LocalInvocationID.x >= slvk_npts) return;\n"
-      << "  if ((slvk_grids[slvk_rec + 7u] & 16u) != 0u) return;  // shaded again: silent\n"
+      << "  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
       << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
-      << "  uint w = r * " << kPrintRecordWords << "u;\n"
-      << "  if (w + " << kPrintRecordWords << "u > uint(slvk_print_words.length())) return;\n"
+      << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"
+      << "  if (w + SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) return;\n"
       << "  slvk_print_words[w] = slvk_pt;\n"
       << "  slvk_print_words[w + 1u] = (slvk_pc.kernelId << 16) | " << id << "u;\n"
       << "  slvk_print_words[w + 2u] = slvk_print_seq++;\n";
-    int word = 3;
+    uint32_t word = abi::kPrintHeaderWords;
     for (size_t i = 1; i < e.kids.size(); ++i) {
       const Type& t = e.kids[i]->type;
       std::string a = "a" + std::to_string(i);
@@ -1080,7 +1091,7 @@ class Emitter {
           put(a);
           break;
         case Base::Matrix:
-          for (int k = 0; k < 16 && word < 16; ++k)
+          for (int k = 0; k < 16 && word < abi::kPrintRecordWords; ++k)
             put("floatBitsToUint(" + a + "[" + std::to_string(k / 4) + "][" +
                 std::to_string(k % 4) + "])");
           break;
@@ -1356,9 +1367,9 @@ class Emitter {
       return s + ")";
     }
     if (n == "depth") {
-      return "((" + expr(*e.kids[0]) + ".z - slvk_pf(" + std::to_string(kFrameNear) +
-             "u)) / (slvk_pf(" + std::to_string(kFrameFar) + "u) - slvk_pf(" +
-             std::to_string(kFrameNear) + "u)))";
+      return "((" + expr(*e.kids[0]) +
+             ".z - slvk_pf(SLVK_FRAME_NEAR)) / (slvk_pf(SLVK_FRAME_FAR) - "
+             "slvk_pf(SLVK_FRAME_NEAR)))";
     }
     if (n == "transform" || n == "vtransform" || n == "ntransform") {
       Base kind = n == "transform" ? Base::Point : n == "vtransform" ? Base::Vector : Base::Normal;
@@ -1401,9 +1412,6 @@ class Emitter {
     }
     return s + ")";
   }
-
-  static constexpr uint32_t kFrameNear = layout::kNear;
-  static constexpr uint32_t kFrameFar = layout::kFar;
 
   const CompiledShader& cs_;
   std::string pre_;
@@ -1454,7 +1462,7 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
       o << "  " << name << " = vec3(0.0);\n";
     } else if (G == Global::I) {
       // Perspective: from the eye at the origin; orthographic: along the view axis.
-      o << "  " << name << " = slvk_params[" << layout::kPerspective << "u] != 0u ? " << pre
+      o << "  " << name << " = slvk_params[SLVK_FRAME_PERSPECTIVE] != 0u ? " << pre
         << "P : vec3(0.0, 0.0, " << pre << "P.z);\n";
     } else if (G == Global::ncomps) {
       o << "  " << name << " = 3.0;\n";
@@ -1468,7 +1476,7 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
       o << "  " << name << " = vec3(1.0);\n";
     } else if (variant.uniformColors && (G == Global::Cs || G == Global::Os)) {
       o << "  " << name << " = slvk_pv(slvk_obase + "
-        << (G == Global::Cs ? layout::kObjectCs : layout::kObjectOs) << "u);\n";
+        << (G == Global::Cs ? "SLVK_OBJECT_CS" : "SLVK_OBJECT_OS") << ");\n";
     } else if (variant.ngIsN && G == Global::Ng) {
       o << "  " << name << " = slvk_load3(" << globalInfo(Global::N).plane << "u);\n";
     } else if (gi.plane >= 0) {
@@ -1496,8 +1504,7 @@ KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& s
   std::ostringstream o;
   o << "#version 450\n// slvk instance initialisation for " << className(shader.cls) << " '"
     << shader.name << "': evaluates parameter defaults once per instance\n";
-  o << "layout(local_size_x = 1) in;\n#define SLVK_PUSH_LIGHTS " << kPushLights
-    << "\n#define SLVK_PARAMS_WRITABLE 1\n";
+  o << "layout(local_size_x = 1) in;\n#define SLVK_PARAMS_WRITABLE 1\n";
   o << prelude::glsl() << "\n";
   std::map<std::string, std::string> helpers;
   KernelSource ks;
@@ -1552,9 +1559,8 @@ KernelSource emitKernel(const CompiledShader& shader,
     o << " with lights";
     for (auto* l : lights) o << " " << l->name;
   }
-  o << "\nlayout(local_size_x = " << kGridMaxPoints << ") in;\n";
-  o << "#define SLVK_PUSH_LIGHTS " << kPushLights << "\n";
-  if (lights.size() > static_cast<size_t>(kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
+  o << "\nlayout(local_size_x = " << abi::kGridMaxPoints << ") in;\n";
+  if (lights.size() > static_cast<size_t>(abi::kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
   o << prelude::glsl() << "\n";
   std::map<std::string, std::string> helpers;
   size_t helperPos = o.tellp();

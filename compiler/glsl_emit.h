@@ -7,20 +7,10 @@
 #include <vector>
 
 #include "shader.h"
+#include "slvk_abi.h"
 #include "string_table.h"
 
 namespace slc {
-
-constexpr int kGridMaxPoints = 256;   // points per grid and workgroup size
-constexpr int kGridRecordHeader = 8;  // words before the light bases in a grid record
-constexpr int kPushLights = 24;       // light bases that fit the push constants
-
-// The push constants of a shading dispatch (128 bytes, lavapipe's limit).
-struct ShadePush {
-  uint32_t stride, gridWords, gridCount, firstGrid;
-  uint32_t surfaceBase, objectBase, lightCount, kernelId;
-  uint32_t lightBase[kPushLights];
-};
 
 // A printf call in a kernel: its format and the types of its arguments, which the
 // host needs to print the records the kernel writes.
@@ -28,7 +18,6 @@ struct PrintSite {
   std::string format;
   std::vector<Type> args;
 };
-constexpr uint32_t kPrintRecordWords = 16;
 
 struct KernelSource {
   std::string glsl;

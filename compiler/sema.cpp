@@ -186,7 +186,7 @@ class Checker {
     // Parameters: defaults are evaluated in order, each seeing the earlier ones.
     uint32_t nparams = static_cast<uint32_t>(f.params.size());
     cs_.maskWords = (nparams + 31) / 32;
-    uint32_t offset = kInstanceMatrixWords + cs_.maskWords;
+    uint32_t offset = abi::kInstanceMatrixWords + cs_.maskWords;
     for (auto& p : f.params) {
       Symbol* s = newSymbol(p.name, p.type, SymKind::ShaderParam, p.loc);
       s->varying = p.storage == Storage::Varying;

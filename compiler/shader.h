@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ast.h"
+#include "slvk_abi.h"
 #include "source.h"
 
 namespace slc {
@@ -32,9 +33,6 @@ struct Symbol {
   const Expr* constString = nullptr;  // a string local's constant initialiser
   int writes = 0;                     // assignments after the declaration
 };
-
-// Words of an instance record before its parameters: shader->current, current->shader.
-constexpr uint32_t kInstanceMatrixWords = 32;
 
 struct ParamInfo {
   std::string name;

@@ -4,14 +4,14 @@
 // derivatives of quadratics are exact everywhere. Every call holds barriers: the
 // compiler only allows these where the whole workgroup runs them together.
 
-shared float slvk_xch[3 * 256];
+shared float slvk_xch[3u * SLVK_GRID_MAX_POINTS];
 
-uint slvk_gi() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x % slvk_grids[slvk_rec + 2u]; }
-uint slvk_gj() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x / slvk_grids[slvk_rec + 2u]; }
+uint slvk_gi() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x % slvk_grids[slvk_rec + SLVK_GRID_NU]; }
+uint slvk_gj() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x / slvk_grids[slvk_rec + SLVK_GRID_NU]; }
 
 // d/dk of component c at point k of a line of n points with stride s (in lattice steps).
 float slvk_diff(uint c, uint k, uint i, uint n, uint s) {
-  uint o = c * 256u;
+  uint o = c * SLVK_GRID_MAX_POINTS;
   if (n < 2u) return 0.0;
   if (n == 2u) return slvk_xch[o + k + (i == 0u ? s : 0u)] - slvk_xch[o + k - (i == 0u ? 0u : s)];
   if (i == 0u) return (-3.0 * slvk_xch[o + k] + 4.0 * slvk_xch[o + k + s] - slvk_xch[o + k + 2u * s]) * 0.5;
@@ -25,13 +25,13 @@ void slvk_exchange(vec3 x, uint comps, out vec3 ddu, out vec3 ddv) {
   uint l = gl_LocalInvocationID.x;
   slvk_xch[l] = x.x;
   if (comps > 1u) {
-    slvk_xch[256u + l] = x.y;
-    slvk_xch[512u + l] = x.z;
+    slvk_xch[SLVK_GRID_MAX_POINTS + l] = x.y;
+    slvk_xch[2u * SLVK_GRID_MAX_POINTS + l] = x.z;
   }
   barrier();
-  uint nu = slvk_grids[slvk_rec + 2u], nv = slvk_grids[slvk_rec + 3u];
+  uint nu = slvk_grids[slvk_rec + SLVK_GRID_NU], nv = slvk_grids[slvk_rec + SLVK_GRID_NV];
   uint i = slvk_gi(), j = slvk_gj(), k = j * nu + i;
-  float du = slvk_load1(20u), dv = slvk_load1(21u);
+  float du = slvk_load1(SLVK_PLANE_DU), dv = slvk_load1(SLVK_PLANE_DV);
   float su = du != 0.0 ? 1.0 / du : 0.0, sv = dv != 0.0 ? 1.0 / dv : 0.0;
   ddu = vec3(0.0);
   ddv = vec3(0.0);
@@ -65,7 +65,7 @@ vec3 slvk_Deriv(vec3 num, float den) {
 float slvk_area(vec3 p) {
   vec3 a, b;
   slvk_exchange(p, 3u, a, b);
-  return length(cross(a * slvk_load1(20u), b * slvk_load1(21u)));
+  return length(cross(a * slvk_load1(SLVK_PLANE_DU), b * slvk_load1(SLVK_PLANE_DV)));
 }
 vec3 slvk_calculatenormal(vec3 p) {
   vec3 a, b;
@@ -76,7 +76,7 @@ vec3 slvk_calculatenormal(vec3 p) {
 float slvk_filterstep(float edge, float x, float widthScale) {
   vec3 a, b;
   slvk_exchange(vec3(x), 1u, a, b);
-  float w = (abs(a.x * slvk_load1(20u)) + abs(b.x * slvk_load1(21u))) * widthScale;
+  float w = (abs(a.x * slvk_load1(SLVK_PLANE_DU)) + abs(b.x * slvk_load1(SLVK_PLANE_DV))) * widthScale;
   return w > 0.0 ? clamp((x - edge) / w + 0.5, 0.0, 1.0) : step(edge, x);
 }
 // The box-filtered step over [x0, x1].

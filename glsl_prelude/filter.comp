@@ -12,20 +12,8 @@ layout(std430, set = 0, binding = 1) readonly buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Aovs { float aovs[]; };
 // Per pixel of the tile: rgba, z, then the output variable channels.
 layout(std430, set = 0, binding = 2) writeonly buffer Pixels { float pixels[]; };
-layout(push_constant) uniform Push {
-  uint regionOrigin;  // x | y << 16
-  uint regionSize;    // w | h << 16
-  uint tileOrigin;    // the pixels written, inside the region
-  uint tileSize;
-  uint samplesXY;
-  uint seed;
-  uint filterType;  // 0 box, 1 triangle, 2 catmull-rom, 3 gaussian, 4 sinc
-  float xwidth;
-  float ywidth;
-  uint aovCount;
-  uint packed;  // bit 0: key layout (sample_keys.glsl); bit 1: not resolved (no
-                // transparent fragments): colour straight from the winning hit
-} pc;
+#include_abi
+layout(push_constant) uniform Push { SLVK_FILTER_PUSH_MEMBERS } pc;
 
 #include_sample_pattern
 #include_sample_keys
@@ -112,8 +100,8 @@ void main() {
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
   int rw = int(pc.regionSize & 0xffffu);
   uint spp = (pc.samplesXY & 0xffffu) * (pc.samplesXY >> 16);
-  gPacked = (pc.packed & 1u) != 0u;
-  gDirect = (pc.packed & 2u) != 0u;
+  gPacked = (pc.packed & SLVK_FILTER_PACKED) != 0u;
+  gDirect = (pc.packed & SLVK_FILTER_UNRESOLVED) != 0u;
   gPix = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) + ivec2(t);
   uint out0 = (t.y * tw + t.x) * (5u + pc.aovCount);
   float wsum;

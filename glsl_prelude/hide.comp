@@ -10,7 +10,8 @@
 // The resolve kernel then composites each sample's fragments front to back.
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
-layout(local_size_x = 256) in;
+#include_abi
+layout(local_size_x = 256) in;  // SLVK_GRID_MAX_POINTS
 
 layout(std430, set = 0, binding = 0) readonly buffer Grids { uint grids[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Varying { float var[]; };
@@ -20,33 +21,14 @@ layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
-// [1] capacity, then 8 words per fragment: depth, next, Ci rgb, Oi rgb.
+// [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
-layout(push_constant) uniform Push {
-  mat4 toRaster;  // current (camera) space to raster, with perspective
-  uint stride;
-  uint gridWords;
-  uint gridCount;
-  uint regionOrigin;  // x | y << 16: the region's first pixel
-  uint regionSize;    // w | h << 16
-  uint samplesXY;     // sx | sy << 16
-  uint seed;
-  float near;
-  uint passTag;     // bit 0: the pass; bit 1: packed keys; the rest tag this batch's hit ids
-  uint aovCount;    // output variable channels
-  uint aovPlanes[4];  // their varying planes, 8 bits each
-  float lensRadius;   // depth of field: focallength / (2 fstop), 0 for a pinhole
-  float invFocus;     // 1 / focaldistance
-} pc;
+layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
 
 #include_sample_pattern
 #include_sample_keys
 
-const uint P_PLANE = 0u;
-const uint CI_PLANE = 30u;
-const uint OI_PLANE = 33u;
-const uint FRAGMENT_WORDS = 8u;
 
 uint gFlags;
 bool gPacked;  // the colour is packed into the key (sample_keys.glsl): no write pass
@@ -66,16 +48,16 @@ uint aovPlane(uint c) { return (pc.aovPlanes[c / 4u] >> (8u * (c % 4u))) & 255u;
 // The corners' colours, loaded once per triangle (ShadingInterpolation "constant"
 // gives all three the first corner's).
 void loadCorners(uint k0, uint k1, uint k2) {
-  if ((gFlags & 8u) != 0u) k1 = k2 = k0;
+  if ((gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u) k1 = k2 = k0;
   gK0 = k0, gK1 = k1, gK2 = k2;
-  gCi0 = load3(CI_PLANE, k0), gCi1 = load3(CI_PLANE, k1), gCi2 = load3(CI_PLANE, k2);
-  gOi0 = load3(OI_PLANE, k0), gOi1 = load3(OI_PLANE, k1), gOi2 = load3(OI_PLANE, k2);
-  gOpaque = (gFlags & 4u) != 0u || all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
+  gCi0 = load3(SLVK_PLANE_CI, k0), gCi1 = load3(SLVK_PLANE_CI, k1), gCi2 = load3(SLVK_PLANE_CI, k2);
+  gOi0 = load3(SLVK_PLANE_OI, k0), gOi1 = load3(SLVK_PLANE_OI, k1), gOi2 = load3(SLVK_PLANE_OI, k2);
+  gOpaque = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u || all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
 }
 
 uint64_t opaqueKey(uint zbits, vec3 w, uint hitId) {
   if (!gPacked) return (uint64_t(zbits) << 32) | uint64_t(hitId);
-  bool matte = (gFlags & 4u) != 0u;
+  bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
   uint c = matte ? 0u : slvk_rgb9e5(w.x * gCi0 + w.y * gCi1 + w.z * gCi2);
   return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
 }
@@ -92,7 +74,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
   } else if (zbits < slvk_key_depth(keys[s], gPacked)) {  // else behind an opaque hit
     uint n = atomicAdd(pool[0], 1u);
     if (n < pool[1]) {
-      uint f = 2u + n * FRAGMENT_WORDS;
+      uint f = SLVK_POOL_HEADER_WORDS + n * SLVK_FRAGMENT_WORDS;
       vec3 Ci = w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
       pool[f] = zbits;
       pool[f + 2u] = floatBitsToUint(Ci.r);
@@ -111,7 +93,7 @@ uint gSamples;  // in the region
 void writeHit(uint s, float z, vec3 w, uint hitId) {
   uint64_t key = (uint64_t(floatBitsToUint(max(z, 0.0))) << 32) | uint64_t(hitId);
   if (keys[s] == key) {
-    bool matte = (gFlags & 4u) != 0u;
+    bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
     vec3 Ci = matte ? vec3(0.0) : w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
     colors[s] = vec4(Ci, matte ? 2.0 : 1.0);  // the resolve kernel reads the kind
     for (uint c = 0u; c < pc.aovCount; ++c) {
@@ -220,7 +202,7 @@ RASTER_LENS(lensWrite, writeHit)
 
 void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
   bool lens = pc.lensRadius > 0.0;
-  if ((pc.passTag & 1u) != 0u) {
+  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u) {
     if (lens)
       lensWrite(a, b, c, hitId);
     else
@@ -244,13 +226,14 @@ void main() {
   uint rec = g * pc.gridWords;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
-  uint first = grids[rec], nu = grids[rec + 2u], nv = grids[rec + 3u];
+  uint first = grids[rec + SLVK_GRID_FIRST_POINT], nu = grids[rec + SLVK_GRID_NU],
+       nv = grids[rec + SLVK_GRID_NV];
   uint m = gl_LocalInvocationID.x;
   if (nu < 2u || nv < 2u || m >= (nu - 1u) * (nv - 1u)) return;
   uint i = m % (nu - 1u), j = m / (nu - 1u);
   uint k00 = first + j * nu + i, k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
-  vec3 P00 = load3(P_PLANE, k00), P10 = load3(P_PLANE, k10);
-  vec3 P01 = load3(P_PLANE, k01), P11 = load3(P_PLANE, k11);
+  vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);
+  vec3 P01 = load3(SLVK_PLANE_P, k01), P11 = load3(SLVK_PLANE_P, k11);
   // No eye splitting yet: micropolygons reaching in front of the near plane are dropped.
   if (min(min(P00.z, P10.z), min(P01.z, P11.z)) < pc.near) return;
   vec3 r[4];
@@ -261,16 +244,16 @@ void main() {
   }
   // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
-  gFlags = grids[rec + 7u];
-  gPacked = (pc.passTag & 2u) != 0u;
-  if ((gFlags & 1u) != 0u) {
+  gFlags = grids[rec + SLVK_GRID_FLAGS];
+  gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
+  if ((gFlags & SLVK_GRID_FLAG_ONE_SIDED) != 0u) {
     vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;
     float w = e1.x * e2.y - e1.y * e2.x;
-    bool front = (gFlags & 2u) != 0u ? w < 0.0 : w > 0.0;
+    bool front = (gFlags & SLVK_GRID_FLAG_FLIPPED) != 0u ? w < 0.0 : w > 0.0;
     if (!front && abs(w) > 1e-12) return;
   }
   // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
-  uint hitId = ((pc.passTag >> 2) << 19) | (g << 9) | (m << 1);
+  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 19) | (g << 9) | (m << 1);
   loadCorners(k00, k10, k11);
   rasterTriangle(r[0], r[1], r[3], hitId);
   loadCorners(k00, k11, k01);

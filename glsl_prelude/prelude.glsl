@@ -1,14 +1,17 @@
 // slvk GLSL prelude: the grid and parameter buffers every kernel reads, and the
 // builtins that are GLSL rather than RSL. Pasted after the kernel's #version line.
 //
-// Buffers (set 0):
-//   0 grid records (uint words): [0] first point, [1] point count, [2] nu, [3] nv,
-//     [4] surface instance base, [5] object record base, [6] light count, [7] unused,
-//     [8 + j] instance base of light j. The kernels take the bases from the push
+// The record layouts, plane numbers and push constants are the ABI's (abi.glsl,
+// generated from abi/slvk_abi.h). Buffers (set 0):
+//   0 grid records (uint words, SLVK_GRID_*): first point, point count, nu, nv,
+//     surface instance base, object record base, light count, flags, then the
+//     instance bases of the lights. The kernels take the bases from the push
 //     constants (the same for every grid of a dispatch); the hider reads the rest.
 //   1 parameter words: the frame record at 0 (space matrices), object records,
 //     instance records (shader->current, current->shader, "given" bits, values).
 //   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
+
+#include_abi
 
 const float SLVK_PI = 3.14159265358979323846;
 
@@ -34,23 +37,10 @@ layout(std430, set = 0, binding = 2) buffer SlvkVarying { float slvk_var[]; };
 // Push constants carry the instance bases of the grids of one dispatch: values
 // derived from push constants are known to be uniform, so lavapipe reads parameters
 // with scalar loads instead of per-lane gathers (2.3x faster plastic with 4 lights).
-#ifndef SLVK_PUSH_LIGHTS
-#define SLVK_PUSH_LIGHTS 24
-#endif
-layout(push_constant) uniform SlvkPush {
-  uint stride;       // floats per plane
-  uint gridWords;    // words per grid record
-  uint gridCount;    // grids in this dispatch
-  uint firstGrid;    // record index of workgroup 0
-  uint surfaceBase;  // instance record of the shaded instance
-  uint objectBase;   // object record of the primitive
-  uint lightCount;
-  uint kernelId;     // tags printf records (several kernels share a batch)
-  uint lightBase[SLVK_PUSH_LIGHTS];  // instance records of the bound lights
-} slvk_pc;
+layout(push_constant) uniform SlvkPush { SLVK_SHADE_PUSH_MEMBERS } slvk_pc;
 
 #ifdef SLVK_PRINT
-// printf records, 16 words each: slot, kernel << 16 | site, sequence, 13 argument words.
+// printf records of SLVK_PRINT_RECORD_WORDS: slot, kernel << 16 | site, sequence, arguments.
 layout(std430, set = 0, binding = 3) buffer SlvkPrint {
   uint slvk_print_count;
   uint slvk_print_words[];
@@ -68,9 +58,9 @@ uint slvk_lbase;  // the light instance being evaluated
 void slvk_begin() {
   uint g = min(gl_WorkGroupID.x, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
   slvk_rec = g * slvk_pc.gridWords;
-  slvk_npts = max(slvk_grids[slvk_rec + 1u], 1u);
+  slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
-  slvk_pt = slvk_grids[slvk_rec] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
+  slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
   slvk_obase = slvk_pc.objectBase;
   slvk_lbase = 0u;
@@ -98,25 +88,22 @@ mat4 slvk_pm(uint w) {
 }
 // Was parameter `index` given for the instance at `base` (else its default applies)?
 bool slvk_given(uint base, uint index) {
-  return (slvk_params[base + 32u + index / 32u] & (1u << (index % 32u))) != 0u;
+  return (slvk_params[base + SLVK_INSTANCE_GIVEN_MASK + index / 32u] & (1u << (index % 32u))) != 0u;
 }
 #ifdef SLVK_LIGHTS_IN_GRID
 // More lights than the push constants hold: read the bases from the grid record.
-uint slvk_light_base(uint j) { return slvk_grids[slvk_rec + 8u + j]; }
+uint slvk_light_base(uint j) { return slvk_grids[slvk_rec + SLVK_GRID_LIGHT_BASES + j]; }
 #else
 uint slvk_light_base(uint j) { return slvk_pc.lightBase[j]; }
 #endif
 
-// Spaces. The frame record: 0 world->current, 16 current->world, 32 current->screen,
-// 48 screen->current, 64 current->raster, 80 raster->current, 96 current->NDC,
-// 112 NDC->current, 128 near clip, 129 far clip, 132 count of named coordinate
-// systems, then per system (id, system->current, current->system). See layout.h.
-const uint SLVK_COORDSYS = 132u;
+// Spaces: the frame record (SLVK_FRAME_*) holds the camera's space matrices, then the
+// named coordinate systems, each (id, system->current, current->system).
 mat4 slvk_named_space(uint id, bool toCurrent) {
-  uint n = slvk_params[SLVK_COORDSYS];
+  uint n = slvk_params[SLVK_FRAME_COORD_SYS_COUNT];
   for (uint k = 0u; k < n; ++k) {
-    uint e = SLVK_COORDSYS + 1u + k * 33u;
-    if (slvk_params[e] == id) return slvk_pm(e + (toCurrent ? 1u : 17u));
+    uint e = SLVK_FRAME_COORD_SYS_COUNT + 1u + k * SLVK_COORD_SYS_ENTRY_WORDS;
+    if (slvk_params[e] == id) return slvk_pm(e + (toCurrent ? SLVK_COORD_SYS_TO_CURRENT : SLVK_COORD_SYS_FROM_CURRENT));
   }
   return mat4(1.0);
 }
@@ -124,24 +111,24 @@ mat4 slvk_named_space(uint id, bool toCurrent) {
 mat4 slvk_to_cur(uint id, uint ibase) {
   switch (id) {
     case 1u: case 5u: return mat4(1.0);
-    case 2u: return slvk_pm(slvk_obase);
-    case 3u: return slvk_pm(ibase);
-    case 4u: return slvk_pm(0u);
-    case 6u: return slvk_pm(48u);
-    case 7u: return slvk_pm(80u);
-    case 8u: return slvk_pm(112u);
+    case 2u: return slvk_pm(slvk_obase + SLVK_OBJECT_TO_CURRENT);
+    case 3u: return slvk_pm(ibase + SLVK_INSTANCE_TO_CURRENT);
+    case 4u: return slvk_pm(SLVK_FRAME_WORLD_TO_CURRENT);
+    case 6u: return slvk_pm(SLVK_FRAME_SCREEN_TO_CURRENT);
+    case 7u: return slvk_pm(SLVK_FRAME_RASTER_TO_CURRENT);
+    case 8u: return slvk_pm(SLVK_FRAME_NDC_TO_CURRENT);
     default: return slvk_named_space(id, true);
   }
 }
 mat4 slvk_from_cur(uint id, uint ibase) {
   switch (id) {
     case 1u: case 5u: return mat4(1.0);
-    case 2u: return slvk_pm(slvk_obase + 16u);
-    case 3u: return slvk_pm(ibase + 16u);
-    case 4u: return slvk_pm(16u);
-    case 6u: return slvk_pm(32u);
-    case 7u: return slvk_pm(64u);
-    case 8u: return slvk_pm(96u);
+    case 2u: return slvk_pm(slvk_obase + SLVK_OBJECT_FROM_CURRENT);
+    case 3u: return slvk_pm(ibase + SLVK_INSTANCE_FROM_CURRENT);
+    case 4u: return slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD);
+    case 6u: return slvk_pm(SLVK_FRAME_CURRENT_TO_SCREEN);
+    case 7u: return slvk_pm(SLVK_FRAME_CURRENT_TO_RASTER);
+    case 8u: return slvk_pm(SLVK_FRAME_CURRENT_TO_NDC);
     default: return slvk_named_space(id, false);
   }
 }

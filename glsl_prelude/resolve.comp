@@ -12,15 +12,11 @@ layout(std430, set = 0, binding = 1) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 4) buffer Aovs { float aovs[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Heads { uint heads[]; };
-layout(push_constant) uniform Push {
-  uint samples;   // in the region
-  uint aovCount;  // output variable channels after rgba
-  uint packed;    // the winner's colour is in its key (sample_keys.glsl)
-} pc;
+#include_abi
+layout(push_constant) uniform Push { SLVK_RESOLVE_PUSH_MEMBERS } pc;
 
 #include_sample_keys
 
-const uint FRAGMENT_WORDS = 8u;
 // The nearest fragments kept per sample; farther ones are dropped (rare: it takes
 // more than this many transparent layers in front of one sample).
 const int MAX_LAYERS = 16;
@@ -40,8 +36,8 @@ void main() {
   uint depth[MAX_LAYERS];
   int n = 0;
   uint capacity = pool[1];
-  for (uint f = heads[s]; f != 0xffffffffu && f < capacity; f = pool[2u + f * FRAGMENT_WORDS + 1u]) {
-    uint z = pool[2u + f * FRAGMENT_WORDS];
+  for (uint f = heads[s]; f != 0xffffffffu && f < capacity; f = pool[SLVK_POOL_HEADER_WORDS + f * SLVK_FRAGMENT_WORDS + 1u]) {
+    uint z = pool[SLVK_POOL_HEADER_WORDS + f * SLVK_FRAGMENT_WORDS];
     if (z >= zOpaque) continue;
     // Insertion into the depth-sorted list of the nearest MAX_LAYERS.
     int at = n < MAX_LAYERS ? n : MAX_LAYERS - 1;
@@ -58,7 +54,7 @@ void main() {
 
   vec3 C = vec3(0.0), T = vec3(1.0);
   for (int i = 0; i < n; ++i) {
-    uint w = 2u + order[i] * FRAGMENT_WORDS;
+    uint w = SLVK_POOL_HEADER_WORDS + order[i] * SLVK_FRAGMENT_WORDS;
     vec3 Ci = uintBitsToFloat(uvec3(pool[w + 2u], pool[w + 3u], pool[w + 4u]));
     vec3 Oi = uintBitsToFloat(uvec3(pool[w + 5u], pool[w + 6u], pool[w + 7u]));
     C += T * Ci;

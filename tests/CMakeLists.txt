@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_executable(slvk_tests
   compiler_test.cpp derivative_test.cpp diagnostics_test.cpp kernel_test.cpp language_test.cpp
-  noise_test.cpp
+  noise_test.cpp abi_test.cpp
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp
   test_util.cpp)

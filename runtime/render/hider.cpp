@@ -8,33 +8,19 @@
 #include "compiler.h"
 #include "globals.h"
 #include "prelude_sources.h"
+#include "slvk_abi.h"
 
 namespace slvk {
 
 namespace {
 
-struct HidePush {
-  float toRaster[16];
-  uint32_t stride, gridWords, gridCount, regionOrigin, regionSize, samplesXY, seed;
-  float near;
-  uint32_t passTag, aovCount, aovPlanes[4];
-  float lensRadius, invFocus;
-};
-static_assert(sizeof(HidePush) <= 128, "push constants");
-struct ResolvePush {
-  uint32_t samples, aovCount, packed;
-};
-struct FilterPush {
-  uint32_t regionOrigin, regionSize, tileOrigin, tileSize, samplesXY, seed, filterType;
-  float xwidth, ywidth;
-  uint32_t aovCount, packed;
-};
+using abi::FilterPush;
+using abi::HidePush;
+using abi::ResolvePush;
 
-constexpr uint32_t kFragmentWords = 8;
 constexpr uint32_t kFirstPoolCapacity = 1u << 16;
 // A storage buffer binding holds at most 128 MiB on lavapipe.
-constexpr uint32_t kMaxPoolCapacity = (128u << 20) / (kFragmentWords * 4) - 1;
-constexpr uint32_t kMaxAovChannels = 16;
+constexpr uint32_t kMaxPoolCapacity = (128u << 20) / (abi::kFragmentWords * 4) - 1;
 
 uint32_t pack16(int a, int b) {
   return static_cast<uint32_t>(a) | (static_cast<uint32_t>(b) << 16);
@@ -72,7 +58,7 @@ size_t Hider::bytesPerSample(const HiderSettings& s) {
 Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
              int maxRegionH)
     : ctx_(ctx), settings_(settings), kernels_(kernels) {
-  if (settings_.aovPlanes.size() > kMaxAovChannels)
+  if (settings_.aovPlanes.size() > abi::kAovMaxChannels)
     throw std::runtime_error("more than 16 output variable channels");
   kernels_.build(ctx);
   size_t samples =
@@ -95,8 +81,8 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
 Hider::~Hider() = default;
 
 void Hider::allocatePool(uint32_t capacity) {
-  pool_ =
-      std::make_unique<vk::Buffer>(ctx_, (2 + static_cast<size_t>(capacity) * kFragmentWords) * 4);
+  pool_ = std::make_unique<vk::Buffer>(
+      ctx_, (abi::kPoolHeaderWords + static_cast<size_t>(capacity) * abi::kFragmentWords) * 4);
   poolCapacity_ = capacity;
 }
 
@@ -122,7 +108,7 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
                    uint32_t stride, uint32_t gridWords, uint32_t gridCount, uint32_t batchTag) {
   HidePush hp{};
-  std::memcpy(hp.toRaster, &settings_.toRaster[0][0], 64);
+  std::memcpy(hp.toRaster.m, &settings_.toRaster[0][0], 64);
   hp.stride = stride;
   hp.gridWords = gridWords;
   hp.gridCount = gridCount;
@@ -139,7 +125,8 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
-    hp.passTag = pass | (settings_.fullFloat ? 0u : 2u) | (batchTag << 2);
+    hp.passTag = (pass ? abi::kHidePassWrite : 0u) | (settings_.fullFloat ? 0u : abi::kHidePacked) |
+                 (batchTag << abi::kHideBatchShift);
     kernels_.hide->dispatch(cmd, bufs, &hp, gridCount);
     vk::Context::computeBarrier(cmd);
   }
@@ -176,10 +163,10 @@ void Hider::finish(std::vector<float>& tilePixels) {
                 settings_.filterWidth[0],
                 settings_.filterWidth[1],
                 aovs,
-                settings_.fullFloat ? 0u : 1u};
+                settings_.fullFloat ? 0u : abi::kFilterPacked};
   // Without transparent fragments the filter reads the winning hits as they are.
   bool resolve = pool_->as<uint32_t>()[0] > 0;
-  if (!resolve) fp.packed |= 2u;
+  if (!resolve) fp.packed |= abi::kFilterUnresolved;
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   ctx_.run([&](VkCommandBuffer cmd) {

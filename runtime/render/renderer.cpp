@@ -11,11 +11,11 @@
 
 #include "geom/dicer.h"
 #include "globals.h"
-#include "layout.h"
 #include "prelude_sources.h"
 #include "render/aov.h"
 #include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
+#include "slvk_abi.h"
 
 namespace slvk {
 
@@ -27,9 +27,9 @@ double since(Clock::time_point t) {
 }
 
 constexpr uint32_t kBatchGrids = 1024;
-constexpr uint32_t kGridPoints = slc::kGridMaxPoints;
+constexpr uint32_t kGridPoints = abi::kGridMaxPoints;
 
-using slc::ShadePush;
+using abi::ShadePush;
 std::vector<uint32_t> compileGlsl(const std::string& glsl, const std::string& what) {
   std::vector<uint32_t> spv;
   std::string log;
@@ -316,7 +316,7 @@ void bindPrimVars(const geom::PrimVars& vars, slc::KernelVariant& variant,
         surface = copy;
       }
       std::memcpy(&copy->record[pi.offset], var.values.data(), 4 * static_cast<size_t>(comps));
-      copy->record[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+      copy->record[abi::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
     }
     if (!perPoint) continue;
     std::string key = var.name + ":" + std::to_string(var.comps);
@@ -348,24 +348,24 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   view.height = opt.yres;
 
   // The parameter buffer: the frame record, then object and instance records.
-  std::vector<uint32_t> words(slc::layout::kCoordSysCount + 1, 0u);
+  std::vector<uint32_t> words(abi::kFrameCoordSysCount + 1, 0u);
   glm::mat4 w2c = scene.worldToCamera();
   glm::mat4 ndc(1.f);  // raster -> NDC
   ndc[0][0] = 1.f / static_cast<float>(opt.xres);
   ndc[1][1] = 1.f / static_cast<float>(opt.yres);
-  putMatrix(words, slc::layout::kWorldToCurrent, w2c);
-  putMatrix(words, slc::layout::kCurrentToWorld, glm::inverse(w2c));
-  putMatrix(words, slc::layout::kCurrentToScreen, toScreen);
-  putMatrix(words, slc::layout::kScreenToCurrent, glm::inverse(toScreen));
-  putMatrix(words, slc::layout::kCurrentToRaster, toRaster);
-  putMatrix(words, slc::layout::kRasterToCurrent, glm::inverse(toRaster));
-  putMatrix(words, slc::layout::kCurrentToNdc, ndc * toRaster);
-  putMatrix(words, slc::layout::kNdcToCurrent, glm::inverse(ndc * toRaster));
-  std::memcpy(&words[slc::layout::kNear], &opt.near, 4);
-  std::memcpy(&words[slc::layout::kFar], &opt.far, 4);
-  words[slc::layout::kPerspective] = opt.perspective ? 1u : 0u;
+  putMatrix(words, abi::kFrameWorldToCurrent, w2c);
+  putMatrix(words, abi::kFrameCurrentToWorld, glm::inverse(w2c));
+  putMatrix(words, abi::kFrameCurrentToScreen, toScreen);
+  putMatrix(words, abi::kFrameScreenToCurrent, glm::inverse(toScreen));
+  putMatrix(words, abi::kFrameCurrentToRaster, toRaster);
+  putMatrix(words, abi::kFrameRasterToCurrent, glm::inverse(toRaster));
+  putMatrix(words, abi::kFrameCurrentToNdc, ndc * toRaster);
+  putMatrix(words, abi::kFrameNdcToCurrent, glm::inverse(ndc * toRaster));
+  std::memcpy(&words[abi::kFrameNear], &opt.near, 4);
+  std::memcpy(&words[abi::kFrameFar], &opt.far, 4);
+  words[abi::kFramePerspective] = opt.perspective ? 1u : 0u;
   const auto& systems = scene.coordinateSystems();
-  words[slc::layout::kCoordSysCount] = static_cast<uint32_t>(systems.size());
+  words[abi::kFrameCoordSysCount] = static_cast<uint32_t>(systems.size());
   for (const auto& [name, m] : systems) {
     uint32_t at = static_cast<uint32_t>(words.size());
     words.push_back(shaders_.strings().intern(name));
@@ -489,9 +489,9 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     j.objectBase = static_cast<uint32_t>(words.size());
     putMatrix(words, j.objectBase, p.objectToCamera);
     putMatrix(words, j.objectBase + 16, glm::inverse(p.objectToCamera));
-    words.resize(j.objectBase + slc::layout::kObjectRecordWords, 0u);
-    std::memcpy(&words[j.objectBase + slc::layout::kObjectCs], &p.attrs->color[0], 12);
-    std::memcpy(&words[j.objectBase + slc::layout::kObjectOs], &p.attrs->opacity[0], 12);
+    words.resize(j.objectBase + abi::kObjectRecordWords, 0u);
+    std::memcpy(&words[j.objectBase + abi::kObjectCs], &p.attrs->color[0], 12);
+    std::memcpy(&words[j.objectBase + abi::kObjectOs], &p.attrs->opacity[0], 12);
     placeInstance(j.surface);
     if (j.displacement) placeInstance(j.displacement);
     if (j.atmosphere) placeInstance(j.atmosphere);
@@ -500,7 +500,7 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   }
 
   uint32_t gridWords =
-      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
+      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(maxLights, 1));
   uint32_t stride = kBatchGrids * kGridPoints;
   vk::Buffer paramBuf(ctx_, std::max<size_t>(words.size(), 1) * 4);
   std::memcpy(paramBuf.data(), words.data(), words.size() * 4);
@@ -599,11 +599,13 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
         j.push.objectBase = j.objectBase;
         j.push.lightCount = static_cast<uint32_t>(j.lights.size());
         j.push.kernelId = kern.id;
-        for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
+        for (size_t l = 0; l < j.lights.size() && l < static_cast<size_t>(abi::kPushLights); ++l)
           j.push.lightBase[l] = instanceBase[j.lights[l]];
         const Attributes& a = *j.prim->attrs;
-        j.flags = (a.sides == 1 ? 1u : 0u) | (a.flipOrientation ? 2u : 0u) | (a.matte ? 4u : 0u) |
-                  (a.constantShading ? 8u : 0u);
+        j.flags = (a.sides == 1 ? abi::kGridFlagOneSided : 0u) |
+                  (a.flipOrientation ? abi::kGridFlagFlipped : 0u) |
+                  (a.matte ? abi::kGridFlagMatte : 0u) |
+                  (a.constantShading ? abi::kGridFlagConstant : 0u);
         const geom::Surface& s = *j.prim->surface;
         if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0]))
           continue;
@@ -714,16 +716,16 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
                geom::PlaneWriter{var, stride, slot});
     uint32_t* rec = grid + static_cast<size_t>(used) * gridWords;
-    rec[slc::layout::kGridFirstPoint] = slot;
-    rec[slc::layout::kGridPointCount] = static_cast<uint32_t>(g.nu * g.nv);
-    rec[slc::layout::kGridNu] = static_cast<uint32_t>(g.nu);
-    rec[slc::layout::kGridNv] = static_cast<uint32_t>(g.nv);
-    rec[slc::layout::kGridSurfaceBase] = j.push.surfaceBase;
-    rec[slc::layout::kGridObjectBase] = j.objectBase;
-    rec[slc::layout::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
-    rec[slc::layout::kGridFlags] = j.flags | (ref.shaded ? slc::layout::kGridQuiet : 0u);
+    rec[abi::kGridFirstPoint] = slot;
+    rec[abi::kGridPointCount] = static_cast<uint32_t>(g.nu * g.nv);
+    rec[abi::kGridNu] = static_cast<uint32_t>(g.nu);
+    rec[abi::kGridNv] = static_cast<uint32_t>(g.nv);
+    rec[abi::kGridSurfaceBase] = j.push.surfaceBase;
+    rec[abi::kGridObjectBase] = j.objectBase;
+    rec[abi::kGridLightCount] = static_cast<uint32_t>(j.lights.size());
+    rec[abi::kGridFlags] = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u);
     for (size_t l = 0; l < j.lights.size(); ++l)
-      rec[slc::layout::kGridLightBases + l] = instanceBase[j.lights[l]];
+      rec[abi::kGridLightBases + l] = instanceBase[j.lights[l]];
     ++used;
     if (ref.shaded) {
       ++stats_.gridsReshaded;

@@ -19,7 +19,7 @@ vk::ComputePipeline& InstanceInitializer::pipeline(const slc::CompiledShader& s)
     if (!slc::glslToSpirv(slc::emitInstanceInitKernel(s, strings_).glsl, spv, log))
       throw std::runtime_error("internal: instance kernel of '" + s.name + "' does not compile:\n" +
                                log);
-    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(slc::ShadePush));
+    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
     ++built_;
   }
   return *p;
@@ -36,7 +36,7 @@ void InstanceInitializer::run(
     size_t end = std::min(instances.size(), start + 200);
     ctx_.run([&](VkCommandBuffer cmd) {
       for (size_t i = start; i < end; ++i) {
-        slc::ShadePush push{};
+        abi::ShadePush push{};
         push.surfaceBase = instances[i].second;
         // Binding 3 takes the printf records of defaults that print (not shown).
         used[i]->dispatch(cmd, {dummy_.get(), &params, dummy_.get(), dummy_.get()}, &push, 1);

@@ -52,7 +52,7 @@ std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
         }
       std::memcpy(&rec[info.offset], v.data(), n * 4);
     }
-    rec[slc::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+    rec[abi::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
   }
   if (shader.cls == slc::ShaderClass::Light && shader.categoryWord < rec.size()) {
     // The light's categories (its __category string, comma-separated) as mask bits.

@@ -6,8 +6,8 @@
 
 #include "compiler.h"
 #include "globals.h"
-#include "layout.h"
 #include "shade/instance_record.h"
+#include "slvk_abi.h"
 
 namespace slvk {
 
@@ -27,7 +27,7 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
   sites_ = src.prints;
   setKernelSource(src.glsl);
   uint32_t words =
-      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
+      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
   grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
   var_ = std::make_unique<vk::Buffer>(
       ctx, static_cast<VkDeviceSize>(slc::globalPlaneCount()) * points() * 4);
@@ -43,21 +43,21 @@ void KernelRunner::setKernelSource(const std::string& glsl) {
   std::string log;
   if (!slc::glslToSpirv(glsl_, spv, log))
     throw std::runtime_error("kernel does not compile:\n" + log);
-  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(slc::ShadePush));
+  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
 }
 
 float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
 
 void KernelRunner::setInstances(const ParamList& shader, const std::vector<ParamList>& lights) {
-  std::vector<uint32_t> w(slc::layout::kCoordSysCount + 1, 0u);
+  std::vector<uint32_t> w(abi::kFrameCoordSysCount + 1, 0u);
   glm::mat4 id(1.f);
   for (uint32_t at = 0; at < 128; at += 16) std::memcpy(&w[at], &id[0][0], 64);
-  w[slc::layout::kPerspective] = perspective_ ? 1u : 0u;
+  w[abi::kFramePerspective] = perspective_ ? 1u : 0u;
   auto warn = [](const std::string& m) { throw std::runtime_error(m); };
   uint32_t objectBase = static_cast<uint32_t>(w.size());
-  w.resize(w.size() + slc::layout::kObjectRecordWords);
-  std::memcpy(&w[objectBase + slc::layout::kObjectCs], &Cs_[0], 12);
-  std::memcpy(&w[objectBase + slc::layout::kObjectOs], &Os_[0], 12);
+  w.resize(w.size() + abi::kObjectRecordWords);
+  std::memcpy(&w[objectBase + abi::kObjectCs], &Cs_[0], 12);
+  std::memcpy(&w[objectBase + abi::kObjectOs], &Os_[0], 12);
   std::memcpy(&w[objectBase], &id[0][0], 64);
   std::memcpy(&w[objectBase + 16], &id[0][0], 64);
   auto place = [&](const slc::CompiledShader& s, const ParamList& p) {
@@ -79,41 +79,40 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
   for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases[i]);
   init_.run(*params_, todo);
   uint32_t words =
-      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
   uint32_t* g = grid_->as<uint32_t>();
   for (uint32_t i = 0; i < grids_; ++i) {
     uint32_t* r = g + static_cast<size_t>(i) * words;
     std::memset(r, 0, words * 4);
-    r[slc::layout::kGridFirstPoint] = i * 256;
-    r[slc::layout::kGridPointCount] = 256;
-    r[slc::layout::kGridNu] = 16;
-    r[slc::layout::kGridNv] = 16;
-    r[slc::layout::kGridSurfaceBase] = surfaceBase;
-    r[slc::layout::kGridObjectBase] = objectBase;
-    r[slc::layout::kGridLightCount] = static_cast<uint32_t>(lights_.size());
-    for (size_t l = 0; l < lightBases.size(); ++l)
-      r[slc::layout::kGridLightBases + l] = lightBases[l];
+    r[abi::kGridFirstPoint] = i * 256;
+    r[abi::kGridPointCount] = 256;
+    r[abi::kGridNu] = 16;
+    r[abi::kGridNv] = 16;
+    r[abi::kGridSurfaceBase] = surfaceBase;
+    r[abi::kGridObjectBase] = objectBase;
+    r[abi::kGridLightCount] = static_cast<uint32_t>(lights_.size());
+    for (size_t l = 0; l < lightBases.size(); ++l) r[abi::kGridLightBases + l] = lightBases[l];
   }
 }
 
 void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
   Cs_ = Cs;
   Os_ = Os;
-  std::memcpy(params_->as<uint32_t>() + objectBase_ + slc::layout::kObjectCs, &Cs_[0], 12);
-  std::memcpy(params_->as<uint32_t>() + objectBase_ + slc::layout::kObjectOs, &Os_[0], 12);
+  std::memcpy(params_->as<uint32_t>() + objectBase_ + abi::kObjectCs, &Cs_[0], 12);
+  std::memcpy(params_->as<uint32_t>() + objectBase_ + abi::kObjectOs, &Os_[0], 12);
 }
 
 double KernelRunner::run(int reps) {
   uint32_t words =
-      slc::kGridRecordHeader + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
-  slc::ShadePush push{};
+      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  abi::ShadePush push{};
   push.stride = points();
   push.gridWords = words;
   push.gridCount = grids_;
   push.surfaceBase = surfaceBase_;
   push.objectBase = objectBase_;
   push.lightCount = static_cast<uint32_t>(lightBases_.size());
-  for (size_t l = 0; l < lightBases_.size() && l < static_cast<size_t>(slc::kPushLights); ++l)
+  for (size_t l = 0; l < lightBases_.size() && l < static_cast<size_t>(abi::kPushLights); ++l)
     push.lightBase[l] = lightBases_[l];
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {

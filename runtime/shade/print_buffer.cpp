@@ -7,7 +7,7 @@
 namespace slvk {
 
 PrintBuffer::PrintBuffer(vk::Context& ctx, uint32_t records)
-    : buffer_(ctx, 4 + static_cast<VkDeviceSize>(records) * slc::kPrintRecordWords * 4),
+    : buffer_(ctx, 4 + static_cast<VkDeviceSize>(records) * abi::kPrintRecordWords * 4),
       capacity_(records) {
   std::memset(buffer_.data(), 0, 4);
 }
@@ -74,7 +74,7 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
   uint32_t n = std::min(count, capacity_);
   dropped_ += count - n;
   std::vector<const uint32_t*> recs(n);
-  for (uint32_t i = 0; i < n; ++i) recs[i] = p + 1 + i * slc::kPrintRecordWords;
+  for (uint32_t i = 0; i < n; ++i) recs[i] = p + 1 + i * abi::kPrintRecordWords;
   std::sort(recs.begin(), recs.end(), [](const uint32_t* a, const uint32_t* b) {
     return a[0] != b[0] ? a[0] < b[0] : a[2] < b[2];
   });

@@ -216,10 +216,10 @@ int main() {
     if (allPlanes) src.insert(src.find('\n') + 1, "#define ALL_PLANES 1\n");
     std::vector<uint32_t> cspv;
     slc::glslToSpirv(src, cspv, log);
-    slvk::vk::ComputePipeline copy(ctx, cspv, 3, sizeof(slc::ShadePush));
+    slvk::vk::ComputePipeline copy(ctx, cspv, 3, sizeof(slvk::abi::ShadePush));
     slvk::vk::Buffer g(ctx, 64), p(ctx, 64),
         v(ctx, static_cast<VkDeviceSize>(40) * grids * 256 * 4);
-    slc::ShadePush push{};
+    slvk::abi::ShadePush push{};
     push.stride = grids * 256;
     push.gridWords = 8;
     push.gridCount = grids;

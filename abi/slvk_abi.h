@@ -1,0 +1,198 @@
+#pragma once
+// The one definition of the data the host and the kernels share: the words of the
+// frame, grid, object and instance records, the varying planes of the globals, the flag
+// bits and the push-constant structs. The GLSL view (abi.glsl, `#include_abi` in the
+// prelude and the hider's kernels) is generated from this file at build time by
+// abi/gen_glsl.cpp, so kernels hold no layout literals; tests/abi_test.cpp round-trips
+// every struct and constant through a kernel.
+//
+// Constants are listed once in SLVK_ABI_CONSTANTS as X(Name, value): C++ sees
+// slvk::abi::kName, GLSL sees SLVK_NAME in upper snake case (kGridFlagMatte ->
+// SLVK_GRID_FLAG_MATTE). Push structs are listed as F(type, member) and
+// A(type, member, count) rows.
+#include <cstdint>
+
+// clang-format off
+#define SLVK_ABI_CONSTANTS(X)                                                                \
+  /* Dispatch geometry. */                                                                   \
+  X(GridMaxPoints, 256)      /* points per grid and workgroup size */                        \
+  X(PushLights, 24)          /* light bases that fit a shading dispatch's push constants */  \
+  /* The frame record, at word 0 of the parameter buffer: space matrices, clipping. */       \
+  X(FrameWorldToCurrent, 0)                                                                  \
+  X(FrameCurrentToWorld, 16)                                                                 \
+  X(FrameCurrentToScreen, 32)                                                                \
+  X(FrameScreenToCurrent, 48)                                                                \
+  X(FrameCurrentToRaster, 64)                                                                \
+  X(FrameRasterToCurrent, 80)                                                                \
+  X(FrameCurrentToNdc, 96)                                                                   \
+  X(FrameNdcToCurrent, 112)                                                                  \
+  X(FrameNear, 128)                                                                          \
+  X(FrameFar, 129)                                                                           \
+  X(FramePerspective, 130)   /* 1: perspective camera (I = P - E), 0: orthographic */        \
+  X(FrameCoordSysCount, 132) /* then per named system (id, to current, from current) */      \
+  X(CoordSysEntryWords, 33)                                                                  \
+  X(CoordSysToCurrent, 1)    /* word offsets inside one entry */                             \
+  X(CoordSysFromCurrent, 17)                                                                 \
+  /* A grid record: header words, then the instance bases of its lights. */                  \
+  X(GridFirstPoint, 0)                                                                       \
+  X(GridPointCount, 1)                                                                       \
+  X(GridNu, 2)                                                                               \
+  X(GridNv, 3)                                                                               \
+  X(GridSurfaceBase, 4)                                                                      \
+  X(GridObjectBase, 5)                                                                       \
+  X(GridLightCount, 6)                                                                       \
+  X(GridFlags, 7)                                                                            \
+  X(GridLightBases, 8)                                                                       \
+  X(GridHeaderWords, 8)                                                                      \
+  /* Grid flag bits. */                                                                      \
+  X(GridFlagOneSided, 1)        /* Sides 1 */                                                \
+  X(GridFlagFlipped, 2)         /* orientation reversed */                                   \
+  X(GridFlagMatte, 4)                                                                        \
+  X(GridFlagConstant, 8)        /* ShadingInterpolation "constant" */                        \
+  X(GridFlagQuiet, 16)          /* shaded again (not its first bucket): printf is silent */  \
+  /* An object record: object->current, current->object, the uniform Cs and Os. */          \
+  X(ObjectToCurrent, 0)                                                                      \
+  X(ObjectFromCurrent, 16)                                                                   \
+  X(ObjectCs, 32)                                                                            \
+  X(ObjectOs, 35)                                                                            \
+  X(ObjectRecordWords, 38)                                                                   \
+  /* An instance record: shader->current, current->shader, "given" bits, parameters. */     \
+  X(InstanceToCurrent, 0)                                                                    \
+  X(InstanceFromCurrent, 16)                                                                 \
+  X(InstanceGivenMask, 32)                                                                   \
+  X(InstanceMatrixWords, 32)                                                                 \
+  /* Varying planes of the globals that are stored per point (triples take three). */       \
+  X(PlaneP, 0)                                                                               \
+  X(PlaneN, 3)                                                                               \
+  X(PlaneNg, 6)                                                                              \
+  X(PlaneDPdu, 9)                                                                            \
+  X(PlaneDPdv, 12)                                                                           \
+  X(PlaneI, 15)                                                                              \
+  X(PlaneU, 18)                                                                              \
+  X(PlaneV, 19)                                                                              \
+  X(PlaneDu, 20)                                                                             \
+  X(PlaneDv, 21)                                                                             \
+  X(PlaneS, 22)                                                                              \
+  X(PlaneT, 23)                                                                              \
+  X(PlaneCs, 24)                                                                             \
+  X(PlaneOs, 27)                                                                             \
+  X(PlaneCi, 30)                                                                             \
+  X(PlaneOi, 33)                                                                             \
+  X(PlaneDPdtime, 36)                                                                        \
+  X(PlaneAlpha, 39)                                                                          \
+  X(GlobalPlanes, 40)        /* planes every grid slot carries; user planes follow */        \
+  /* printf records: slot, kernel << 16 | site, sequence, then argument words. */            \
+  X(PrintRecordWords, 16)                                                                    \
+  X(PrintHeaderWords, 3)                                                                     \
+  /* The hider's transparent fragment pool: [0] appended, [1] capacity, then fragments of */ \
+  /* depth, next, Ci rgb, Oi rgb. */                                                         \
+  X(PoolHeaderWords, 2)                                                                      \
+  X(FragmentWords, 8)                                                                        \
+  X(AovMaxChannels, 16)      /* output variable channels (8-bit plane numbers, 4 a word) */  \
+  /* HidePush.passTag bits, then the batch tag of the hit ids from bit 2. */                 \
+  X(HidePassWrite, 1)        /* the write pass (full-float colour and AOVs) */               \
+  X(HidePacked, 2)           /* colour packed into the sample key (RGB9E5) */                \
+  X(HideBatchShift, 2)                                                                       \
+  /* FilterPush.packed bits. */                                                              \
+  X(FilterPacked, 1)         /* keys hold packed colour */                                   \
+  X(FilterUnresolved, 2)     /* no transparent fragments: colour from the winning hit */
+
+// The push constants of a shading dispatch (and of instance initialisation).
+#define SLVK_ABI_SHADE_PUSH(F, A)                                                            \
+  F(u32, stride)       /* floats per plane */                                                \
+  F(u32, gridWords)    /* words per grid record */                                           \
+  F(u32, gridCount)    /* grids in this dispatch */                                          \
+  F(u32, firstGrid)    /* record index of workgroup 0 */                                     \
+  F(u32, surfaceBase)  /* instance record of the shaded instance */                          \
+  F(u32, objectBase)   /* object record of the primitive */                                  \
+  F(u32, lightCount)                                                                         \
+  F(u32, kernelId)     /* tags printf records (several kernels share a batch) */             \
+  A(u32, lightBase, 24) /* instance records of the bound lights (kPushLights) */
+
+// The hider's rasterisation pass (hide.comp).
+#define SLVK_ABI_HIDE_PUSH(F, A)                                                             \
+  F(mat4, toRaster)    /* current (camera) space to raster, with perspective */              \
+  F(u32, stride)                                                                             \
+  F(u32, gridWords)                                                                          \
+  F(u32, gridCount)                                                                          \
+  F(u32, regionOrigin) /* x | y << 16: the region's first pixel */                           \
+  F(u32, regionSize)   /* w | h << 16 */                                                     \
+  F(u32, samplesXY)    /* sx | sy << 16 */                                                   \
+  F(u32, seed)                                                                               \
+  F(f32, near)                                                                               \
+  F(u32, passTag)      /* HidePassWrite, HidePacked, batch tag << HideBatchShift */          \
+  F(u32, aovCount)     /* output variable channels */                                        \
+  A(u32, aovPlanes, 4) /* their varying planes, 8 bits each */                               \
+  F(f32, lensRadius)   /* depth of field: focallength / (2 fstop), 0 for a pinhole */        \
+  F(f32, invFocus)     /* 1 / focaldistance */
+
+// The resolve pass (resolve.comp): sorts and composites transparent fragments.
+#define SLVK_ABI_RESOLVE_PUSH(F, A)                                                          \
+  F(u32, samples)      /* in the region */                                                   \
+  F(u32, aovCount)     /* output variable channels after rgba */                             \
+  F(u32, packed)       /* the winner's colour is in its key (sample_keys.glsl) */
+
+// The pixel filter (filter.comp).
+#define SLVK_ABI_FILTER_PUSH(F, A)                                                           \
+  F(u32, regionOrigin) /* x | y << 16 */                                                     \
+  F(u32, regionSize)   /* w | h << 16 */                                                     \
+  F(u32, tileOrigin)   /* the pixels written, inside the region */                           \
+  F(u32, tileSize)                                                                           \
+  F(u32, samplesXY)                                                                          \
+  F(u32, seed)                                                                               \
+  F(u32, filterType)   /* 0 box, 1 triangle, 2 catmull-rom, 3 gaussian, 4 sinc */            \
+  F(f32, xwidth)                                                                             \
+  F(f32, ywidth)                                                                             \
+  F(u32, aovCount)                                                                           \
+  F(u32, packed)       /* FilterPacked, FilterUnresolved */
+
+// Every push struct: X(Name, rows).
+#define SLVK_ABI_PUSH_STRUCTS(X)                                                             \
+  X(ShadePush, SLVK_ABI_SHADE_PUSH)                                                          \
+  X(HidePush, SLVK_ABI_HIDE_PUSH)                                                            \
+  X(ResolvePush, SLVK_ABI_RESOLVE_PUSH)                                                      \
+  X(FilterPush, SLVK_ABI_FILTER_PUSH)
+// clang-format on
+
+namespace slvk::abi {
+
+using u32 = uint32_t;
+using f32 = float;
+struct mat4 {
+  float m[16];  // column-major, as GLSL's mat4 and glm
+};
+
+#define SLVK_ABI_CONSTANT(name, value) constexpr uint32_t k##name = value;
+SLVK_ABI_CONSTANTS(SLVK_ABI_CONSTANT)
+#undef SLVK_ABI_CONSTANT
+
+#define SLVK_ABI_FIELD(type, member) type member;
+#define SLVK_ABI_ARRAY(type, member, count) type member[count];
+#define SLVK_ABI_STRUCT(name, rows)      \
+  struct name {                          \
+    rows(SLVK_ABI_FIELD, SLVK_ABI_ARRAY) \
+  };
+SLVK_ABI_PUSH_STRUCTS(SLVK_ABI_STRUCT)
+#undef SLVK_ABI_STRUCT
+#undef SLVK_ABI_ARRAY
+#undef SLVK_ABI_FIELD
+
+// lavapipe (and the Vulkan minimum) gives 128 bytes of push constants.
+constexpr uint32_t kMaxPushBytes = 128;
+static_assert(sizeof(ShadePush) == kMaxPushBytes, "the shading push constants fill 128 bytes");
+static_assert(sizeof(HidePush) <= kMaxPushBytes);
+static_assert(sizeof(ResolvePush) <= kMaxPushBytes);
+static_assert(sizeof(FilterPush) <= kMaxPushBytes);
+static_assert(sizeof(ShadePush::lightBase) / 4 == kPushLights);
+static_assert(sizeof(HidePush::aovPlanes) == kAovMaxChannels);  // a byte per channel
+static_assert(kFrameCoordSysCount > kFramePerspective);
+static_assert(kObjectOs + 3 == kObjectRecordWords);
+static_assert(kPlaneAlpha + 1 == kGlobalPlanes);
+static_assert(kGridLightBases == kGridHeaderWords);
+
+}  // namespace slvk::abi
+
+// The compiler (namespace slc) spells it the same way.
+namespace slc {
+namespace abi = ::slvk::abi;
+}
