@@ -1,13 +1,41 @@
-add_library(slvk_runtime STATIC
-  vk/context.cpp
-  geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp
-  shade/shader_library.cpp shade/instance_record.cpp shade/instance_init.cpp shade/kernel_runner.cpp
-  shade/print_buffer.cpp
-  render/params.cpp render/scene.cpp render/renderer.cpp render/hider.cpp render/primvars.cpp render/demo_scene.cpp
-  image/write_image.cpp
-  ri/rib_reader.cpp ri/ri_api.cpp
-  scene/teapot_data.cpp)
-target_include_directories(slvk_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(slvk_runtime PRIVATE
-  SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(slvk_runtime PUBLIC slc Vulkan::Vulkan ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY} Threads::Threads ZLIB::ZLIB)
+# The renderer, one static library per layer, lowest first. A layer sees its own folder
+# and the folders of the layers it links (include folders travel with PUBLIC links), so
+# an include of a layer above it fails to build. Each layer's folder is exposed through
+# build/runtime/layers/<layer>/, which holds only a link to runtime/<layer>.
+function(slvk_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  set(inc ${CMAKE_CURRENT_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${inc})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${inc}/${name} SYMBOLIC)
+  add_library(slvk_${name} STATIC ${L_SOURCES})
+  target_include_directories(slvk_${name} PUBLIC ${inc})
+  target_link_libraries(slvk_${name} PUBLIC ${L_DEPS})
+endfunction()
+
+# Name-value parameter lists and declarations: what every front end and layer shares.
+slvk_layer(core SOURCES core/params.cpp)
+# The Vulkan device, buffers and compute pipelines.
+slvk_layer(vk SOURCES vk/context.cpp DEPS Vulkan::Vulkan)
+# Surfaces, splitting, dicing into grid planes, primitive variables.
+slvk_layer(geom SOURCES geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp geom/primvars.cpp
+  DEPS slvk_core slvk_abi)
+# Shaders on the device: the library of compiled shaders, instance records and their
+# initialisation, the kernel harness, printf.
+slvk_layer(shade SOURCES shade/shader_library.cpp shade/instance_record.cpp
+  shade/instance_init.cpp shade/kernel_runner.cpp shade/print_buffer.cpp
+  DEPS slvk_core slvk_vk slc)
+target_compile_definitions(slvk_shade PRIVATE SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+# The scene: options, attributes, lights, primitives; the built-in demo.
+slvk_layer(scene SOURCES scene/scene.cpp scene/demo_scene.cpp scene/teapot_data.cpp
+  DEPS slvk_geom slvk_shade)
+# Rendered images and their files.
+slvk_layer(image SOURCES image/write_image.cpp DEPS slvk_scene ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+target_include_directories(slvk_image PRIVATE ${OIIO_INCLUDE_DIR})
+# A frame: its stages, from planning to the displays.
+slvk_layer(render SOURCES render/renderer.cpp render/hider.cpp DEPS slvk_scene slvk_image Threads::Threads)
+# The front ends: RIB and the C binding.
+slvk_layer(ri SOURCES ri/rib_reader.cpp ri/ri_api.cpp DEPS slvk_render ZLIB::ZLIB)
+
+# Everything, for the tools and tests.
+add_library(slvk_runtime INTERFACE)
+target_link_libraries(slvk_runtime INTERFACE slvk_ri)

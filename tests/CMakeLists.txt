@@ -1,12 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Compiler-only tests: no Vulkan, linked against the compiler alone.
+add_executable(slc_tests compiler_test.cpp diagnostics_test.cpp compile_util.cpp)
+target_link_libraries(slc_tests PRIVATE slc GTest::gtest GTest::gtest_main)
+target_compile_definitions(slc_tests PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(slc_tests DISCOVERY_TIMEOUT 60)
+
+# Runtime tests: kernels, geometry, scenes and frames on the Vulkan device.
 add_executable(slvk_tests
-  compiler_test.cpp derivative_test.cpp diagnostics_test.cpp kernel_test.cpp language_test.cpp
-  noise_test.cpp abi_test.cpp
+  abi_test.cpp derivative_test.cpp kernel_test.cpp language_test.cpp noise_test.cpp
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp
-  test_util.cpp)
+  test_util.cpp compile_util.cpp)
 target_link_libraries(slvk_tests PRIVATE slvk_runtime GTest::gtest GTest::gtest_main)
 target_include_directories(slvk_tests PRIVATE ${OIIO_INCLUDE_DIR})
 target_compile_definitions(slvk_tests PRIVATE

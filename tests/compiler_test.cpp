@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "test_util.h"
+#include "compile_util.h"
 
 namespace {
 

@@ -8,9 +8,10 @@
 #include <fstream>
 #include <set>
 
-#include "render/demo_scene.h"
+#include "image/write_image.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
+#include "scene/demo_scene.h"
 #include "shade/shader_library.h"
 #include "test_util.h"
 

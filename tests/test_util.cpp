@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "ri/rib_reader.h"
 #include "shade/shader_library.h"
 
@@ -13,20 +10,6 @@ namespace slvk::test {
 vk::Context& context() {
   static vk::Context ctx;
   return ctx;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::shared_ptr<const slc::CompiledShader> standardShader(const std::string& name,
-                                                          slc::StringTable& st) {
-  auto r = slc::compileFile(std::string(SLVK_SOURCE_DIR) + "/shaders/" + name + ".sl", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  return r.shader;
 }
 
 double RibFrame::coverage() const {

@@ -1,18 +1,15 @@
 #pragma once
+// Helpers of the runtime tests: one Vulkan context, RIB renders.
 #include <memory>
 #include <string>
 
-#include "compiler.h"
+#include "compile_util.h"
 #include "render/renderer.h"
 #include "vk/context.h"
 
 namespace slvk::test {
 // One Vulkan context for the whole test binary (validation on under ctest).
 vk::Context& context();
-std::string readFile(const std::string& path);
-// Compiles a shader from shaders/ or fails the test.
-std::shared_ptr<const slc::CompiledShader> standardShader(const std::string& name,
-                                                          slc::StringTable& st);
 
 // What rendering a RIB text gave: the last frame's image and statistics, every
 // message (the scene's and the renderer's), and each frame's width.

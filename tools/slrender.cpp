@@ -6,9 +6,9 @@
 #include <iostream>
 #include <string>
 
-#include "render/demo_scene.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
+#include "scene/demo_scene.h"
 #include "shade/shader_library.h"
 #include "vk/context.h"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "globals.h"
+#include "slvk_abi.h"
 
 namespace slvk::geom {
 
@@ -13,8 +13,6 @@ glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
   glm::vec4 h = m * glm::vec4(p, 1.f);
   return {h.x / h.w, h.y / h.w, h.w};
 }
-
-int plane(slc::Global g) { return slc::globalInfo(g).plane; }
 
 }  // namespace
 
@@ -164,21 +162,20 @@ struct VarTarget {
 
 std::vector<VarTarget> varTargets(const PrimVars& vars,
                                   const std::vector<std::pair<std::string, int>>* userPlanes) {
-  using G = slc::Global;
   std::vector<VarTarget> targets;
   for (const PrimVar& var : vars) {
     if (var.comps > 16) continue;
     int target = -1;
     if (var.name == "Cs" && var.comps == 3)
-      target = plane(G::Cs);
+      target = abi::kPlaneCs;
     else if (var.name == "Os" && var.comps == 3)
-      target = plane(G::Os);
+      target = abi::kPlaneOs;
     else if (var.name == "s" && var.comps == 1)
-      target = plane(G::s);
+      target = abi::kPlaneS;
     else if (var.name == "t" && var.comps == 1)
-      target = plane(G::t);
+      target = abi::kPlaneT;
     if (var.name == "N" && var.comps == 3) {
-      targets.push_back({&var, plane(G::N), true});
+      targets.push_back({&var, abi::kPlaneN, true});
       continue;
     }
     if (target < 0 && userPlanes)
@@ -250,7 +247,6 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
   float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
   std::vector<VarTarget> targets;
   if (attrs.vars) targets = varTargets(*attrs.vars, attrs.userPlanes);
-  using G = slc::Global;
   for (int j = 0; j < g.nv; ++j)
     for (int i = 0; i < g.nu; ++i) {
       uint32_t k = static_cast<uint32_t>(j * g.nu + i);
@@ -267,15 +263,15 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       if (attrs.flipNormals) n = -n;
       glm::vec3 P = glm::vec3(objToCamera * glm::vec4(sp.P, 1.f));
       glm::vec3 N = nm * n;
-      out.set3(plane(G::P), k, P);
-      out.set3(plane(G::N), k, N);
-      if (attrs.ngPlane) out.set3(plane(G::Ng), k, N);
-      out.set3(plane(G::dPdu), k, m3 * sp.dPdu);
-      out.set3(plane(G::dPdv), k, m3 * sp.dPdv);
-      out.set(plane(G::u), k, u);
-      out.set(plane(G::v), k, v);
-      out.set(plane(G::du), k, du);
-      out.set(plane(G::dv), k, dv);
+      out.set3(abi::kPlaneP, k, P);
+      out.set3(abi::kPlaneN, k, N);
+      if (attrs.ngPlane) out.set3(abi::kPlaneNg, k, N);
+      out.set3(abi::kPlaneDPdu, k, m3 * sp.dPdu);
+      out.set3(abi::kPlaneDPdv, k, m3 * sp.dPdv);
+      out.set(abi::kPlaneU, k, u);
+      out.set(abi::kPlaneV, k, v);
+      out.set(abi::kPlaneDu, k, du);
+      out.set(abi::kPlaneDv, k, dv);
       glm::vec2 st = s.st(u, v);
       if (attrs.textureCoordinates) {
         // TextureCoordinates: the corners' s and t, bilinear over the surface's own.
@@ -283,11 +279,11 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
         glm::vec2 c00(c[0], c[1]), c10(c[2], c[3]), c01(c[4], c[5]), c11(c[6], c[7]);
         st = glm::mix(glm::mix(c00, c10, st.x), glm::mix(c01, c11, st.x), st.y);
       }
-      out.set(plane(G::s), k, st.x);
-      out.set(plane(G::t), k, st.y);
+      out.set(abi::kPlaneS, k, st.x);
+      out.set(abi::kPlaneT, k, st.y);
       if (attrs.colorPlanes) {
-        out.set3(plane(G::Cs), k, attrs.Cs);
-        out.set3(plane(G::Os), k, attrs.Os);
+        out.set3(abi::kPlaneCs, k, attrs.Cs);
+        out.set3(abi::kPlaneOs, k, attrs.Os);
       }
       if (attrs.zeroPlanes)
         for (int p : *attrs.zeroPlanes) out.set(p, k, 0.f);

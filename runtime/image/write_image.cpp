@@ -1,12 +1,12 @@
 // A display's channels: exposure and quantisation (with dither) for colour and alpha,
 // depth and output variables in float; written through OpenImageIO.
+#include "image/write_image.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-
-#include "render/renderer.h"
 
 namespace slvk {
 

@@ -11,8 +11,9 @@
 
 #include "geom/dicer.h"
 #include "globals.h"
+#include "image/write_image.h"
 #include "prelude_sources.h"
-#include "render/aov.h"
+#include "scene/aov.h"
 #include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
 #include "slvk_abi.h"

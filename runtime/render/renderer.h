@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "image/image.h"
 #include "render/hider.h"
-#include "render/scene.h"
+#include "scene/scene.h"
 #include "shade/instance_init.h"
 #include "shade/print_buffer.h"
 #include "vk/context.h"
@@ -28,24 +29,6 @@ struct FrameStats {
   // The paper's elaborated instances: records completed on the device per frame.
   int instancesElaborated = 0;
   double elaborateSeconds = 0;
-};
-
-struct RenderedImage {
-  int width = 0, height = 0;     // the crop window's pixels
-  int originX = 0, originY = 0;  // its place in the full frame
-  std::vector<float> rgba;       // filtered and premultiplied, before exposure and quantisation
-  std::vector<float> z;          // the nearest opaque depth per pixel, FLT_MAX where empty
-  struct Channel {
-    std::string name;  // the display mode that asked for it ("N", "s", ...)
-    int comps = 0;
-    std::vector<float> data;
-  };
-  std::vector<Channel> aovs;
-  const Channel* aov(const std::string& name) const {
-    for (const auto& c : aovs)
-      if (c.name == name) return &c;
-    return nullptr;
-  }
 };
 
 class Renderer {
@@ -80,10 +63,5 @@ class Renderer {
   PrintBuffer prints_;
   FrameStats stats_;
 };
-
-// One display's channels (by its mode), with exposure and quantisation with dither
-// for colour, written through OpenImageIO to `path`. Returns an error or "".
-std::string writeImage(const RenderedImage& img, const Options& opt, const Options::Display& d,
-                       const std::string& path);
 
 }  // namespace slvk

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "render/renderer.h"
-#include "render/scene.h"
 #include "ri/ri.h"
+#include "scene/scene.h"
 #include "shade/shader_library.h"
 #include "vk/context.h"
 

@@ -3,7 +3,7 @@
 // never stop the rest of the scene from rendering.
 #include <string>
 
-#include "render/scene.h"
+#include "scene/scene.h"
 
 namespace slvk {
 

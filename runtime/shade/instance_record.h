@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/params.h"
+#include "core/params.h"
 #include "shader.h"
 #include "string_table.h"
 

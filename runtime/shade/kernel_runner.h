@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "compiler.h"
-#include "render/params.h"
+#include "core/params.h"
 #include "shade/instance_init.h"
 #include "shade/print_buffer.h"
 #include "shader.h"

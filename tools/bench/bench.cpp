@@ -18,8 +18,8 @@
 #include "bench/plastic_cpu.h"
 #include "compiler.h"
 #include "globals.h"
-#include "render/demo_scene.h"
 #include "render/renderer.h"
+#include "scene/demo_scene.h"
 #include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
 

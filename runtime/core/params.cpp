@@ -1,4 +1,4 @@
-#include "render/params.h"
+#include "core/params.h"
 
 #include <sstream>
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/params.h"
+#include "geom/primvars.h"
 #include "geom/surface.h"
-#include "render/params.h"
-#include "render/primvars.h"
 #include "shader.h"
 #include "string_table.h"
 

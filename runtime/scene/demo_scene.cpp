@@ -1,4 +1,4 @@
-#include "render/demo_scene.h"
+#include "scene/demo_scene.h"
 
 #include "scene/teapot_data.h"
 

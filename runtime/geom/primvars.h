@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/params.h"
 #include "geom/surface.h"
-#include "render/params.h"
 
 namespace slvk {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "render/scene.h"
+#include "scene/scene.h"
 
 namespace slvk {
 // The built-in demo: Newell's teapot in plastic on a ground plane, lit by a

@@ -1,4 +1,4 @@
-#include "render/primvars.h"
+#include "geom/primvars.h"
 
 #include <map>
 #include <sstream>

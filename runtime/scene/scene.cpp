@@ -1,4 +1,4 @@
-#include "render/scene.h"
+#include "scene/scene.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "geom/triangulate.h"
-#include "render/aov.h"
+#include "scene/aov.h"
 #include "shade/instance_record.h"
 #include "shade/shader_library.h"
 
