@@ -22,7 +22,7 @@ slvk_layer(geom SOURCES geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp geo
 # Shaders on the device: the library of compiled shaders, instance records and their
 # initialisation, the kernel harness, printf.
 slvk_layer(shade SOURCES shade/shader_library.cpp shade/instance_record.cpp
-  shade/instance_init.cpp shade/kernel_runner.cpp shade/print_buffer.cpp
+  shade/instance_init.cpp shade/kernel_runner.cpp shade/print_buffer.cpp shade/param_records.cpp
   DEPS slvk_core slvk_vk slc)
 target_compile_definitions(slvk_shade PRIVATE SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 # The scene: options, attributes, lights, primitives; the built-in demo.
@@ -32,7 +32,9 @@ slvk_layer(scene SOURCES scene/scene.cpp scene/demo_scene.cpp scene/teapot_data.
 slvk_layer(image SOURCES image/write_image.cpp DEPS slvk_scene ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
 target_include_directories(slvk_image PRIVATE ${OIIO_INCLUDE_DIR})
 # A frame: its stages, from planning to the displays.
-slvk_layer(render SOURCES render/renderer.cpp render/hider.cpp DEPS slvk_scene slvk_image Threads::Threads)
+slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kernel_cache.cpp
+  render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp
+  render/imager.cpp DEPS slvk_scene slvk_image Threads::Threads)
 # The front ends: RIB and the C binding.
 slvk_layer(ri SOURCES ri/rib_reader.cpp ri/ri_api.cpp DEPS slvk_render ZLIB::ZLIB)
 

@@ -104,4 +104,14 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   return ok ? "" : "cannot write '" + path + "': " + out->geterror();
 }
 
+void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
+                   std::vector<std::string>& messages) {
+  for (size_t d = 0; d < opt.displays.size(); ++d) {
+    std::string path = d == 0 && !outputPath.empty() ? outputPath : opt.displays[d].name;
+    if (path.empty()) continue;
+    std::string e = writeImage(img, opt, opt.displays[d], path);
+    if (!e.empty()) messages.push_back(e);
+  }
+}
+
 }  // namespace slvk

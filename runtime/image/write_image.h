@@ -1,6 +1,7 @@
 #pragma once
 // Writes a rendered image through OpenImageIO, as one display asks.
 #include <string>
+#include <vector>
 
 #include "image/image.h"
 #include "scene/scene.h"
@@ -11,5 +12,10 @@ namespace slvk {
 // for colour, written through OpenImageIO to `path`. Returns an error or "".
 std::string writeImage(const RenderedImage& img, const Options& opt, const Options::Display& d,
                        const std::string& path);
+
+// The output stage: every display of the options; `outputPath`, when not empty,
+// replaces the main display's file name. Errors go to `messages`.
+void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
+                   std::vector<std::string>& messages);
 
 }  // namespace slvk

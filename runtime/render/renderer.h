@@ -1,15 +1,20 @@
 #pragma once
-// Renders a Scene on a Vulkan context: dice grids in batches, shade them with the
-// compiled kernels (lights unrolled), hide the micropolygons into a jittered sample
-// buffer, filter to pixels, expose, quantise and write the image.
+// Renders a Scene on a Vulkan context as a sequence of stages, each a unit of its own:
+// plan (frame_plan), split and bound (split), buckets (buckets), then per bucket dice
+// (dice.cpp), shade (shade.cpp), hide, resolve and filter (hider), and last the imager
+// (imager) and the displays (image/write_image). A prepared frame keeps its plan,
+// records and grids, so the stages from dicing on can run again over them.
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "image/image.h"
+#include "render/frame_plan.h"
+#include "render/frame_stats.h"
 #include "render/hider.h"
+#include "render/kernel_cache.h"
+#include "render/split.h"
 #include "scene/scene.h"
 #include "shade/instance_init.h"
 #include "shade/print_buffer.h"
@@ -17,19 +22,15 @@
 
 namespace slvk {
 
-struct FrameStats {
-  double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
-  long long grids = 0, points = 0, micropolygons = 0;
-  // Buckets, and grids shaded again because they reach into more than one bucket.
-  int buckets = 0, bucketRetries = 0;
-  long long gridsReshaded = 0;
-  size_t hiderBytes = 0;  // device memory of the sample buffers
-  uint32_t fragmentsDropped = 0;
-  int kernelsBuilt = 0, kernelProbes = 0;
-  // The paper's elaborated instances: records completed on the device per frame.
-  int instancesElaborated = 0;
-  double elaborateSeconds = 0;
+// A frame planned, elaborated on the device and split into grids.
+struct PreparedFrame {
+  const Scene* scene = nullptr;
+  FramePlan plan;
+  std::unique_ptr<vk::Buffer> params;  // the parameter records, elaborated
+  std::vector<GridRef> grids;
 };
+
+class GridBatch;
 
 class Renderer {
  public:
@@ -38,6 +39,9 @@ class Renderer {
   // Renders and returns the filtered image and writes the displays; `outputPath`, when
   // not empty, replaces the main display's file name.
   RenderedImage render(const Scene& scene, const std::string& outputPath);
+  // The stages up to the grids (plan, elaborate, split), and those after them.
+  std::unique_ptr<PreparedFrame> prepare(const Scene& scene);
+  RenderedImage renderPrepared(PreparedFrame& frame, const std::string& outputPath);
   const FrameStats& stats() const { return stats_; }
   // Called with the fraction of primitives done, after each batch (for progress bars).
   std::function<void(double)> progress;
@@ -49,15 +53,15 @@ class Renderer {
   std::vector<std::string> messages;
 
  private:
-  struct Kernel;
-  Kernel& kernel(const slc::CompiledShader& surface,
-                 const std::vector<const slc::CompiledShader*>& lights,
-                 const slc::KernelVariant& variant);
-  void applyImager(const Instance& imager, RenderedImage& img, int fullWidth, int fullHeight);
+  // Dices, shades and hides every grid reaching into the bucket's region, again with
+  // a larger fragment pool when its transparent layers overflowed.
+  void renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider, const PixelRect& region,
+                    const PixelRect& tile, double done, double of);
+  void print(const std::string& text);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;
-  std::map<std::string, std::unique_ptr<Kernel>> kernels_;
+  KernelCache kernels_;
   HiderKernels hiderKernels_;
   InstanceInitializer instances_;
   PrintBuffer prints_;

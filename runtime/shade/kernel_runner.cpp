@@ -7,7 +7,7 @@
 #include "compiler.h"
 #include "globals.h"
 #include "shade/instance_record.h"
-#include "slvk_abi.h"
+#include "shade/param_records.h"
 
 namespace slvk {
 
@@ -26,9 +26,8 @@ KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
   auto src = slc::emitKernel(shader, lights, strings, variant);
   sites_ = src.prints;
   setKernelSource(src.glsl);
-  uint32_t words =
-      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights.size(), 1));
-  grid_ = std::make_unique<vk::Buffer>(ctx, static_cast<VkDeviceSize>(grids) * words * 4);
+  grid_ = std::make_unique<vk::Buffer>(
+      ctx, static_cast<VkDeviceSize>(grids) * gridRecordWords(lights.size()) * 4);
   var_ = std::make_unique<vk::Buffer>(
       ctx, static_cast<VkDeviceSize>(slc::globalPlaneCount()) * points() * 4);
   std::memset(var_->data(), 0, var_->size());
@@ -49,71 +48,49 @@ void KernelRunner::setKernelSource(const std::string& glsl) {
 float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
 
 void KernelRunner::setInstances(const ParamList& shader, const std::vector<ParamList>& lights) {
-  std::vector<uint32_t> w(abi::kFrameCoordSysCount + 1, 0u);
+  FrameSpaces frame;
+  frame.perspective = perspective_;
+  ParamRecords records(frame, strings_);
   glm::mat4 id(1.f);
-  for (uint32_t at = 0; at < 128; at += 16) std::memcpy(&w[at], &id[0][0], 64);
-  w[abi::kFramePerspective] = perspective_ ? 1u : 0u;
   auto warn = [](const std::string& m) { throw std::runtime_error(m); };
-  uint32_t objectBase = static_cast<uint32_t>(w.size());
-  w.resize(w.size() + abi::kObjectRecordWords);
-  std::memcpy(&w[objectBase + abi::kObjectCs], &Cs_[0], 12);
-  std::memcpy(&w[objectBase + abi::kObjectOs], &Os_[0], 12);
-  std::memcpy(&w[objectBase], &id[0][0], 64);
-  std::memcpy(&w[objectBase + 16], &id[0][0], 64);
-  auto place = [&](const slc::CompiledShader& s, const ParamList& p) {
-    uint32_t base = static_cast<uint32_t>(w.size());
-    auto rec = buildInstanceRecord(s, p, id, strings_, warn);
-    w.insert(w.end(), rec.begin(), rec.end());
-    return base;
+  objectBase_ = records.addObject(id, Cs_, Os_);
+  // Each instance gets a record of its own (the same light shader may come twice).
+  auto place = [&](const slc::CompiledShader& s, const ParamList& p, const void* key) {
+    return records.placeInstance(key, buildInstanceRecord(s, p, id, strings_, warn));
   };
-  uint32_t surfaceBase = place(shader_, shader);
-  std::vector<uint32_t> lightBases;
+  surfaceBase_ = place(shader_, shader, &shader);
+  lightBases_.clear();
   for (size_t i = 0; i < lights_.size(); ++i)
-    lightBases.push_back(place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}));
-  surfaceBase_ = surfaceBase;
-  objectBase_ = objectBase;
-  lightBases_ = lightBases;
-  params_ = std::make_unique<vk::Buffer>(ctx_, w.size() * 4);
-  std::memcpy(params_->data(), w.data(), w.size() * 4);
-  std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo{{&shader_, surfaceBase}};
-  for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases[i]);
+    lightBases_.push_back(
+        place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}, &lights_[i]));
+  params_ = records.upload(ctx_);
+  std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo{{&shader_, surfaceBase_}};
+  for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases_[i]);
   init_.run(*params_, todo);
-  uint32_t words =
-      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
+  uint32_t words = gridRecordWords(lights_.size());
   uint32_t* g = grid_->as<uint32_t>();
+  std::memset(g, 0, static_cast<size_t>(grids_) * words * 4);
   for (uint32_t i = 0; i < grids_; ++i) {
-    uint32_t* r = g + static_cast<size_t>(i) * words;
-    std::memset(r, 0, words * 4);
-    r[abi::kGridFirstPoint] = i * 256;
-    r[abi::kGridPointCount] = 256;
-    r[abi::kGridNu] = 16;
-    r[abi::kGridNv] = 16;
-    r[abi::kGridSurfaceBase] = surfaceBase;
-    r[abi::kGridObjectBase] = objectBase;
-    r[abi::kGridLightCount] = static_cast<uint32_t>(lights_.size());
-    for (size_t l = 0; l < lightBases.size(); ++l) r[abi::kGridLightBases + l] = lightBases[l];
+    GridRecord r;
+    r.firstPoint = i * abi::kGridMaxPoints;
+    r.pointCount = abi::kGridMaxPoints;
+    r.nu = r.nv = 16;
+    r.surfaceBase = surfaceBase_;
+    r.objectBase = objectBase_;
+    r.lightBases = &lightBases_;
+    writeGridRecord(g + static_cast<size_t>(i) * words, r);
   }
 }
 
 void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
   Cs_ = Cs;
   Os_ = Os;
-  std::memcpy(params_->as<uint32_t>() + objectBase_ + abi::kObjectCs, &Cs_[0], 12);
-  std::memcpy(params_->as<uint32_t>() + objectBase_ + abi::kObjectOs, &Os_[0], 12);
+  ParamRecords::setObjectColors(*params_, objectBase_, Cs_, Os_);
 }
 
 double KernelRunner::run(int reps) {
-  uint32_t words =
-      abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights_.size(), 1));
-  abi::ShadePush push{};
-  push.stride = points();
-  push.gridWords = words;
-  push.gridCount = grids_;
-  push.surfaceBase = surfaceBase_;
-  push.objectBase = objectBase_;
-  push.lightCount = static_cast<uint32_t>(lightBases_.size());
-  for (size_t l = 0; l < lightBases_.size() && l < static_cast<size_t>(abi::kPushLights); ++l)
-    push.lightBase[l] = lightBases_[l];
+  abi::ShadePush push = shadePush(points(), gridRecordWords(lights_.size()), 0, grids_,
+                                  surfaceBase_, objectBase_, lightBases_, 0);
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
     for (int r = 0; r < reps; ++r) {

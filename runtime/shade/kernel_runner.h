@@ -12,6 +12,7 @@
 #include "shade/instance_init.h"
 #include "shade/print_buffer.h"
 #include "shader.h"
+#include "slvk_abi.h"
 #include "string_table.h"
 #include "vk/context.h"
 
@@ -24,7 +25,7 @@ class KernelRunner {
                const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
                bool perspective = true, const slc::KernelVariant& variant = {});
   ~KernelRunner();
-  uint32_t points() const { return grids_ * 256; }
+  uint32_t points() const { return grids_ * abi::kGridMaxPoints; }
   float* plane(int p);  // points() floats
   // Instances: the shader's, then one per light (in the order given above).
   void setInstances(const ParamList& shader, const std::vector<ParamList>& lights);

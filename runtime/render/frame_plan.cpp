@@ -1,0 +1,241 @@
+#include "render/frame_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+#include "globals.h"
+#include "render/kernel_cache.h"
+#include "scene/aov.h"
+#include "shade/shader_library.h"
+
+namespace slvk {
+
+Camera cameraOf(const Scene& scene) {
+  const Options& o = scene.options;
+  float frame = o.frameAspect > 0
+                    ? o.frameAspect
+                    : static_cast<float>(o.xres) * o.pixelAspect / static_cast<float>(o.yres);
+  float l, r, b, t;
+  if (o.screenWindowSet) {
+    l = o.screen[0], r = o.screen[1], b = o.screen[2], t = o.screen[3];
+  } else if (frame >= 1) {
+    l = -frame, r = frame, b = -1, t = 1;
+  } else {
+    l = -1, r = 1, b = -1 / frame, t = 1 / frame;
+  }
+  glm::mat4 toScreen(1.f);
+  if (o.perspective) {
+    float f = 1.f / std::tan(glm::radians(o.fov) * 0.5f);
+    // Screen (x, y) = f * (x, y) / z; w = z. Depth (z) is kept in raster .z by the hider.
+    toScreen = glm::mat4(0.f);
+    toScreen[0][0] = f;
+    toScreen[1][1] = f;
+    toScreen[2][2] = 1.f;
+    toScreen[2][3] = 1.f;
+  }
+  glm::mat4 sr(1.f);
+  sr[0][0] = static_cast<float>(o.xres) / (r - l);
+  sr[3][0] = -l * sr[0][0];
+  sr[1][1] = -static_cast<float>(o.yres) / (t - b);
+  sr[3][1] = t * static_cast<float>(o.yres) / (t - b);
+  glm::mat4 ndc(1.f);  // raster -> NDC
+  ndc[0][0] = 1.f / static_cast<float>(o.xres);
+  ndc[1][1] = 1.f / static_cast<float>(o.yres);
+
+  Camera c;
+  c.spaces.worldToCurrent = scene.worldToCamera();
+  c.spaces.currentToScreen = toScreen;
+  c.spaces.currentToRaster = sr * toScreen;
+  c.spaces.currentToNdc = ndc * c.spaces.currentToRaster;
+  c.spaces.near = o.near;
+  c.spaces.far = o.far;
+  c.spaces.perspective = o.perspective;
+  for (const auto& sys : scene.coordinateSystems()) c.spaces.coordinateSystems.push_back(sys);
+  c.view.toRaster = c.spaces.currentToRaster;
+  c.view.near = o.near;
+  c.view.far = o.far;
+  c.view.width = o.xres;
+  c.view.height = o.yres;
+  if (o.perspective && o.fstop < 1e29f && o.fstop > 0 && o.focalLength > 0 && o.focalDistance > 0) {
+    c.view.lensRadius = o.focalLength / (2.f * o.fstop);
+    c.view.invFocus = 1.f / o.focalDistance;
+  }
+  return c;
+}
+
+namespace {
+
+// Binds a primitive's variables: Cs and Os make the colours per point, N replaces the
+// diced normal (Ng stays geometric), and the others feed the shaders' parameters of
+// their name. Varying parameters read them per point from a plane of their own; a
+// uniform float or color parameter of the surface takes a value that is the same at
+// every corner through a copy of the instance record made for the primitive.
+void bindPrimVars(const geom::PrimVars& vars, Job& j, std::map<std::string, int>& userPlaneOf,
+                  int& planes, std::list<Instance>& overridden) {
+  Instance* copy = nullptr;
+  for (const geom::PrimVar& var : vars) {
+    if (var.name == "Cs" || var.name == "Os") {
+      j.variant.uniformColors = false;
+      continue;
+    }
+    if (var.name == "N") {
+      j.variant.ngIsN = false;
+      continue;
+    }
+    if (var.name == "s" || var.name == "t") continue;
+    bool perPoint = false;
+    for (const Instance* inst : {j.surface, j.displacement, j.atmosphere}) {
+      if (!inst) continue;
+      const slc::CompiledShader& sh = *inst->shader;
+      int idx = sh.paramIndex(var.name);
+      if (idx < 0) continue;
+      const slc::ParamInfo& pi = sh.params[static_cast<size_t>(idx)];
+      int comps = slc::componentCount(pi.type.base);
+      bool numeric = pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix;
+      if (!numeric || pi.type.isArray() || comps != var.comps) continue;
+      if (pi.varying) {
+        perPoint = true;
+        continue;
+      }
+      bool same = true;
+      for (int k = 1; k < 4; ++k)
+        for (int c = 0; c < comps; ++c)
+          same &=
+              var.values[static_cast<size_t>(k * comps + c)] == var.values[static_cast<size_t>(c)];
+      bool colorOrFloat = pi.type.base == slc::Base::Float || pi.type.base == slc::Base::Color;
+      if (inst != j.surface || !same || !colorOrFloat || var.values.size() != 4u * comps) continue;
+      if (!copy) {
+        overridden.push_back(*j.surface);
+        copy = &overridden.back();
+        j.surface = copy;
+      }
+      std::memcpy(&copy->record[pi.offset], var.values.data(), 4 * static_cast<size_t>(comps));
+      copy->record[abi::kInstanceGivenMask + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+    }
+    if (!perPoint) continue;
+    std::string key = var.name + ":" + std::to_string(var.comps);
+    auto it = userPlaneOf.find(key);
+    if (it == userPlaneOf.end()) {
+      it = userPlaneOf.emplace(key, planes).first;
+      planes += var.comps;
+    }
+    j.variant.paramPlanes.emplace_back(var.name, it->second);
+    j.userPlanes.emplace_back(var.name, it->second);
+  }
+  std::sort(j.variant.paramPlanes.begin(), j.variant.paramPlanes.end());
+}
+
+// The output parameter `mode` names in some surface shader of the scene: its channels.
+int outputComps(const Scene& scene, const std::string& mode) {
+  for (const auto& p : scene.primitives()) {
+    const Instance* s = p.attrs->surface.get();
+    if (!s) continue;
+    int idx = s->shader->paramIndex(mode);
+    if (idx < 0) continue;
+    const slc::ParamInfo& pi = s->shader->params[static_cast<size_t>(idx)];
+    int comps = slc::componentCount(pi.type.base);
+    if (pi.output && !pi.type.isArray() && (comps == 1 || comps == 3) &&
+        pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix)
+      return comps;
+  }
+  return 0;
+}
+
+uint32_t gridFlags(const Attributes& a) {
+  return (a.sides == 1 ? abi::kGridFlagOneSided : 0u) |
+         (a.flipOrientation ? abi::kGridFlagFlipped : 0u) | (a.matte ? abi::kGridFlagMatte : 0u) |
+         (a.constantShading ? abi::kGridFlagConstant : 0u);
+}
+
+std::string shaderKey(const char* tag, const Instance* inst) {
+  return inst ? tag + std::to_string(reinterpret_cast<uintptr_t>(inst->shader.get())) : "";
+}
+
+}  // namespace
+
+FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
+                    std::vector<std::string>& messages) {
+  FramePlan plan;
+  const Options& opt = scene.options;
+  plan.camera = cameraOf(scene);
+  plan.records = std::make_unique<ParamRecords>(plan.camera.spaces, shaders.strings());
+  std::string err;
+  auto fallback = shaders.find("defaultsurface", err);
+  if (!fallback) throw std::runtime_error("the default surface shader is missing: " + err);
+  plan.defaultSurface = std::make_shared<Instance>();
+  plan.defaultSurface->shader = fallback;
+  plan.defaultSurface->record.assign(fallback->recordWords, 0u);
+  glm::mat4 id(1.f);
+  std::memcpy(&plan.defaultSurface->record[abi::kInstanceToCurrent], &id[0][0], 64);
+  std::memcpy(&plan.defaultSurface->record[abi::kInstanceFromCurrent], &id[0][0], 64);
+
+  // User variables' planes follow the globals' (one set for the frame), then outputs'.
+  plan.planes = slc::globalPlaneCount();
+  for (const auto& d : opt.displays) {
+    if (aovPlanes(d.mode).first >= 0 || isColorMode(d.mode)) continue;
+    bool seen = false;
+    for (const auto& o : plan.outputVars) seen |= o.name == d.mode;
+    if (seen) continue;
+    OutputVar ov{d.mode, outputComps(scene, d.mode), -1};
+    if (ov.comps == 0) {
+      messages.push_back("display mode '" + d.mode +
+                         "' is neither a global variable nor an output parameter of a surface "
+                         "shader in the scene; '" +
+                         d.name + "' is not written");
+      continue;
+    }
+    ov.plane = plan.planes;
+    plan.planes += ov.comps;
+    plan.outputVars.push_back(ov);
+  }
+
+  std::map<std::string, int> userPlaneOf;
+  ParamRecords& rec = *plan.records;
+  auto place = [&](const Instance* inst) { return rec.placeInstance(inst, inst->record); };
+  for (const auto& p : scene.primitives()) {
+    Job j;
+    j.prim = &p;
+    j.surface = p.attrs->surface ? p.attrs->surface.get() : plan.defaultSurface.get();
+    j.displacement = p.attrs->displacement.get();
+    j.atmosphere = p.attrs->atmosphere.get();
+    j.variant.uniformColors = true;
+    j.variant.ngIsN = true;
+    if (p.vars) bindPrimVars(*p.vars, j, userPlaneOf, plan.planes, plan.overridden);
+    const slc::CompiledShader& surf = *j.surface->shader;
+    for (const OutputVar& ov : plan.outputVars) {
+      int idx = surf.paramIndex(ov.name);
+      bool has = idx >= 0 && surf.params[static_cast<size_t>(idx)].output &&
+                 slc::componentCount(surf.params[static_cast<size_t>(idx)].type.base) == ov.comps;
+      if (has)
+        j.variant.outputPlanes.emplace_back(ov.name, ov.plane);
+      else
+        for (int c = 0; c < ov.comps; ++c) j.zeroPlanes.push_back(ov.plane + c);
+    }
+    std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surf)) + "|" +
+                      variantKey(j.variant) + shaderKey("/d", j.displacement) +
+                      shaderKey("/a", j.atmosphere);
+    // Lights are compiled into the kernel only when the surface looks at them.
+    if (surf.usesIlluminance || surf.usesAmbient) {
+      for (int h : p.attrs->lightsOn) {
+        const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
+        if (!li) continue;
+        j.lights.push_back(li);
+        key += "," + std::to_string(reinterpret_cast<uintptr_t>(li->shader.get()));
+      }
+    }
+    plan.maxLights = std::max(plan.maxLights, j.lights.size());
+    j.objectBase = rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity);
+    j.surfaceBase = place(j.surface);
+    if (j.displacement) j.displacementBase = place(j.displacement);
+    if (j.atmosphere) j.atmosphereBase = place(j.atmosphere);
+    for (auto* l : j.lights) j.lightBases.push_back(place(l));
+    j.flags = gridFlags(*p.attrs);
+    plan.groups[key].push_back(std::move(j));
+  }
+  return plan;
+}
+
+}  // namespace slvk

@@ -1,0 +1,22 @@
+#pragma once
+// What a frame's stages did and how long they took (slrender --stats).
+#include <cstddef>
+#include <cstdint>
+
+namespace slvk {
+
+struct FrameStats {
+  double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
+  long long grids = 0, points = 0, micropolygons = 0;
+  // Buckets, and grids shaded again because they reach into more than one bucket.
+  int buckets = 0, bucketRetries = 0;
+  long long gridsReshaded = 0;
+  size_t hiderBytes = 0;  // device memory of the sample buffers
+  uint32_t fragmentsDropped = 0;
+  int kernelsBuilt = 0, kernelProbes = 0;
+  // The paper's elaborated instances: records completed on the device per frame.
+  int instancesElaborated = 0;
+  double elaborateSeconds = 0;
+};
+
+}  // namespace slvk

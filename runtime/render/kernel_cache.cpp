@@ -1,0 +1,48 @@
+#include "render/kernel_cache.h"
+
+#include <chrono>
+#include <cstdint>
+#include <stdexcept>
+
+#include "compiler.h"
+
+namespace slvk {
+
+std::string variantKey(const slc::KernelVariant& v) {
+  std::string key = std::to_string(v.uniformColors) + std::to_string(v.ngIsN);
+  for (const auto& [name, plane] : v.paramPlanes) key += "/" + name + "@" + std::to_string(plane);
+  for (const auto& [name, plane] : v.outputPlanes) key += "/>" + name + "@" + std::to_string(plane);
+  return key;
+}
+
+KernelCache::Kernel& KernelCache::get(const slc::CompiledShader& shader,
+                                      const std::vector<const slc::CompiledShader*>& lights,
+                                      const slc::KernelVariant& variant) {
+  std::string key =
+      std::to_string(reinterpret_cast<uintptr_t>(&shader)) + ":" + variantKey(variant);
+  for (auto* l : lights) key += "," + std::to_string(reinterpret_cast<uintptr_t>(l));
+  ++probes;
+  auto it = kernels_.find(key);
+  if (it != kernels_.end()) return *it->second;
+  auto t0 = std::chrono::steady_clock::now();
+  slc::KernelSource src = slc::emitKernel(shader, lights, strings_, variant);
+  std::vector<uint32_t> spv;
+  std::string log;
+  if (!slc::glslToSpirv(src.glsl, spv, log))
+    throw std::runtime_error("internal: " + shader.name + " kernel does not compile:\n" + log);
+  auto k = std::make_unique<Kernel>();
+  k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
+  k->prints = src.prints;
+  k->id = static_cast<uint32_t>(kernels_.size());
+  compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++built;
+  return *(kernels_[key] = std::move(k));
+}
+
+std::vector<const std::vector<slc::PrintSite>*> KernelCache::printSites() const {
+  std::vector<const std::vector<slc::PrintSite>*> sites(kernels_.size(), nullptr);
+  for (const auto& [key, k] : kernels_) sites[k->id] = &k->prints;
+  return sites;
+}
+
+}  // namespace slvk

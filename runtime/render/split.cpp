@@ -1,0 +1,109 @@
+#include "render/split.h"
+
+#include <algorithm>
+
+namespace slvk {
+
+namespace {
+
+// Level of detail: the raster area of the Detail bound, times RelativeDetail, against
+// the DetailRange. A representation is drawn where it is at least half visible: the
+// transitions switch at their midpoints (no dissolve between representations).
+bool detailVisible(const Attributes& a, const glm::mat4& toRaster, const Options& o) {
+  float detail = 1e38f;  // a bound reaching behind the eye is as near as can be
+  if (a.detailSet) {
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    bool behind = false;
+    for (const glm::vec3& c : a.detailCorners) {
+      if (c.z <= o.near) {
+        behind = true;
+        break;
+      }
+      glm::vec4 h = toRaster * glm::vec4(c, 1.f);
+      glm::vec2 r(h.x / h.w, h.y / h.w);
+      lo = glm::min(lo, r);
+      hi = glm::max(hi, r);
+    }
+    if (!behind) detail = (hi.x - lo.x) * (hi.y - lo.y) * o.relativeDetail;
+  }
+  const float* r = a.detailRange;
+  float w = 0;
+  if (detail < r[0] || detail > r[3])
+    w = 0;
+  else if (detail < r[1])
+    w = (detail - r[0]) / std::max(r[1] - r[0], 1e-30f);
+  else if (detail <= r[2])
+    w = 1;
+  else
+    w = (r[3] - detail) / std::max(r[3] - r[2], 1e-30f);
+  return w >= 0.5f;
+}
+
+// How far a displacement bound reaches in camera space.
+float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
+                         const glm::mat4& worldToCamera) {
+  if (a.displacementBound <= 0) return 0;
+  const glm::mat4& m = a.boundSpace == "camera"  ? glm::mat4(1.f)
+                       : a.boundSpace == "world" ? worldToCamera
+                                                 : objectToCamera;
+  float scale = std::max(
+      {glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+  return a.displacementBound * scale;
+}
+
+}  // namespace
+
+void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>& messages) {
+  for (auto& [key, jobs] : plan.groups) {
+    const Job& first = jobs.front();
+    const slc::CompiledShader& surf = *first.surface->shader;
+    std::vector<const slc::CompiledShader*> lightShaders;
+    for (auto* l : first.lights) lightShaders.push_back(l->shader.get());
+    KernelCache::Kernel* kern = nullptr;
+    vk::ComputePipeline *displacePipe = nullptr, *atmosPipe = nullptr;
+    try {
+      kern = &kernels.get(surf, lightShaders, first.variant);
+      if (first.displacement)
+        displacePipe = kernels.get(*first.displacement->shader, {}, first.variant).pipeline.get();
+      if (first.atmosphere)
+        atmosPipe = kernels.get(*first.atmosphere->shader, {}, first.variant).pipeline.get();
+    } catch (const std::exception& e) {
+      // A combination slvk cannot build (a limitation it names): the rest renders.
+      messages.push_back("'" + surf.name + "' with its lights is not rendered: " + e.what());
+      continue;
+    }
+    for (Job& j : jobs) {
+      j.pipeline = kern->pipeline.get();
+      j.kernelId = kern->id;
+      j.displacePipe = displacePipe;
+      j.atmosPipe = atmosPipe;
+    }
+  }
+}
+
+std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) {
+  const Options& opt = scene.options;
+  const geom::View& view = plan.camera.view;
+  std::vector<GridRef> refs;
+  std::vector<geom::GridSpec> specs;
+  for (const auto& [key, jobs] : plan.groups) {
+    for (const Job& j : jobs) {
+      if (!j.pipeline) continue;
+      const Attributes& a = *j.prim->attrs;
+      const geom::Surface& s = *j.prim->surface;
+      if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0])) continue;
+      if (a.detailRangeSet && !detailVisible(a, view.toRaster, opt)) continue;
+      specs.clear();
+      geom::split(s, j.prim->objectToCamera, view, a.shadingRate,
+                  std::min(opt.gridSize, static_cast<int>(abi::kGridMaxPoints)), specs);
+      float reach = j.displacement ? cameraDisplacement(a, j.prim->objectToCamera,
+                                                        plan.camera.spaces.worldToCurrent)
+                                   : 0.f;
+      for (const auto& g : specs)
+        refs.push_back({&j, g, geom::rasterBound(s, g, j.prim->objectToCamera, view, reach)});
+    }
+  }
+  return refs;
+}
+
+}  // namespace slvk

@@ -1,0 +1,101 @@
+#include "shade/param_records.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace slvk {
+
+ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
+    : words_(abi::kFrameCoordSysCount + 1, 0u) {
+  putMatrix(abi::kFrameWorldToCurrent, f.worldToCurrent);
+  putMatrix(abi::kFrameCurrentToWorld, glm::inverse(f.worldToCurrent));
+  putMatrix(abi::kFrameCurrentToScreen, f.currentToScreen);
+  putMatrix(abi::kFrameScreenToCurrent, glm::inverse(f.currentToScreen));
+  putMatrix(abi::kFrameCurrentToRaster, f.currentToRaster);
+  putMatrix(abi::kFrameRasterToCurrent, glm::inverse(f.currentToRaster));
+  putMatrix(abi::kFrameCurrentToNdc, f.currentToNdc);
+  putMatrix(abi::kFrameNdcToCurrent, glm::inverse(f.currentToNdc));
+  std::memcpy(&words_[abi::kFrameNear], &f.near, 4);
+  std::memcpy(&words_[abi::kFrameFar], &f.far, 4);
+  words_[abi::kFramePerspective] = f.perspective ? 1u : 0u;
+  words_[abi::kFrameCoordSysCount] = static_cast<uint32_t>(f.coordinateSystems.size());
+  for (const auto& [name, m] : f.coordinateSystems) {
+    uint32_t at = static_cast<uint32_t>(words_.size());
+    words_.resize(at + abi::kCoordSysEntryWords, 0u);
+    words_[at] = strings.intern(name);
+    putMatrix(at + abi::kCoordSysToCurrent, m);
+    putMatrix(at + abi::kCoordSysFromCurrent, glm::inverse(m));
+  }
+}
+
+void ParamRecords::putMatrix(uint32_t at, const glm::mat4& m) {
+  if (words_.size() < at + 16) words_.resize(at + 16, 0u);
+  std::memcpy(&words_[at], &m[0][0], 64);
+}
+
+uint32_t ParamRecords::addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs,
+                                 const glm::vec3& Os) {
+  uint32_t base = static_cast<uint32_t>(words_.size());
+  words_.resize(base + abi::kObjectRecordWords, 0u);
+  putMatrix(base + abi::kObjectToCurrent, objectToCurrent);
+  putMatrix(base + abi::kObjectFromCurrent, glm::inverse(objectToCurrent));
+  std::memcpy(&words_[base + abi::kObjectCs], &Cs[0], 12);
+  std::memcpy(&words_[base + abi::kObjectOs], &Os[0], 12);
+  return base;
+}
+
+uint32_t ParamRecords::placeInstance(const void* key, const std::vector<uint32_t>& record) {
+  auto it = instances_.find(key);
+  if (it != instances_.end()) return it->second;
+  uint32_t base = static_cast<uint32_t>(words_.size());
+  words_.insert(words_.end(), record.begin(), record.end());
+  return instances_[key] = base;
+}
+
+std::unique_ptr<vk::Buffer> ParamRecords::upload(vk::Context& ctx) const {
+  auto buf = std::make_unique<vk::Buffer>(ctx, std::max<size_t>(words_.size(), 1) * 4);
+  std::memcpy(buf->data(), words_.data(), words_.size() * 4);
+  return buf;
+}
+
+void ParamRecords::setObjectColors(vk::Buffer& params, uint32_t objectBase, const glm::vec3& Cs,
+                                   const glm::vec3& Os) {
+  std::memcpy(params.as<uint32_t>() + objectBase + abi::kObjectCs, &Cs[0], 12);
+  std::memcpy(params.as<uint32_t>() + objectBase + abi::kObjectOs, &Os[0], 12);
+}
+
+uint32_t gridRecordWords(size_t lights) {
+  return abi::kGridHeaderWords + static_cast<uint32_t>(std::max<size_t>(lights, 1));
+}
+
+void writeGridRecord(uint32_t* rec, const GridRecord& g) {
+  rec[abi::kGridFirstPoint] = g.firstPoint;
+  rec[abi::kGridPointCount] = g.pointCount;
+  rec[abi::kGridNu] = g.nu;
+  rec[abi::kGridNv] = g.nv;
+  rec[abi::kGridSurfaceBase] = g.surfaceBase;
+  rec[abi::kGridObjectBase] = g.objectBase;
+  size_t lights = g.lightBases ? g.lightBases->size() : 0;
+  rec[abi::kGridLightCount] = static_cast<uint32_t>(lights);
+  rec[abi::kGridFlags] = g.flags;
+  for (size_t l = 0; l < lights; ++l) rec[abi::kGridLightBases + l] = (*g.lightBases)[l];
+}
+
+abi::ShadePush shadePush(uint32_t stride, uint32_t gridWords, uint32_t firstGrid,
+                         uint32_t gridCount, uint32_t surfaceBase, uint32_t objectBase,
+                         const std::vector<uint32_t>& lightBases, uint32_t kernelId) {
+  abi::ShadePush p{};
+  p.stride = stride;
+  p.gridWords = gridWords;
+  p.firstGrid = firstGrid;
+  p.gridCount = gridCount;
+  p.surfaceBase = surfaceBase;
+  p.objectBase = objectBase;
+  p.lightCount = static_cast<uint32_t>(lightBases.size());
+  p.kernelId = kernelId;
+  for (size_t l = 0; l < lightBases.size() && l < abi::kPushLights; ++l)
+    p.lightBase[l] = lightBases[l];
+  return p;
+}
+
+}  // namespace slvk

@@ -1,0 +1,72 @@
+#pragma once
+// The one writer of what the kernels read besides the varying planes (the layouts are
+// abi/slvk_abi.h's): the parameter buffer's frame record at word 0, then object and
+// instance records; grid records; the push constants of a shading dispatch. The
+// renderer and the kernel harness both write through it.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "slvk_abi.h"
+#include "string_table.h"
+#include "vk/context.h"
+
+namespace slvk {
+
+// The spaces of a frame, as matrices from "current" (camera) space.
+struct FrameSpaces {
+  glm::mat4 worldToCurrent{1.f};
+  glm::mat4 currentToScreen{1.f};
+  glm::mat4 currentToRaster{1.f};
+  glm::mat4 currentToNdc{1.f};
+  float near = 0, far = 0;
+  bool perspective = true;
+  // Named coordinate systems: name -> system to current.
+  std::vector<std::pair<std::string, glm::mat4>> coordinateSystems;
+};
+
+class ParamRecords {
+ public:
+  ParamRecords(const FrameSpaces& frame, slc::StringTable& strings);
+  // An object record: object->current and its inverse, the primitive's uniform Cs, Os.
+  uint32_t addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs, const glm::vec3& Os);
+  // An instance record, once per `key` (the same instance shared by many primitives).
+  uint32_t placeInstance(const void* key, const std::vector<uint32_t>& record);
+  uint32_t instanceBase(const void* key) const { return instances_.at(key); }
+  const std::map<const void*, uint32_t>& instances() const { return instances_; }
+  const std::vector<uint32_t>& words() const { return words_; }
+  // The words in a new host-visible device buffer.
+  std::unique_ptr<vk::Buffer> upload(vk::Context& ctx) const;
+  // Rewrites an object's uniform colours in an uploaded buffer.
+  static void setObjectColors(vk::Buffer& params, uint32_t objectBase, const glm::vec3& Cs,
+                              const glm::vec3& Os);
+
+ private:
+  void putMatrix(uint32_t at, const glm::mat4& m);
+  std::vector<uint32_t> words_;
+  std::map<const void*, uint32_t> instances_;
+};
+
+// Words per grid record for grids with up to `lights` lights.
+uint32_t gridRecordWords(size_t lights);
+
+// One grid of a batch: where its points are and what shades it.
+struct GridRecord {
+  uint32_t firstPoint = 0, pointCount = 0, nu = 0, nv = 0;
+  uint32_t surfaceBase = 0, objectBase = 0;
+  uint32_t flags = 0;  // abi::kGridFlag*
+  const std::vector<uint32_t>* lightBases = nullptr;
+};
+void writeGridRecord(uint32_t* rec, const GridRecord& g);
+
+// The push constants of a dispatch shading `gridCount` grids from record `firstGrid`
+// (the light bases past abi::kPushLights are read from the grid records).
+abi::ShadePush shadePush(uint32_t stride, uint32_t gridWords, uint32_t firstGrid,
+                         uint32_t gridCount, uint32_t surfaceBase, uint32_t objectBase,
+                         const std::vector<uint32_t>& lightBases, uint32_t kernelId);
+
+}  // namespace slvk
