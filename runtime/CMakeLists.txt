@@ -13,7 +13,7 @@ function(slvk_layer name)
 endfunction()
 
 # Name-value parameter lists and declarations: what every front end and layer shares.
-slvk_layer(core SOURCES core/params.cpp)
+slvk_layer(core SOURCES core/params.cpp core/declarations.cpp)
 # The Vulkan device, buffers and compute pipelines.
 slvk_layer(vk SOURCES vk/context.cpp DEPS Vulkan::Vulkan)
 # Surfaces, splitting, dicing into grid planes, primitive variables.
@@ -36,7 +36,7 @@ slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kerne
   render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp
   render/imager.cpp DEPS slvk_scene slvk_image Threads::Threads)
 # The front ends: RIB and the C binding.
-slvk_layer(ri SOURCES ri/rib_reader.cpp ri/ri_api.cpp DEPS slvk_render ZLIB::ZLIB)
+slvk_layer(ri SOURCES ri/requests.cpp ri/rib_reader.cpp ri/ri_api.cpp DEPS slvk_render ZLIB::ZLIB)
 
 # Everything, for the tools and tests.
 add_library(slvk_runtime INTERFACE)

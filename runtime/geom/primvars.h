@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "core/declarations.h"
 #include "core/params.h"
 #include "geom/surface.h"
 
 namespace slvk {
 
 struct VarInput {
-  enum class Class { Constant, Uniform, Varying, Vertex, FaceVarying };
+  using Class = Declaration::Class;
   std::string name;
   int comps = 1;
   Class cls = Class::Varying;
@@ -22,12 +23,11 @@ struct VarInput {
   char space = 0;  // 'p' point, 'v' vector, 'n' normal (object space, to be transformed)
 };
 
-// The standard variables' and the declared ones' class and size; P, Pw and Pz are
-// the geometry and not variables. `declared` looks up Declare; `warn` reports
+// The variables' class and size by their declarations; P, Pw and Pz are the geometry
+// and not variables. `warn` reports
 // variables without a declaration, and strings (unsupported), which are dropped.
-std::vector<VarInput> readPrimVars(
-    const ParamList& params, const std::function<const std::string*(const std::string&)>& declared,
-    const std::function<void(const std::string&)>& warn);
+std::vector<VarInput> readPrimVars(const ParamList& params, const DeclarationTable& declarations,
+                                   const std::function<void(const std::string&)>& warn);
 
 // How many values of each class a primitive takes.
 struct VarCounts {

@@ -20,6 +20,7 @@ typedef char* RtString;
 typedef void* RtPointer;
 typedef void RtVoid;
 typedef RtPointer RtLightHandle;
+typedef RtPointer RtObjectHandle;
 typedef RtFloat (*RtFilterFunc)(RtFloat, RtFloat, RtFloat, RtFloat);
 typedef RtVoid (*RtErrorHandler)(RtInt code, RtInt severity, char* message);
 
@@ -71,6 +72,8 @@ RtVoid RiDisplay(const char* name, RtToken type, RtToken mode, ...);
 RtVoid RiDisplayV(const char* name, RtToken type, RtToken mode, RtInt n, RtToken tokens[],
                   RtPointer values[]);
 RtVoid RiShadingRate(RtFloat size);
+RtVoid RiHider(RtToken type, ...);
+RtVoid RiHiderV(RtToken type, RtInt n, RtToken tokens[], RtPointer values[]);
 
 RtVoid RiWorldBegin(void);
 RtVoid RiWorldEnd(void);
@@ -109,6 +112,7 @@ RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFl
                             RtFloat s4, RtFloat t4);
 RtVoid RiFrameAspectRatio(RtFloat aspect);
 RtVoid RiShutter(RtFloat open, RtFloat close);
+RtVoid RiBound(RtBound bound);
 RtVoid RiDetail(RtBound bound);
 RtVoid RiDetailRange(RtFloat minvisible, RtFloat lowertransition, RtFloat uppertransition,
                      RtFloat maxvisible);
@@ -124,8 +128,39 @@ RtVoid RiShadingInterpolation(RtToken type);
 RtVoid RiSphere(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
 RtVoid RiSphereV(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,
                  RtToken tokens[], RtPointer values[]);
+RtVoid RiCylinder(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
+RtVoid RiCylinderV(RtFloat radius, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,
+                   RtToken tokens[], RtPointer values[]);
+RtVoid RiParaboloid(RtFloat rmax, RtFloat zmin, RtFloat zmax, RtFloat thetamax, ...);
+RtVoid RiParaboloidV(RtFloat rmax, RtFloat zmin, RtFloat zmax, RtFloat thetamax, RtInt n,
+                     RtToken tokens[], RtPointer values[]);
+RtVoid RiCone(RtFloat height, RtFloat radius, RtFloat thetamax, ...);
+RtVoid RiConeV(RtFloat height, RtFloat radius, RtFloat thetamax, RtInt n, RtToken tokens[],
+               RtPointer values[]);
+RtVoid RiDisk(RtFloat height, RtFloat radius, RtFloat thetamax, ...);
+RtVoid RiDiskV(RtFloat height, RtFloat radius, RtFloat thetamax, RtInt n, RtToken tokens[],
+               RtPointer values[]);
+RtVoid RiHyperboloid(RtPoint point1, RtPoint point2, RtFloat thetamax, ...);
+RtVoid RiHyperboloidV(RtPoint point1, RtPoint point2, RtFloat thetamax, RtInt n, RtToken tokens[],
+                      RtPointer values[]);
+RtVoid RiTorus(RtFloat majorrad, RtFloat minorrad, RtFloat phimin, RtFloat phimax, RtFloat thetamax,
+               ...);
+RtVoid RiTorusV(RtFloat majorrad, RtFloat minorrad, RtFloat phimin, RtFloat phimax,
+                RtFloat thetamax, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiPolygon(RtInt nvertices, ...);
 RtVoid RiPolygonV(RtInt nvertices, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiGeneralPolygon(RtInt nloops, RtInt nverts[], ...);
+RtVoid RiGeneralPolygonV(RtInt nloops, RtInt nverts[], RtInt n, RtToken tokens[],
+                         RtPointer values[]);
+RtVoid RiPointsPolygons(RtInt npolys, RtInt nverts[], RtInt verts[], ...);
+RtVoid RiPointsPolygonsV(RtInt npolys, RtInt nverts[], RtInt verts[], RtInt n, RtToken tokens[],
+                         RtPointer values[]);
+RtVoid RiPointsGeneralPolygons(RtInt npolys, RtInt nloops[], RtInt nverts[], RtInt verts[], ...);
+RtVoid RiPointsGeneralPolygonsV(RtInt npolys, RtInt nloops[], RtInt nverts[], RtInt verts[],
+                                RtInt n, RtToken tokens[], RtPointer values[]);
+RtObjectHandle RiObjectBegin(void);
+RtVoid RiObjectEnd(void);
+RtVoid RiObjectInstance(RtObjectHandle handle);
 RtVoid RiPatch(RtToken type, ...);
 RtVoid RiPatchV(RtToken type, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiPatchMesh(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwrap, ...);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/renderer.h"
+#include "ri/requests.h"
 #include "ri/ri.h"
 #include "scene/scene.h"
 #include "shade/shader_library.h"
@@ -60,14 +61,19 @@ struct RiState {
   slvk::ShaderLibrary shaders;
   slvk::Renderer renderer{ctx, shaders};
   slvk::Scene scene{shaders, [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); }};
-  std::map<std::string, std::string> declared;
   std::map<RtLightHandle, int> lights;
+  std::map<RtObjectHandle, int> objects;
   std::vector<std::unique_ptr<int>> handles;
   RiState() {
     scene.setRenderer([this](const slvk::Scene& s) {
       renderer.render(s, "");
       for (auto& m : renderer.messages) std::fprintf(stderr, "slvk: %s\n", m.c_str());
     });
+  }
+  // A handle that stays valid while the state lives.
+  void* handle(int id) {
+    handles.push_back(std::make_unique<int>(id));
+    return handles.back().get();
   }
 };
 std::unique_ptr<RiState> g;
@@ -81,100 +87,51 @@ slvk::Scene* scene() {
   return &g->scene;
 }
 
-// "[class] type[n]": the number of floats (or strings) one value holds, and whether
-// the value is per vertex.
-struct Decl {
-  int per = 1;
-  bool isString = false;
-  bool isInt = false;  // RtInt values, converted to floats
-  bool perVertex = false;
-  bool known = false;
-};
-Decl parseDecl(const std::string& text) {
-  Decl d;
-  std::istringstream ss(text);
-  std::string w;
-  while (ss >> w) {
-    int n = 1;
-    size_t b = w.find('[');
-    if (b != std::string::npos) {
-      n = std::atoi(w.c_str() + b + 1);
-      w = w.substr(0, b);
-    }
-    if (w == "varying" || w == "vertex" || w == "facevarying")
-      d.perVertex = true;
-    else if (w == "uniform" || w == "constant")
-      d.perVertex = false;
-    else if (w == "float")
-      d.per = n, d.known = true;
-    else if (w == "integer" || w == "int")
-      d.per = n, d.isInt = true, d.known = true;
-    else if (w == "color" || w == "point" || w == "vector" || w == "normal")
-      d.per = 3 * n, d.known = true;
-    else if (w == "hpoint")
-      d.per = 4 * n, d.known = true;
-    else if (w == "matrix")
-      d.per = 16 * n, d.known = true;
-    else if (w == "string")
-      d.per = n, d.isString = true, d.known = true;
-  }
-  return d;
-}
+// Values of each class a request's parameter list holds (RI spec 3.2, section 5).
+using Counts = slvk::VarCounts;
+const Counts kOne{1, 1, 1, 1};
+const Counts kQuadric{1, 4, 4, 4};
 
-Decl standardDecl(const std::string& name) {
-  static const std::map<std::string, std::string> table = {{"P", "vertex point"},
-                                                           {"N", "varying normal"},
-                                                           {"Cs", "varying color"},
-                                                           {"Os", "varying color"},
-                                                           {"s", "varying float"},
-                                                           {"t", "varying float"},
-                                                           {"st", "varying float[2]"},
-                                                           {"Pw", "vertex hpoint"},
-                                                           {"fov", "float"},
-                                                           // Options and attributes slvk knows.
-                                                           {"bucketsize", "integer[2]"},
-                                                           {"gridsize", "integer"},
-                                                           {"shader", "string"},
-                                                           {"sphere", "float"},
-                                                           {"coordinatesystem", "string"},
-                                                           {"name", "string"}};
-  auto it = table.find(name);
-  return it == table.end() ? Decl{} : parseDecl(it->second);
-}
-
-slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], int vertices,
-                        const slc::CompiledShader* shader) {
+// A C parameter list as name-value pairs: each token's declaration (inline, Declare,
+// the shader's own parameter, or the standard one) says how many values it points at.
+slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], const Counts& counts,
+                        const slc::CompiledShader* shader = nullptr) {
+  using D = slvk::Declaration;
   slvk::ParamList list;
   for (RtInt i = 0; i < n; ++i) {
     if (!tokens[i]) break;
     slvk::ParamValue p = slvk::makeParam(tokens[i]);
-    Decl d = parseDecl(p.decl);
-    if (!d.known && g) {
-      auto it = g->declared.find(p.name);
-      if (it != g->declared.end()) d = parseDecl(it->second);
+    D d = slvk::parseDeclaration(p.decl);
+    if (!d.known()) {
+      if (const D* e = g->scene.declarations().declared(p.name)) d = *e;
     }
-    if (!d.known && shader) {
-      int idx = shader->paramIndex(p.name);
-      if (idx >= 0) {
+    if (!d.known() && shader) {
+      if (int idx = shader->paramIndex(p.name); idx >= 0) {
         const auto& info = shader->params[static_cast<size_t>(idx)];
-        d.known = true;
-        d.isString = info.type.base == slc::Base::String;
-        d.per = slc::componentCount(info.type.base) * std::max(1, info.type.arrayLen);
+        d.type = info.type.base == slc::Base::String ? D::Type::String : D::Type::Float;
+        d.arraySize = slc::componentCount(info.type.base) * std::max(1, info.type.arrayLen);
       }
     }
-    if (!d.known) d = standardDecl(p.name);
-    if (!d.known) {
+    if (!d.known()) {
+      if (const D* s = slvk::DeclarationTable::standard(p.name)) d = *s;
+    }
+    if (!d.known()) {
       std::fprintf(stderr, "slvk: warning: parameter \"%s\" has no declaration; ignored\n",
                    p.name.c_str());
       continue;
     }
-    int count = d.per * (d.perVertex ? std::max(vertices, 1) : 1);
-    if (d.isString) {
+    size_t items = d.cls == D::Class::Constant  ? 1
+                   : d.cls == D::Class::Uniform ? counts.uniform
+                   : d.cls == D::Class::Varying ? counts.varying
+                   : d.cls == D::Class::Vertex  ? counts.vertex
+                                                : counts.faceVarying;
+    size_t count = static_cast<size_t>(d.valuesPerItem()) * items;
+    if (d.type == D::Type::String) {
       auto* s = static_cast<RtString*>(values[i]);
-      for (int k = 0; k < count; ++k) p.strings.emplace_back(s[k] ? s[k] : "");
-    } else if (d.isInt) {
+      for (size_t k = 0; k < count; ++k) p.strings.emplace_back(s[k] ? s[k] : "");
+    } else if (d.type == D::Type::Integer) {
       auto* k = static_cast<RtInt*>(values[i]);
-      for (int j = 0; j < count; ++j) p.floats.push_back(static_cast<float>(k[j]));
+      for (size_t j = 0; j < count; ++j) p.floats.push_back(static_cast<float>(k[j]));
     } else {
       auto* f = static_cast<RtFloat*>(values[i]);
       p.floats.assign(f, f + count);
@@ -204,21 +161,48 @@ void collect(va_list ap, std::vector<RtToken>& t, std::vector<RtPointer>& v) {
   RtInt n = static_cast<RtInt>(toks.size()); \
   call
 
-glm::mat4 toMat(RtMatrix m) {
-  glm::mat4 r;
-  std::memcpy(&r[0][0], m, 64);  // RI row-vector matrices are GLM column matrices
-  return r;
+// Runs the request's row of the table the RIB reader runs too (ri/requests.h).
+void request(const char* name, slvk::RequestArgs args) {
+  if (auto* s = scene()) slvk::findRequest(name)->run(*s, args);
 }
-
-slvk::geom::BasisMatrix toBasis(RtBasis b) {
-  slvk::geom::BasisMatrix m;
-  std::memcpy(m.data(), b, 64);
-  return m;
+std::string str(const char* s, const char* fallback = "") { return s ? s : fallback; }
+std::vector<float> floats(const float* v, size_t n) { return {v, v + n}; }
+std::vector<float> ints(const RtInt* v, size_t n) { return {v, v + n}; }
+size_t sum(const RtInt* v, RtInt n) {
+  size_t s = 0;
+  for (RtInt i = 0; i < n; ++i) s += static_cast<size_t>(std::max(v[i], 0));
+  return s;
+}
+size_t maxIndexPlusOne(const RtInt* v, size_t n) {
+  RtInt m = -1;
+  for (size_t i = 0; i < n; ++i) m = std::max(m, v[i]);
+  return static_cast<size_t>(m + 1);
 }
 
 const slc::CompiledShader* findShader(const char* name) {
   std::string err;
-  return g ? g->shaders.find(name, err).get() : nullptr;
+  return g && name ? g->shaders.find(name, err).get() : nullptr;
+}
+
+// A shader request: its parameters typed by the shader's own declarations too.
+void shaderRequest(const char* what, RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
+  if (!scene() || !name) return;
+  slvk::RequestArgs a;
+  a.s = {name};
+  a.params = convert(n, t, v, kOne, findShader(name));
+  request(what, std::move(a));
+}
+// A geometric request with positional numbers and arrays and its parameter list.
+void geometry(const char* name, std::vector<float> f, std::vector<std::vector<float>> arrays,
+              const Counts& counts, RtInt n, RtToken t[], RtPointer v[],
+              std::vector<std::string> strs = {}) {
+  if (!scene()) return;
+  slvk::RequestArgs a;
+  a.f = std::move(f);
+  a.a = std::move(arrays);
+  a.s = std::move(strs);
+  a.params = convert(n, t, v, counts);
+  request(name, std::move(a));
 }
 
 }  // namespace
@@ -238,64 +222,50 @@ RtVoid RiBegin(RtToken) {
 }
 RtVoid RiEnd(void) { g.reset(); }
 RtToken RiDeclare(const char* name, const char* declaration) {
-  if (g && name && declaration) g->declared[name] = declaration;
+  if (name && declaration) request("Declare", {{}, {name, declaration}, {}, {}});
   return const_cast<RtToken>(name);
 }
 
-RtVoid RiFrameBegin(RtInt number) {
-  if (auto* s = scene()) s->frameBegin(number);
-}
-RtVoid RiFrameEnd(void) {
-  if (auto* s = scene()) s->frameEnd();
-}
+RtVoid RiFrameBegin(RtInt number) { request("FrameBegin", {{float(number)}}); }
+RtVoid RiFrameEnd(void) { request("FrameEnd", {}); }
 RtVoid RiCropWindow(RtFloat xmin, RtFloat xmax, RtFloat ymin, RtFloat ymax) {
-  if (auto* s = scene()) s->cropWindow(xmin, xmax, ymin, ymax);
+  request("CropWindow", {{xmin, xmax, ymin, ymax}});
 }
 RtVoid RiOption(RtToken name, ...) {
   SLVK_VARARGS(name, RiOptionV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiOptionV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->option(name, convert(n, t, v, 1, nullptr));
+  if (scene() && name) request("Option", {{}, {name}, {}, convert(n, t, v, kOne)});
 }
 RtVoid RiAttribute(RtToken name, ...) {
   SLVK_VARARGS(name, RiAttributeV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiAttributeV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->attribute(name, convert(n, t, v, 1, nullptr));
+  if (scene() && name) request("Attribute", {{}, {name}, {}, convert(n, t, v, kOne)});
 }
 // The standard handlers are told apart by address: the scene applies the policy.
 RtVoid RiErrorIgnore(RtInt, RtInt, char*) {}
 RtVoid RiErrorPrint(RtInt, RtInt, char*) {}
 RtVoid RiErrorAbort(RtInt, RtInt, char*) {}
 RtVoid RiErrorHandler(RtErrorHandler handler) {
-  auto* s = scene();
-  if (!s) return;
-  if (handler == RiErrorIgnore)
-    s->errorHandler("ignore");
-  else if (handler == RiErrorAbort)
-    s->errorHandler("abort");
-  else
-    s->errorHandler("print");
+  const char* policy = handler == RiErrorIgnore  ? "ignore"
+                       : handler == RiErrorAbort ? "abort"
+                                                 : "print";
+  request("ErrorHandler", {{}, {policy}});
 }
 
-RtVoid RiFormat(RtInt x, RtInt y, RtFloat a) {
-  if (auto* s = scene()) s->format(x, y, a);
-}
+RtVoid RiFormat(RtInt x, RtInt y, RtFloat a) { request("Format", {{float(x), float(y), a}}); }
 RtVoid RiProjection(RtToken name, ...) {
   SLVK_VARARGS(name, RiProjectionV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiProjectionV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene()) s->projection(name ? name : "", convert(n, t, v, 1, nullptr));
+  if (scene()) request("Projection", {{}, {str(name)}, {}, convert(n, t, v, kOne)});
 }
-RtVoid RiClipping(RtFloat n, RtFloat f) {
-  if (auto* s = scene()) s->clipping(n, f);
-}
+RtVoid RiClipping(RtFloat n, RtFloat f) { request("Clipping", {{n, f}}); }
 RtVoid RiScreenWindow(RtFloat l, RtFloat r, RtFloat b, RtFloat t) {
-  if (auto* s = scene()) s->screenWindow(l, r, b, t);
+  request("ScreenWindow", {{}, {}, {{l, r, b, t}}});
 }
-RtVoid RiPixelSamples(RtFloat x, RtFloat y) {
-  if (auto* s = scene()) s->pixelSamples(x, y);
-}
+RtVoid RiPixelSamples(RtFloat x, RtFloat y) { request("PixelSamples", {{x, y}}); }
 RtVoid RiPixelFilter(RtFilterFunc f, RtFloat xw, RtFloat yw) {
   auto* s = scene();
   if (!s) return;
@@ -306,92 +276,90 @@ RtVoid RiPixelFilter(RtFilterFunc f, RtFloat xw, RtFloat yw) {
                                                : "gaussian";
   if (f != RiGaussianFilter && name == std::string("gaussian"))
     s->warn("RiPixelFilter: user filter functions are not supported, using gaussian");
-  s->pixelFilter(name, xw, yw);
+  request("PixelFilter", {{xw, yw}, {name}});
 }
-RtVoid RiExposure(RtFloat gain, RtFloat gamma) {
-  if (auto* s = scene()) s->exposure(gain, gamma);
-}
+RtVoid RiExposure(RtFloat gain, RtFloat gamma) { request("Exposure", {{gain, gamma}}); }
 RtVoid RiQuantize(RtToken type, RtInt one, RtInt mn, RtInt mx, RtFloat d) {
-  if (auto* s = scene()) s->quantize(type ? type : "", float(one), float(mn), float(mx), d);
+  request("Quantize", {{float(one), float(mn), float(mx), d}, {str(type)}});
 }
 RtVoid RiDisplay(const char* name, RtToken type, RtToken mode, ...) {
   SLVK_VARARGS(mode, RiDisplayV(name, type, mode, n, toks.data(), vals.data()));
 }
-RtVoid RiDisplayV(const char* name, RtToken type, RtToken mode, RtInt, RtToken[], RtPointer[]) {
-  if (auto* s = scene())
-    s->display(name ? name : "ri.tif", type ? type : "file", mode ? mode : "rgba");
+RtVoid RiDisplayV(const char* name, RtToken type, RtToken mode, RtInt n, RtToken t[],
+                  RtPointer v[]) {
+  if (scene())
+    request("Display", {{},
+                        {str(name, "ri.tif"), str(type, "file"), str(mode, "rgba")},
+                        {},
+                        convert(n, t, v, kOne)});
 }
-RtVoid RiShadingRate(RtFloat r) {
-  if (auto* s = scene()) s->shadingRate(r);
+RtVoid RiHider(RtToken type, ...) {
+  SLVK_VARARGS(type, RiHiderV(type, n, toks.data(), vals.data()));
 }
-RtVoid RiWorldBegin(void) {
-  if (auto* s = scene()) s->worldBegin();
+RtVoid RiHiderV(RtToken type, RtInt n, RtToken t[], RtPointer v[]) {
+  if (scene()) request("Hider", {{}, {str(type, "hidden")}, {}, convert(n, t, v, kOne)});
 }
-RtVoid RiWorldEnd(void) {
-  if (auto* s = scene()) s->worldEnd();
+RtVoid RiShadingRate(RtFloat r) { request("ShadingRate", {{r}}); }
+RtVoid RiWorldBegin(void) { request("WorldBegin", {}); }
+RtVoid RiWorldEnd(void) { request("WorldEnd", {}); }
+RtVoid RiAttributeBegin(void) { request("AttributeBegin", {}); }
+RtVoid RiAttributeEnd(void) { request("AttributeEnd", {}); }
+RtVoid RiTransformBegin(void) { request("TransformBegin", {}); }
+RtVoid RiTransformEnd(void) { request("TransformEnd", {}); }
+RtObjectHandle RiObjectBegin(void) {
+  if (!scene()) return nullptr;
+  int id = static_cast<int>(g->objects.size()) + 1;
+  RtObjectHandle h = g->handle(id);
+  g->objects[h] = id;
+  request("ObjectBegin", {{float(id)}});
+  return h;
 }
-RtVoid RiAttributeBegin(void) {
-  if (auto* s = scene()) s->attributeBegin();
+RtVoid RiObjectEnd(void) { request("ObjectEnd", {}); }
+RtVoid RiObjectInstance(RtObjectHandle h) {
+  auto* s = scene();
+  if (!s) return;
+  auto it = g->objects.find(h);
+  if (it == g->objects.end())
+    s->warn("RiObjectInstance: unknown object handle");
+  else
+    request("ObjectInstance", {{float(it->second)}});
 }
-RtVoid RiAttributeEnd(void) {
-  if (auto* s = scene()) s->attributeEnd();
-}
-RtVoid RiTransformBegin(void) {
-  if (auto* s = scene()) s->transformBegin();
-}
-RtVoid RiTransformEnd(void) {
-  if (auto* s = scene()) s->transformEnd();
-}
-RtVoid RiIdentity(void) {
-  if (auto* s = scene()) s->identity();
-}
-RtVoid RiTransform(RtMatrix m) {
-  if (auto* s = scene()) s->transform(toMat(m));
-}
+RtVoid RiIdentity(void) { request("Identity", {}); }
+RtVoid RiTransform(RtMatrix m) { request("Transform", {{}, {}, {floats(&m[0][0], 16)}}); }
 RtVoid RiConcatTransform(RtMatrix m) {
-  if (auto* s = scene()) s->concatTransform(toMat(m));
+  request("ConcatTransform", {{}, {}, {floats(&m[0][0], 16)}});
 }
-RtVoid RiTranslate(RtFloat x, RtFloat y, RtFloat z) {
-  if (auto* s = scene()) s->translate(x, y, z);
-}
-RtVoid RiRotate(RtFloat a, RtFloat x, RtFloat y, RtFloat z) {
-  if (auto* s = scene()) s->rotate(a, x, y, z);
-}
-RtVoid RiScale(RtFloat x, RtFloat y, RtFloat z) {
-  if (auto* s = scene()) s->scale(x, y, z);
-}
+RtVoid RiTranslate(RtFloat x, RtFloat y, RtFloat z) { request("Translate", {{x, y, z}}); }
+RtVoid RiRotate(RtFloat a, RtFloat x, RtFloat y, RtFloat z) { request("Rotate", {{a, x, y, z}}); }
+RtVoid RiScale(RtFloat x, RtFloat y, RtFloat z) { request("Scale", {{x, y, z}}); }
 RtVoid RiCoordinateSystem(RtToken space) {
-  if (auto* s = scene(); s && space) s->coordinateSystem(space);
+  if (space) request("CoordinateSystem", {{}, {space}});
 }
-RtVoid RiColor(RtColor c) {
-  if (auto* s = scene()) s->color({c[0], c[1], c[2]});
-}
-RtVoid RiOpacity(RtColor c) {
-  if (auto* s = scene()) s->opacity({c[0], c[1], c[2]});
-}
+RtVoid RiColor(RtColor c) { request("Color", {{}, {}, {floats(c, 3)}}); }
+RtVoid RiOpacity(RtColor c) { request("Opacity", {{}, {}, {floats(c, 3)}}); }
 RtVoid RiSurface(RtToken name, ...) {
   SLVK_VARARGS(name, RiSurfaceV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiSurfaceV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->surface(name, convert(n, t, v, 1, findShader(name)));
+  shaderRequest("Surface", name, n, t, v);
 }
 RtVoid RiDisplacement(RtToken name, ...) {
   SLVK_VARARGS(name, RiDisplacementV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiDisplacementV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->displacement(name, convert(n, t, v, 1, findShader(name)));
+  shaderRequest("Displacement", name, n, t, v);
 }
 RtVoid RiAtmosphere(RtToken name, ...) {
   SLVK_VARARGS(name, RiAtmosphereV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiAtmosphereV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->atmosphere(name, convert(n, t, v, 1, findShader(name)));
+  shaderRequest("Atmosphere", name, n, t, v);
 }
 RtVoid RiImager(RtToken name, ...) {
   SLVK_VARARGS(name, RiImagerV(name, n, toks.data(), vals.data()));
 }
 RtVoid RiImagerV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene(); s && name) s->imager(name, convert(n, t, v, 1, findShader(name)));
+  shaderRequest("Imager", name, n, t, v);
 }
 RtLightHandle RiLightSource(RtToken name, ...) {
   SLVK_VARARGS(name, return RiLightSourceV(name, n, toks.data(), vals.data()));
@@ -399,9 +367,8 @@ RtLightHandle RiLightSource(RtToken name, ...) {
 RtLightHandle RiLightSourceV(RtToken name, RtInt n, RtToken t[], RtPointer v[]) {
   auto* s = scene();
   if (!s || !name) return nullptr;
-  int id = s->lightSource(name, convert(n, t, v, 1, findShader(name)));
-  g->handles.push_back(std::make_unique<int>(id));
-  RtLightHandle h = g->handles.back().get();
+  int id = s->lightSource(name, convert(n, t, v, kOne, findShader(name)));
+  RtLightHandle h = g->handle(id);
   g->lights[h] = id;
   return h;
 }
@@ -413,7 +380,7 @@ RtLightHandle RiAreaLightSourceV(RtToken name, RtInt n, RtToken t[], RtPointer v
   return RiLightSourceV(name, n, t, v);
 }
 RtVoid RiCoordSysTransform(RtToken space) {
-  if (auto* s = scene(); s && space) s->coordSysTransform(space);
+  if (space) request("CoordSysTransform", {{}, {space}});
 }
 RtPoint* RiTransformPoints(RtToken from, RtToken to, RtInt n, RtPoint points[]) {
   auto* s = scene();
@@ -427,26 +394,22 @@ RtPoint* RiTransformPoints(RtToken from, RtToken to, RtInt n, RtPoint points[]) 
 }
 RtVoid RiTextureCoordinates(RtFloat s1, RtFloat t1, RtFloat s2, RtFloat t2, RtFloat s3, RtFloat t3,
                             RtFloat s4, RtFloat t4) {
-  const float st[8] = {s1, t1, s2, t2, s3, t3, s4, t4};
-  if (auto* s = scene()) s->textureCoordinates(st);
+  request("TextureCoordinates", {{}, {}, {{s1, t1, s2, t2, s3, t3, s4, t4}}});
 }
-RtVoid RiFrameAspectRatio(RtFloat aspect) {
-  if (auto* s = scene()) s->frameAspectRatio(aspect);
+RtVoid RiFrameAspectRatio(RtFloat aspect) { request("FrameAspectRatio", {{aspect}}); }
+RtVoid RiBound(RtBound bound) {
+  if (bound) request("Bound", {{}, {}, {floats(bound, 6)}});
 }
 RtVoid RiDetail(RtBound bound) {
-  if (auto* s = scene(); s && bound) s->detail(bound);
+  if (bound) request("Detail", {{}, {}, {floats(bound, 6)}});
 }
 RtVoid RiDetailRange(RtFloat minvis, RtFloat lowtran, RtFloat uptran, RtFloat maxvis) {
-  if (auto* s = scene()) s->detailRange(minvis, lowtran, uptran, maxvis);
+  request("DetailRange", {{}, {}, {{minvis, lowtran, uptran, maxvis}}});
 }
-RtVoid RiRelativeDetail(RtFloat relativedetail) {
-  if (auto* s = scene()) s->options.relativeDetail = relativedetail;
-}
-RtVoid RiShutter(RtFloat open, RtFloat close) {
-  if (auto* s = scene()) s->shutter(open, close);
-}
+RtVoid RiRelativeDetail(RtFloat relativedetail) { request("RelativeDetail", {{relativedetail}}); }
+RtVoid RiShutter(RtFloat open, RtFloat close) { request("Shutter", {{open, close}}); }
 RtVoid RiDepthOfField(RtFloat fstop, RtFloat focallength, RtFloat focaldistance) {
-  if (auto* s = scene()) s->depthOfField(fstop, focallength, focaldistance);
+  request("DepthOfField", {{fstop, focallength, focaldistance}});
 }
 RtVoid RiIlluminate(RtLightHandle light, RtBoolean on) {
   auto* s = scene();
@@ -459,42 +422,109 @@ RtVoid RiIlluminate(RtLightHandle light, RtBoolean on) {
   s->illuminate(it->second, on != 0);
 }
 RtVoid RiBasis(RtBasis u, RtInt us, RtBasis v, RtInt vs) {
-  if (auto* s = scene()) s->basis(toBasis(u), us, toBasis(v), vs);
+  request("Basis", {{float(us), float(vs)}, {}, {floats(&u[0][0], 16), floats(&v[0][0], 16)}});
 }
 RtVoid RiOrientation(RtToken o) {
-  if (auto* s = scene(); s && o) s->orientation(o);
+  if (o) request("Orientation", {{}, {o}});
 }
-RtVoid RiSides(RtInt n) {
-  if (auto* s = scene()) s->sides(n);
-}
-RtVoid RiMatte(RtBoolean on) {
-  if (auto* s = scene()) s->matte(on != 0);
-}
+RtVoid RiSides(RtInt n) { request("Sides", {{float(n)}}); }
+RtVoid RiMatte(RtBoolean on) { request("Matte", {{on ? 1.f : 0.f}}); }
 RtVoid RiShadingInterpolation(RtToken type) {
-  if (auto* s = scene(); s && type) s->shadingInterpolation(type);
+  if (type) request("ShadingInterpolation", {{}, {type}});
 }
-RtVoid RiReverseOrientation(void) {
-  if (auto* s = scene()) s->reverseOrientation();
-}
+RtVoid RiReverseOrientation(void) { request("ReverseOrientation", {}); }
+
+// Geometry: each V form reads its parameter list by the counts of its primitive.
 RtVoid RiSphere(RtFloat r, RtFloat zmin, RtFloat zmax, RtFloat tmax, ...) {
   SLVK_VARARGS(tmax, RiSphereV(r, zmin, zmax, tmax, n, toks.data(), vals.data()));
 }
-RtVoid RiSphereV(RtFloat r, RtFloat zmin, RtFloat zmax, RtFloat tmax, RtInt, RtToken[],
-                 RtPointer[]) {
-  if (auto* s = scene()) s->sphere(r, zmin, zmax, tmax);
+RtVoid RiSphereV(RtFloat r, RtFloat zmin, RtFloat zmax, RtFloat tmax, RtInt n, RtToken t[],
+                 RtPointer v[]) {
+  geometry("Sphere", {r, zmin, zmax, tmax}, {}, kQuadric, n, t, v);
+}
+RtVoid RiCylinder(RtFloat r, RtFloat zmin, RtFloat zmax, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiCylinderV(r, zmin, zmax, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiCylinderV(RtFloat r, RtFloat zmin, RtFloat zmax, RtFloat tmax, RtInt n, RtToken t[],
+                   RtPointer v[]) {
+  geometry("Cylinder", {r, zmin, zmax, tmax}, {}, kQuadric, n, t, v);
+}
+RtVoid RiParaboloid(RtFloat rmax, RtFloat zmin, RtFloat zmax, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiParaboloidV(rmax, zmin, zmax, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiParaboloidV(RtFloat rmax, RtFloat zmin, RtFloat zmax, RtFloat tmax, RtInt n, RtToken t[],
+                     RtPointer v[]) {
+  geometry("Paraboloid", {rmax, zmin, zmax, tmax}, {}, kQuadric, n, t, v);
+}
+RtVoid RiCone(RtFloat height, RtFloat radius, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiConeV(height, radius, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiConeV(RtFloat height, RtFloat radius, RtFloat tmax, RtInt n, RtToken t[], RtPointer v[]) {
+  geometry("Cone", {height, radius, tmax}, {}, kQuadric, n, t, v);
+}
+RtVoid RiDisk(RtFloat height, RtFloat radius, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiDiskV(height, radius, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiDiskV(RtFloat height, RtFloat radius, RtFloat tmax, RtInt n, RtToken t[], RtPointer v[]) {
+  geometry("Disk", {height, radius, tmax}, {}, kQuadric, n, t, v);
+}
+RtVoid RiHyperboloid(RtPoint p1, RtPoint p2, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiHyperboloidV(p1, p2, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiHyperboloidV(RtPoint p1, RtPoint p2, RtFloat tmax, RtInt n, RtToken t[], RtPointer v[]) {
+  geometry("Hyperboloid", {tmax}, {floats(p1, 3), floats(p2, 3)}, kQuadric, n, t, v);
+}
+RtVoid RiTorus(RtFloat rmajor, RtFloat rminor, RtFloat pmin, RtFloat pmax, RtFloat tmax, ...) {
+  SLVK_VARARGS(tmax, RiTorusV(rmajor, rminor, pmin, pmax, tmax, n, toks.data(), vals.data()));
+}
+RtVoid RiTorusV(RtFloat rmajor, RtFloat rminor, RtFloat pmin, RtFloat pmax, RtFloat tmax, RtInt n,
+                RtToken t[], RtPointer v[]) {
+  geometry("Torus", {rmajor, rminor, pmin, pmax, tmax}, {}, kQuadric, n, t, v);
 }
 RtVoid RiPolygon(RtInt nv, ...) { SLVK_VARARGS(nv, RiPolygonV(nv, n, toks.data(), vals.data())); }
 RtVoid RiPolygonV(RtInt nv, RtInt n, RtToken t[], RtPointer v[]) {
-  if (auto* s = scene()) s->polygon(convert(n, t, v, nv, nullptr));
+  size_t k = static_cast<size_t>(std::max(nv, 0));
+  geometry("Polygon", {}, {}, {1, k, k, k}, n, t, v);
+}
+RtVoid RiGeneralPolygon(RtInt nloops, RtInt nverts[], ...) {
+  SLVK_VARARGS(nverts, RiGeneralPolygonV(nloops, nverts, n, toks.data(), vals.data()));
+}
+RtVoid RiGeneralPolygonV(RtInt nloops, RtInt nverts[], RtInt n, RtToken t[], RtPointer v[]) {
+  if (nloops < 0 || !nverts) return;
+  size_t k = sum(nverts, nloops);
+  geometry("GeneralPolygon", {}, {ints(nverts, static_cast<size_t>(nloops))}, {1, k, k, k}, n, t,
+           v);
+}
+RtVoid RiPointsPolygons(RtInt npolys, RtInt nverts[], RtInt verts[], ...) {
+  SLVK_VARARGS(verts, RiPointsPolygonsV(npolys, nverts, verts, n, toks.data(), vals.data()));
+}
+RtVoid RiPointsPolygonsV(RtInt npolys, RtInt nverts[], RtInt verts[], RtInt n, RtToken t[],
+                         RtPointer v[]) {
+  if (npolys < 0 || !nverts || !verts) return;
+  size_t corners = sum(nverts, npolys), points = maxIndexPlusOne(verts, corners);
+  geometry("PointsPolygons", {}, {ints(nverts, static_cast<size_t>(npolys)), ints(verts, corners)},
+           {static_cast<size_t>(npolys), points, points, corners}, n, t, v);
+}
+RtVoid RiPointsGeneralPolygons(RtInt npolys, RtInt nloops[], RtInt nverts[], RtInt verts[], ...) {
+  SLVK_VARARGS(
+      verts, RiPointsGeneralPolygonsV(npolys, nloops, nverts, verts, n, toks.data(), vals.data()));
+}
+RtVoid RiPointsGeneralPolygonsV(RtInt npolys, RtInt nloops[], RtInt nverts[], RtInt verts[],
+                                RtInt n, RtToken t[], RtPointer v[]) {
+  if (npolys < 0 || !nloops || !nverts || !verts) return;
+  size_t loops = sum(nloops, npolys);
+  size_t corners = sum(nverts, static_cast<RtInt>(loops)), points = maxIndexPlusOne(verts, corners);
+  geometry("PointsGeneralPolygons", {},
+           {ints(nloops, static_cast<size_t>(npolys)), ints(nverts, loops), ints(verts, corners)},
+           {static_cast<size_t>(npolys), points, points, corners}, n, t, v);
 }
 RtVoid RiPatch(RtToken type, ...) {
   SLVK_VARARGS(type, RiPatchV(type, n, toks.data(), vals.data()));
 }
 RtVoid RiPatchV(RtToken type, RtInt n, RtToken t[], RtPointer v[]) {
-  auto* s = scene();
-  if (!s || !type) return;
-  int verts = std::strcmp(type, "bicubic") == 0 ? 16 : 4;
-  s->patch(type, convert(n, t, v, verts, nullptr));
+  if (!type) return;
+  size_t vertices = std::strcmp(type, "bicubic") == 0 ? 16 : 4;
+  geometry("Patch", {}, {}, {1, 4, vertices, 4}, n, t, v, {type});
 }
 RtVoid RiPatchMesh(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwrap, ...) {
   SLVK_VARARGS(vwrap, RiPatchMeshV(type, nu, uwrap, nv, vwrap, n, toks.data(), vals.data()));
@@ -503,7 +533,9 @@ RtVoid RiPatchMeshV(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwr
                     RtToken t[], RtPointer v[]) {
   auto* s = scene();
   if (!s || !type || !uwrap || !vwrap) return;
-  s->patchMesh(type, nu, uwrap, nv, vwrap, convert(n, t, v, nu * nv, nullptr));
+  Counts counts = s->patchMeshCounts(type, nu, std::strcmp(uwrap, "periodic") == 0, nv,
+                                     std::strcmp(vwrap, "periodic") == 0);
+  geometry("PatchMesh", {float(nu), float(nv)}, {}, counts, n, t, v, {type, uwrap, vwrap});
 }
 
 }  // extern "C"

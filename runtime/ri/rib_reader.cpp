@@ -11,6 +11,8 @@
 #include <map>
 #include <sstream>
 
+#include "ri/requests.h"
+
 namespace slvk {
 
 namespace {
@@ -248,12 +250,6 @@ class RibReader {
     }
   };
 
-  static glm::mat4 matrix(const std::vector<float>& m) {
-    glm::mat4 r(1.f);
-    if (m.size() == 16) std::memcpy(&r[0][0], m.data(), 64);  // RI row-vector = GLM columns
-    return r;
-  }
-
   bool basisByName(const std::string& n, geom::BasisMatrix& b) {
     if (n == "bezier")
       b = geom::bezierBasis();
@@ -267,6 +263,98 @@ class RibReader {
       b = geom::powerBasis();
     else
       return false;
+    return true;
+  }
+
+  // The arguments of a shared request, by its kinds (requests.h).
+  static void readArgs(Call& c, const char* kinds, RequestArgs& ra) {
+    for (const char* k = kinds; *k && c.ok; ++k) {
+      if (*k == 'f')
+        ra.f.push_back(c.num());
+      else if (*k == 's')
+        ra.s.push_back(c.str());
+      else if (*k == 'p')
+        ra.params = c.params();
+      else
+        ra.a.push_back(c.nums(arrayKindLength(*k)));
+    }
+  }
+
+  // Basis: each basis a name or 16 numbers, then its step.
+  void readBasis(Call& c, int line, RequestArgs& ra) {
+    for (int k = 0; k < 2 && c.ok; ++k) {
+      if (c.next < c.args.size() && c.args[c.next].kind == Arg::String) {
+        std::string n = c.str();
+        geom::BasisMatrix b;
+        if (!basisByName(n, b)) {
+          error(line, "unknown basis '" + n + "'");
+          c.ok = false;
+          return;
+        }
+        ra.a.emplace_back(b.begin(), b.end());
+      } else {
+        ra.a.push_back(c.nums(16));
+      }
+      ra.f.push_back(c.num());
+    }
+  }
+
+  // The requests that depend on this reader's state: motion blocks, archives, light
+  // ids. Returns false for the others.
+  bool executeOwn(const std::string& req, int line, Call& c) {
+    Scene& s = scene_;
+    if (req == "MotionBegin") {
+      c.nums(0);
+      if (c.ok) motion_ = 1;
+    } else if (req == "MotionEnd") {
+      if (motion_ == 0) error(line, "MotionEnd without MotionBegin");
+      motion_ = 0;
+    } else if (req == "ArchiveBegin") {
+      std::string n = c.str();
+      c.params();
+      if (c.ok) {
+        recording_ = n;
+        archives_[n].clear();
+      }
+    } else if (req == "LightSource" || req == "AreaLightSource") {
+      std::string n = c.str();
+      int id = static_cast<int>(c.num());
+      ParamList p = c.params();
+      if (!c.ok) return true;
+      // The area's geometry is not sampled: the light acts as an ordinary light source,
+      // as the spec allows for renderers without area lights.
+      if (req == "AreaLightSource")
+        s.warn("AreaLightSource \"" + n + "\" is treated as a LightSource (no area sampling)");
+      lightIds_[id] = s.lightSource(n, p);
+    } else if (req == "Illuminate") {
+      int id = static_cast<int>(c.num());
+      bool on = c.num() != 0;
+      if (c.ok) {
+        auto it = lightIds_.find(id);
+        if (it == lightIds_.end())
+          error(line, "Illuminate: no light with id " + std::to_string(id));
+        else
+          s.illuminate(it->second, on);
+      }
+    } else if (req == "ReadArchive") {
+      std::string file = c.str();
+      if (c.ok) {
+        auto it = archives_.find(file);
+        if (it == archives_.end()) {
+          readArchive(file, line);
+        } else if (replaying_ > 32) {
+          error(line, "ReadArchive nested too deeply");
+        } else {
+          // An archive defined in this file by ArchiveBegin: play its requests back.
+          ++replaying_;
+          std::vector<Recorded> calls = it->second;
+          for (Recorded& r : calls) execute(r.req, r.line, r.args);
+          --replaying_;
+        }
+      }
+    } else {
+      return false;
+    }
     return true;
   }
 
@@ -290,338 +378,30 @@ class RibReader {
     if (motion_ == 1 && req != "MotionEnd") motion_ = 2;
     Call c{*this, req, line, args};
     Scene& s = scene_;
+    if (req == "version") return;
     if (req == "ArchiveEnd") {
       error(line, "ArchiveEnd without ArchiveBegin");
       return;
     }
-    if (req == "Format") {
-      float x = c.num(), y = c.num(), a = c.num();
-      if (c.ok) s.format(static_cast<int>(x), static_cast<int>(y), a);
-    } else if (req == "Projection") {
-      std::string n = c.str();
-      ParamList p = c.params();
-      if (c.ok) s.projection(n, p);
-    } else if (req == "Clipping") {
-      float n = c.num(), f = c.num();
-      if (c.ok) s.clipping(n, f);
-    } else if (req == "ScreenWindow") {
-      auto v = c.nums(4);
-      if (c.ok) s.screenWindow(v[0], v[1], v[2], v[3]);
-    } else if (req == "PixelSamples") {
-      float x = c.num(), y = c.num();
-      if (c.ok) s.pixelSamples(x, y);
-    } else if (req == "PixelFilter") {
-      std::string n = c.str();
-      float x = c.num(), y = c.num();
-      if (c.ok) s.pixelFilter(n, x, y);
-    } else if (req == "ShadingRate") {
-      float r = c.num();
-      if (c.ok) s.shadingRate(r);
-    } else if (req == "Display") {
-      std::string n = c.str(), t = c.str(), m = c.str();
-      c.params();
-      if (c.ok) s.display(n, t, m);
-    } else if (req == "Exposure") {
-      float g = c.num(), gm = c.num();
-      if (c.ok) s.exposure(g, gm);
-    } else if (req == "Quantize") {
-      std::string t = c.str();
-      float one = c.num(), mn = c.num(), mx = c.num(), d = c.num();
-      if (c.ok) s.quantize(t, one, mn, mx, d);
-    } else if (req == "WorldBegin") {
-      s.worldBegin();
-    } else if (req == "WorldEnd") {
-      s.worldEnd();
-    } else if (req == "FrameBegin") {
-      float n = c.num();
-      if (c.ok) s.frameBegin(static_cast<int>(n));
-    } else if (req == "FrameEnd") {
-      s.frameEnd();
-    } else if (req == "CropWindow") {
-      float x0 = c.num(), x1 = c.num(), y0 = c.num(), y1 = c.num();
-      if (c.ok) s.cropWindow(x0, x1, y0, y1);
-    } else if (req == "Option" || req == "Attribute") {
-      std::string n = c.str();
-      ParamList p = c.params();
-      if (c.ok) req == "Option" ? s.option(n, p) : s.attribute(n, p);
-    } else if (req == "Declare") {
-      std::string n = c.str(), d = c.str();
-      if (c.ok) s.declare(n, d);
-    } else if (req == "ErrorHandler") {
-      std::string n = c.str();
-      if (c.ok) s.errorHandler(n);
-    } else if (req == "DisplayChannel") {
-      // Channels are named by the Display modes that use them; the declaration only
-      // has to be well formed.
-      std::string n = c.str();
-      c.params();
-      if (c.ok) s.declare(makeParam(n).name, makeParam(n).decl);
-    } else if (req == "AttributeBegin") {
-      s.attributeBegin();
-    } else if (req == "AttributeEnd") {
-      s.attributeEnd();
-    } else if (req == "TransformBegin") {
-      s.transformBegin();
-    } else if (req == "TransformEnd") {
-      s.transformEnd();
-    } else if (req == "Identity") {
-      s.identity();
-    } else if (req == "Translate") {
-      float x = c.num(), y = c.num(), z = c.num();
-      if (c.ok) s.translate(x, y, z);
-    } else if (req == "Rotate") {
-      float a = c.num(), x = c.num(), y = c.num(), z = c.num();
-      if (c.ok) s.rotate(a, x, y, z);
-    } else if (req == "Scale") {
-      float x = c.num(), y = c.num(), z = c.num();
-      if (c.ok) s.scale(x, y, z);
-    } else if (req == "ConcatTransform" || req == "Transform") {
-      auto m = c.nums(16);
-      if (c.ok) {
-        if (req == "Transform")
-          s.transform(matrix(m));
-        else
-          s.concatTransform(matrix(m));
-      }
-    } else if (req == "CoordinateSystem") {
-      std::string n = c.str();
-      if (c.ok) s.coordinateSystem(n);
-    } else if (req == "Color" || req == "Opacity") {
-      auto v = c.nums(3);
-      if (c.ok) {
-        if (req == "Color")
-          s.color({v[0], v[1], v[2]});
-        else
-          s.opacity({v[0], v[1], v[2]});
-      }
-    } else if (req == "Surface" || req == "Displacement" || req == "Atmosphere" ||
-               req == "Imager") {
-      std::string n = c.str();
-      ParamList p = c.params();
-      if (c.ok) {
-        if (req == "Surface")
-          s.surface(n, p);
-        else if (req == "Displacement")
-          s.displacement(n, p);
-        else if (req == "Atmosphere")
-          s.atmosphere(n, p);
-        else
-          s.imager(n, p);
-      }
-    } else if (req == "Interior" || req == "Exterior") {
-      c.str();
-      c.params();
-      if (c.ok) s.warn(req + " shaders are not run yet (they need ray tracing); ignored");
-    } else if (req == "AreaLightSource") {
-      // The area's geometry is not sampled: the light acts as an ordinary light source,
-      // as the spec allows for renderers without area lights.
-      std::string n = c.str();
-      int id = static_cast<int>(c.num());
-      ParamList p = c.params();
-      if (c.ok) {
-        s.warn("AreaLightSource \"" + n + "\" is treated as a LightSource (no area sampling)");
-        lightIds_[id] = s.lightSource(n, p);
-      }
-    } else if (req == "CoordSysTransform") {
-      std::string n = c.str();
-      if (c.ok) s.coordSysTransform(n);
-    } else if (req == "TextureCoordinates") {
-      std::vector<float> v = c.nums(8);
-      if (c.ok) s.textureCoordinates(v.data());
-    } else if (req == "FrameAspectRatio") {
-      float a = c.num();
-      if (c.ok) s.frameAspectRatio(a);
-    } else if (req == "Bound") {
-      c.nums(6);  // a hint: slvk bounds every primitive itself
-    } else if (req == "Hider") {
-      std::string n = c.str();
-      c.params();
-      if (c.ok && n != "hidden")
-        s.warn("Hider \"" + n + "\" is not known; slvk's hider is \"hidden\"");
-    } else if (req == "Shutter") {
-      float a = c.num(), b = c.num();
-      if (c.ok) s.shutter(a, b);
-    } else if (req == "DepthOfField") {
-      // DepthOfField with no arguments turns it off.
-      if (args.empty()) {
-        s.depthOfField(1e30f, 0, 0);
-      } else {
-        float f = c.num(), l = c.num(), d = c.num();
-        if (c.ok) s.depthOfField(f, l, d);
-      }
-    } else if (req == "MotionBegin") {
-      c.nums(0);
-      if (c.ok) motion_ = 1;
-    } else if (req == "MotionEnd") {
-      if (motion_ == 0) error(line, "MotionEnd without MotionBegin");
-      motion_ = 0;
-    } else if (req == "ArchiveBegin") {
-      std::string n = c.str();
-      c.params();
-      if (c.ok) {
-        recording_ = n;
-        archives_[n].clear();
-      }
-    } else if (req == "LightSource") {
-      std::string n = c.str();
-      int id = static_cast<int>(c.num());
-      ParamList p = c.params();
-      if (c.ok) lightIds_[id] = s.lightSource(n, p);
-    } else if (req == "Illuminate") {
-      int id = static_cast<int>(c.num());
-      bool on = c.num() != 0;
-      if (c.ok) {
-        auto it = lightIds_.find(id);
-        if (it == lightIds_.end())
-          error(line, "Illuminate: no light with id " + std::to_string(id));
-        else
-          s.illuminate(it->second, on);
-      }
-    } else if (req == "Sphere") {
-      float r = c.num(), zmin = c.num(), zmax = c.num(), t = c.num();
-      ParamList p = c.params();
-      if (c.ok) s.quadric(std::make_shared<geom::Sphere>(r, zmin, zmax, t), p);
-    } else if (req == "Cylinder" || req == "Paraboloid") {
-      float a = c.num(), b = c.num(), d = c.num(), t = c.num();
-      ParamList p = c.params();
-      if (c.ok) {
-        if (req == "Cylinder")
-          s.quadric(std::make_shared<geom::Cylinder>(a, b, d, t), p);
-        else
-          s.quadric(std::make_shared<geom::Paraboloid>(a, b, d, t), p);
-      }
-    } else if (req == "Cone" || req == "Disk") {
-      float h = c.num(), r = c.num(), t = c.num();
-      ParamList p = c.params();
-      if (c.ok) {
-        if (req == "Cone")
-          s.quadric(std::make_shared<geom::Cone>(h, r, t), p);
-        else
-          s.quadric(std::make_shared<geom::Disk>(h, r, t), p);
-      }
-    } else if (req == "Hyperboloid") {
-      std::vector<float> p1, p2;
-      if (c.next < args.size() && args[c.next].kind == Arg::NumArray) {
-        p1 = c.nums(3);
-        p2 = c.nums(3);
-      } else {
-        for (int k = 0; k < 3; ++k) p1.push_back(c.num());
-        for (int k = 0; k < 3; ++k) p2.push_back(c.num());
-      }
-      float t = c.num();
-      ParamList p = c.params();
-      if (c.ok)
-        s.quadric(std::make_shared<geom::Hyperboloid>(glm::vec3(p1[0], p1[1], p1[2]),
-                                                      glm::vec3(p2[0], p2[1], p2[2]), t),
-                  p);
-    } else if (req == "Torus") {
-      float R = c.num(), r = c.num(), p0 = c.num(), p1 = c.num(), t = c.num();
-      ParamList p = c.params();
-      if (c.ok) s.quadric(std::make_shared<geom::Torus>(R, r, p0, p1, t), p);
-    } else if (req == "GeneralPolygon") {
-      auto nv = c.nums(0);
-      ParamList p = c.params();
-      if (c.ok) s.generalPolygon(std::vector<int>(nv.begin(), nv.end()), p);
-    } else if (req == "PointsGeneralPolygons") {
-      auto nl = c.nums(0), nv = c.nums(0), vi = c.nums(0);
-      ParamList p = c.params();
-      if (c.ok)
-        s.pointsGeneralPolygons(std::vector<int>(nl.begin(), nl.end()),
-                                std::vector<int>(nv.begin(), nv.end()),
-                                std::vector<int>(vi.begin(), vi.end()), p);
-    } else if (req == "PointsPolygons") {
-      auto nv = c.nums(0), vi = c.nums(0);
-      ParamList p = c.params();
-      if (c.ok) {
-        std::vector<int> nverts(nv.begin(), nv.end()), verts(vi.begin(), vi.end());
-        s.pointsPolygons(nverts, verts, p);
-      }
-    } else if (req == "ObjectBegin") {
-      int id = static_cast<int>(c.num());
-      if (c.ok) s.objectBegin(id);
-    } else if (req == "ObjectEnd") {
-      s.objectEnd();
-    } else if (req == "ObjectInstance") {
-      int id = static_cast<int>(c.num());
-      if (c.ok) s.objectInstance(id);
-    } else if (req == "ReadArchive") {
-      std::string file = c.str();
-      if (c.ok) {
-        auto it = archives_.find(file);
-        if (it == archives_.end()) {
-          readArchive(file, line);
-        } else if (replaying_ > 32) {
-          error(line, "ReadArchive nested too deeply");
-        } else {
-          // An archive defined in this file by ArchiveBegin: play its requests back.
-          ++replaying_;
-          std::vector<Recorded> calls = it->second;
-          for (Recorded& r : calls) execute(r.req, r.line, r.args);
-          --replaying_;
-        }
-      }
-    } else if (req == "Polygon") {
-      ParamList p = c.params();
-      if (c.ok) s.polygon(p);
-    } else if (req == "Patch") {
-      std::string t = c.str();
-      ParamList p = c.params();
-      if (c.ok) s.patch(t, p);
-    } else if (req == "PatchMesh") {
-      std::string t = c.str();
-      int nu = static_cast<int>(c.num());
-      std::string uw = c.str();
-      int nv = static_cast<int>(c.num());
-      std::string vw = c.str();
-      ParamList p = c.params();
-      if (c.ok) s.patchMesh(t, nu, uw, nv, vw, p);
-    } else if (req == "Basis") {
-      geom::BasisMatrix bm[2];
-      int step[2];
-      for (int k = 0; k < 2; ++k) {
-        if (c.next < args.size() && args[c.next].kind == Arg::String) {
-          std::string n = c.str();
-          if (!basisByName(n, bm[k])) {
-            error(line, "unknown basis '" + n + "'");
-            return;
-          }
-        } else {
-          auto m = c.nums(16);
-          if (c.ok) std::copy(m.begin(), m.end(), bm[k].begin());
-        }
-        step[k] = static_cast<int>(c.num());
-      }
-      if (c.ok) s.basis(bm[0], step[0], bm[1], step[1]);
-    } else if (req == "ReverseOrientation") {
-      s.reverseOrientation();
-    } else if (req == "Orientation") {
-      std::string o = c.str();
-      if (c.ok) s.orientation(o);
-    } else if (req == "Matte") {
-      float on = c.num();
-      if (c.ok) s.matte(on != 0);
-    } else if (req == "ShadingInterpolation") {
-      std::string t = c.str();
-      if (c.ok) s.shadingInterpolation(t);
-    } else if (req == "Sides") {
-      float n = c.num();
-      if (c.ok) s.sides(static_cast<int>(n));
-    } else if (req == "ColorSamples") {
+    if (req == "ColorSamples") {
       error(line, "ColorSamples: slvk colours have 3 components (rgb); ignored");
       return;
-    } else if (req == "Detail") {
-      std::vector<float> b = c.nums(6);
-      if (c.ok) s.detail(b.data());
-    } else if (req == "DetailRange") {
-      std::vector<float> r = c.nums(4);
-      if (c.ok) s.detailRange(r[0], r[1], r[2], r[3]);
-    } else if (req == "RelativeDetail") {
-      float r = c.num();
-      if (c.ok) s.options.relativeDetail = r;
-    } else if (req == "version") {
-      return;
-    } else {
-      error(line, "unknown RIB request '" + req + "' ignored");
+    }
+    if (!executeOwn(req, line, c)) {
+      const Request* r = findRequest(req);
+      if (!r) {
+        error(line, "unknown RIB request '" + req + "' ignored");
+        return;
+      }
+      RequestArgs ra;
+      if (req == "DepthOfField" && args.empty())  // no arguments: a pinhole again
+        ra.f = {1e30f, 0, 0};
+      else if (req == "Basis")
+        readBasis(c, line, ra);
+      else
+        readArgs(c, r->kinds, ra);
+      if (!c.ok) return;
+      r->run(s, ra);
     }
     if (c.ok && c.next < args.size() && req != "version")
       error(line, req + ": " + std::to_string(args.size() - c.next) + " extra argument(s) ignored");

@@ -471,9 +471,7 @@ void Scene::quadric(std::shared_ptr<const geom::Surface> s, const ParamList& par
 
 std::vector<VarInput> Scene::primVars(const ParamList& params, const VarCounts& counts,
                                       const std::string& what) {
-  auto vars = readPrimVars(
-      params, [this](const std::string& n) { return declaration(n); },
-      [this](const std::string& m) { warn(m); });
+  auto vars = readPrimVars(params, declarations_, [this](const std::string& m) { warn(m); });
   checkCounts(vars, counts, what, [this](const std::string& m) { warn(m); });
   return vars;
 }
@@ -719,8 +717,7 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
   };
   if (type == "bilinear") {
     int pu = uper ? nu : nu - 1, pv = vper ? nv : nv - 1;
-    size_t points = static_cast<size_t>(nu * nv), patches = static_cast<size_t>(pu * pv);
-    auto vars = primVars(params, VarCounts{patches, points, points, 4 * patches}, "PatchMesh");
+    auto vars = primVars(params, patchMeshCounts(type, nu, uper, nv, vper), "PatchMesh");
     for (int j = 0; j < pv; ++j)
       for (int i = 0; i < pu; ++i) {
         Corners c;
@@ -746,14 +743,8 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
          " points do not fit the basis steps");
     return;
   }
-  // Varying variables sit on the patches' corners: (pu + 1) x (pv + 1) of them, or
-  // pu x pv when wrapped; vertex ones on the control points.
   int vu = uper ? pu : pu + 1, vv = vper ? pv : pv + 1;
-  size_t patches = static_cast<size_t>(pu * pv);
-  auto vars = primVars(
-      params,
-      VarCounts{patches, static_cast<size_t>(vu * vv), static_cast<size_t>(nu * nv), 4 * patches},
-      "PatchMesh");
+  auto vars = primVars(params, patchMeshCounts(type, nu, uper, nv, vper), "PatchMesh");
   for (int j = 0; j < pv; ++j)
     for (int i = 0; i < pu; ++i) {
       std::array<glm::vec3, 16> cp;
@@ -774,6 +765,24 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
       addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis),
                    pickCorners(vars, corners));
     }
+}
+
+VarCounts Scene::patchMeshCounts(const std::string& type, int nu, bool uper, int nv,
+                                 bool vper) const {
+  size_t points = static_cast<size_t>(std::max(nu, 0)) * static_cast<size_t>(std::max(nv, 0));
+  if (type == "bilinear") {
+    size_t patches = static_cast<size_t>(std::max(uper ? nu : nu - 1, 0)) *
+                     static_cast<size_t>(std::max(vper ? nv : nv - 1, 0));
+    return {patches, points, points, 4 * patches};
+  }
+  const Attributes& a = *attrStack_.back();
+  int pu = std::max(uper ? nu / a.ustep : (nu - 4) / a.ustep + 1, 0);
+  int pv = std::max(vper ? nv / a.vstep : (nv - 4) / a.vstep + 1, 0);
+  // Varying variables sit on the patches' corners: (pu + 1) x (pv + 1) of them, or
+  // pu x pv when wrapped; vertex ones on the control points.
+  size_t vu = static_cast<size_t>(uper ? pu : pu + 1), vv = static_cast<size_t>(vper ? pv : pv + 1);
+  size_t patches = static_cast<size_t>(pu) * static_cast<size_t>(pv);
+  return {patches, vu * vv, points, 4 * patches};
 }
 
 }  // namespace slvk

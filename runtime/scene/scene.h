@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/declarations.h"
 #include "core/params.h"
 #include "geom/primvars.h"
 #include "geom/surface.h"
@@ -121,11 +122,10 @@ class Scene {
   void frameEnd();
   int frameNumber() const { return frame_; }
   // Declare: the type of a parameter or primitive variable name ("uniform float").
-  void declare(const std::string& name, const std::string& decl) { declared_[name] = decl; }
-  const std::string* declaration(const std::string& name) const {
-    auto it = declared_.find(name);
-    return it == declared_.end() ? nullptr : &it->second;
+  void declare(const std::string& name, const std::string& decl) {
+    declarations_.declare(name, decl);
   }
+  const DeclarationTable& declarations() const { return declarations_; }
   // ErrorHandler "ignore" | "print" | "abort": what error() does. After an abort the
   // rest of the scene is not read and nothing more renders.
   void errorHandler(const std::string& policy);
@@ -196,6 +196,9 @@ class Scene {
   void patch(const std::string& type, const ParamList& params);
   void patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
                  const std::string& vwrap, const ParamList& params);
+  // How many values of each class a patch mesh takes under the current basis steps.
+  VarCounts patchMeshCounts(const std::string& type, int nu, bool uperiodic, int nv,
+                            bool vperiodic) const;
 
   // What WorldEnd renders; the renderer is set by the host (slrender, tests).
   void setRenderer(std::function<void(const Scene&)> r) { render_ = std::move(r); }
@@ -247,7 +250,7 @@ class Scene {
   int defining_ = -1;
   std::vector<Options> frameOptions_;
   int frame_ = 0;
-  std::map<std::string, std::string> declared_;
+  DeclarationTable declarations_;
   enum class Policy { Ignore, Print, Abort } policy_ = Policy::Print;
   bool aborted_ = false;
   int errors_ = 0;

@@ -1,0 +1,181 @@
+// Every geometric V form of the C binding honours its parameter list, and RiDeclare
+// reaches the scene: each primitive, with colours of its own per vertex, drawn
+// through ri.h gives the image the same primitive gives through RIB (both front ends
+// run the one request table, but read parameter lists their own way).
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ri/ri.h"
+#include "test_util.h"
+
+namespace {
+
+const char* kCamera = R"(Format 40 40 1
+Projection "orthographic"
+ScreenWindow -2 2 -2 2
+PixelSamples 2 2
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+Translate 0 0 5
+WorldBegin
+Surface "constant"
+)";
+
+std::vector<float> ribImage(const std::string& geometry) {
+  auto f = slvk::test::renderRib(std::string(kCamera) + geometry + "\nWorldEnd\n");
+  for (const auto& m : f.messages) ADD_FAILURE() << "RIB: " << m;
+  return f.image.rgba;
+}
+
+std::vector<float> cImage(const std::function<void()>& geometry) {
+  std::string out = (std::filesystem::temp_directory_path() / "slvk_ri_vform.tif").string();
+  std::filesystem::remove(out);
+  RiBegin(RI_NULL);
+  RiFormat(40, 40, 1);
+  RiProjection((RtToken) "orthographic", RI_NULL);
+  RiScreenWindow(-2, 2, -2, 2);
+  RiPixelSamples(2, 2);
+  RiPixelFilter(RiBoxFilter, 1, 1);
+  RiQuantize((RtToken) "rgba", 0, 0, 0, 0);
+  RiDisplay(out.c_str(), (RtToken) "file", (RtToken) "rgba", RI_NULL);
+  RiTranslate(0, 0, 5);
+  RiWorldBegin();
+  RiSurface((RtToken) "constant", RI_NULL);
+  geometry();
+  RiWorldEnd();
+  RiEnd();
+  std::vector<float> px(40 * 40 * 4, -1.f);
+  auto in = OIIO::ImageInput::open(out);
+  if (!in) {
+    ADD_FAILURE() << "no image at " << out;
+    return px;
+  }
+  EXPECT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  in->close();
+  return px;
+}
+
+// The two images agree, and the primitive covers part of the frame in more than one
+// colour (so the colours were read per vertex, not all alike).
+void expectSame(const std::vector<float>& rib, const std::vector<float>& c) {
+  ASSERT_EQ(rib.size(), c.size());
+  double coverage = 0, maxDiff = 0;
+  float lo = 1e9f, hi = -1e9f;
+  for (size_t i = 0; i < rib.size(); ++i) {
+    maxDiff = std::max(maxDiff, static_cast<double>(std::fabs(rib[i] - c[i])));
+    if (i % 4 == 3) coverage += rib[i];
+    if (i % 4 == 0 && rib[i + 3] > 0.99f) lo = std::min(lo, rib[i]), hi = std::max(hi, rib[i]);
+  }
+  EXPECT_LT(maxDiff, 1e-5);
+  EXPECT_GT(coverage, 40.0);
+  EXPECT_GT(hi - lo, 0.2f) << "the red channel should vary across the primitive";
+}
+
+RtToken tok(const char* s) { return const_cast<RtToken>(s); }
+
+// Four corner colours, varying per quadric corner.
+RtColor kCs4[4] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+const char* kCs4Rib = "\"Cs\" [1 0 0 0 1 0 0 0 1 1 1 0]";
+
+TEST(RiVForms, Quadrics) {
+  struct Q {
+    const char* rib;
+    std::function<void()> c;
+  };
+  RtPoint p1 = {1, 0, -1}, p2 = {0, 1, 1};
+  std::vector<Q> qs = {
+      {"Sphere 1.5 -1.5 1.5 360",
+       [] { RiSphere(1.5f, -1.5f, 1.5f, 360, tok("Cs"), kCs4, RI_NULL); }},
+      {"Cylinder 1 -1 1 300", [] { RiCylinder(1, -1, 1, 300, tok("Cs"), kCs4, RI_NULL); }},
+      {"Cone 1 1.5 360", [] { RiCone(1, 1.5f, 360, tok("Cs"), kCs4, RI_NULL); }},
+      {"Disk 0 1.5 360", [] { RiDisk(0, 1.5f, 360, tok("Cs"), kCs4, RI_NULL); }},
+      {"Paraboloid 1.5 0 1.5 360",
+       [] { RiParaboloid(1.5f, 0, 1.5f, 360, tok("Cs"), kCs4, RI_NULL); }},
+      {"Hyperboloid [1 0 -1] [0 1 1] 360",
+       [&] { RiHyperboloid(p1, p2, 360, tok("Cs"), kCs4, RI_NULL); }},
+      {"Torus 1.2 0.4 0 360 360",
+       [] { RiTorus(1.2f, 0.4f, 0, 360, 360, tok("Cs"), kCs4, RI_NULL); }},
+  };
+  for (const Q& q : qs) {
+    SCOPED_TRACE(q.rib);
+    expectSame(ribImage(std::string("Rotate 30 1 0 0\n") + q.rib + " " + kCs4Rib), cImage([&] {
+                 RiRotate(30, 1, 0, 0);
+                 q.c();
+               }));
+  }
+}
+
+RtPoint kQuad[4] = {{-1.5f, -1.5f, 0}, {1.5f, -1.5f, 0}, {1.5f, 1.5f, 0}, {-1.5f, 1.5f, 0}};
+const char* kQuadRib = "\"P\" [-1.5 -1.5 0 1.5 -1.5 0 1.5 1.5 0 -1.5 1.5 0]";
+
+TEST(RiVForms, Polygons) {
+  RtInt four[1] = {4}, one[2] = {1, 1}, threes[2] = {3, 3}, tris[6] = {0, 1, 2, 0, 2, 3};
+  std::string both = std::string(kQuadRib) + " " + kCs4Rib;
+  expectSame(ribImage("Polygon " + both),
+             cImage([] { RiPolygon(4, tok("P"), kQuad, tok("Cs"), kCs4, RI_NULL); }));
+  expectSame(ribImage("GeneralPolygon [4] " + both),
+             cImage([&] { RiGeneralPolygon(1, four, tok("P"), kQuad, tok("Cs"), kCs4, RI_NULL); }));
+  expectSame(ribImage("PointsPolygons [3 3] [0 1 2 0 2 3] " + both), cImage([&] {
+               RiPointsPolygons(2, threes, tris, tok("P"), kQuad, tok("Cs"), kCs4, RI_NULL);
+             }));
+  expectSame(ribImage("PointsGeneralPolygons [1 1] [3 3] [0 1 2 0 2 3] " + both), cImage([&] {
+               RiPointsGeneralPolygons(2, one, threes, tris, tok("P"), kQuad, tok("Cs"), kCs4,
+                                       RI_NULL);
+             }));
+}
+
+TEST(RiVForms, PatchesReadVaryingAndVertexCountsApart) {
+  // A bilinear patch's corners in patch order, and a bicubic one's 16 control points
+  // with varying colours on its 4 corners only.
+  RtPoint bil[4] = {{-1.5f, -1.5f, 0}, {1.5f, -1.5f, 0}, {-1.5f, 1.5f, 0}, {1.5f, 1.5f, 0}};
+  const char* bilRib = "\"P\" [-1.5 -1.5 0 1.5 -1.5 0 -1.5 1.5 0 1.5 1.5 0]";
+  expectSame(ribImage(std::string("Patch \"bilinear\" ") + bilRib + " " + kCs4Rib),
+             cImage([&] { RiPatch(tok("bilinear"), tok("P"), bil, tok("Cs"), kCs4, RI_NULL); }));
+  RtPoint cubic[16];
+  std::string cubicRib = "\"P\" [";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      float x = -1.5f + i, y = -1.5f + j, z = (i == 1 || i == 2) && (j == 1 || j == 2) ? 0.5f : 0;
+      cubic[j * 4 + i][0] = x, cubic[j * 4 + i][1] = y, cubic[j * 4 + i][2] = z;
+      cubicRib += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " ";
+    }
+  cubicRib += "]";
+  expectSame(ribImage("Patch \"bicubic\" " + cubicRib + " " + kCs4Rib),
+             cImage([&] { RiPatch(tok("bicubic"), tok("P"), cubic, tok("Cs"), kCs4, RI_NULL); }));
+  // A 3x2 bilinear mesh: six points, six varying colours.
+  RtPoint mesh[6] = {{-1.5f, -1.5f, 0}, {0, -1.5f, 0}, {1.5f, -1.5f, 0},
+                     {-1.5f, 1.5f, 0},  {0, 1.5f, 0},  {1.5f, 1.5f, 0}};
+  RtColor cs6[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+  expectSame(ribImage("PatchMesh \"bilinear\" 3 \"nonperiodic\" 2 \"nonperiodic\" \"P\" [-1.5 "
+                      "-1.5 0 0 -1.5 0 1.5 -1.5 0 -1.5 1.5 0 0 1.5 0 1.5 1.5 0] \"Cs\" [1 0 0 0 "
+                      "1 0 0 0 1 1 1 0 0 1 1 1 0 1]"),
+             cImage([&] {
+               RiPatchMesh(tok("bilinear"), 3, tok("nonperiodic"), 2, tok("nonperiodic"), tok("P"),
+                           mesh, tok("Cs"), cs6, RI_NULL);
+             }));
+}
+
+TEST(RiVForms, DeclareReachesTheScene) {
+  // "Cs" declared uniform: one colour for the whole polygon (three values read).
+  RtColor red[1] = {{1, 0, 0}};
+  auto c = cImage([&] {
+    RiDeclare(tok("Cs"), tok("uniform color"));
+    RiPolygon(4, tok("P"), kQuad, tok("Cs"), red, RI_NULL);
+  });
+  auto rib = ribImage(std::string("Declare \"Cs\" \"uniform color\"\nPolygon ") + kQuadRib +
+                      " \"Cs\" [1 0 0]");
+  ASSERT_EQ(c.size(), rib.size());
+  size_t centre = (20 * 40 + 20) * 4;
+  EXPECT_NEAR(c[centre], 1.f, 1e-5f);
+  EXPECT_NEAR(c[centre + 1], 0.f, 1e-5f);
+  EXPECT_NEAR(c[centre + 2], 0.f, 1e-5f);
+  for (size_t i = 0; i < c.size(); ++i) EXPECT_NEAR(c[i], rib[i], 1e-5f) << i;
+}
+
+}  // namespace
