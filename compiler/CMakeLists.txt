@@ -17,7 +17,8 @@ add_custom_command(
 add_library(slc STATIC
   source.cpp ast_print.cpp lexer.cpp preprocessor.cpp parser.cpp types.cpp globals.cpp builtins.cpp
   string_table.cpp sema.cpp symtab.cpp check_decl.cpp check_stmt.cpp check_expr.cpp
-  check_call.cpp varying.cpp hoist.cpp fold.cpp glsl_emit.cpp compiler.cpp spirv.cpp shader_info.cpp ${PRELUDE_CPP})
+  check_call.cpp varying.cpp hoist.cpp fold.cpp glsl_emit.cpp emit_program.cpp emit_stmt.cpp emit_masked.cpp
+  emit_illuminance.cpp emit_expr.cpp emit_call.cpp compiler.cpp spirv.cpp shader_info.cpp ${PRELUDE_CPP})
 target_include_directories(slc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slc PUBLIC slvk_abi glslang::glslang glslang::SPIRV
   glslang::glslang-default-resource-limits SPIRV-Tools-static)

@@ -1,0 +1,314 @@
+// Calls: user functions, builtins by their table rows, and the builtins emitted by
+// hand (printf, splines, message passing).
+#include "emitter.h"
+
+namespace slc {
+
+std::string Emitter::printfCall(const Expr& e) {
+  PrintSite site;
+  site.format = e.kids[0]->name;
+  for (size_t i = 1; i < e.kids.size(); ++i) site.args.push_back(e.kids[i]->type);
+  uint32_t id = static_cast<uint32_t>(prints_->size());
+  prints_->push_back(site);
+  std::string name = "slvk_printf_" + std::to_string(id);
+  std::ostringstream h;
+  h << "void " << name << "(";
+  for (size_t i = 1; i < e.kids.size(); ++i)
+    h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
+  h << ") {\n  if (gl_LocalInvocationID.x >= slvk_npts) return;\n"
+    << "  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
+    << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
+    << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"
+    << "  if (w + SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) return;\n"
+    << "  slvk_print_words[w] = slvk_pt;\n"
+    << "  slvk_print_words[w + 1u] = (slvk_pc.kernelId << 16) | " << id << "u;\n"
+    << "  slvk_print_words[w + 2u] = slvk_print_seq++;\n";
+  uint32_t word = abi::kPrintHeaderWords;
+  for (size_t i = 1; i < e.kids.size(); ++i) {
+    const Type& t = e.kids[i]->type;
+    std::string a = "a" + std::to_string(i);
+    auto put = [&](const std::string& v) {
+      h << "  slvk_print_words[w + " << word++ << "u] = " << v << ";\n";
+    };
+    switch (t.base) {
+      case Base::Float:
+        put("floatBitsToUint(" + a + ")");
+        break;
+      case Base::Bool:
+        put(a + " ? 1u : 0u");
+        break;
+      case Base::String:
+        put(a);
+        break;
+      case Base::Matrix:
+        for (int k = 0; k < 16 && word < abi::kPrintRecordWords; ++k)
+          put("floatBitsToUint(" + a + "[" + std::to_string(k / 4) + "][" + std::to_string(k % 4) +
+              "])");
+        break;
+      default:
+        for (int k = 0; k < 3; ++k) put("floatBitsToUint(" + a + "[" + std::to_string(k) + "])");
+    }
+  }
+  h << "}\n";
+  (*helpers_)[name] = h.str();
+  std::string call = name + "(";
+  for (size_t i = 1; i < e.kids.size(); ++i) call += (i > 1 ? ", " : "") + expr(*e.kids[i]);
+  return call + ")";
+}
+
+std::string Emitter::spline(const Expr& e) {
+  size_t first = e.kids[0]->type.base == Base::String ? 1 : 0;
+  std::string gt = glslType(e.type);
+  std::string values;
+  int n;
+  if (e.kids.size() == first + 2) {
+    n = e.kids[first + 1]->type.arrayLen;
+    values = expr(*e.kids[first + 1]);
+  } else {
+    n = static_cast<int>(e.kids.size() - first - 1);
+    values = gt + "[" + std::to_string(n) + "](";
+    for (size_t i = first + 1; i < e.kids.size(); ++i)
+      values += (i > first + 1 ? ", " : "") + conv(*e.kids[i], e.type);
+    values += ")";
+  }
+  std::string name = "slvk_spline_" + gt + "_" + std::to_string(n);
+  if (helpers_ && !helpers_->count(name)) {
+    auto id = [&](const char* b) { return std::to_string(st_.intern(b)) + "u"; };
+    std::ostringstream h;
+    h << gt << " " << name << "(uint basis, float x, " << gt << " v[" << n << "]) {\n"
+      << "  const int n = " << n << ";\n"
+      << "  mat4 B = mat4(-0.5, 1.0, -0.5, 0.0, 1.5, -2.5, 0.0, 1.0, -1.5, 2.0, 0.5, 0.0, 0.5, "
+         "-0.5, 0.0, 0.0);  // catmull-rom (columns weight the 4 values)\n"
+      << "  int nseg = n - 3, step = 1, base = 0;\n"
+      << "  if (basis == " << id("bezier") << ") {\n"
+      << "    B = mat4(-1.0, 3.0, -3.0, 1.0, 3.0, -6.0, 3.0, 0.0, -3.0, 3.0, 0.0, 0.0, 1.0, 0.0, "
+         "0.0, "
+         "0.0);\n    nseg = (n - 1) / 3; step = 3;\n"
+      << "  } else if (basis == " << id("bspline") << " || basis == " << id("b-spline") << ") {\n"
+      << "    B = mat4(-1.0, 3.0, -3.0, 1.0, 3.0, -6.0, 0.0, 4.0, -3.0, 3.0, 3.0, 1.0, 1.0, 0.0, "
+         "0.0, "
+         "0.0) / 6.0;\n"
+      << "  } else if (basis == " << id("hermite") << ") {\n"
+      << "    B = mat4(2.0, -3.0, 0.0, 1.0, 1.0, -2.0, 1.0, 0.0, -2.0, 3.0, 0.0, 0.0, 1.0, -1.0, "
+         "0.0, "
+         "0.0);\n    nseg = (n - 2) / 2; step = 2;\n"
+      << "  } else if (basis == " << id("linear") << ") {\n"
+      << "    B = mat4(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, "
+         "0.0, "
+         "0.0);\n"
+      << "  }\n"
+      << "  nseg = max(nseg, 1);\n"
+      << "  float t = clamp(x, 0.0, 1.0) * float(nseg);\n"
+      << "  int seg = min(int(t), nseg - 1);\n"
+      << "  float f = t - float(seg);\n"
+      << "  vec4 w = vec4(f * f * f, f * f, f, 1.0) * B;\n"
+      << "  int k = seg * step;\n"
+      << "  return w.x * v[min(k, n - 1)] + w.y * v[min(k + 1, n - 1)] + w.z * v[min(k + 2, n - "
+         "1)] + "
+         "w.w * v[min(k + 3, n - 1)];\n"
+      << "}\n";
+    (*helpers_)[name] = h.str();
+  }
+  std::string basis = first ? expr(*e.kids[0]) : std::to_string(st_.intern("catmull-rom")) + "u";
+  return name + "(" + basis + ", " + conv(*e.kids[first], T(Base::Float)) + ", " + values + ")";
+}
+
+std::string Emitter::messagePassing(const Expr& e) {
+  const std::string& n = e.name;
+  const std::string& name = e.kids[0]->kind == ExprKind::String ? e.kids[0]->name : "";
+  const Expr& out = *e.kids[1];
+  auto found = [&](const CompiledShader& s, const std::string& prefix) -> std::string {
+    int idx = s.paramIndex(name);
+    if (idx < 0) return "";
+    const ParamInfo& p = s.params[static_cast<size_t>(idx)];
+    bool same = p.type == out.type || (isPointLike(p.type.base) && isPointLike(out.type.base));
+    if (!same) return "";
+    return "((" + expr(out) + " = " + prefix + p.sym->glsl + "), 1.0)";
+  };
+  if (n == "lightsource" && currentLight_ >= 0 && lights_) {
+    const CompiledShader& l = *(*lights_)[static_cast<size_t>(currentLight_)];
+    std::string r =
+        found(l, "l" + std::to_string(lightTypes_[static_cast<size_t>(currentLight_)]) + "_");
+    if (!r.empty()) return r;
+  }
+  if (n == "surface" && surface_) {
+    std::string r = found(*surface_, "g_");
+    if (!r.empty()) return r;
+  }
+  if (n == "rendererinfo" && out.type.base == Base::String &&
+      (name == "renderer" || name == "versionstring"))
+    return "((" + expr(out) + " = " +
+           std::to_string(st_.intern(name == "renderer" ? "slvk" : kCompilerVersion)) + "u), 1.0)";
+  return "0.0";
+}
+
+std::string Emitter::call(const Expr& e) {
+  if (e.name == "spline") return spline(e);
+  if (e.name == "arraylength") return num(lengthOf(*e.kids[0]));
+  if (e.name == "printf") return printfCall(e);
+  if (e.name.rfind("fallback:", 0) == 0) {
+    // See checkFallback: a value without the subsystem behind it.
+    bool one = e.name == "fallback:transmission";
+    if (e.type.base == Base::Float) return "0.0";
+    return one ? "vec3(1.0)" : "vec3(0.0)";
+  }
+  if (e.func) {
+    std::vector<int> lens;
+    for (size_t i = 0; i < e.kids.size(); ++i)
+      if (e.func->params[i].type.arrayLen < 0) lens.push_back(lengthOf(*e.kids[i]));
+    if (!lens.empty()) {
+      std::string key = variantName(e.func, lens);
+      if (requested_.insert(key).second) requests_.emplace_back(e.func, lens);
+    }
+    std::string s = variantName(e.func, lens) + "(";
+    for (size_t i = 0; i < e.kids.size(); ++i)
+      s += (i ? ", " : "") +
+           (e.func->params[i].output ? expr(*e.kids[i]) : conv(*e.kids[i], e.func->params[i].type));
+    for (Symbol* x : e.func->externs) s += (s.back() == '(' ? "" : ", ") + symName(x);
+    return s + ")";
+  }
+  const Builtin& b = *e.builtin;
+  const Signature& sig = b.sigs[static_cast<size_t>(e.overload)];
+  const std::string& n = b.name;
+  auto argAs = [&](size_t i, const Type& t) { return conv(*e.kids[i], t); };
+  // Generic arguments take the call's type (floats promote).
+  auto genericArgs = [&](Type t) {
+    std::vector<std::string> v;
+    for (size_t i = 0; i < e.kids.size(); ++i) {
+      const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
+      if (l == "T" || l == "P")
+        v.push_back(argAs(i, t));
+      else if (l == "f")
+        v.push_back(argAs(i, T(Base::Float)));
+      else
+        v.push_back(expr(*e.kids[i]));
+    }
+    return v;
+  };
+  if (n == "xcomp" || n == "ycomp" || n == "zcomp")
+    return expr(*e.kids[0]) + "." + std::string(1, n[0] == 'x' ? 'x' : n[0] == 'y' ? 'y' : 'z');
+  if (n == "comp") {
+    // GLSL holds RSL's row-vector matrix transposed: element (r, c) is m[r][c].
+    if (e.kids[0]->type.base == Base::Matrix)
+      return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
+             expr(*e.kids[2]) + "), 0, 3)]";
+    return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 2)]";
+  }
+  if (n == "lightsource" || n == "surface" || n == "displacement" || n == "atmosphere" ||
+      n == "incident" || n == "opposite" || n == "attribute" || n == "option" ||
+      n == "rendererinfo")
+    return messagePassing(e);
+  if (n == "shadername") {
+    std::string name = cs_.name;
+    if (e.kids.size() == 1) {
+      const std::string& cls = e.kids[0]->kind == ExprKind::String ? e.kids[0]->name : "";
+      if (cls == "surface")
+        name = cs_.cls == ShaderClass::Surface ? cs_.name : surface_ ? surface_->name : "";
+      else if (cls != className(cs_.cls))
+        name = "";
+    }
+    return std::to_string(st_.intern(name)) + "u";
+  }
+  if (n == "setxcomp" || n == "setycomp" || n == "setzcomp")
+    return "(" + expr(*e.kids[0]) + "." + std::string(1, n[3]) + " = " + argAs(1, T(Base::Float)) +
+           ")";
+  if (n == "setcomp") {
+    if (e.kids[0]->type.base == Base::Matrix)
+      return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
+             expr(*e.kids[2]) + "), 0, 3)] = " + argAs(3, T(Base::Float)) + ")";
+    return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) +
+           "), 0, 2)] = " + argAs(2, T(Base::Float)) + ")";
+  }
+  if (n == "ctransform") {
+    if (e.kids.size() == 2)
+      return "slvk_from_rgb(" + colorSpaceId(*e.kids[0]) + ", " + argAs(1, T(Base::Color)) + ")";
+    return "slvk_from_rgb(" + colorSpaceId(*e.kids[1]) + ", " +
+           colorToRgb(*e.kids[0], argAs(2, T(Base::Color))) + ")";
+  }
+  if (n == "fresnel") {
+    std::string s = "slvk_fresnel(" + argAs(0, T(Base::Vector)) + ", " + argAs(1, T(Base::Normal)) +
+                    ", " + argAs(2, T(Base::Float)) + ", " + expr(*e.kids[3]) + ", " +
+                    expr(*e.kids[4]);
+    if (e.kids.size() == 7) return s + ", " + expr(*e.kids[5]) + ", " + expr(*e.kids[6]) + ")";
+    return s + ", slvk_fresnel_R, slvk_fresnel_T)";
+  }
+  if (n == "faceforward") {
+    std::string nref = e.kids.size() == 3 ? expr(*e.kids[2]) : pre_ + "Ng";
+    return "faceforward(" + expr(*e.kids[0]) + ", " + expr(*e.kids[1]) + ", " + nref + ")";
+  }
+  if (n == "ambient") return "slvk_ambient()";
+  if (n == "Du" || n == "Dv" || n == "area" || n == "calculatenormal")
+    return "slvk_" + n + "(" +
+           argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) + ")";
+  if (n == "Deriv")
+    return "slvk_Deriv(" + argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) +
+           ", " + argAs(1, T(Base::Float)) + ")";
+  if (n == "filterstep") {
+    // filterstep(edge, s1 [, s2] [, "width", w]): other options are not known.
+    size_t values =
+        e.kids.size() >= 4 || (e.kids.size() == 3 && e.kids[2]->type.base != Base::String)
+            ? (e.kids.size() == 3 || e.kids.size() == 5 ? 3 : 2)
+            : 2;
+    std::string width = "1.0";
+    if (e.kids.size() > values) width = argAs(values + 1, T(Base::Float));
+    std::string s = "slvk_filterstep(" + argAs(0, T(Base::Float)) + ", " + argAs(1, T(Base::Float));
+    if (values == 3) s += ", " + argAs(2, T(Base::Float));
+    return s + ", " + width + ")";
+  }
+  if (b.polyReturn) {
+    // slvk_noise / slvk_vnoise, ... with the arguments as the signature has them.
+    std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") +
+                     (e.uniformRandom ? "u" + n : n);
+    std::string s = fn + "(";
+    for (size_t i = 0; i < e.kids.size(); ++i)
+      s += (i ? ", " : "") + argAs(i, sig.params[i] == "f" ? T(Base::Float) : T(Base::Point));
+    return s + ")";
+  }
+  if (n == "depth") {
+    return "((" + expr(*e.kids[0]) +
+           ".z - slvk_pf(SLVK_FRAME_NEAR)) / (slvk_pf(SLVK_FRAME_FAR) - "
+           "slvk_pf(SLVK_FRAME_NEAR)))";
+  }
+  if (n == "transform" || n == "vtransform" || n == "ntransform") {
+    Base kind = n == "transform" ? Base::Point : n == "vtransform" ? Base::Vector : Base::Normal;
+    std::string v = expr(*e.kids.back());
+    std::string m;
+    const Expr& a0 = *e.kids[0];
+    if (e.kids.size() == 2) {
+      m = a0.type.base == Base::Matrix ? expr(a0) : spaceMatrix(a0, false);
+    } else {
+      const Expr& a1 = *e.kids[1];
+      std::string second = a1.type.base == Base::Matrix ? expr(a1) : spaceMatrix(a1, false);
+      m = combine(second, spaceMatrix(a0, true));
+    }
+    return applyMatrix(m, v, kind);
+  }
+  if (n == "min" || n == "max") {
+    auto v = genericArgs(e.type);
+    std::string s = v[0];
+    for (size_t i = 1; i < v.size(); ++i) s = n + "(" + s + ", " + v[i] + ")";
+    return s;
+  }
+  if (n == "mix" || n == "clamp" || n == "abs" || n == "normalize") {
+    auto v = genericArgs(e.type);
+    std::string s = b.glsl + "(";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+    return s + ")";
+  }
+  // Plain GLSL calls with arguments converted to the signature's types.
+  std::string s = b.glsl + "(";
+  for (size_t i = 0; i < e.kids.size(); ++i) {
+    const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
+    std::string a;
+    if (l == "f")
+      a = argAs(i, T(Base::Float));
+    else if (l == "T" || l == "P")
+      a = argAs(i, e.type.base == Base::Float ? T(Base::Float) : T(Base::Vector));
+    else
+      a = expr(*e.kids[i]);
+    s += (i ? ", " : "") + a;
+  }
+  return s + ")";
+}
+
+}  // namespace slc
