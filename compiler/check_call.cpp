@@ -287,29 +287,13 @@ void Checker::checkCall(Expr& e) {
       else
         checkLvalue(a, a, a.loc);
     }
-  if (e.name == "ambient") cs_.usesAmbient = true;
-  if (e.name == "lightsource") {
-    cs_.usesLightsource = true;
-    if (cls_ != ShaderClass::Surface && cls_ != ShaderClass::Volume)
-      error(e, "lightsource() is available only in surface and volume shaders");
-  }
-  if ((e.name == "lightsource" || e.name == "surface" || e.name == "attribute" ||
-       e.name == "option" || e.name == "rendererinfo") &&
-      e.kids[0]->kind != ExprKind::String)
-    error(*e.kids[0], e.name + "() needs the name as a string constant");
   e.builtin = b;
   e.overload = best;
   e.type = bestRet;
   e.varying = argsVarying || b->varying;
   for (int g = 0; g < kGlobalCount; ++g)
     if (b->reads & (1u << g)) cs_.globalsRead |= 1u << g;
-  if (e.name == "ambient" && cls_ != ShaderClass::Surface && cls_ != ShaderClass::Volume)
-    error(e, "ambient() is allowed only in surface and volume shaders");
-  // Space names given as literals must be known spaces.
-  if (e.name == "transform" || e.name == "vtransform" || e.name == "ntransform") {
-    for (auto& a : e.kids)
-      if (a->kind == ExprKind::String) st_.intern(a->name);
-  }
+  if (b->check) b->check(*this, e);  // the row's own rules
 }
 
 std::string Checker::argTypes(const Expr& e) {

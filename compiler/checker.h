@@ -63,6 +63,12 @@ class Checker {
     popScope();
   }
 
+  // What the builtin table's check rows use (builtins.cpp).
+  void error(Expr& e, const std::string& msg);
+  CompiledShader& shader() { return cs_; }
+  ShaderClass shaderClass() const { return cls_; }
+  StringTable& strings() { return st_; }
+
  private:
   // ---- scopes
   void pushScope() { scopes_.emplace_back(); }
@@ -117,8 +123,6 @@ class Checker {
 
   // ---- expressions
   void markGlobal(const Symbol* s, bool write, SourceLoc loc);
-
-  void error(Expr& e, const std::string& msg);
 
   void checkExpr(Expr& e);
 

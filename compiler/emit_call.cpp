@@ -142,6 +142,21 @@ std::string Emitter::messagePassing(const Expr& e) {
   return "0.0";
 }
 
+std::vector<std::string> Emitter::genericArgs(const Expr& e, const Type& t) {
+  const Signature& sig = e.builtin->sigs[static_cast<size_t>(e.overload)];
+  std::vector<std::string> v;
+  for (size_t i = 0; i < e.kids.size(); ++i) {
+    const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
+    if (l == "T" || l == "P")
+      v.push_back(conv(*e.kids[i], t));
+    else if (l == "f")
+      v.push_back(conv(*e.kids[i], T(Base::Float)));
+    else
+      v.push_back(expr(*e.kids[i]));
+  }
+  return v;
+}
+
 std::string Emitter::call(const Expr& e) {
   if (e.name == "spline") return spline(e);
   if (e.name == "arraylength") return num(lengthOf(*e.kids[0]));
@@ -168,133 +183,9 @@ std::string Emitter::call(const Expr& e) {
     return s + ")";
   }
   const Builtin& b = *e.builtin;
+  if (b.emit) return b.emit(*this, e);  // the row's own GLSL
   const Signature& sig = b.sigs[static_cast<size_t>(e.overload)];
-  const std::string& n = b.name;
   auto argAs = [&](size_t i, const Type& t) { return conv(*e.kids[i], t); };
-  // Generic arguments take the call's type (floats promote).
-  auto genericArgs = [&](Type t) {
-    std::vector<std::string> v;
-    for (size_t i = 0; i < e.kids.size(); ++i) {
-      const std::string& l = sig.params[std::min(i, sig.params.size() - 1)];
-      if (l == "T" || l == "P")
-        v.push_back(argAs(i, t));
-      else if (l == "f")
-        v.push_back(argAs(i, T(Base::Float)));
-      else
-        v.push_back(expr(*e.kids[i]));
-    }
-    return v;
-  };
-  if (n == "xcomp" || n == "ycomp" || n == "zcomp")
-    return expr(*e.kids[0]) + "." + std::string(1, n[0] == 'x' ? 'x' : n[0] == 'y' ? 'y' : 'z');
-  if (n == "comp") {
-    // GLSL holds RSL's row-vector matrix transposed: element (r, c) is m[r][c].
-    if (e.kids[0]->type.base == Base::Matrix)
-      return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
-             expr(*e.kids[2]) + "), 0, 3)]";
-    return expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 2)]";
-  }
-  if (n == "lightsource" || n == "surface" || n == "displacement" || n == "atmosphere" ||
-      n == "incident" || n == "opposite" || n == "attribute" || n == "option" ||
-      n == "rendererinfo")
-    return messagePassing(e);
-  if (n == "shadername") {
-    std::string name = cs_.name;
-    if (e.kids.size() == 1) {
-      const std::string& cls = e.kids[0]->kind == ExprKind::String ? e.kids[0]->name : "";
-      if (cls == "surface")
-        name = cs_.cls == ShaderClass::Surface ? cs_.name : surface_ ? surface_->name : "";
-      else if (cls != className(cs_.cls))
-        name = "";
-    }
-    return std::to_string(st_.intern(name)) + "u";
-  }
-  if (n == "setxcomp" || n == "setycomp" || n == "setzcomp")
-    return "(" + expr(*e.kids[0]) + "." + std::string(1, n[3]) + " = " + argAs(1, T(Base::Float)) +
-           ")";
-  if (n == "setcomp") {
-    if (e.kids[0]->type.base == Base::Matrix)
-      return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) + "), 0, 3)][clamp(int(" +
-             expr(*e.kids[2]) + "), 0, 3)] = " + argAs(3, T(Base::Float)) + ")";
-    return "(" + expr(*e.kids[0]) + "[clamp(int(" + expr(*e.kids[1]) +
-           "), 0, 2)] = " + argAs(2, T(Base::Float)) + ")";
-  }
-  if (n == "ctransform") {
-    if (e.kids.size() == 2)
-      return "slvk_from_rgb(" + colorSpaceId(*e.kids[0]) + ", " + argAs(1, T(Base::Color)) + ")";
-    return "slvk_from_rgb(" + colorSpaceId(*e.kids[1]) + ", " +
-           colorToRgb(*e.kids[0], argAs(2, T(Base::Color))) + ")";
-  }
-  if (n == "fresnel") {
-    std::string s = "slvk_fresnel(" + argAs(0, T(Base::Vector)) + ", " + argAs(1, T(Base::Normal)) +
-                    ", " + argAs(2, T(Base::Float)) + ", " + expr(*e.kids[3]) + ", " +
-                    expr(*e.kids[4]);
-    if (e.kids.size() == 7) return s + ", " + expr(*e.kids[5]) + ", " + expr(*e.kids[6]) + ")";
-    return s + ", slvk_fresnel_R, slvk_fresnel_T)";
-  }
-  if (n == "faceforward") {
-    std::string nref = e.kids.size() == 3 ? expr(*e.kids[2]) : pre_ + "Ng";
-    return "faceforward(" + expr(*e.kids[0]) + ", " + expr(*e.kids[1]) + ", " + nref + ")";
-  }
-  if (n == "ambient") return "slvk_ambient()";
-  if (n == "Du" || n == "Dv" || n == "area" || n == "calculatenormal")
-    return "slvk_" + n + "(" +
-           argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) + ")";
-  if (n == "Deriv")
-    return "slvk_Deriv(" + argAs(0, e.type.base == Base::Float ? T(Base::Float) : T(Base::Point)) +
-           ", " + argAs(1, T(Base::Float)) + ")";
-  if (n == "filterstep") {
-    // filterstep(edge, s1 [, s2] [, "width", w]): other options are not known.
-    size_t values =
-        e.kids.size() >= 4 || (e.kids.size() == 3 && e.kids[2]->type.base != Base::String)
-            ? (e.kids.size() == 3 || e.kids.size() == 5 ? 3 : 2)
-            : 2;
-    std::string width = "1.0";
-    if (e.kids.size() > values) width = argAs(values + 1, T(Base::Float));
-    std::string s = "slvk_filterstep(" + argAs(0, T(Base::Float)) + ", " + argAs(1, T(Base::Float));
-    if (values == 3) s += ", " + argAs(2, T(Base::Float));
-    return s + ", " + width + ")";
-  }
-  if (b.polyReturn) {
-    // slvk_noise / slvk_vnoise, ... with the arguments as the signature has them.
-    std::string fn = std::string(e.type.base == Base::Float ? "slvk_" : "slvk_v") +
-                     (e.uniformRandom ? "u" + n : n);
-    std::string s = fn + "(";
-    for (size_t i = 0; i < e.kids.size(); ++i)
-      s += (i ? ", " : "") + argAs(i, sig.params[i] == "f" ? T(Base::Float) : T(Base::Point));
-    return s + ")";
-  }
-  if (n == "depth") {
-    return "((" + expr(*e.kids[0]) +
-           ".z - slvk_pf(SLVK_FRAME_NEAR)) / (slvk_pf(SLVK_FRAME_FAR) - "
-           "slvk_pf(SLVK_FRAME_NEAR)))";
-  }
-  if (n == "transform" || n == "vtransform" || n == "ntransform") {
-    Base kind = n == "transform" ? Base::Point : n == "vtransform" ? Base::Vector : Base::Normal;
-    std::string v = expr(*e.kids.back());
-    std::string m;
-    const Expr& a0 = *e.kids[0];
-    if (e.kids.size() == 2) {
-      m = a0.type.base == Base::Matrix ? expr(a0) : spaceMatrix(a0, false);
-    } else {
-      const Expr& a1 = *e.kids[1];
-      std::string second = a1.type.base == Base::Matrix ? expr(a1) : spaceMatrix(a1, false);
-      m = combine(second, spaceMatrix(a0, true));
-    }
-    return applyMatrix(m, v, kind);
-  }
-  if (n == "min" || n == "max") {
-    auto v = genericArgs(e.type);
-    std::string s = v[0];
-    for (size_t i = 1; i < v.size(); ++i) s = n + "(" + s + ", " + v[i] + ")";
-    return s;
-  }
-  if (n == "mix" || n == "clamp" || n == "abs" || n == "normalize") {
-    auto v = genericArgs(e.type);
-    std::string s = b.glsl + "(";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
-    return s + ")";
-  }
   // Plain GLSL calls with arguments converted to the signature's types.
   std::string s = b.glsl + "(";
   for (size_t i = 0; i < e.kids.size(); ++i) {

@@ -97,12 +97,24 @@ class Emitter {
 
   std::vector<std::string> warnings;
 
+  // What the builtin table's emit rows use (builtins.cpp): the expressions, the
+  // program emitted and the names it writes.
+  const CompiledShader& shader() const { return cs_; }
+  const std::string& prefix() const { return pre_; }
+  StringTable& strings() { return st_; }
+  const CompiledShader* boundSurface() const { return surface_; }
+  // Argument i of a call converted to t; every argument with the call's type standing
+  // for the signature's generic letters (T, P), floats for f.
+  std::string argAs(const Expr& call, size_t i, const Type& t) { return conv(*call.kids[i], t); }
+  std::vector<std::string> genericArgs(const Expr& call, const Type& t);
+
  private:
   void line(const std::string& s);
   std::string tmp(const char* what) { return pre_ + "t" + std::to_string(counter_++) + "_" + what; }
 
   static std::string zero(const Type& t);
 
+ public:
   // ---- statements
   void stmt(const Stmt& s);
   // ---- predicated returns: a body with a return inside predicated code runs as a
@@ -220,8 +232,10 @@ class Emitter {
 
   std::string args(const Expr& e, size_t from = 0);
 
+ public:
   std::string call(const Expr& e);
 
+ private:
   const CompiledShader& cs_;
   std::string pre_;
   std::string ibase_;

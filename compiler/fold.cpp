@@ -14,58 +14,6 @@ namespace slc {
 
 namespace {
 
-// Pure float builtins the folder evaluates (in double, then rounded to float like
-// the GPU's result would be at best).
-std::optional<double> evalBuiltin(const std::string& n, const std::vector<double>& a) {
-  auto one = [&](double (*f)(double)) -> std::optional<double> {
-    if (a.size() != 1) return std::nullopt;
-    return f(a[0]);
-  };
-  if (n == "sin") return one(std::sin);
-  if (n == "cos") return one(std::cos);
-  if (n == "tan") return one(std::tan);
-  if (n == "asin" && a.size() == 1 && std::abs(a[0]) <= 1) return std::asin(a[0]);
-  if (n == "acos" && a.size() == 1 && std::abs(a[0]) <= 1) return std::acos(a[0]);
-  if (n == "atan" && a.size() == 1) return std::atan(a[0]);
-  if (n == "atan" && a.size() == 2) return std::atan2(a[0], a[1]);
-  if (n == "exp") return one(std::exp);
-  if (n == "log" && a.size() == 1 && a[0] > 0) return std::log(a[0]);
-  if (n == "log" && a.size() == 2 && a[0] > 0 && a[1] > 0 && a[1] != 1)
-    return std::log(a[0]) / std::log(a[1]);
-  if (n == "sqrt" && a.size() == 1 && a[0] >= 0) return std::sqrt(a[0]);
-  if (n == "inversesqrt" && a.size() == 1 && a[0] > 0) return 1 / std::sqrt(a[0]);
-  if (n == "pow" && a.size() == 2 && (a[0] > 0 || (a[0] == 0 && a[1] > 0)))
-    return std::pow(a[0], a[1]);
-  if (n == "abs") return one(std::fabs);
-  if (n == "floor") return one(std::floor);
-  if (n == "ceil") return one(std::ceil);
-  if (n == "round") return one(std::round);
-  if (n == "sign" && a.size() == 1) return a[0] > 0 ? 1.0 : a[0] < 0 ? -1.0 : 0.0;
-  if (n == "radians" && a.size() == 1) return a[0] * M_PI / 180;
-  if (n == "degrees" && a.size() == 1) return a[0] * 180 / M_PI;
-  if (n == "mod" && a.size() == 2 && a[1] != 0) return a[0] - a[1] * std::floor(a[0] / a[1]);
-  if (n == "min" && a.size() >= 2) {
-    double m = a[0];
-    for (double x : a) m = std::min(m, x);
-    return m;
-  }
-  if (n == "max" && a.size() >= 2) {
-    double m = a[0];
-    for (double x : a) m = std::max(m, x);
-    return m;
-  }
-  if (n == "clamp" && a.size() == 3) return std::min(std::max(a[0], a[1]), a[2]);
-  if (n == "step" && a.size() == 2) return a[1] < a[0] ? 0.0 : 1.0;
-  if (n == "smoothstep" && a.size() == 3) {
-    if (a[2] < a[0]) return 0.0;
-    if (a[2] >= a[1]) return 1.0;
-    double t = (a[2] - a[0]) / (a[1] - a[0]);
-    return t * t * (3 - 2 * t);
-  }
-  if (n == "mix" && a.size() == 3) return a[0] * (1 - a[2]) + a[1] * a[2];
-  return std::nullopt;
-}
-
 class Folder {
  public:
   FoldStats stats;
@@ -157,7 +105,7 @@ class Folder {
           if (!isConst(*k) || k->type.base != Base::Float) return;
           args.push_back(k->number);
         }
-        if (auto v = evalBuiltin(e.name, args); v && std::isfinite(*v))
+        if (auto v = e.builtin->fold ? e.builtin->fold(args) : std::nullopt; v && std::isfinite(*v))
           replace(slot, *v, Base::Float);
         return;
       }

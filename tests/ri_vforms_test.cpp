@@ -4,6 +4,7 @@
 // run the one request table, but read parameter lists their own way).
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -34,7 +35,12 @@ std::vector<float> ribImage(const std::string& geometry) {
 }
 
 std::vector<float> cImage(const std::function<void()>& geometry) {
-  std::string out = (std::filesystem::temp_directory_path() / "slvk_ri_vform.tif").string();
+  // A file of this test's own: ctest runs tests in parallel processes.
+  std::string out =
+      (std::filesystem::temp_directory_path() /
+       ("slvk_ri_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+        "_" + std::to_string(::getpid()) + ".tif"))
+          .string();
   std::filesystem::remove(out);
   RiBegin(RI_NULL);
   RiFormat(40, 40, 1);
@@ -58,6 +64,7 @@ std::vector<float> cImage(const std::function<void()>& geometry) {
   }
   EXPECT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
   in->close();
+  std::filesystem::remove(out);
   return px;
 }
 
