@@ -19,7 +19,20 @@ add_library(slc STATIC
   string_table.cpp sema.cpp symtab.cpp check_decl.cpp check_stmt.cpp check_expr.cpp
   check_call.cpp varying.cpp hoist.cpp fold.cpp glsl_emit.cpp emit_program.cpp emit_stmt.cpp emit_masked.cpp
   emit_illuminance.cpp emit_expr.cpp emit_call.cpp compiler.cpp spirv.cpp shader_info.cpp ${PRELUDE_CPP})
-target_include_directories(slc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The runtime sees the compiler through these headers alone (no syntax tree): they are
+# linked into build/compiler/public/. The compiler's tests and the tools that need its
+# internals (sl2spv's optimiser figures) link slc_internals.
+set(SLC_PUBLIC_HEADERS compiler.h glsl_emit.h shader_interface.h types.h string_table.h globals.h
+  prelude_sources.h)
+set(SLC_PUBLIC_DIR ${CMAKE_CURRENT_BINARY_DIR}/public)
+file(MAKE_DIRECTORY ${SLC_PUBLIC_DIR})
+foreach(h ${SLC_PUBLIC_HEADERS})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${h} ${SLC_PUBLIC_DIR}/${h} SYMBOLIC)
+endforeach()
+target_include_directories(slc PUBLIC ${SLC_PUBLIC_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(slc_internals INTERFACE)
+target_include_directories(slc_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slc_internals INTERFACE slc)
 target_link_libraries(slc PUBLIC slvk_abi glslang::glslang glslang::SPIRV
   glslang::glslang-default-resource-limits SPIRV-Tools-static)
 add_dependencies(slc slvk_abi_glsl_file)

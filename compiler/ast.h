@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "shader_interface.h"
 #include "source.h"
 #include "types.h"
 
@@ -12,9 +13,6 @@ namespace slc {
 struct Symbol;
 struct Builtin;
 struct Function;
-
-enum class ShaderClass { None, Surface, Light, Displacement, Volume, Imager, Transformation };
-const char* className(ShaderClass c);
 
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;

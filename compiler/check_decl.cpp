@@ -29,9 +29,8 @@ void Checker::checkShader(Function& f) {
     info.varying = s->varying;
     info.output = p.output;
     info.offset = offset;
-    info.decl = &p;
-    info.sym = s;
     fillDefault(info, p.init.get());
+    cs_.paramSources.push_back({&p, s});
     int n = componentCount(p.type.base) * std::max(1, p.type.arrayLen);
     offset += static_cast<uint32_t>(n);
     cs_.params.push_back(std::move(info));
@@ -45,7 +44,8 @@ void Checker::checkShader(Function& f) {
   popScope();
   for (size_t i = 0; i < cs_.params.size(); ++i) {
     ParamInfo& p = cs_.params[i];
-    p.perInstanceDefault = !p.decl->init || instanceConstant(*p.decl->init, [&](const Symbol* s) {
+    const VarDecl* decl = cs_.paramSources[i].decl;
+    p.perInstanceDefault = !decl->init || instanceConstant(*decl->init, [&](const Symbol* s) {
       return s->kind == SymKind::ShaderParam && s->paramIndex >= 0 &&
              static_cast<size_t>(s->paramIndex) < i &&
              cs_.params[static_cast<size_t>(s->paramIndex)].perInstanceDefault;

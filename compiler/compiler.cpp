@@ -28,7 +28,10 @@ CompileResult finish(std::shared_ptr<CompiledShader> cs, Preprocessor& pp, Diagn
   r.errors = diags.errorCount();
   for (auto& d : diags.all()) r.warnings += d.severity == Severity::Warning;
   r.diagnostics = diags.formatAll();
-  if (r.errors == 0) r.shader = std::move(cs);
+  if (r.errors == 0) {
+    r.interface = cs;
+    r.shader = std::move(cs);
+  }
   return r;
 }
 

@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "glsl_emit.h"
-#include "shader.h"
+#include "shader_interface.h"
 #include "string_table.h"
 
 namespace slc {
+
+struct CompiledShader;  // shader.h: the interface with its syntax tree
 
 struct CompileOptions {
   std::vector<std::string> includeDirs;
@@ -22,7 +24,9 @@ struct CompileOptions {
 
 struct CompileResult {
   std::shared_ptr<CompiledShader> shader;  // null when there were errors
-  std::string diagnostics;                 // formatted errors, warnings and notes
+  // The same shader as the runtime sees it.
+  std::shared_ptr<const ShaderInterface> interface;
+  std::string diagnostics;  // formatted errors, warnings and notes
   int errors = 0;
   int warnings = 0;
 };
@@ -38,7 +42,7 @@ bool glslToSpirv(const std::string& glsl, std::vector<uint32_t>& spirv, std::str
 bool validateSpirv(const std::vector<uint32_t>& spirv, std::string& log);
 
 // The shader info as JSON (name, class, parameters, globals, strings, entry point).
-std::string shaderInfoJson(const CompiledShader& s, StringTable& st);
+std::string shaderInfoJson(const ShaderInterface& s, StringTable& st);
 
 constexpr const char* kCompilerVersion = "slvk-slc 0.1";
 

@@ -123,7 +123,8 @@ std::string Emitter::messagePassing(const Expr& e) {
     const ParamInfo& p = s.params[static_cast<size_t>(idx)];
     bool same = p.type == out.type || (isPointLike(p.type.base) && isPointLike(out.type.base));
     if (!same) return "";
-    return "((" + expr(out) + " = " + prefix + p.sym->glsl + "), 1.0)";
+    return "((" + expr(out) + " = " + prefix + s.paramSources[static_cast<size_t>(idx)].sym->glsl +
+           "), 1.0)";
   };
   if (n == "lightsource" && currentLight_ >= 0 && lights_) {
     const CompiledShader& l = *(*lights_)[static_cast<size_t>(currentLight_)];

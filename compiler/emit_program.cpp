@@ -8,7 +8,8 @@ std::string Emitter::declarations() const {
   std::ostringstream o;
   for (int g = 0; g < kGlobalCount; ++g)
     o << glslType(T(globalInfo(Global(g)).type)) << " " << globalName(g) << ";\n";
-  for (const auto& p : cs_.params) o << decl(p.type, symName(p.sym)) << ";\n";
+  for (size_t i = 0; i < cs_.params.size(); ++i)
+    o << decl(cs_.params[i].type, paramSymbol(i)) << ";\n";
   return o.str();
 }
 
@@ -58,7 +59,7 @@ std::string Emitter::loadParams(const std::string& base, bool init, const Kernel
   std::ostringstream o;
   for (size_t i = 0; i < cs_.params.size(); ++i) {
     const ParamInfo& p = cs_.params[i];
-    std::string name = symName(p.sym);
+    std::string name = paramSymbol(i);
     int n = std::max(1, p.type.arrayLen);
     // A varying parameter given per point by the primitive: read from its plane.
     if (int plane = variant ? planeOf(*variant, p) : -1; plane >= 0) {
@@ -79,7 +80,7 @@ std::string Emitter::loadParams(const std::string& base, bool init, const Kernel
     for (int k = 0; k < n; ++k)
       o << "    " << element(k) << " = " << loadValue(p, base, k) << ";\n";
     o << "  } else {\n";
-    const Expr* initExpr = p.decl->init.get();
+    const Expr* initExpr = cs_.paramSources[i].decl->init.get();
     if (initExpr) {
       std::string body;
       indent_ = 2;

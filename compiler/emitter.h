@@ -73,7 +73,7 @@ class Emitter {
   std::string loadParams(const std::string& base, bool init = false,
                          const KernelVariant* variant = nullptr);
 
-  std::string paramSymbol(size_t i) const { return symName(cs_.params[i].sym); }
+  std::string paramSymbol(size_t i) const { return symName(cs_.paramSources[i].sym); }
 
   // Does every illuminance of the shader (and its functions) gather at P itself?
   bool illuminanceAllAtP() const;

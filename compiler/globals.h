@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ast.h"
+#include "shader_interface.h"
 #include "types.h"
 
 namespace slc {

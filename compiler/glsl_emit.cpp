@@ -64,7 +64,15 @@ std::string withHelpers(std::string text, size_t at,
   return text;
 }
 
-KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& strings) {
+// The compiled shader behind an interface (kernels are emitted from its syntax tree).
+static const CompiledShader& withSource(const ShaderInterface& s) {
+  auto* cs = dynamic_cast<const CompiledShader*>(&s);
+  if (!cs) throw std::runtime_error("shader '" + s.name + "' has no source to build kernels from");
+  return *cs;
+}
+
+KernelSource emitInstanceInitKernel(const ShaderInterface& iface, StringTable& strings) {
+  const CompiledShader& shader = withSource(iface);
   std::ostringstream o;
   o << "#version 450\n// slvk instance initialisation for " << className(shader.cls) << " '"
     << shader.name << "': evaluates parameter defaults once per instance\n";
@@ -112,9 +120,12 @@ bool takesDerivatives(const Function& f, int depth = 0) {
 }
 }  // namespace
 
-KernelSource emitKernel(const CompiledShader& shader,
-                        const std::vector<const CompiledShader*>& lights, StringTable& strings,
-                        const KernelVariant& variant) {
+KernelSource emitKernel(const ShaderInterface& iface,
+                        const std::vector<const ShaderInterface*>& lightIfaces,
+                        StringTable& strings, const KernelVariant& variant) {
+  const CompiledShader& shader = withSource(iface);
+  std::vector<const CompiledShader*> lights;
+  for (const ShaderInterface* l : lightIfaces) lights.push_back(&withSource(*l));
   KernelSource ks;
   std::ostringstream o;
   o << "#version 450\n";

@@ -6,7 +6,7 @@
 #include <tuple>
 #include <vector>
 
-#include "shader.h"
+#include "shader_interface.h"
 #include "slvk_abi.h"
 #include "string_table.h"
 
@@ -44,14 +44,16 @@ struct KernelVariant {
   }
 };
 
-KernelSource emitKernel(const CompiledShader& shader,
-                        const std::vector<const CompiledShader*>& lights, StringTable& strings,
+// Kernels are built from a shader's source: a shader interface without it (one
+// loaded from its info alone) throws.
+KernelSource emitKernel(const ShaderInterface& shader,
+                        const std::vector<const ShaderInterface*>& lights, StringTable& strings,
                         const KernelVariant& variant = {});
 
 // A one-invocation kernel that evaluates the defaults of the parameters not given
 // (those the same for every point) into the instance record at push surfaceBase.
 // It runs when instances are made, so shading kernels only load parameters.
-KernelSource emitInstanceInitKernel(const CompiledShader& shader, StringTable& strings);
+KernelSource emitInstanceInitKernel(const ShaderInterface& shader, StringTable& strings);
 
 // Plane layout of the light-alone kernel's outputs.
 int lightKernelLPlane();

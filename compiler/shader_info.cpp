@@ -3,6 +3,7 @@
 
 #include "compiler.h"
 #include "globals.h"
+#include "shader.h"
 
 namespace slc {
 
@@ -31,14 +32,17 @@ std::string globalList(uint32_t mask) {
 }
 }  // namespace
 
-std::string shaderInfoJson(const CompiledShader& s, StringTable& st) {
+std::string shaderInfoJson(const ShaderInterface& s, StringTable& st) {
   std::ostringstream o;
+  // What the optimiser did, when the shader was compiled here.
+  auto* cs = dynamic_cast<const CompiledShader*>(&s);
   o << "{\n  \"name\": " << quote(s.name) << ",\n  \"class\": " << quote(className(s.cls))
     << ",\n  \"compiler\": " << quote(kCompilerVersion) << ",\n  \"entry\": \"main\",\n"
     << "  \"ambientLight\": " << (s.ambientLight ? "true" : "false") << ",\n"
     << "  \"recordWords\": " << s.recordWords << ",\n"
-    << "  \"optimiser\": {\"constantsFolded\": " << s.constantsFolded
-    << ", \"removed\": " << s.branchesRemoved << ", \"hoisted\": " << s.hoisted.size() << "},\n"
+    << "  \"optimiser\": {\"constantsFolded\": " << (cs ? cs->constantsFolded : 0)
+    << ", \"removed\": " << (cs ? cs->branchesRemoved : 0)
+    << ", \"hoisted\": " << (cs ? cs->hoisted.size() : 0) << "},\n"
     << "  \"parameters\": [";
   for (size_t i = 0; i < s.params.size(); ++i) {
     const ParamInfo& p = s.params[i];

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # Compiler-only tests: no Vulkan, linked against the compiler alone.
 add_executable(slc_tests compiler_test.cpp diagnostics_test.cpp compile_util.cpp)
-target_link_libraries(slc_tests PRIVATE slc GTest::gtest GTest::gtest_main)
+target_link_libraries(slc_tests PRIVATE slc_internals GTest::gtest GTest::gtest_main)
 target_compile_definitions(slc_tests PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slc_tests DISCOVERY_TIMEOUT 60)
 
@@ -13,7 +13,7 @@ add_executable(slvk_tests
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp ri_vforms_test.cpp
   test_util.cpp compile_util.cpp)
-target_link_libraries(slvk_tests PRIVATE slvk_runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(slvk_tests PRIVATE slvk_runtime slc_internals GTest::gtest GTest::gtest_main)
 target_include_directories(slvk_tests PRIVATE ${OIIO_INCLUDE_DIR})
 target_compile_definitions(slvk_tests PRIVATE
   SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLVK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

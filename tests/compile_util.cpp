@@ -14,11 +14,11 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-std::shared_ptr<const slc::CompiledShader> standardShader(const std::string& name,
-                                                          slc::StringTable& st) {
+std::shared_ptr<const slc::ShaderInterface> standardShader(const std::string& name,
+                                                           slc::StringTable& st) {
   auto r = slc::compileFile(std::string(SLVK_SOURCE_DIR) + "/shaders/" + name + ".sl", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  return r.shader;
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  return r.interface;
 }
 
 }  // namespace slvk::test

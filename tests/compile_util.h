@@ -8,6 +8,6 @@
 namespace slvk::test {
 std::string readFile(const std::string& path);
 // Compiles a shader from shaders/ or fails the test.
-std::shared_ptr<const slc::CompiledShader> standardShader(const std::string& name,
-                                                          slc::StringTable& st);
+std::shared_ptr<const slc::ShaderInterface> standardShader(const std::string& name,
+                                                           slc::StringTable& st);
 }  // namespace slvk::test

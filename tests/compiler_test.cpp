@@ -25,9 +25,9 @@ int expectFolderCompiles(const std::string& dir) {
     if (e.path().extension() != ".sl") continue;
     ++count;
     auto r = slc::compileFile(e.path().string(), {}, st);
-    EXPECT_TRUE(r.shader) << e.path() << "\n" << r.diagnostics;
-    if (!r.shader) continue;
-    auto k = slc::emitKernel(*r.shader, {}, st);
+    EXPECT_TRUE(r.interface) << e.path() << "\n" << r.diagnostics;
+    if (!r.interface) continue;
+    auto k = slc::emitKernel(*r.interface, {}, st);
     std::vector<uint32_t> spv;
     std::string log;
     EXPECT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << e.path() << "\n" << log << k.glsl;
@@ -81,7 +81,7 @@ TEST(Preprocessor, MacrosWithArgumentsIncludesAndConditions) {
       "  Oi = \\\r\n Os;\r\n"
       "}\r\n",
       opts);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
+  EXPECT_TRUE(r.interface) << r.diagnostics;
   EXPECT_EQ(r.errors, 0);
 }
 
@@ -112,9 +112,9 @@ TEST(Parser, ClassicStyleCodeParses) {
            + (dd > 100 ? color 0 : color (0, 0, 0)) + (Nf . V) * 0;
     }
   )");
-  ASSERT_TRUE(r.shader) << r.diagnostics;
+  ASSERT_TRUE(r.interface) << r.diagnostics;
   slc::StringTable st;
-  auto k = slc::emitKernel(*r.shader, {}, st);
+  auto k = slc::emitKernel(*r.interface, {}, st);
   std::vector<uint32_t> spv;
   std::string log;
   ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log << k.glsl;

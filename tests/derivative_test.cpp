@@ -14,10 +14,10 @@ namespace {
 using slc::Global;
 int plane(Global g) { return slc::globalInfo(g).plane; }
 
-std::shared_ptr<slc::CompiledShader> shader(const std::string& body, slc::StringTable& st) {
+std::shared_ptr<const slc::ShaderInterface> shader(const std::string& body, slc::StringTable& st) {
   auto r = slc::compileSource("d.sl", "surface d() { " + body + " }", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  return r.shader;
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  return r.interface;
 }
 
 // Fills u, v, du, dv of a 16x16 grid over [0.2, 0.8]^2.
@@ -140,12 +140,12 @@ TEST(Derivatives, InALightStatementArePredicatedByTheCone) {
         Cl = intensity * color(Du(xcomp(Ps) * xcomp(Ps)), 1, 0);
     })",
                                   {}, st);
-  ASSERT_TRUE(light.shader) << light.diagnostics;
+  ASSERT_TRUE(light.interface) << light.diagnostics;
   auto surf = shader("color c = 0; illuminance(P) { c += Cl; } Ci = c; Oi = 1;", st);
   ASSERT_TRUE(surf);
-  std::string glsl = slc::emitKernel(*surf, {light.shader.get()}, st).glsl;
+  std::string glsl = slc::emitKernel(*surf, {light.interface.get()}, st).glsl;
   EXPECT_NE(glsl.find("_lit = "), std::string::npos);  // the predicated light body
-  slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.shader.get()}, 1);
+  slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.interface.get()}, 1);
   fillParams(k);
   for (int p = 0; p < 256; ++p) {
     k.plane(plane(Global::P))[p] = k.plane(plane(Global::u))[p];
@@ -171,7 +171,7 @@ TEST(Derivatives, InALightStatementArePredicatedByTheCone) {
   auto elsewhere = shader("color c = 0; illuminance(P + N) { c += Cl; } Ci = c; Oi = 1;", st);
   ASSERT_TRUE(elsewhere);
   try {
-    slc::emitKernel(*elsewhere, {light.shader.get()}, st);
+    slc::emitKernel(*elsewhere, {light.interface.get()}, st);
     ADD_FAILURE() << "no error";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("light shader 'dl' takes derivatives"), std::string::npos)
@@ -261,15 +261,15 @@ TEST(Derivatives, ReturnsInsidePredicatedCodeKeepEachPointsResult) {
       setcomp(Ci, 2, -3);
     })",
                               {}, st);
-  ASSERT_TRUE(r.shader) << r.diagnostics;
+  ASSERT_TRUE(r.interface) << r.diagnostics;
   // f, g and the shader body run predicated, with a mask of the points still live.
-  std::string glsl = slc::emitKernel(*r.shader, {}, st).glsl;
+  std::string glsl = slc::emitKernel(*r.interface, {}, st).glsl;
   size_t lives = 0;
   for (size_t at = glsl.find("_live = true;"); at != std::string::npos;
        at = glsl.find("_live = true;", at + 1))
     ++lives;
   EXPECT_EQ(lives, 3u);
-  slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+  slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, 1);
   fillParams(k);
   k.run();
   for (int p = 0; p < 256; ++p) {

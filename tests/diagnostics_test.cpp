@@ -9,7 +9,7 @@ std::string errorsOf(const std::string& text) {
   slc::StringTable st;
   auto r = slc::compileSource("bad.sl", text, {}, st);
   EXPECT_GT(r.errors, 0) << "expected an error in:\n" << text;
-  EXPECT_FALSE(r.shader);
+  EXPECT_FALSE(r.interface);
   return r.diagnostics;
 }
 
@@ -139,9 +139,9 @@ TEST(Diagnostics, PaperFigure4CompilesWithTheTypoFixed) {
   std::string fixed =
       replaceAll(replaceAll(kFigure4, "Float", "float"), "calculateNormal", "calculatenormal");
   auto r = slc::compileSource("dent.sl", fixed, {}, st);
-  ASSERT_TRUE(r.shader) << r.diagnostics;
-  EXPECT_EQ(r.shader->params.size(), 5u);
-  auto k = slc::emitKernel(*r.shader, {}, st);
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  EXPECT_EQ(r.interface->params.size(), 5u);
+  auto k = slc::emitKernel(*r.interface, {}, st);
   std::vector<uint32_t> spv;
   std::string log;
   ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;

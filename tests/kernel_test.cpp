@@ -8,6 +8,7 @@
 #include "globals.h"
 #include "plastic_reference.h"
 #include "shade/kernel_runner.h"
+#include "shader.h"
 #include "test_util.h"
 
 namespace {
@@ -26,7 +27,7 @@ void checkPlastic(int nlights) {
   auto plastic = slvk::test::standardShader("plastic", st);
   auto amb = slvk::test::standardShader("ambientlight", st);
   auto pt = slvk::test::standardShader("pointlight", st);
-  std::vector<const slc::CompiledShader*> lights{amb.get()};
+  std::vector<const slc::ShaderInterface*> lights{amb.get()};
   for (int i = 0; i < nlights; ++i) lights.push_back(pt.get());
   auto& ctx = slvk::test::context();
   slvk::KernelRunner run(ctx, st, *plastic, lights, 8);
@@ -124,9 +125,9 @@ std::vector<float> evalFloat(const std::string& expr, const std::vector<float>& 
   slc::StringTable st;
   auto r =
       slc::compileSource("expr.sl", "surface e() { Ci = color(" + expr + "); Oi = 1; }", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  if (!r.shader) return {};
-  slvk::KernelRunner run(slvk::test::context(), st, *r.shader, {}, 1);
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  if (!r.interface) return {};
+  slvk::KernelRunner run(slvk::test::context(), st, *r.interface, {}, 1);
   for (size_t i = 0; i < s.size(); ++i) {
     run.plane(plane(Global::s))[i] = s[i];
     run.plane(plane(Global::t))[i] = t[i];
@@ -243,9 +244,9 @@ namespace {
 glm::vec3 evalColor(const std::string& body) {
   slc::StringTable st;
   auto r = slc::compileSource("c.sl", "surface c() { " + body + " Oi = 1; }", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  if (!r.shader) return glm::vec3(-1e9f);
-  slvk::KernelRunner run(slvk::test::context(), st, *r.shader, {}, 1);
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  if (!r.interface) return glm::vec3(-1e9f);
+  slvk::KernelRunner run(slvk::test::context(), st, *r.interface, {}, 1);
   glm::vec3 P(1, 2, 3), N(0, 0, -1);
   for (int c = 0; c < 3; ++c) {
     run.plane(plane(Global::P) + c)[0] = P[c];
@@ -367,9 +368,9 @@ TEST(Optimiser, HoistedUniformsGiveTheSameResult) {
     slc::CompileOptions o;
     o.hoistUniforms = hoist == 1;
     auto r = slc::compileSource("h.sl", src, o, st);
-    ASSERT_TRUE(r.shader) << r.diagnostics;
+    ASSERT_TRUE(r.interface) << r.diagnostics;
     EXPECT_EQ(r.shader->hoisted.size(), hoist ? 2u : 0u);
-    slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+    slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, 1);
     k.plane(plane(Global::u))[0] = 0.5f;
     k.run();
     for (int c = 0; c < 3; ++c) got[hoist][c] = k.plane(plane(Global::Ci) + c)[0];
@@ -403,15 +404,15 @@ TEST(Optimiser, ConstantFoldingAndDeadCodeKeepTheResult) {
     slc::CompileOptions o;
     o.fold = opt == 1;
     auto r = slc::compileSource("f.sl", src, o, st);
-    ASSERT_TRUE(r.shader) << r.diagnostics;
+    ASSERT_TRUE(r.interface) << r.diagnostics;
     if (opt) {
       EXPECT_GE(r.shader->constantsFolded, 8);
       EXPECT_EQ(r.shader->branchesRemoved, 6);  // ?:, if, while, and locals a, b, c
     } else {
       EXPECT_EQ(r.shader->constantsFolded, 0);
     }
-    glsl[opt] = slc::emitKernel(*r.shader, {}, st).glsl;
-    slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+    glsl[opt] = slc::emitKernel(*r.interface, {}, st).glsl;
+    slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, 1);
     k.plane(plane(Global::u))[0] = 0.25f;
     k.run();
     for (int c = 0; c < 3; ++c) got[opt][c] = k.plane(plane(Global::Ci) + c)[0];

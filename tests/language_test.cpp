@@ -20,9 +20,9 @@ int plane(Global g) { return slc::globalInfo(g).plane; }
 std::vector<glm::vec3> runShader(const std::string& src) {
   slc::StringTable st;
   auto r = slc::compileSource("lang.sl", src, {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  if (!r.shader) return {};
-  slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, 1);
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  if (!r.interface) return {};
+  slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, 1);
   for (int i = 0; i < 256; ++i) {
     k.plane(plane(Global::u))[i] = i / 255.f;
     k.plane(plane(Global::v))[i] = float(i * 37 % 256) / 255.f;
@@ -127,10 +127,10 @@ TEST(Language, EarlyReturnFromAFunctionUnderAVaryingCondition) {
 
 namespace {
 
-std::shared_ptr<slc::CompiledShader> compile(const std::string& src, slc::StringTable& st) {
+std::shared_ptr<const slc::ShaderInterface> compile(const std::string& src, slc::StringTable& st) {
   auto r = slc::compileSource("mp.sl", src, {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  return r.shader;
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  return r.interface;
 }
 
 slvk::ParamValue num(const std::string& n, std::vector<float> v) {

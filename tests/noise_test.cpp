@@ -18,10 +18,10 @@ int plane(Global g) { return slc::globalInfo(g).plane; }
 std::vector<float> run(const std::string& expr, const std::vector<std::array<float, 4>>& pts) {
   slc::StringTable st;
   auto r = slc::compileSource("noise.sl", "surface n() { Ci = " + expr + "; Oi = 1; }", {}, st);
-  EXPECT_TRUE(r.shader) << r.diagnostics;
-  if (!r.shader) return {};
+  EXPECT_TRUE(r.interface) << r.diagnostics;
+  if (!r.interface) return {};
   uint32_t grids = static_cast<uint32_t>((pts.size() + 255) / 256);
-  slvk::KernelRunner k(slvk::test::context(), st, *r.shader, {}, grids);
+  slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, grids);
   for (size_t i = 0; i < pts.size(); ++i) {
     for (int c = 0; c < 3; ++c) k.plane(plane(Global::P) + c)[i] = pts[i][c];
     k.plane(plane(Global::t))[i] = pts[i][3];
@@ -163,8 +163,8 @@ TEST(Noise, ResultTypeFollowsTheContext) {
                               "surface c() { float f = noise(P); color k = noise(P);\n"
                               "  point p = point noise(s, t); Ci = k * f + color(p); }",
                               {}, st);
-  ASSERT_TRUE(r.shader) << r.diagnostics;
-  auto k = slc::emitKernel(*r.shader, {}, st);
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  auto k = slc::emitKernel(*r.interface, {}, st);
   EXPECT_NE(k.glsl.find("float g_v_f_0 = slvk_noise("), std::string::npos);
   EXPECT_NE(k.glsl.find("vec3 g_v_k_1 = slvk_vnoise("), std::string::npos);
   EXPECT_NE(k.glsl.find("vec3 g_v_p_2 = slvk_vnoise("), std::string::npos);

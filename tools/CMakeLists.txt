@@ -1,5 +1,5 @@
 add_executable(sl2spv sl2spv.cpp)
-target_link_libraries(sl2spv PRIVATE slc)
+target_link_libraries(sl2spv PRIVATE slc_internals)
 add_executable(slrender slrender.cpp)
 target_link_libraries(slrender PRIVATE slvk_runtime)
 
@@ -24,7 +24,7 @@ add_executable(sltell sltell.cpp)
 target_link_libraries(sltell PRIVATE slvk_runtime)
 
 add_executable(slvk_compile_bench bench/compile_bench.cpp)
-target_link_libraries(slvk_compile_bench PRIVATE slc)
+target_link_libraries(slvk_compile_bench PRIVATE slc_internals)
 
 add_executable(slvk_scale_bench bench/scale_bench.cpp)
 target_link_libraries(slvk_scale_bench PRIVATE slvk_runtime)

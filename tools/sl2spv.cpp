@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compiler.h"
+#include "shader.h"
 
 namespace fs = std::filesystem;
 
@@ -80,13 +81,13 @@ int main(int argc, char** argv) {
       continue;
     }
     if (checkOnly) continue;
-    slc::KernelSource k = slc::emitKernel(*r.shader, {}, strings);
+    slc::KernelSource k = slc::emitKernel(*r.interface, {}, strings);
     std::string stem = fs::path(in).stem().string();
     auto target = [&](const std::string& p, const char* ext) {
       return many ? (fs::path(p) / (stem + ext)).string() : p;
     };
     if (!glslPath.empty()) writeFile(target(glslPath, ".comp"), k.glsl.data(), k.glsl.size());
-    std::string info = slc::shaderInfoJson(*r.shader, strings);
+    std::string info = slc::shaderInfoJson(*r.interface, strings);
     if (!infoPath.empty()) writeFile(target(infoPath, ".json"), info.data(), info.size());
     std::vector<uint32_t> spv;
     std::string log;

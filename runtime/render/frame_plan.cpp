@@ -89,7 +89,7 @@ void bindPrimVars(const geom::PrimVars& vars, Job& j, std::map<std::string, int>
     bool perPoint = false;
     for (const Instance* inst : {j.surface, j.displacement, j.atmosphere}) {
       if (!inst) continue;
-      const slc::CompiledShader& sh = *inst->shader;
+      const slc::ShaderInterface& sh = *inst->shader;
       int idx = sh.paramIndex(var.name);
       if (idx < 0) continue;
       const slc::ParamInfo& pi = sh.params[static_cast<size_t>(idx)];
@@ -204,7 +204,7 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     j.variant.uniformColors = true;
     j.variant.ngIsN = true;
     if (p.vars) bindPrimVars(*p.vars, j, userPlaneOf, plan.planes, plan.overridden);
-    const slc::CompiledShader& surf = *j.surface->shader;
+    const slc::ShaderInterface& surf = *j.surface->shader;
     for (const OutputVar& ov : plan.outputVars) {
       int idx = surf.paramIndex(ov.name);
       bool has = idx >= 0 && surf.params[static_cast<size_t>(idx)].output &&

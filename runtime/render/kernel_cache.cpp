@@ -15,8 +15,8 @@ std::string variantKey(const slc::KernelVariant& v) {
   return key;
 }
 
-KernelCache::Kernel& KernelCache::get(const slc::CompiledShader& shader,
-                                      const std::vector<const slc::CompiledShader*>& lights,
+KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
+                                      const std::vector<const slc::ShaderInterface*>& lights,
                                       const slc::KernelVariant& variant) {
   std::string key =
       std::to_string(reinterpret_cast<uintptr_t>(&shader)) + ":" + variantKey(variant);

@@ -25,8 +25,8 @@ class KernelCache {
   };
   KernelCache(vk::Context& ctx, slc::StringTable& strings) : ctx_(ctx), strings_(strings) {}
   // Throws when the combination cannot be built (a limitation the message names).
-  Kernel& get(const slc::CompiledShader& shader,
-              const std::vector<const slc::CompiledShader*>& lights,
+  Kernel& get(const slc::ShaderInterface& shader,
+              const std::vector<const slc::ShaderInterface*>& lights,
               const slc::KernelVariant& variant);
   // The printf sites of every kernel, by kernel id.
   std::vector<const std::vector<slc::PrintSite>*> printSites() const;

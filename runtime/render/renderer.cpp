@@ -63,7 +63,7 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
   f->params = f->plan.records->upload(ctx_);
   // Elaborate the instances: defaults that were not given, once per instance.
   auto t0 = Clock::now();
-  std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo;
+  std::vector<std::pair<const slc::ShaderInterface*, uint32_t>> todo;
   for (const auto& [key, base] : f->plan.records->instances())
     todo.emplace_back(static_cast<const Instance*>(key)->shader.get(), base);
   instances_.run(*f->params, todo);

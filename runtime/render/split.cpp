@@ -56,8 +56,8 @@ float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
 void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>& messages) {
   for (auto& [key, jobs] : plan.groups) {
     const Job& first = jobs.front();
-    const slc::CompiledShader& surf = *first.surface->shader;
-    std::vector<const slc::CompiledShader*> lightShaders;
+    const slc::ShaderInterface& surf = *first.surface->shader;
+    std::vector<const slc::ShaderInterface*> lightShaders;
     for (auto* l : first.lights) lightShaders.push_back(l->shader.get());
     KernelCache::Kernel* kern = nullptr;
     vk::ComputePipeline *displacePipe = nullptr, *atmosPipe = nullptr;

@@ -95,7 +95,7 @@ const Counts kQuadric{1, 4, 4, 4};
 // A C parameter list as name-value pairs: each token's declaration (inline, Declare,
 // the shader's own parameter, or the standard one) says how many values it points at.
 slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], const Counts& counts,
-                        const slc::CompiledShader* shader = nullptr) {
+                        const slc::ShaderInterface* shader = nullptr) {
   using D = slvk::Declaration;
   slvk::ParamList list;
   for (RtInt i = 0; i < n; ++i) {
@@ -179,7 +179,7 @@ size_t maxIndexPlusOne(const RtInt* v, size_t n) {
   return static_cast<size_t>(m + 1);
 }
 
-const slc::CompiledShader* findShader(const char* name) {
+const slc::ShaderInterface* findShader(const char* name) {
   std::string err;
   return g && name ? g->shaders.find(name, err).get() : nullptr;
 }

@@ -12,7 +12,7 @@
 #include "core/params.h"
 #include "geom/primvars.h"
 #include "geom/surface.h"
-#include "shader.h"
+#include "shader_interface.h"
 #include "string_table.h"
 
 namespace slvk {
@@ -52,7 +52,7 @@ struct Options {
 
 // A shader with its parameter values: the paper's "instance".
 struct Instance {
-  std::shared_ptr<const slc::CompiledShader> shader;
+  std::shared_ptr<const slc::ShaderInterface> shader;
   std::vector<uint32_t> record;  // the instance record the kernels read
   ParamList params;              // as given (the imager re-binds them per frame)
 };

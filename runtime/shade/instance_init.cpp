@@ -11,7 +11,7 @@ InstanceInitializer::InstanceInitializer(vk::Context& ctx, slc::StringTable& str
 
 InstanceInitializer::~InstanceInitializer() = default;
 
-vk::ComputePipeline& InstanceInitializer::pipeline(const slc::CompiledShader& s) {
+vk::ComputePipeline& InstanceInitializer::pipeline(const slc::ShaderInterface& s) {
   auto& p = pipelines_[&s];
   if (!p) {
     std::vector<uint32_t> spv;
@@ -27,7 +27,7 @@ vk::ComputePipeline& InstanceInitializer::pipeline(const slc::CompiledShader& s)
 
 void InstanceInitializer::run(
     vk::Buffer& params,
-    const std::vector<std::pair<const slc::CompiledShader*, uint32_t>>& instances) {
+    const std::vector<std::pair<const slc::ShaderInterface*, uint32_t>>& instances) {
   if (instances.empty()) return;
   std::vector<vk::ComputePipeline*> used;
   for (auto& [s, base] : instances) used.push_back(&pipeline(*s));

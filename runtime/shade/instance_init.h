@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "shader.h"
+#include "shader_interface.h"
 #include "string_table.h"
 #include "vk/context.h"
 
@@ -19,14 +19,14 @@ class InstanceInitializer {
   ~InstanceInitializer();
   // Fills the records at the given word offsets of `params` (one submit).
   void run(vk::Buffer& params,
-           const std::vector<std::pair<const slc::CompiledShader*, uint32_t>>& instances);
+           const std::vector<std::pair<const slc::ShaderInterface*, uint32_t>>& instances);
   int kernelsBuilt() const { return built_; }
 
  private:
-  vk::ComputePipeline& pipeline(const slc::CompiledShader& s);
+  vk::ComputePipeline& pipeline(const slc::ShaderInterface& s);
   vk::Context& ctx_;
   slc::StringTable& strings_;
-  std::map<const slc::CompiledShader*, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  std::map<const slc::ShaderInterface*, std::unique_ptr<vk::ComputePipeline>> pipelines_;
   std::unique_ptr<vk::Buffer> dummy_;
   int built_ = 0;
 };

@@ -2,9 +2,11 @@
 
 #include <cstring>
 
+#include "slvk_abi.h"
+
 namespace slvk {
 
-std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
+std::vector<uint32_t> buildInstanceRecord(const slc::ShaderInterface& shader,
                                           const ParamList& params, const glm::mat4& shaderToCurrent,
                                           slc::StringTable& strings,
                                           const std::function<void(const std::string&)>& warn) {
@@ -52,7 +54,7 @@ std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
         }
       std::memcpy(&rec[info.offset], v.data(), n * 4);
     }
-    rec[abi::kInstanceMatrixWords + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
+    rec[abi::kInstanceGivenMask + static_cast<uint32_t>(idx) / 32] |= 1u << (idx % 32);
   }
   if (shader.cls == slc::ShaderClass::Light && shader.categoryWord < rec.size()) {
     // The light's categories (its __category string, comma-separated) as mask bits.

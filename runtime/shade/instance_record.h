@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "core/params.h"
-#include "shader.h"
+#include "shader_interface.h"
 #include "string_table.h"
 
 namespace slvk {
 
-std::vector<uint32_t> buildInstanceRecord(const slc::CompiledShader& shader,
+std::vector<uint32_t> buildInstanceRecord(const slc::ShaderInterface& shader,
                                           const ParamList& params, const glm::mat4& shaderToCurrent,
                                           slc::StringTable& strings,
                                           const std::function<void(const std::string&)>& warn);

@@ -12,8 +12,8 @@
 namespace slvk {
 
 KernelRunner::KernelRunner(vk::Context& ctx, slc::StringTable& strings,
-                           const slc::CompiledShader& shader,
-                           const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
+                           const slc::ShaderInterface& shader,
+                           const std::vector<const slc::ShaderInterface*>& lights, uint32_t grids,
                            bool perspective, const slc::KernelVariant& variant)
     : ctx_(ctx),
       strings_(strings),
@@ -55,7 +55,7 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
   auto warn = [](const std::string& m) { throw std::runtime_error(m); };
   objectBase_ = records.addObject(id, Cs_, Os_);
   // Each instance gets a record of its own (the same light shader may come twice).
-  auto place = [&](const slc::CompiledShader& s, const ParamList& p, const void* key) {
+  auto place = [&](const slc::ShaderInterface& s, const ParamList& p, const void* key) {
     return records.placeInstance(key, buildInstanceRecord(s, p, id, strings_, warn));
   };
   surfaceBase_ = place(shader_, shader, &shader);
@@ -64,7 +64,7 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
     lightBases_.push_back(
         place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}, &lights_[i]));
   params_ = records.upload(ctx_);
-  std::vector<std::pair<const slc::CompiledShader*, uint32_t>> todo{{&shader_, surfaceBase_}};
+  std::vector<std::pair<const slc::ShaderInterface*, uint32_t>> todo{{&shader_, surfaceBase_}};
   for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases_[i]);
   init_.run(*params_, todo);
   uint32_t words = gridRecordWords(lights_.size());

@@ -11,7 +11,7 @@
 #include "core/params.h"
 #include "shade/instance_init.h"
 #include "shade/print_buffer.h"
-#include "shader.h"
+#include "shader_interface.h"
 #include "slvk_abi.h"
 #include "string_table.h"
 #include "vk/context.h"
@@ -21,8 +21,8 @@ namespace slvk {
 class KernelRunner {
  public:
   // Grids of 256 points; the frame record has identity spaces (camera = world).
-  KernelRunner(vk::Context& ctx, slc::StringTable& strings, const slc::CompiledShader& shader,
-               const std::vector<const slc::CompiledShader*>& lights, uint32_t grids,
+  KernelRunner(vk::Context& ctx, slc::StringTable& strings, const slc::ShaderInterface& shader,
+               const std::vector<const slc::ShaderInterface*>& lights, uint32_t grids,
                bool perspective = true, const slc::KernelVariant& variant = {});
   ~KernelRunner();
   uint32_t points() const { return grids_ * abi::kGridMaxPoints; }
@@ -43,8 +43,8 @@ class KernelRunner {
  private:
   vk::Context& ctx_;
   slc::StringTable& strings_;
-  const slc::CompiledShader& shader_;
-  std::vector<const slc::CompiledShader*> lights_;
+  const slc::ShaderInterface& shader_;
+  std::vector<const slc::ShaderInterface*> lights_;
   uint32_t grids_;
   bool perspective_;
   std::string glsl_;

@@ -34,8 +34,8 @@ void ShaderLibrary::setSearchPath(const std::string& list) {
   failures_.clear();  // a shader missing before may be found now
 }
 
-std::shared_ptr<const slc::CompiledShader> ShaderLibrary::find(const std::string& name,
-                                                               std::string& error) {
+std::shared_ptr<const slc::ShaderInterface> ShaderLibrary::find(const std::string& name,
+                                                                std::string& error) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++probes_;
   auto it = cache_.find(name);
@@ -70,8 +70,8 @@ std::shared_ptr<const slc::CompiledShader> ShaderLibrary::find(const std::string
     failures_[name] = error;
     return nullptr;
   }
-  cache_[name] = r.shader;
-  return r.shader;
+  cache_[name] = r.interface;
+  return r.interface;
 }
 
 }  // namespace slvk

@@ -17,7 +17,7 @@ class ShaderLibrary {
   // built-in shaders/ folder.
   explicit ShaderLibrary(std::vector<std::string> searchPath = {});
   // Null (and a message in `error`) when the shader is missing or does not compile.
-  std::shared_ptr<const slc::CompiledShader> find(const std::string& name, std::string& error);
+  std::shared_ptr<const slc::ShaderInterface> find(const std::string& name, std::string& error);
   slc::StringTable& strings() { return strings_; }
   void addSearchDir(const std::string& dir) { path_.insert(path_.begin(), dir); }
   // Option "searchpath" "shader": ':'-separated folders searched before the current
@@ -30,7 +30,7 @@ class ShaderLibrary {
  private:
   std::vector<std::string> path_;
   slc::StringTable strings_;
-  std::map<std::string, std::shared_ptr<const slc::CompiledShader>> cache_;
+  std::map<std::string, std::shared_ptr<const slc::ShaderInterface>> cache_;
   std::map<std::string, std::string> failures_;
   std::mutex mutex_;
   int probes_ = 0, misses_ = 0;

@@ -88,7 +88,7 @@ int main() {
   std::uniform_real_distribution<float> U(-1, 1), C(0, 1);
   using G = slc::Global;
   for (int nl : {1, 4}) {
-    std::vector<const slc::CompiledShader*> lights{amb.get()};
+    std::vector<const slc::ShaderInterface*> lights{amb.get()};
     for (int i = 0; i < nl; ++i) lights.push_back(pt.get());
     auto tp = Clock::now();
     slvk::KernelRunner run(ctx, st, *plastic, lights, grids);
@@ -199,7 +199,7 @@ int main() {
       slc::CompileOptions o;
       o.hoistUniforms = hoist == 1;
       auto r = slc::compileSource("heavy.sl", heavy, o, st);
-      slvk::KernelRunner k(ctx, st, *r.shader, {}, grids);
+      slvk::KernelRunner k(ctx, st, *r.interface, {}, grids);
       k.run(1);
       double b = 1e9;
       for (int rep = 0; rep < 3; ++rep) b = std::min(b, k.run(10) / 10);
@@ -241,7 +241,7 @@ int main() {
   }
   {
     // Pipeline creation and first dispatch again, with the disk cache now warm.
-    std::vector<const slc::CompiledShader*> lights{amb.get(), pt.get()};
+    std::vector<const slc::ShaderInterface*> lights{amb.get(), pt.get()};
     auto tp = Clock::now();
     slvk::KernelRunner run(ctx, st, *plastic, lights, 16);
     double pipeS = secs(tp);

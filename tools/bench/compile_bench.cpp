@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s", r.diagnostics.c_str());
       continue;
     }
-    auto k = slc::emitKernel(*r.shader, {}, st);
+    auto k = slc::emitKernel(*r.interface, {}, st);
     std::vector<uint32_t> spv;
     bool good = slc::glslToSpirv(k.glsl, spv, log) && slc::validateSpirv(spv, log);
     auto t2 = std::chrono::steady_clock::now();

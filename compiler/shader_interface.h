@@ -1,0 +1,55 @@
+#pragma once
+// What the runtime knows of a shader: its class, its parameters with their record
+// layout and defaults, the globals it reads and writes, and what its kernels need
+// from the renderer. No syntax tree: a CompiledShader (shader.h) is one, with its
+// source behind it, and the kernel emitters (glsl_emit.h) take it through this type.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace slc {
+
+enum class ShaderClass { None, Surface, Light, Displacement, Volume, Imager, Transformation };
+const char* className(ShaderClass c);
+
+struct ParamInfo {
+  std::string name;
+  Type type;
+  bool varying = false;
+  bool output = false;
+  uint32_t offset = 0;  // word offset in the instance record
+  // The default when it is a constant (numbers, tuples, strings); else the source text.
+  std::optional<std::vector<float>> constDefault;
+  std::optional<std::string> stringDefault;
+  std::string defaultText;
+  // The default is the same for every point (no globals, no "object" space): the
+  // instance initialisation kernel evaluates it once.
+  bool perInstanceDefault = true;
+};
+
+struct ShaderInterface {
+  virtual ~ShaderInterface() = default;
+  std::string name;
+  ShaderClass cls = ShaderClass::None;
+  std::vector<ParamInfo> params;
+  uint32_t recordWords = 0;   // size of one instance record
+  uint32_t maskWords = 0;     // words of the "parameter given" bit mask after the matrices
+  uint32_t categoryWord = 0;  // lights: the record word with the light's category bits
+  uint32_t globalsRead = 0;
+  uint32_t globalsWritten = 0;
+  bool ambientLight = false;  // a light with neither illuminate nor solar
+  bool usesIlluminance = false;
+  bool usesLightsource = false;      // lightsource() needs each light's own values
+  bool usesAmbient = false;          // calls ambient() (directly or in a function)
+  std::vector<std::string> strings;  // string constants used
+  int paramIndex(const std::string& n) const {
+    for (size_t i = 0; i < params.size(); ++i)
+      if (params[i].name == n) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace slc
