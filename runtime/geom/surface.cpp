@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bases.h"
+
 namespace slvk::geom {
 
 namespace {
@@ -53,28 +55,48 @@ Bound BilinearPatch::bound() const {
   return b;
 }
 
+namespace {
+// A basis from its 4x4 rows (core/bases.h).
+BasisMatrix flatten(const float (&rows)[4][4]) {
+  BasisMatrix m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[static_cast<size_t>(r * 4 + c)] = rows[r][c];
+  return m;
+}
+}  // namespace
+
 const BasisMatrix& bezierBasis() {
-  static const BasisMatrix m = {-1, 3, -3, 1, 3, -6, 3, 0, -3, 3, 0, 0, 1, 0, 0, 0};
+  static const float rows[4][4] = SLVK_BEZIER_BASIS;
+  static const BasisMatrix m = flatten(rows);
   return m;
 }
 const BasisMatrix& bsplineBasis() {
-  static const BasisMatrix m = {-1 / 6.f, 3 / 6.f, -3 / 6.f, 1 / 6.f, 3 / 6.f, -6 / 6.f,
-                                3 / 6.f,  0,       -3 / 6.f, 0,       3 / 6.f, 0,
-                                1 / 6.f,  4 / 6.f, 1 / 6.f,  0};
+  static const float rows[4][4] = SLVK_BSPLINE_BASIS;
+  static const BasisMatrix m = flatten(rows);
   return m;
 }
 const BasisMatrix& catmullRomBasis() {
-  static const BasisMatrix m = {-0.5f, 1.5f, -1.5f, 0.5f, 1, -2.5f, 2, -0.5f,
-                                -0.5f, 0,    0.5f,  0,    0, 1,     0, 0};
+  static const float rows[4][4] = SLVK_CATMULLROM_BASIS;
+  static const BasisMatrix m = flatten(rows);
   return m;
 }
 const BasisMatrix& hermiteBasis() {
-  static const BasisMatrix m = {2, 1, -2, 1, -3, -2, 3, -1, 0, 1, 0, 0, 1, 0, 0, 0};
+  static const float rows[4][4] = SLVK_HERMITE_BASIS;
+  static const BasisMatrix m = flatten(rows);
   return m;
 }
 const BasisMatrix& powerBasis() {
-  static const BasisMatrix m = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  static const float rows[4][4] = SLVK_POWER_BASIS;
+  static const BasisMatrix m = flatten(rows);
   return m;
+}
+const BasisMatrix* basisByName(const std::string& n) {
+  if (n == "bezier") return &bezierBasis();
+  if (n == "b-spline" || n == "bspline") return &bsplineBasis();
+  if (n == "catmull-rom") return &catmullRomBasis();
+  if (n == "hermite") return &hermiteBasis();
+  if (n == "power") return &powerBasis();
+  return nullptr;
 }
 
 BicubicPatch::BicubicPatch(const std::array<glm::vec3, 16>& p, const BasisMatrix& ubasis,

@@ -81,6 +81,8 @@ const BasisMatrix& bsplineBasis();
 const BasisMatrix& catmullRomBasis();
 const BasisMatrix& hermiteBasis();
 const BasisMatrix& powerBasis();
+// A basis by its RIB name ("bezier", "b-spline", ...), or null.
+const BasisMatrix* basisByName(const std::string& name);
 
 class BicubicPatch : public Surface {
  public:

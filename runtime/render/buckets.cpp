@@ -4,18 +4,12 @@
 #include <cmath>
 #include <string>
 
+#include "core/filters.h"
 #include "scene/aov.h"
 
 namespace slvk {
 
 namespace {
-
-uint32_t filterIndex(const std::string& name) {
-  static const char* filters[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
-  for (uint32_t i = 0; i < 5; ++i)
-    if (name == filters[i]) return i;
-  return 3;
-}
 
 // Device memory the samples of one bucket may take, and the most one binding holds.
 constexpr size_t kSampleBudget = size_t(192) << 20;
@@ -30,7 +24,8 @@ HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedI
   hs.near = opt.near;
   hs.samplesX = opt.samplesX;
   hs.samplesY = opt.samplesY;
-  hs.filterType = filterIndex(opt.filter);
+  int filter = pixelFilterIndex(opt.filter);
+  hs.filterType = filter < 0 ? kDefaultPixelFilter : static_cast<uint32_t>(filter);
   hs.filterWidth[0] = opt.filterWidth[0];
   hs.filterWidth[1] = opt.filterWidth[1];
   hs.lensRadius = plan.camera.view.lensRadius;

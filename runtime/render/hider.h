@@ -28,7 +28,7 @@ struct HiderSettings {
   glm::mat4 toRaster{1.f};
   float near = 1e-4f;
   int samplesX = 2, samplesY = 2;
-  uint32_t filterType = 3;  // box, triangle, catmull-rom, gaussian, sinc
+  uint32_t filterType = 3;  // the index of core/filters.h
   float filterWidth[2] = {2, 2};
   std::vector<int> aovPlanes;  // varying planes sampled as output variables
   // Full-float colour per sample (a second pass per batch); else the colour is packed

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bases.h"
 #include "render/renderer.h"
 #include "ri/requests.h"
 #include "ri/ri.h"
@@ -17,15 +18,11 @@
 #include "shade/shader_library.h"
 #include "vk/context.h"
 
-RtBasis RiBezierBasis = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
-RtBasis RiBSplineBasis = {{-1.f / 6, 3.f / 6, -3.f / 6, 1.f / 6},
-                          {3.f / 6, -6.f / 6, 3.f / 6, 0},
-                          {-3.f / 6, 0, 3.f / 6, 0},
-                          {1.f / 6, 4.f / 6, 1.f / 6, 0}};
-RtBasis RiCatmullRomBasis = {
-    {-0.5f, 1.5f, -1.5f, 0.5f}, {1, -2.5f, 2, -0.5f}, {-0.5f, 0, 0.5f, 0}, {0, 1, 0, 0}};
-RtBasis RiHermiteBasis = {{2, 1, -2, 1}, {-3, -2, 3, -1}, {0, 1, 0, 0}, {1, 0, 0, 0}};
-RtBasis RiPowerBasis = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+RtBasis RiBezierBasis = SLVK_BEZIER_BASIS;
+RtBasis RiBSplineBasis = SLVK_BSPLINE_BASIS;
+RtBasis RiCatmullRomBasis = SLVK_CATMULLROM_BASIS;
+RtBasis RiHermiteBasis = SLVK_HERMITE_BASIS;
+RtBasis RiPowerBasis = SLVK_POWER_BASIS;
 
 // The filter functions of RI spec 3.2 (the renderer evaluates the same formulas).
 RtFloat RiBoxFilter(RtFloat, RtFloat, RtFloat, RtFloat) { return 1; }

@@ -250,22 +250,6 @@ class RibReader {
     }
   };
 
-  bool basisByName(const std::string& n, geom::BasisMatrix& b) {
-    if (n == "bezier")
-      b = geom::bezierBasis();
-    else if (n == "b-spline" || n == "bspline")
-      b = geom::bsplineBasis();
-    else if (n == "catmull-rom")
-      b = geom::catmullRomBasis();
-    else if (n == "hermite")
-      b = geom::hermiteBasis();
-    else if (n == "power")
-      b = geom::powerBasis();
-    else
-      return false;
-    return true;
-  }
-
   // The arguments of a shared request, by its kinds (requests.h).
   static void readArgs(Call& c, const char* kinds, RequestArgs& ra) {
     for (const char* k = kinds; *k && c.ok; ++k) {
@@ -285,13 +269,13 @@ class RibReader {
     for (int k = 0; k < 2 && c.ok; ++k) {
       if (c.next < c.args.size() && c.args[c.next].kind == Arg::String) {
         std::string n = c.str();
-        geom::BasisMatrix b;
-        if (!basisByName(n, b)) {
+        const geom::BasisMatrix* b = geom::basisByName(n);
+        if (!b) {
           error(line, "unknown basis '" + n + "'");
           c.ok = false;
           return;
         }
-        ra.a.emplace_back(b.begin(), b.end());
+        ra.a.emplace_back(b->begin(), b->end());
       } else {
         ra.a.push_back(c.nums(16));
       }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/filters.h"
 #include "geom/triangulate.h"
 #include "scene/aov.h"
 #include "shade/instance_record.h"
@@ -127,10 +128,9 @@ void Scene::pixelSamples(float x, float y) {
 }
 
 void Scene::pixelFilter(const std::string& name, float xw, float yw) {
-  static const char* known[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc"};
-  if (std::find(std::begin(known), std::end(known), name) == std::end(known)) {
-    warn("unknown pixel filter '" + name + "', using gaussian");
-    options.filter = "gaussian";
+  if (pixelFilterIndex(name) < 0) {
+    warn("unknown pixel filter '" + name + "', using " + kPixelFilters[kDefaultPixelFilter]);
+    options.filter = kPixelFilters[kDefaultPixelFilter];
   } else {
     options.filter = name;
   }

@@ -1,6 +1,8 @@
 #pragma once
-// Runs one compiled kernel over full grids of caller-filled points, outside a scene:
-// the harness of the builtin tests and of the shading benchmarks.
+// Runs one shader's kernel over grids of caller-filled points, outside a scene: the
+// imager stage (render/imager.cpp, over the filtered pixels), the builtin tests and
+// the shading benchmarks. Its records are written by shade/param_records, as the
+// renderer's are.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
