@@ -32,36 +32,8 @@ class Checker {
   Checker(CompiledShader& cs, Diagnostics& d, StringTable& st, bool hoist, bool optimise)
       : cs_(cs), d_(d), st_(st), hoist_(hoist), fold_(optimise) {}
 
-  void run() {
-    Function* shader = cs_.program.shader.get();
-    if (!shader) {
-      SourceLoc loc;
-      if (!cs_.program.functions.empty()) loc = cs_.program.functions.front()->loc;
-      d_.error(loc, "no shader definition (surface, light, displacement, volume or imager)");
-      return;
-    }
-    cs_.name = shader->name;
-    cs_.cls = shader->shaderClass;
-    cls_ = shader->shaderClass;
-    if (cls_ == ShaderClass::Transformation)
-      d_.error(shader->loc, "transformation shaders are not part of RenderMan 3.2");
-    // Top-level functions: the library first, so the user's own definitions win.
-    pushScope();
-    if (cs_.library)
-      for (auto& f : cs_.library->functions) topFunctions_[f->name].push_back(f.get());
-    for (auto& f : cs_.program.functions)
-      if (f->shaderClass == ShaderClass::None) {
-        auto& v = topFunctions_[f->name];
-        v.erase(
-            std::remove_if(v.begin(), v.end(), [](Function* g) { return g->fromBuiltinLibrary; }),
-            v.end());
-        v.push_back(f.get());
-      }
-    checkShader(*shader);
-    foldStrings();
-    closeExterns();
-    popScope();
-  }
+  // Checks the shader and everything it calls.
+  void run();
 
   // What the builtin table's check rows use (builtins.cpp).
   void error(Expr& e, const std::string& msg);
