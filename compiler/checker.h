@@ -8,7 +8,6 @@
 #include <cctype>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <unordered_map>

@@ -1,4 +1,6 @@
 // Uniform hoisting (expressions per instance move to the record) and string folding.
+#include <regex>
+
 #include "checker.h"
 
 namespace slc {
