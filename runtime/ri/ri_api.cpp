@@ -160,7 +160,12 @@ void collect(va_list ap, std::vector<RtToken>& t, std::vector<RtPointer>& v) {
 
 // Runs the request's row of the table the RIB reader runs too (ri/requests.h).
 void request(const char* name, slvk::RequestArgs args) {
-  if (auto* s = scene()) slvk::findRequest(name)->run(*s, args);
+  auto* s = scene();
+  if (!s) return;
+  if (const slvk::Request* r = slvk::findRequest(name))
+    r->run(*s, args);
+  else
+    s->error(std::string("internal: no request row for '") + name + "'");
 }
 std::string str(const char* s, const char* fallback = "") { return s ? s : fallback; }
 std::vector<float> floats(const float* v, size_t n) { return {v, v + n}; }
