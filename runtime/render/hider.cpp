@@ -5,9 +5,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "compiler.h"
 #include "globals.h"
 #include "prelude_sources.h"
+#include "shade/kernel_pipeline.h"
 #include "slvk_abi.h"
 
 namespace slvk {
@@ -26,23 +26,15 @@ uint32_t pack16(int a, int b) {
   return static_cast<uint32_t>(a) | (static_cast<uint32_t>(b) << 16);
 }
 
-std::unique_ptr<vk::ComputePipeline> pipeline(vk::Context& ctx, const char* glsl, const char* what,
-                                              uint32_t buffers, uint32_t push) {
-  std::vector<uint32_t> spv;
-  std::string log;
-  if (!slc::glslToSpirv(glsl, spv, log))
-    throw std::runtime_error(std::string("internal: the ") + what + " kernel does not compile:\n" +
-                             log);
-  return std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, push);
-}
-
 }  // namespace
 
 void HiderKernels::build(vk::Context& ctx) {
   if (hide) return;
-  hide = pipeline(ctx, slc::prelude::hideKernel(), "hider", 7, sizeof(HidePush));
-  resolve = pipeline(ctx, slc::prelude::resolveKernel(), "resolve", 5, sizeof(ResolvePush));
-  filter = pipeline(ctx, slc::prelude::filterKernel(), "filter", 4, sizeof(FilterPush));
+  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 7, sizeof(HidePush));
+  resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
+                          sizeof(ResolvePush));
+  filter =
+      buildPipeline(ctx, slc::prelude::filterKernel(), "the filter kernel", 4, sizeof(FilterPush));
 }
 
 int Hider::marginX(const HiderSettings& s) {

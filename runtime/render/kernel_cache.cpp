@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "compiler.h"
+#include "shade/kernel_pipeline.h"
 
 namespace slvk {
 
@@ -26,12 +27,9 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   if (it != kernels_.end()) return *it->second;
   auto t0 = std::chrono::steady_clock::now();
   slc::KernelSource src = slc::emitKernel(shader, lights, strings_, variant);
-  std::vector<uint32_t> spv;
-  std::string log;
-  if (!slc::glslToSpirv(src.glsl, spv, log))
-    throw std::runtime_error("internal: " + shader.name + " kernel does not compile:\n" + log);
   auto k = std::make_unique<Kernel>();
-  k->pipeline = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
+  k->pipeline =
+      buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", 4, sizeof(abi::ShadePush));
   k->prints = src.prints;
   k->id = static_cast<uint32_t>(kernels_.size());
   compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

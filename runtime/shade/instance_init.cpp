@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "compiler.h"
+#include "shade/kernel_pipeline.h"
 
 namespace slvk {
 
@@ -14,12 +15,8 @@ InstanceInitializer::~InstanceInitializer() = default;
 vk::ComputePipeline& InstanceInitializer::pipeline(const slc::ShaderInterface& s) {
   auto& p = pipelines_[&s];
   if (!p) {
-    std::vector<uint32_t> spv;
-    std::string log;
-    if (!slc::glslToSpirv(slc::emitInstanceInitKernel(s, strings_).glsl, spv, log))
-      throw std::runtime_error("internal: instance kernel of '" + s.name + "' does not compile:\n" +
-                               log);
-    p = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
+    p = buildPipeline(ctx_, slc::emitInstanceInitKernel(s, strings_).glsl,
+                      "the instance kernel of '" + s.name + "'", 4, sizeof(abi::ShadePush));
     ++built_;
   }
   return *p;

@@ -7,6 +7,7 @@
 #include "compiler.h"
 #include "globals.h"
 #include "shade/instance_record.h"
+#include "shade/kernel_pipeline.h"
 #include "shade/param_records.h"
 
 namespace slvk {
@@ -38,11 +39,8 @@ KernelRunner::~KernelRunner() = default;
 
 void KernelRunner::setKernelSource(const std::string& glsl) {
   glsl_ = glsl;
-  std::vector<uint32_t> spv;
-  std::string log;
-  if (!slc::glslToSpirv(glsl_, spv, log))
-    throw std::runtime_error("kernel does not compile:\n" + log);
-  pipe_ = std::make_unique<vk::ComputePipeline>(ctx_, spv, 4, sizeof(abi::ShadePush));
+  pipe_ =
+      buildPipeline(ctx_, glsl_, "the kernel of '" + shader_.name + "'", 4, sizeof(abi::ShadePush));
 }
 
 float* KernelRunner::plane(int p) { return var_->as<float>() + static_cast<size_t>(p) * points(); }
