@@ -47,6 +47,11 @@ TEST(Declarations, InlineThenDeclareThenStandard) {
   EXPECT_EQ(t.lookup("Cs", "vertex color").cls, Declaration::Class::Vertex);
   EXPECT_EQ(t.lookup("Cs", "vertex").cls, Declaration::Class::Uniform);
   EXPECT_FALSE(t.lookup("nothing", "").known());
+  // A fallback (a shader parameter's own type) comes after Declare, before the standard.
+  Declaration own = slvk::parseDeclaration("float[2]");
+  EXPECT_EQ(t.lookup("Cs", "", &own).type, Declaration::Type::Color);  // declared
+  EXPECT_EQ(t.lookup("s", "", &own).valuesPerItem(), 2);               // not the standard float
+  EXPECT_EQ(t.lookup("s", "").valuesPerItem(), 1);
   t.declare("tint", "varying float[3]");
   ASSERT_NE(t.declared("tint"), nullptr);
   EXPECT_EQ(t.lookup("tint", "").valuesPerItem(), 3);

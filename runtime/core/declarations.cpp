@@ -110,10 +110,12 @@ const Declaration* DeclarationTable::declared(const std::string& name) const {
   return it == declared_.end() ? nullptr : &it->second;
 }
 
-Declaration DeclarationTable::lookup(const std::string& name, const std::string& inlineDecl) const {
+Declaration DeclarationTable::lookup(const std::string& name, const std::string& inlineDecl,
+                                     const Declaration* fallback) const {
   Declaration d = parseDeclaration(inlineDecl);
   if (d.known()) return d;
   if (const Declaration* e = declared(name)) return *e;
+  if (fallback && fallback->known()) return *fallback;
   if (const Declaration* s = standard(name)) return *s;
   return {};
 }

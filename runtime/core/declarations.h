@@ -31,9 +31,11 @@ class DeclarationTable {
   void declare(const std::string& name, const std::string& text);
   // Declare's declaration of `name`, if any.
   const Declaration* declared(const std::string& name) const;
-  // The inline declaration if it names a type, else Declare's, else the standard one
-  // (unknown when none).
-  Declaration lookup(const std::string& name, const std::string& inlineDecl) const;
+  // The inline declaration if it names a type, else Declare's, else `fallback` (a
+  // shader parameter's own type, for the C binding), else the standard one (unknown
+  // when none).
+  Declaration lookup(const std::string& name, const std::string& inlineDecl,
+                     const Declaration* fallback = nullptr) const;
   static const Declaration* standard(const std::string& name);
 
  private:

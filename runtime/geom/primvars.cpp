@@ -43,15 +43,9 @@ std::vector<VarInput> readPrimVars(const ParamList& params, const DeclarationTab
 
 void checkCounts(std::vector<VarInput>& vars, const VarCounts& counts, const std::string& what,
                  const std::function<void(const std::string&)>& warn) {
-  using C = VarInput::Class;
   std::vector<VarInput> kept;
   for (VarInput& v : vars) {
-    size_t n = v.cls == C::Constant  ? 1
-               : v.cls == C::Uniform ? counts.uniform
-               : v.cls == C::Varying ? counts.varying
-               : v.cls == C::Vertex  ? counts.vertex
-                                     : counts.faceVarying;
-    size_t want = n * static_cast<size_t>(v.comps);
+    size_t want = counts.of(v.cls) * static_cast<size_t>(v.comps);
     if (v.data.size() != want) {
       warn(what + ": primitive variable \"" + v.name + "\" needs " + std::to_string(want) +
            " values, not " + std::to_string(v.data.size()) + "; ignored");

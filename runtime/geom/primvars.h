@@ -32,6 +32,14 @@ std::vector<VarInput> readPrimVars(const ParamList& params, const DeclarationTab
 // How many values of each class a primitive takes.
 struct VarCounts {
   size_t uniform = 1, varying = 0, vertex = 0, faceVarying = 0;
+  size_t of(Declaration::Class c) const {
+    using C = Declaration::Class;
+    return c == C::Constant  ? 1
+           : c == C::Uniform ? uniform
+           : c == C::Varying ? varying
+           : c == C::Vertex  ? vertex
+                             : faceVarying;
+  }
 };
 // Drops (with a warning naming `what`) the variables whose length does not match.
 void checkCounts(std::vector<VarInput>& vars, const VarCounts& counts, const std::string& what,

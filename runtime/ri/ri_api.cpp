@@ -98,31 +98,20 @@ slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], const Cou
   for (RtInt i = 0; i < n; ++i) {
     if (!tokens[i]) break;
     slvk::ParamValue p = slvk::makeParam(tokens[i]);
-    D d = slvk::parseDeclaration(p.decl);
-    if (!d.known()) {
-      if (const D* e = g->scene.declarations().declared(p.name)) d = *e;
+    // The shader parameter's own type: strings, or floats by its component count.
+    D own;
+    if (int idx = shader ? shader->paramIndex(p.name) : -1; idx >= 0) {
+      const auto& info = shader->params[static_cast<size_t>(idx)];
+      own.type = info.type.base == slc::Base::String ? D::Type::String : D::Type::Float;
+      own.arraySize = slc::componentCount(info.type.base) * std::max(1, info.type.arrayLen);
     }
-    if (!d.known() && shader) {
-      if (int idx = shader->paramIndex(p.name); idx >= 0) {
-        const auto& info = shader->params[static_cast<size_t>(idx)];
-        d.type = info.type.base == slc::Base::String ? D::Type::String : D::Type::Float;
-        d.arraySize = slc::componentCount(info.type.base) * std::max(1, info.type.arrayLen);
-      }
-    }
-    if (!d.known()) {
-      if (const D* s = slvk::DeclarationTable::standard(p.name)) d = *s;
-    }
+    D d = g->scene.declarations().lookup(p.name, p.decl, &own);
     if (!d.known()) {
       std::fprintf(stderr, "slvk: warning: parameter \"%s\" has no declaration; ignored\n",
                    p.name.c_str());
       continue;
     }
-    size_t items = d.cls == D::Class::Constant  ? 1
-                   : d.cls == D::Class::Uniform ? counts.uniform
-                   : d.cls == D::Class::Varying ? counts.varying
-                   : d.cls == D::Class::Vertex  ? counts.vertex
-                                                : counts.faceVarying;
-    size_t count = static_cast<size_t>(d.valuesPerItem()) * items;
+    size_t count = static_cast<size_t>(d.valuesPerItem()) * counts.of(d.cls);
     if (d.type == D::Type::String) {
       auto* s = static_cast<RtString*>(values[i]);
       for (size_t k = 0; k < count; ++k) p.strings.emplace_back(s[k] ? s[k] : "");
