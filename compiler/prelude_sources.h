@@ -8,6 +8,7 @@ const char* stdlibSl();
 const char* hideKernel();
 const char* filterKernel();
 const char* resolveKernel();
+const char* clearKernel();
 // The GLSL view of the host-kernel ABI (abi/slvk_abi.h), for tests that check it.
 const char* abiGlsl();
 }  // namespace slc::prelude

@@ -5,6 +5,9 @@
 // the minimum over the pixel's own samples (the "min" depth filter), FLT_MAX when
 // nothing covers it.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#ifndef SLVK_FILTER_TYPE
+#define SLVK_FILTER_TYPE 3
+#endif
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(std430, set = 0, binding = 0) readonly buffer Keys { uint64_t keys[]; };
@@ -29,36 +32,47 @@ float sinc(float x) {
   return x < 1e-5 ? 1.0 : sin(3.14159265 * x) / (3.14159265 * x);
 }
 
-// Filters of RI spec 3.2 (dx, dy from the pixel centre; widths are full widths).
-float weight(float dx, float dy) {
-  float hx = pc.xwidth * 0.5, hy = pc.ywidth * 0.5;
-  if (abs(dx) > hx || abs(dy) > hy) return 0.0;
-  switch (pc.filterType) {
-    case 0u: return 1.0;
-    case 1u: return (1.0 - abs(dx) / hx) * (1.0 - abs(dy) / hy);
-    case 2u: return catmullRom(dx / hx * 2.0) * catmullRom(dy / hy * 2.0);
-    case 3u: {
-      float x = dx / hx, y = dy / hy;
-      return exp(-2.0 * (x * x + y * y));
-    }
-    default: {
-      // Windowed sinc: one lobe per unit, a cosine window over the width.
-      float wx = 0.5 + 0.5 * cos(3.14159265 * dx / hx);
-      float wy = 0.5 + 0.5 * cos(3.14159265 * dy / hy);
-      return sinc(dx) * sinc(dy) * wx * wy;
-    }
-  }
+// Filters of RI spec 3.2 as products of one-dimensional factors (d from the pixel
+// centre, h the half width): each is separable, a sample's weight is fx(dx) fy(dy).
+// SLVK_FILTER_TYPE (the index of core/filters.h) is defined when the kernel is built:
+// a branch on it per sample costs lavapipe as much as the filter itself.
+float factor(float d, float h) {
+#if SLVK_FILTER_TYPE == 0
+  return 1.0;
+#elif SLVK_FILTER_TYPE == 1
+  return 1.0 - abs(d) / h;
+#elif SLVK_FILTER_TYPE == 2
+  return catmullRom(d / h * 2.0);
+#elif SLVK_FILTER_TYPE == 3
+  float x = d / h;
+  return exp(-2.0 * x * x);
+#else  // windowed sinc: one lobe per unit, a cosine window over the width
+  return sinc(d) * (0.5 + 0.5 * cos(3.14159265 * d / h));
+#endif
+}
+float weight(float dx, float dy, float hx, float hy) {
+#if SLVK_FILTER_TYPE == 3  // the gaussian's two factors in one exponential
+  float x = dx / hx, y = dy / hy;
+  float w = exp(-2.0 * (x * x + y * y));
+#else
+  float w = factor(dx, hx) * factor(dy, hy);
+#endif
+  return abs(dx) <= hx && abs(dy) <= hy ? w : 0.0;
 }
 
 bool gPacked, gDirect;
 
+// A sample's premultiplied rgba. Selects, not branches, where lanes may differ.
 vec4 sampleColor(uint s) {
   if (!gDirect) return colors[s];
   uint64_t key = keys[s];
-  if (key == ~uint64_t(0)) return vec4(0.0);
-  vec4 c = gPacked ? vec4(slvk_rgb9e5_decode(uint(key)), (key & (uint64_t(1) << 32)) != 0 ? 2.0 : 1.0)
-                   : colors[s];
-  return c.a == 2.0 ? vec4(0.0) : vec4(c.rgb, 1.0);  // matte: no colour, no coverage
+  vec4 c;
+  if (gPacked)
+    c = vec4(slvk_rgb9e5_decode(uint(key)), (key & (uint64_t(1) << 32)) != 0 ? 2.0 : 1.0);
+  else
+    c = colors[s];
+  // Empty samples and matte hits: no colour, no coverage.
+  return key == ~uint64_t(0) || c.a == 2.0 ? vec4(0.0) : vec4(c.rgb, 1.0);
 }
 
 float sampleAov(uint c, uint nsamp, uint s) {
@@ -66,6 +80,10 @@ float sampleAov(uint c, uint nsamp, uint s) {
 }
 
 // The weighted sum of channel `c` (or of rgba, c = ~0u) over the samples in reach.
+// The loops run over offsets from the pixel, so their bounds are the same in every
+// lane: only the strata that can lie within the half widths of the centre are visited
+// (64 of the 144 samples of a 3x3 block for a 2x2 filter at 4x4), and a stratum's row
+// hash (sample_pattern.glsl) is shared by the pixel columns that reach it.
 ivec2 gPix;
 vec4 gather(uint c, out float wsum) {
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
@@ -73,23 +91,37 @@ vec4 gather(uint c, out float wsum) {
   uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;
   uint nsamp = uint(rw * rh) * sx * sy;
   vec2 centre = vec2(gPix) + 0.5;
-  int rx = int(ceil(pc.xwidth * 0.5)), ry = int(ceil(pc.ywidth * 0.5));
+  float hx = pc.xwidth * 0.5, hy = pc.ywidth * 0.5;
+  int rx = int(ceil(hx)), ry = int(ceil(hy));
   vec4 sum = vec4(0.0);
   wsum = 0.0;
-  for (int qy = max(gPix.y - ry, ry0); qy <= min(gPix.y + ry, ry0 + rh - 1); ++qy)
-    for (int qx = max(gPix.x - rx, rx0); qx <= min(gPix.x + rx, rx0 + rw - 1); ++qx)
-      for (uint b = 0u; b < sy; ++b)
-        for (uint a = 0u; a < sx; ++a) {
-          vec2 p = slvk_sample_pos(uint(qx), uint(qy), a, b, sx, sy, pc.seed);
-          float w = weight(p.x - centre.x, p.y - centre.y);
-          if (w == 0.0) continue;
-          uint s = (uint((qy - ry0) * rw + (qx - rx0)) * sy + b) * sx + a;
+  for (int e = -ry; e <= ry; ++e) {
+    int qy = gPix.y + e;
+    bool rowIn = qy >= ry0 && qy < ry0 + rh;
+    // Strata rows b of pixel row qy whose band [b, b + 1) / sy reaches within hy of
+    // the centre, which lies 0.5 - e below the row's top.
+    int b0 = max(int(floor((0.5 - float(e) - hy) * float(sy))), 0);
+    int b1 = min(int(floor((0.5 - float(e) + hy) * float(sy))), int(sy) - 1);
+    for (int b = b0; b <= b1; ++b)
+      for (int a = 0; a < int(sx); ++a) {
+        uint rowHash = slvk_sample_row_hash(uint(qy), uint(a), uint(b), sx, pc.seed);
+        // Pixel columns gPix.x + d whose stratum a reaches within hx of the centre.
+        int d0 = max(int(ceil(0.5 - hx - (float(a) + 1.0) / float(sx))), -rx);
+        int d1 = min(int(floor(0.5 + hx - float(a) / float(sx))), rx);
+        for (int d = d0; d <= d1; ++d) {
+          int qx = gPix.x + d;
+          bool inside = rowIn && qx >= rx0 && qx < rx0 + rw;
+          vec2 p = slvk_sample_pos_from(rowHash, uint(qx), uint(qy), uint(a), uint(b), sx, sy);
+          float w = inside ? weight(p.x - centre.x, p.y - centre.y, hx, hy) : 0.0;
+          uint s = inside ? (uint((qy - ry0) * rw + (qx - rx0)) * sy + uint(b)) * sx + uint(a) : 0u;
           if (c == ~0u)
             sum += w * sampleColor(s);
           else
             sum.x += w * sampleAov(c, nsamp, s);
           wsum += w;
         }
+      }
+  }
   return sum;
 }
 

@@ -15,7 +15,7 @@ endfunction()
 # Name-value parameter lists and declarations: what every front end and layer shares.
 slvk_layer(core SOURCES core/params.cpp core/declarations.cpp)
 # The Vulkan device, buffers and compute pipelines.
-slvk_layer(vk SOURCES vk/context.cpp DEPS Vulkan::Vulkan)
+slvk_layer(vk SOURCES vk/context.cpp vk/device_timer.cpp DEPS Vulkan::Vulkan)
 # Surfaces, splitting, dicing into grid planes, primitive variables.
 slvk_layer(geom SOURCES geom/surface.cpp geom/dicer.cpp geom/triangulate.cpp geom/primvars.cpp
   DEPS slvk_core slvk_abi)

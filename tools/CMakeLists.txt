@@ -28,3 +28,7 @@ target_link_libraries(slvk_compile_bench PRIVATE slc_internals)
 
 add_executable(slvk_scale_bench bench/scale_bench.cpp)
 target_link_libraries(slvk_scale_bench PRIVATE slvk_runtime)
+
+add_executable(slvk_frame_bench bench/frame_bench.cpp)
+target_compile_definitions(slvk_frame_bench PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(slvk_frame_bench PRIVATE slvk_runtime)

@@ -62,6 +62,9 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
                                    static_cast<double>(c.probes)
                              : 0.0);
   std::printf(
+      "Device time\n  shade %.4f s, hide %.4f s, clear %.4f s, resolve %.4f s, filter %.4f s\n",
+      st.device.shade, st.device.hide, st.device.clear, st.device.resolve, st.device.filter);
+  std::printf(
       "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
       "\"kernels\": %d, \"buckets\": %d, \"bucket_retries\": %d, \"grids_reshaded\": %lld, "
       "\"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",

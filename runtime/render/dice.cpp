@@ -8,10 +8,11 @@
 namespace slvk {
 
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
-                     PrintBuffer& prints)
+                     PrintBuffer& prints, vk::DeviceTimer& timer)
     : ctx_(ctx),
       params_(params),
       prints_(prints),
+      timer_(timer),
       gridWords_(gridRecordWords(plan.maxLights)),
       stride_(kGrids * abi::kGridMaxPoints),
       grids_(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4),

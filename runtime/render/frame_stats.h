@@ -7,6 +7,11 @@ namespace slvk {
 
 struct FrameStats {
   double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
+  // Device time of the stages that share a submit (timestamp queries): the shading
+  // kernels, the hider's passes, clearing the samples, resolving and filtering them.
+  struct Device {
+    double shade = 0, hide = 0, clear = 0, resolve = 0, filter = 0;
+  } device;
   long long grids = 0, points = 0, micropolygons = 0;
   // Buckets, and grids shaded again because they reach into more than one bucket.
   int buckets = 0, bucketRetries = 0;

@@ -13,6 +13,7 @@
 #include "render/kernel_cache.h"
 #include "render/split.h"
 #include "shade/print_buffer.h"
+#include "vk/device_timer.h"
 
 namespace slvk {
 
@@ -20,7 +21,8 @@ class GridBatch {
  public:
   static constexpr uint32_t kGrids = 1024;
 
-  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints);
+  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
+            vk::DeviceTimer& timer);
   bool full() const { return used_ == kGrids; }
   // Dices the grid into the next slot of the batch (dice.cpp).
   void add(GridRef& ref, FrameStats& stats);
@@ -46,6 +48,7 @@ class GridBatch {
   vk::Context& ctx_;
   vk::Buffer& params_;
   PrintBuffer& prints_;
+  vk::DeviceTimer& timer_;
   uint32_t gridWords_, stride_;
   vk::Buffer grids_, var_;
   std::vector<Range> ranges_;

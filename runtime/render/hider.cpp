@@ -33,8 +33,19 @@ void HiderKernels::build(vk::Context& ctx) {
   hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 7, sizeof(HidePush));
   resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
                           sizeof(ResolvePush));
-  filter =
-      buildPipeline(ctx, slc::prelude::filterKernel(), "the filter kernel", 4, sizeof(FilterPush));
+  clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 2, 4);
+}
+
+vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, uint32_t filterType) {
+  auto& f = filters[std::min(filterType, kPixelFilterCount - 1)];
+  if (!f) {
+    std::string glsl = slc::prelude::filterKernel();
+    glsl.insert(glsl.find('\n') + 1,
+                "#define SLVK_FILTER_TYPE " + std::to_string(filterType) + "\n");
+    f = buildPipeline(ctx, glsl, std::string("the ") + kPixelFilters[filterType] + " filter kernel",
+                      4, sizeof(FilterPush));
+  }
+  return *f;
 }
 
 int Hider::marginX(const HiderSettings& s) {
@@ -48,8 +59,8 @@ size_t Hider::bytesPerSample(const HiderSettings& s) {
 }
 
 Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
-             int maxRegionH)
-    : ctx_(ctx), settings_(settings), kernels_(kernels) {
+             int maxRegionH, vk::DeviceTimer& timer, FrameStats::Device& device)
+    : ctx_(ctx), settings_(settings), kernels_(kernels), timer_(timer), device_(device) {
   if (settings_.aovPlanes.size() > abi::kAovMaxChannels)
     throw std::runtime_error("more than 16 output variable channels");
   kernels_.build(ctx);
@@ -89,12 +100,17 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   uint32_t* pool = pool_->as<uint32_t>();
   pool[0] = 0;
   pool[1] = poolCapacity_;
-  VkDeviceSize samples =
-      static_cast<VkDeviceSize>(region.w) * region.h * settings_.samplesX * settings_.samplesY;
-  ctx_.run([&](VkCommandBuffer cmd) {
-    vkCmdFillBuffer(cmd, keys_->handle(), 0, samples * 8, 0xFFFFFFFFu);
-    vkCmdFillBuffer(cmd, heads_->handle(), 0, samples * 4, 0xFFFFFFFFu);
-  });
+  if (!clean_) {
+    uint32_t samples = static_cast<uint32_t>(maxSamples_);
+    ctx_.run([&](VkCommandBuffer cmd) {
+      timer_.start(cmd);
+      recordClear(cmd, samples);
+      timer_.stamp(cmd, &device_.clear);
+    });
+    timer_.collect();
+    kernels_.clear->resetDescriptors();
+  }
+  clean_ = false;
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
@@ -122,6 +138,10 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
     kernels_.hide->dispatch(cmd, bufs, &hp, gridCount);
     vk::Context::computeBarrier(cmd);
   }
+}
+
+void Hider::recordClear(VkCommandBuffer cmd, uint32_t samples) {
+  kernels_.clear->dispatch(cmd, {keys_.get(), heads_.get()}, &samples, (samples + 255) / 256);
 }
 
 void Hider::resetDescriptors() { kernels_.hide->resetDescriptors(); }
@@ -162,18 +182,28 @@ void Hider::finish(std::vector<float>& tilePixels) {
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   ctx_.run([&](VkCommandBuffer cmd) {
+    timer_.start(cmd);
     if (resolve) {
       kernels_.resolve->dispatch(
           cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get()}, &rp,
           (rp.samples + 255) / 256);
       vk::Context::computeBarrier(cmd);
+      timer_.stamp(cmd, &device_.resolve);
     }
-    kernels_.filter->dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get()}, &fp,
-                              (static_cast<uint32_t>(tile_.w) + 7) / 8,
-                              (static_cast<uint32_t>(tile_.h) + 7) / 8);
+    kernels_.filter(ctx_, settings_.filterType)
+        .dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get()}, &fp,
+                  (static_cast<uint32_t>(tile_.w) + 7) / 8,
+                  (static_cast<uint32_t>(tile_.h) + 7) / 8);
+    timer_.stamp(cmd, &device_.filter);
+    vk::Context::computeBarrier(cmd);
+    recordClear(cmd, rp.samples);
+    timer_.stamp(cmd, &device_.clear);
   });
+  clean_ = true;
+  kernels_.clear->resetDescriptors();
+  timer_.collect();
   kernels_.resolve->resetDescriptors();
-  kernels_.filter->resetDescriptors();
+  kernels_.filter(ctx_, settings_.filterType).resetDescriptors();
   size_t n = static_cast<size_t>(tile_.w) * tile_.h * (5 + aovs);
   tilePixels.assign(pixels_->as<float>(), pixels_->as<float>() + n);
 }

@@ -12,7 +12,10 @@
 #include <memory>
 #include <vector>
 
+#include "core/filters.h"
+#include "render/frame_stats.h"
 #include "vk/context.h"
+#include "vk/device_timer.h"
 
 namespace slvk {
 
@@ -44,15 +47,19 @@ struct HiderSettings {
 
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
-  std::unique_ptr<vk::ComputePipeline> hide, resolve, filter;
+  std::unique_ptr<vk::ComputePipeline> hide, resolve, clear;
+  // One filter kernel per pixel filter, built when a frame first uses it.
+  std::unique_ptr<vk::ComputePipeline> filters[kPixelFilterCount];
   void build(vk::Context& ctx);
+  vk::ComputePipeline& filter(vk::Context& ctx, uint32_t filterType);
 };
 
 class Hider {
  public:
   // `maxRegion` is the largest region of any bucket of the frame.
+  // Device time of clearing, resolving and filtering goes to `device`.
   Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
-        int maxRegionH);
+        int maxRegionH, vk::DeviceTimer& timer, FrameStats::Device& device);
   ~Hider();
 
   // Pixel margins of a tile's region (the filter's reach).
@@ -61,7 +68,7 @@ class Hider {
   // Bytes of device memory per sample (keys, heads, channels).
   static size_t bytesPerSample(const HiderSettings& s);
 
-  // Starts a bucket: clears its samples and the fragment pool.
+  // Starts a bucket: clears the fragment pool, and the samples unless finish() did.
   void begin(const PixelRect& region, const PixelRect& tile);
   // Records both passes over a shaded batch of grids (their records and varying planes).
   void record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var, uint32_t stride,
@@ -78,14 +85,20 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
+  void recordClear(VkCommandBuffer cmd, uint32_t samples);
 
   vk::Context& ctx_;
   HiderSettings settings_;
   PixelRect region_, tile_;
   HiderKernels& kernels_;
+  vk::DeviceTimer& timer_;
+  FrameStats::Device& device_;
   std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
   size_t maxSamples_ = 0;
   uint32_t poolCapacity_ = 0;
+  // Every key and list head of the buffers is clear: finish() clears the bucket's
+  // region behind its filter, so begin() need not.
+  bool clean_ = false;
   uint32_t dropped_ = 0;
 };
 

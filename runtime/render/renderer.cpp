@@ -44,7 +44,8 @@ Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
       shaders_(shaders),
       kernels_(ctx, shaders.strings()),
       instances_(ctx, shaders.strings()),
-      prints_(ctx) {
+      prints_(ctx),
+      timer_(ctx) {
   printOutput = [](const std::string& text) {
     std::fputs(text.c_str(), stdout);
     std::fflush(stdout);
@@ -112,7 +113,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
     maxRegionW = std::max(maxRegionW, r.w);
     maxRegionH = std::max(maxRegionH, r.h);
   }
-  Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH);
+  Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH, timer_, stats_.device);
   stats_.buckets = static_cast<int>(tiles.size());
 
   size_t pixels = static_cast<size_t>(crop.w) * crop.h;
@@ -123,7 +124,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   img.rgba.assign(pixels * 4, 0.f);
   img.z.assign(pixels, 0.f);
   for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
-  GridBatch batch(ctx_, frame.plan, *frame.params, prints_);
+  GridBatch batch(ctx_, frame.plan, *frame.params, prints_, timer_);
   std::vector<float> tilePixels;
   for (size_t t = 0; t < tiles.size(); ++t) {
     renderBucket(frame, batch, hider, regionOf(tiles[t], opt, hs), tiles[t], static_cast<double>(t),

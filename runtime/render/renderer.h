@@ -65,6 +65,7 @@ class Renderer {
   HiderKernels hiderKernels_;
   InstanceInitializer instances_;
   PrintBuffer prints_;
+  vk::DeviceTimer timer_;
   FrameStats stats_;
 };
 

@@ -23,6 +23,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   if (used_ == 0) return "";
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
+    timer_.start(cmd);
     // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
     // hider); a barrier after each stage that ran.
     dispatchStage(cmd, &Range::displace);
@@ -31,8 +32,11 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
                            r.push.gridCount);
     vk::Context::computeBarrier(cmd);
     dispatchStage(cmd, &Range::atmos);
+    timer_.stamp(cmd, &stats.device.shade);
     hider.record(cmd, grids_, var_, stride_, gridWords_, used_, batchTag_++);
+    timer_.stamp(cmd, &stats.device.hide);
   });
+  timer_.collect();
   for (const Range& r : ranges_) {
     r.pipeline->resetDescriptors();
     for (const Stage* st : {&r.displace, &r.atmos})

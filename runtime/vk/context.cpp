@@ -1,5 +1,7 @@
 #include "vk/context.h"
 
+#include <sys/mman.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +31,8 @@ bool hasLayer(const char* name) {
     if (std::strcmp(p.layerName, name) == 0) return true;
   return false;
 }
+
+constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
 
 }  // namespace
 
@@ -240,6 +244,13 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   check(vkAllocateMemory(ctx.device(), &ai, nullptr, &memory_), "vkAllocateMemory");
   vkBindBufferMemory(ctx.device(), buffer_, memory_, 0);
   check(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+  // lavapipe's device memory is the process's own: ask for huge pages before the first
+  // touch, or faulting in a bucket's sample buffers costs more than clearing them.
+  if (ctx.isCpu() && size >= kHugePage) {
+    auto start = (reinterpret_cast<uintptr_t>(mapped_) + kHugePage - 1) & ~(kHugePage - 1);
+    auto end = (reinterpret_cast<uintptr_t>(mapped_) + size) & ~(kHugePage - 1);
+    if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
+  }
 }
 
 Buffer::~Buffer() {

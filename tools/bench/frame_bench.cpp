@@ -1,0 +1,104 @@
+// The frame benchmark: renders the bench scenes (tests/scenes/bench/*.rib, written by
+// make_bench_scenes.py) and the demo, each several times in one process, and prints
+// per-stage medians as JSON, one object per scene. Each scene's first render is left
+// out of the medians and reported as "cold_s" (for the first scene it pays for kernel
+// compilation and Mesa's JIT).
+//   slvk_frame_bench [runs] [scene.rib ...]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+#include "ri/rib_reader.h"
+#include "scene/demo_scene.h"
+#include "shade/shader_library.h"
+#include "vk/context.h"
+
+namespace {
+
+double peakRssMb() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+struct Runs {
+  std::vector<double> frame, dice, shadeHost, shade, hide, clear, resolve, filter;
+  slvk::FrameStats last;
+  void add(const slvk::FrameStats& s) {
+    frame.push_back(s.totalSeconds);
+    dice.push_back(s.diceSeconds);
+    shadeHost.push_back(s.shadeSeconds);
+    shade.push_back(s.device.shade);
+    hide.push_back(s.device.hide);
+    clear.push_back(s.device.clear);
+    resolve.push_back(s.device.resolve);
+    filter.push_back(s.device.filter);
+    last = s;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  std::vector<std::string> scenes;
+  for (int i = 2; i < argc; ++i) scenes.push_back(argv[i]);
+  if (scenes.empty()) {
+    for (const auto& e : std::filesystem::directory_iterator(SLVK_SOURCE_DIR "/tests/scenes/bench"))
+      if (e.path().extension() == ".rib") scenes.push_back(e.path().string());
+    std::sort(scenes.begin(), scenes.end());
+    scenes.push_back("demo");
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  slvk::vk::Context ctx;
+  slvk::ShaderLibrary shaders(std::vector<std::string>{});
+  slvk::Renderer renderer(ctx, shaders);
+  renderer.writeFiles = false;
+  double startup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("{\"device\": \"%s\", \"startup_s\": %.4f}\n", ctx.deviceName().c_str(), startup);
+  for (const std::string& path : scenes) {
+    Runs r;
+    double cold = 0;
+    for (int k = 0; k <= runs; ++k) {
+      slvk::Scene scene(shaders,
+                        [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
+      scene.setRenderer([&](const slvk::Scene& s) { renderer.render(s, ""); });
+      if (path == "demo")
+        slvk::buildDemoScene(scene, "");
+      else
+        slvk::readRib(scene, path);
+      if (k == 0)
+        cold = renderer.stats().totalSeconds;  // the scene's first frame: not in the medians
+      else
+        r.add(renderer.stats());
+    }
+    const slvk::FrameStats& s = r.last;
+    double shadeRate = static_cast<double>(s.points) / std::max(median(r.shade), 1e-9);
+    double hideRate = static_cast<double>(s.micropolygons) / std::max(median(r.hide), 1e-9);
+    std::printf(
+        "{\"scene\": \"%s\", \"runs\": %d, \"cold_s\": %.4f, \"frame_s\": %.4f, \"dice_s\": %.4f, "
+        "\"shade_host_s\": %.4f, \"device_shade_s\": %.4f, \"device_hide_s\": %.4f, "
+        "\"device_clear_s\": %.4f, \"device_resolve_s\": %.4f, \"device_filter_s\": %.4f, "
+        "\"points\": %lld, \"micropolygons\": %lld, \"grids\": %lld, \"grids_reshaded\": %lld, "
+        "\"buckets\": %d, \"shade_points_per_s\": %.0f, \"hide_mp_per_s\": %.0f, "
+        "\"dice_points_per_s\": %.0f, \"peak_rss_mb\": %.1f}\n",
+        std::filesystem::path(path).stem().c_str(), runs, cold, median(r.frame), median(r.dice),
+        median(r.shadeHost), median(r.shade), median(r.hide), median(r.clear), median(r.resolve),
+        median(r.filter), s.points, s.micropolygons, s.grids, s.gridsReshaded, s.buckets, shadeRate,
+        hideRate, static_cast<double>(s.points) / std::max(median(r.dice), 1e-9), peakRssMb());
+    std::fflush(stdout);
+  }
+  return 0;
+}
