@@ -24,11 +24,10 @@ layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
-layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
+layout(push_constant) uniform Push{SLVK_HIDE_PUSH_MEMBERS} pc;
 
 #include_sample_pattern
 #include_sample_keys
-
 
 uint gFlags;
 bool gPacked;  // the colour is packed into the key (sample_keys.glsl): no write pass
@@ -52,7 +51,8 @@ void loadCorners(uint k0, uint k1, uint k2) {
   gK0 = k0, gK1 = k1, gK2 = k2;
   gCi0 = load3(SLVK_PLANE_CI, k0), gCi1 = load3(SLVK_PLANE_CI, k1), gCi2 = load3(SLVK_PLANE_CI, k2);
   gOi0 = load3(SLVK_PLANE_OI, k0), gOi1 = load3(SLVK_PLANE_OI, k1), gOi2 = load3(SLVK_PLANE_OI, k2);
-  gOpaque = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u || all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
+  gOpaque = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
+            all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
 }
 
 uint64_t opaqueKey(uint zbits, vec3 w, uint hitId) {
@@ -120,43 +120,119 @@ bool owns(float e, vec2 v0, vec2 v1) {
 // kind of hit: lavapipe runs both sides of a divergent branch, so a branch inside the
 // loop would cost every sample the atomics of the transparent path. Triangles are
 // wound one way first, so that shared edges are owned by exactly one of them.
-#define RASTER(NAME, HIT)                                                              \
-  void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                     \
-    float area = edgeFn(b.xy, c.xy, a.xy);                                            \
-    if (abs(area) < 1e-12) return;                                                    \
-    bool flip = area < 0.0;                                                           \
-    if (flip) {                                                                       \
-      vec3 t = b;                                                                     \
-      b = c;                                                                          \
-      c = t;                                                                          \
-      area = -area;                                                                   \
-    }                                                                                 \
-    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);       \
-    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);             \
-    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                        \
-    vec2 lo = min(a.xy, min(b.xy, c.xy)), hi = max(a.xy, max(b.xy, c.xy));            \
-    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);            \
-    int x1 = min(int(floor(hi.x)), rx0 + rw - 1);                                     \
-    int y1 = min(int(floor(hi.y)), ry0 + rh - 1);                                     \
-    float inv = 1.0 / area;                                                           \
-    for (int py = y0; py <= y1; ++py)                                                 \
-      for (int px = x0; px <= x1; ++px)                                               \
-        for (uint sb = 0u; sb < sy; ++sb)                                             \
-          for (uint sa = 0u; sa < sx; ++sa) {                                         \
-            vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, sx, sy, pc.seed);    \
-            float e0 = edgeFn(b.xy, c.xy, p), e1 = edgeFn(c.xy, a.xy, p);             \
-            float e2 = edgeFn(a.xy, b.xy, p);                                         \
-            if (!owns(e0, b.xy, c.xy) || !owns(e1, c.xy, a.xy) || !owns(e2, a.xy, b.xy)) \
-              continue;                                                               \
-            float w0 = e0 * inv, w1 = e1 * inv, w2 = e2 * inv;                        \
-            uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;        \
-            vec3 w = flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);                      \
-            HIT(s, w0 * a.z + w1 * b.z + w2 * c.z, w, hitId);                         \
-          }                                                                           \
+#define RASTER(NAME, HIT)                                                                          \
+  void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                                  \
+    float area = edgeFn(b.xy, c.xy, a.xy);                                                         \
+    if (abs(area) < 1e-12) return;                                                                 \
+    bool flip = area < 0.0;                                                                        \
+    if (flip) {                                                                                    \
+      vec3 t = b;                                                                                  \
+      b = c;                                                                                       \
+      c = t;                                                                                       \
+      area = -area;                                                                                \
+    }                                                                                              \
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                    \
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                          \
+    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                     \
+    vec2 lo = min(a.xy, min(b.xy, c.xy)), hi = max(a.xy, max(b.xy, c.xy));                         \
+    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);                          \
+    int x1 = min(int(floor(hi.x)), rx0 + rw - 1);                                                  \
+    int y1 = min(int(floor(hi.y)), ry0 + rh - 1);                                                  \
+    float inv = 1.0 / area;                                                                        \
+    for (int py = y0; py <= y1; ++py)                                                              \
+      for (int px = x0; px <= x1; ++px)                                                            \
+        for (uint sb = 0u; sb < sy; ++sb)                                                          \
+          for (uint sa = 0u; sa < sx; ++sa) {                                                      \
+            vec2 p = slvk_sample_pos(uint(px), uint(py), sa, sb, sx, sy, pc.seed);                 \
+            float e0 = edgeFn(b.xy, c.xy, p), e1 = edgeFn(c.xy, a.xy, p);                          \
+            float e2 = edgeFn(a.xy, b.xy, p);                                                      \
+            if (!owns(e0, b.xy, c.xy) || !owns(e1, c.xy, a.xy) || !owns(e2, a.xy, b.xy)) continue; \
+            float w0 = e0 * inv, w1 = e1 * inv, w2 = e2 * inv;                                     \
+            uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;                     \
+            vec3 w = flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);                                   \
+            HIT(s, w0* a.z + w1 * b.z + w2 * c.z, w, hitId);                                       \
+          }                                                                                        \
   }
 RASTER(rasterOpaque, opaqueHit)
 RASTER(rasterTransparent, transparentHit)
 RASTER(rasterWrite, writeHit)
+
+// The opaque path of a micropolygon, both of its triangles in one walk over the
+// strata their bound touches: each sample's position is hashed once, tested against
+// both triangles, and the one that owns it (shared
+// edges belong to one of them) takes the atomicMin. The loops have no early exits:
+// lavapipe pays for a divergent branch in every lane. Triangle A is (P00, P10, P11),
+// B is (P00, P11, P01); the same edges, owners and weights as rasterOpaque's.
+struct Tri {
+  vec3 a, b, c;  // wound positively
+  float inv;     // 1 / area, 0 when degenerate
+  bool flip;
+};
+Tri setupTri(vec3 a, vec3 b, vec3 c) {
+  Tri t;
+  float area = edgeFn(b.xy, c.xy, a.xy);
+  t.flip = area < 0.0;
+  t.a = a;
+  t.b = t.flip ? c : b;
+  t.c = t.flip ? b : c;
+  t.inv = abs(area) < 1e-12 ? 0.0 : 1.0 / abs(area);
+  return t;
+}
+// Barycentric weights of p in t in the order of its given corners; w.x < 0 when outside.
+vec3 triWeights(Tri t, vec2 p) {
+  float e0 = edgeFn(t.b.xy, t.c.xy, p), e1 = edgeFn(t.c.xy, t.a.xy, p);
+  float e2 = edgeFn(t.a.xy, t.b.xy, p);
+  bool inside = t.inv != 0.0 && owns(e0, t.b.xy, t.c.xy) && owns(e1, t.c.xy, t.a.xy) &&
+                owns(e2, t.a.xy, t.b.xy);
+  float w0 = e0 * t.inv, w1 = e1 * t.inv, w2 = e2 * t.inv;
+  return !inside ? vec3(-1.0) : t.flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);
+}
+
+void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, uint k01, uint k11,
+                      uint hitId) {
+  Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);
+  // Corner colours of both triangles (constant interpolation: the first corner's).
+  bool constant = (gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u;
+  bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
+  vec3 c00 = load3(SLVK_PLANE_CI, k00);
+  vec3 cA1 = constant ? c00 : load3(SLVK_PLANE_CI, k10);
+  vec3 c11 = constant ? c00 : load3(SLVK_PLANE_CI, k11);
+  vec3 cB2 = constant ? c00 : load3(SLVK_PLANE_CI, k01);
+  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+  uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;
+  vec2 lo = min(min(r0.xy, r1.xy), min(r2.xy, r3.xy));
+  vec2 hi = max(max(r0.xy, r1.xy), max(r2.xy, r3.xy));
+  // The strata (sample cells) that the bound touches, in the region: a sample lies
+  // in its cell, so no other can be inside.
+  ivec2 s0 = max(ivec2(floor(lo * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));
+  ivec2 s1 = min(ivec2(floor(hi * vec2(sx, sy))),
+                 ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));
+  for (int Y = s0.y; Y <= s1.y; ++Y)
+    for (int X = s0.x; X <= s1.x; ++X) {
+      int px = X / int(sx), py = Y / int(sy);
+      uint sa = uint(X - px * int(sx)), sb = uint(Y - py * int(sy));
+      uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);
+      vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);
+      vec3 wa = triWeights(A, p), wb = triWeights(B, p);
+      bool inA = wa.x >= 0.0;
+      if (inA || wb.x >= 0.0) {
+        vec3 w = inA ? wa : wb;
+        float z = inA ? w.x * r0.z + w.y * r1.z + w.z * r3.z : w.x * r0.z + w.y * r3.z + w.z * r2.z;
+        uint zbits = floatBitsToUint(max(z, 0.0));
+        uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;
+        uint64_t key;
+        if (gPacked) {
+          vec3 Ci = w.x * c00 + w.y * (inA ? cA1 : c11) + w.z * (inA ? c11 : cB2);
+          uint c = matte ? 0u : slvk_rgb9e5(Ci);
+          key = (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
+        } else {
+          key = (uint64_t(zbits) << 32) | uint64_t(inA ? hitId : hitId | 1u);
+        }
+        atomicMin(keys[s], key);
+      }
+    }
+}
 
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
 // moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
@@ -164,7 +240,7 @@ RASTER(rasterWrite, writeHit)
 // triangle's corners by their own amounts and tests the moved triangle.
 float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 
-#define RASTER_LENS(NAME, HIT)                                                              \
+#define RASTER_LENS(NAME, HIT)                                                             \
   void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                          \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);            \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                  \
@@ -173,7 +249,7 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
     float ka = lensShift(a.z), kb = lensShift(b.z), kc = lensShift(c.z);                   \
     vec2 reach = max(abs(ka), max(abs(kb), abs(kc))) * abs(scale);                         \
     vec2 lo = min(a.xy, min(b.xy, c.xy)) - reach, hi = max(a.xy, max(b.xy, c.xy)) + reach; \
-    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);                 \
+    int x0 = max(int(floor(lo.x)), rx0), y0 = max(int(floor(lo.y)), ry0);                  \
     int x1 = min(int(floor(hi.x)), rx0 + rw - 1);                                          \
     int y1 = min(int(floor(hi.y)), ry0 + rh - 1);                                          \
     for (int py = y0; py <= y1; ++py)                                                      \
@@ -193,7 +269,7 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
             float w0 = e0 * inv, w1 = e1 * inv, w2 = e2 * inv;                             \
             vec3 w = flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);                           \
             uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;             \
-            HIT(s, w.x * a.z + w.y * b.z + w.z * c.z, w, hitId);                           \
+            HIT(s, w.x* a.z + w.y * b.z + w.z * c.z, w, hitId);                            \
           }                                                                                \
   }
 RASTER_LENS(lensOpaque, opaqueHit)
@@ -254,6 +330,15 @@ void main() {
   }
   // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
   uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 19) | (g << 9) | (m << 1);
+  bool opaqueGrid =
+      (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
+      all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),
+                               min(load3(SLVK_PLANE_OI, k01), load3(SLVK_PLANE_OI, k11))),
+                           vec3(1.0)));
+  if (opaqueGrid && pc.lensRadius <= 0.0 && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
+    rasterQuadOpaque(r[0], r[1], r[2], r[3], k00, k10, k01, k11, hitId);
+    return;
+  }
   loadCorners(k00, k10, k11);
   rasterTriangle(r[0], r[1], r[3], hitId);
   loadCorners(k00, k11, k01);
