@@ -178,14 +178,17 @@ Tri setupTri(vec3 a, vec3 b, vec3 c) {
   t.inv = abs(area) < 1e-12 ? 0.0 : 1.0 / abs(area);
   return t;
 }
-// Barycentric weights of p in t in the order of its given corners; w.x < 0 when outside.
-vec3 triWeights(Tri t, vec2 p) {
+// Barycentric weights of p in t in the order of its given corners, and the depth there
+// (summed as rasterWrite sums it: the write pass finds the winner by its exact key);
+// x < 0 when p is outside.
+vec4 triWeights(Tri t, vec2 p) {
   float e0 = edgeFn(t.b.xy, t.c.xy, p), e1 = edgeFn(t.c.xy, t.a.xy, p);
   float e2 = edgeFn(t.a.xy, t.b.xy, p);
   bool inside = t.inv != 0.0 && owns(e0, t.b.xy, t.c.xy) && owns(e1, t.c.xy, t.a.xy) &&
                 owns(e2, t.a.xy, t.b.xy);
   float w0 = e0 * t.inv, w1 = e1 * t.inv, w2 = e2 * t.inv;
-  return !inside ? vec3(-1.0) : t.flip ? vec3(w0, w2, w1) : vec3(w0, w1, w2);
+  float z = w0 * t.a.z + w1 * t.b.z + w2 * t.c.z;
+  return !inside ? vec4(-1.0) : t.flip ? vec4(w0, w2, w1, z) : vec4(w0, w1, w2, z);
 }
 
 void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, uint k01, uint k11,
@@ -214,11 +217,11 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
       uint sa = uint(X - px * int(sx)), sb = uint(Y - py * int(sy));
       uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);
       vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);
-      vec3 wa = triWeights(A, p), wb = triWeights(B, p);
+      vec4 wa = triWeights(A, p), wb = triWeights(B, p);
       bool inA = wa.x >= 0.0;
       if (inA || wb.x >= 0.0) {
-        vec3 w = inA ? wa : wb;
-        float z = inA ? w.x * r0.z + w.y * r1.z + w.z * r3.z : w.x * r0.z + w.y * r3.z + w.z * r2.z;
+        vec3 w = inA ? wa.xyz : wb.xyz;
+        float z = inA ? wa.w : wb.w;
         uint zbits = floatBitsToUint(max(z, 0.0));
         uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;
         uint64_t key;
