@@ -11,7 +11,7 @@ gtest_discover_tests(slc_tests DISCOVERY_TIMEOUT 60)
 add_executable(slvk_tests
   abi_test.cpp derivative_test.cpp kernel_test.cpp language_test.cpp noise_test.cpp
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
-  ri_api_test.cpp ri_vforms_test.cpp front_end_test.cpp
+  ri_api_test.cpp ri_vforms_test.cpp front_end_test.cpp image_regression_test.cpp
   test_util.cpp compile_util.cpp)
 target_link_libraries(slvk_tests PRIVATE slvk_runtime slc_internals GTest::gtest GTest::gtest_main)
 target_include_directories(slvk_tests PRIVATE ${OIIO_INCLUDE_DIR})

@@ -14,6 +14,12 @@ glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
   return {h.x / h.w, h.y / h.w, h.w};
 }
 
+// A grid's lattice; dice and rasterBound compute the same (u, v) for each point.
+Lattice latticeOf(const GridSpec& g) {
+  return {g.u0, (g.u1 - g.u0) / static_cast<float>(g.nu - 1), g.nu,
+          g.v0, (g.v1 - g.v0) / static_cast<float>(g.nv - 1), g.nv};
+}
+
 }  // namespace
 
 bool culled(const Bound& b, const glm::mat4& objToCamera, const View& view, float margin) {
@@ -216,24 +222,23 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
   RasterBound b{{1e30f, 1e30f}, {-1e30f, -1e30f}};
   bool perspective = view.toRaster[2][3] != 0.f;
   float scale = std::max(std::abs(view.toRaster[0][0]), std::abs(view.toRaster[1][1]));
-  float du = (g.u1 - g.u0) / static_cast<float>(g.nu - 1);
-  float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
-  for (int j = 0; j < g.nv; ++j)
-    for (int i = 0; i < g.nu; ++i) {
-      glm::vec3 p =
-          glm::vec3(objToCamera * glm::vec4(s.position(g.u0 + du * i, g.v0 + dv * j), 1.f));
-      if (p.z < view.near) continue;
-      glm::vec3 r = project(view.toRaster, p);
-      float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;
-      float pad = 1.f + displacement * scale / depth;
-      if (view.lensRadius > 0)
-        pad += view.lensRadius *
-               std::abs(view.invFocus - 1.f / std::max(p.z - displacement, view.near)) * scale;
-      b.lo[0] = std::min(b.lo[0], r.x - pad);
-      b.lo[1] = std::min(b.lo[1], r.y - pad);
-      b.hi[0] = std::max(b.hi[0], r.x + pad);
-      b.hi[1] = std::max(b.hi[1], r.y + pad);
-    }
+  thread_local std::vector<glm::vec3> points;
+  points.resize(static_cast<size_t>(g.nu) * g.nv);
+  s.positionGrid(latticeOf(g), points.data());
+  for (const glm::vec3& op : points) {
+    glm::vec3 p = glm::vec3(objToCamera * glm::vec4(op, 1.f));
+    if (p.z < view.near) continue;
+    glm::vec3 r = project(view.toRaster, p);
+    float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;
+    float pad = 1.f + displacement * scale / depth;
+    if (view.lensRadius > 0)
+      pad += view.lensRadius *
+             std::abs(view.invFocus - 1.f / std::max(p.z - displacement, view.near)) * scale;
+    b.lo[0] = std::min(b.lo[0], r.x - pad);
+    b.lo[1] = std::min(b.lo[1], r.y - pad);
+    b.hi[0] = std::max(b.hi[0], r.x + pad);
+    b.hi[1] = std::max(b.hi[1], r.y + pad);
+  }
   return b;
 }
 
@@ -247,11 +252,14 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
   float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
   std::vector<VarTarget> targets;
   if (attrs.vars) targets = varTargets(*attrs.vars, attrs.userPlanes);
+  thread_local std::vector<SurfacePoint> points;
+  points.resize(static_cast<size_t>(g.nu) * g.nv);
+  s.evaluateGrid(latticeOf(g), points.data());
   for (int j = 0; j < g.nv; ++j)
     for (int i = 0; i < g.nu; ++i) {
       uint32_t k = static_cast<uint32_t>(j * g.nu + i);
       float u = g.u0 + du * i, v = g.v0 + dv * j;
-      SurfacePoint sp = s.evaluate(u, v);
+      const SurfacePoint& sp = points[k];
       glm::vec3 n = hasFixedN ? fixedN : glm::cross(sp.dPdu, sp.dPdv);
       if (!hasFixedN && glm::dot(n, n) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) +
                                                    glm::dot(sp.dPdv, sp.dPdv) + 1e-30f)) {

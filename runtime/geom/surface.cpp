@@ -32,6 +32,35 @@ SurfacePoint Sphere::evaluate(float u, float v) const {
   return s;
 }
 
+// The sines and cosines of a lattice's columns (theta) and rows (phi), once each; the
+// same expressions as evaluate(), so a point's value does not depend on its grid.
+void Sphere::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
+  thread_local std::vector<glm::vec2> cols;
+  cols.resize(l.nu);
+  for (int i = 0; i < l.nu; ++i) {
+    float theta = (l.u0 + l.du * i) * thetaMax_;
+    cols[i] = {std::cos(theta), std::sin(theta)};
+  }
+  for (int j = 0; j < l.nv; ++j) {
+    float phi = phiMin_ + (l.v0 + l.dv * j) * (phiMax_ - phiMin_);
+    float cp = std::cos(phi), sp = std::sin(phi);
+    for (int i = 0; i < l.nu; ++i) {
+      float ct = cols[i].x, st = cols[i].y;
+      SurfacePoint& s = out[j * l.nu + i];
+      s.P = {r_ * ct * cp, r_ * st * cp, r_ * sp};
+      s.dPdu = thetaMax_ * glm::vec3(-r_ * st * cp, r_ * ct * cp, 0.f);
+      s.dPdv = (phiMax_ - phiMin_) * glm::vec3(-r_ * ct * sp, -r_ * st * sp, r_ * cp);
+    }
+  }
+}
+
+void Sphere::positionGrid(const Lattice& l, glm::vec3* out) const {
+  thread_local std::vector<SurfacePoint> points;
+  points.resize(static_cast<size_t>(l.nu) * l.nv);
+  evaluateGrid(l, points.data());
+  for (size_t k = 0; k < points.size(); ++k) out[k] = points[k].P;
+}
+
 Bound Sphere::bound() const {
   Bound b;
   float r = std::abs(r_);
@@ -117,6 +146,16 @@ void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
 }
 }  // namespace
 
+void Surface::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
+  for (int j = 0; j < l.nv; ++j)
+    for (int i = 0; i < l.nu; ++i) out[j * l.nu + i] = evaluate(l.u0 + l.du * i, l.v0 + l.dv * j);
+}
+
+void Surface::positionGrid(const Lattice& l, glm::vec3* out) const {
+  for (int j = 0; j < l.nv; ++j)
+    for (int i = 0; i < l.nu; ++i) out[j * l.nu + i] = position(l.u0 + l.du * i, l.v0 + l.dv * j);
+}
+
 void Surface::interpolate(const PrimVar& var, float u, float v, float* out) const {
   const std::vector<float>& c = var.values;
   size_t n = static_cast<size_t>(var.comps);
@@ -167,6 +206,57 @@ SurfacePoint BicubicPatch::evaluate(float u, float v) const {
       s.dPdv += wu[i] * dwv[j] * p;
     }
   return s;
+}
+
+namespace {
+// Basis weights of a lattice's columns, and each row's four curves in v (the control
+// rows' combination for that v) with their v derivatives. The tensor product of the
+// two gives the same sums as evaluate(), factored: 12 multiply-adds per point, not 48.
+struct ColumnWeights {
+  std::vector<std::array<float, 4>> w, dw;
+  ColumnWeights(const BasisMatrix& b, const Lattice& l) : w(l.nu), dw(l.nu) {
+    for (int i = 0; i < l.nu; ++i) weights(b, l.u0 + l.du * i, w[i].data(), dw[i].data());
+  }
+};
+void rowCurves(const std::array<glm::vec3, 16>& p, const BasisMatrix& b, float v, glm::vec3 r[4],
+               glm::vec3 dr[4]) {
+  float wv[4], dwv[4];
+  weights(b, v, wv, dwv);
+  for (int i = 0; i < 4; ++i) {
+    r[i] = dr[i] = glm::vec3(0.f);
+    for (int j = 0; j < 4; ++j) {
+      r[i] += wv[j] * p[j * 4 + i];
+      dr[i] += dwv[j] * p[j * 4 + i];
+    }
+  }
+}
+}  // namespace
+
+void BicubicPatch::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
+  ColumnWeights cw(ub_, l);
+  for (int j = 0; j < l.nv; ++j) {
+    glm::vec3 r[4], dr[4];
+    rowCurves(p_, vb_, l.v0 + l.dv * j, r, dr);
+    for (int i = 0; i < l.nu; ++i) {
+      const auto &w = cw.w[i], &dw = cw.dw[i];
+      SurfacePoint& s = out[j * l.nu + i];
+      s.P = w[0] * r[0] + w[1] * r[1] + w[2] * r[2] + w[3] * r[3];
+      s.dPdu = dw[0] * r[0] + dw[1] * r[1] + dw[2] * r[2] + dw[3] * r[3];
+      s.dPdv = w[0] * dr[0] + w[1] * dr[1] + w[2] * dr[2] + w[3] * dr[3];
+    }
+  }
+}
+
+void BicubicPatch::positionGrid(const Lattice& l, glm::vec3* out) const {
+  ColumnWeights cw(ub_, l);
+  for (int j = 0; j < l.nv; ++j) {
+    glm::vec3 r[4], dr[4];
+    rowCurves(p_, vb_, l.v0 + l.dv * j, r, dr);
+    for (int i = 0; i < l.nu; ++i) {
+      const auto& w = cw.w[i];
+      out[j * l.nu + i] = w[0] * r[0] + w[1] * r[1] + w[2] * r[2] + w[3] * r[3];
+    }
+  }
 }
 
 Bound BicubicPatch::bound() const {

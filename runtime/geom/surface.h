@@ -36,9 +36,22 @@ struct PrimVar {
 };
 using PrimVars = std::vector<PrimVar>;
 
+// The points of a grid: nu x nv at (u0 + i du, v0 + j dv), u varying fastest.
+struct Lattice {
+  float u0, du;
+  int nu;
+  float v0, dv;
+  int nv;
+};
+
 class Surface {
  public:
   virtual ~Surface() = default;
+  // evaluate() and position() over a lattice, into nu * nv entries. Surfaces whose
+  // points share work along rows and columns (patches: their basis weights) override
+  // them; a point's value must not depend on the lattice it is in (grids share edges).
+  virtual void evaluateGrid(const Lattice& l, SurfacePoint* out) const;
+  virtual void positionGrid(const Lattice& l, glm::vec3* out) const;
   // The value of `var` at (u, v) into out[0 .. comps).
   virtual void interpolate(const PrimVar& var, float u, float v, float* out) const;
   virtual SurfacePoint evaluate(float u, float v) const = 0;
@@ -56,6 +69,8 @@ class Sphere : public Surface {
  public:
   Sphere(float radius, float zmin, float zmax, float thetamaxDeg);
   SurfacePoint evaluate(float u, float v) const override;
+  void evaluateGrid(const Lattice& l, SurfacePoint* out) const override;
+  void positionGrid(const Lattice& l, glm::vec3* out) const override;
   Bound bound() const override;
 
  private:
@@ -91,6 +106,8 @@ class BicubicPatch : public Surface {
                const BasisMatrix& vbasis);
   SurfacePoint evaluate(float u, float v) const override;
   glm::vec3 position(float u, float v) const override;
+  void evaluateGrid(const Lattice& l, SurfacePoint* out) const override;
+  void positionGrid(const Lattice& l, glm::vec3* out) const override;
   Bound bound() const override;
   void interpolate(const PrimVar& var, float u, float v, float* out) const override;
 
