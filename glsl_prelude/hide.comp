@@ -211,10 +211,14 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
   ivec2 s0 = max(ivec2(floor(lo * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));
   ivec2 s1 = min(ivec2(floor(hi * vec2(sx, sy))),
                  ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));
-  for (int Y = s0.y; Y <= s1.y; ++Y)
+  // Pixel and stratum of the first cell by one division each; the loops step them
+  // (a vector integer division is a scalar one per lane on lavapipe).
+  int px0 = s0.x / int(sx), py = s0.y / int(sy);
+  uint sa0 = uint(s0.x - px0 * int(sx)), sb = uint(s0.y - py * int(sy));
+  for (int Y = s0.y; Y <= s1.y; ++Y) {
+    int px = px0;
+    uint sa = sa0;
     for (int X = s0.x; X <= s1.x; ++X) {
-      int px = X / int(sx), py = Y / int(sy);
-      uint sa = uint(X - px * int(sx)), sb = uint(Y - py * int(sy));
       uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);
       vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);
       vec4 wa = triWeights(A, p), wb = triWeights(B, p);
@@ -234,7 +238,14 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
         }
         atomicMin(keys[s], key);
       }
+      bool wrap = ++sa == sx;
+      sa = wrap ? 0u : sa;
+      px += wrap ? 1 : 0;
     }
+    bool wrap = ++sb == sy;
+    sb = wrap ? 0u : sb;
+    py += wrap ? 1 : 0;
+  }
 }
 
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
