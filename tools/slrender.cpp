@@ -9,6 +9,7 @@
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
 #include "scene/demo_scene.h"
+#include "shade/kernel_pipeline.h"
 #include "shade/shader_library.h"
 #include "vk/context.h"
 
@@ -61,6 +62,9 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
                 c.probes > 0 ? 100.0 * static_cast<double>(c.probes - c.misses) /
                                    static_cast<double>(c.probes)
                              : 0.0);
+  slvk::PipelineBuildStats pb = slvk::pipelineBuildStats();
+  std::printf("Cold start (this process)\n  %d pipelines: glslang %.4f s, creation %.4f s\n",
+              pb.pipelines, pb.glslangSeconds, pb.createSeconds);
   std::printf(
       "Device time\n  shade %.4f s, hide %.4f s, clear %.4f s, resolve %.4f s, filter %.4f s\n",
       st.device.shade, st.device.hide, st.device.clear, st.device.resolve, st.device.filter);

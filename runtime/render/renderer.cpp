@@ -46,12 +46,18 @@ Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
       instances_(ctx, shaders.strings()),
       prints_(ctx),
       timer_(ctx) {
+  hiderKernelsReady_ = std::async(std::launch::async, [this] {
+    hiderKernels_.build(ctx_);
+    hiderKernels_.filter(ctx_, kDefaultPixelFilter);
+  });
   printOutput = [](const std::string& text) {
     std::fputs(text.c_str(), stdout);
     std::fflush(stdout);
   };
 }
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  if (hiderKernelsReady_.valid()) hiderKernelsReady_.wait();
+}
 
 void Renderer::print(const std::string& text) {
   if (!text.empty()) printOutput(text);
@@ -113,6 +119,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
     maxRegionW = std::max(maxRegionW, r.w);
     maxRegionH = std::max(maxRegionH, r.h);
   }
+  if (hiderKernelsReady_.valid()) hiderKernelsReady_.get();  // rethrows what failed there
   Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH, timer_, stats_.device);
   stats_.buckets = static_cast<int>(tiles.size());
 

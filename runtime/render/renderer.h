@@ -5,6 +5,7 @@
 // (imager) and the displays (image/write_image). A prepared frame keeps its plan,
 // records and grids, so the stages from dicing on can run again over them.
 #include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ class Renderer {
   ShaderLibrary& shaders_;
   KernelCache kernels_;
   HiderKernels hiderKernels_;
+  // The hider's kernels build on another thread from construction on, while the scene
+  // is read and the first frame planned; the first frame waits for them.
+  std::future<void> hiderKernelsReady_;
   InstanceInitializer instances_;
   PrintBuffer prints_;
   vk::DeviceTimer timer_;

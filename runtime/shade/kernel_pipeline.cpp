@@ -1,20 +1,51 @@
 #include "shade/kernel_pipeline.h"
 
+#include <chrono>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
 #include "compiler.h"
+#include "shade/spirv_cache.h"
 
 namespace slvk {
+
+namespace {
+std::mutex statsMutex;
+PipelineBuildStats totals;
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
 
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
                                                    uint32_t pushBytes) {
+  auto t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> spv;
-  std::string log;
-  if (!slc::glslToSpirv(glsl, spv, log))
-    throw std::runtime_error("internal: " + what + " does not compile:\n" + log);
-  return std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes);
+  if (auto cached = spirv_cache::load(glsl)) {
+    spv = std::move(*cached);
+  } else {
+    std::string log;
+    if (!slc::glslToSpirv(glsl, spv, log))
+      throw std::runtime_error("internal: " + what + " does not compile:\n" + log);
+    spirv_cache::store(glsl, spv);
+  }
+  double glslang = since(t0);
+  t0 = std::chrono::steady_clock::now();
+  auto p = std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes);
+  double create = since(t0);
+  std::lock_guard<std::mutex> lock(statsMutex);
+  ++totals.pipelines;
+  totals.glslangSeconds += glslang;
+  totals.createSeconds += create;
+  return p;
+}
+
+PipelineBuildStats pipelineBuildStats() {
+  std::lock_guard<std::mutex> lock(statsMutex);
+  return totals;
 }
 
 }  // namespace slvk

@@ -13,4 +13,13 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
                                                    const std::string& what, uint32_t buffers,
                                                    uint32_t pushBytes);
 
+// The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V
+// (glslang), and pipeline creation (SPIR-V to NIR to LLVM on lavapipe, or a hit in
+// Mesa's disk cache). Safe to read while pipelines build on other threads.
+struct PipelineBuildStats {
+  int pipelines = 0;
+  double glslangSeconds = 0, createSeconds = 0;
+};
+PipelineBuildStats pipelineBuildStats();
+
 }  // namespace slvk
