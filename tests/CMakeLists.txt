@@ -13,7 +13,10 @@ add_executable(slvk_tests
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp ri_vforms_test.cpp front_end_test.cpp image_regression_test.cpp
   test_util.cpp compile_util.cpp)
-target_link_libraries(slvk_tests PRIVATE slvk_runtime slc_internals GTest::gtest GTest::gtest_main)
+# The tests read images with OpenImageIO themselves (the renderer writes them through
+# its plugin).
+target_link_libraries(slvk_tests PRIVATE slvk_runtime slc_internals GTest::gtest GTest::gtest_main
+  ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
 target_include_directories(slvk_tests PRIVATE ${OIIO_INCLUDE_DIR})
 target_compile_definitions(slvk_tests PRIVATE
   SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLVK_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

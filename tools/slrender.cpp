@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "image/image_io.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
 #include "scene/demo_scene.h"
@@ -132,6 +134,7 @@ int main(int argc, char** argv) {
   }
   try {
     slvk::vk::Context ctx;
+    slvk::image_io::preload();  // OpenImageIO loads while the scene is read and rendered
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
     if (progress)
@@ -143,7 +146,7 @@ int main(int argc, char** argv) {
         if (f >= 1) std::fprintf(stderr, "\n");
       };
     slvk::Scene scene(shaders, [](const std::string& m) { std::cerr << m << "\n"; });
-    int frames = 0;
+    int frames = 0, unwritten = 0;
     std::string written;
     scene.setRenderer([&](const slvk::Scene& s) {
       slvk::Scene& mut = const_cast<slvk::Scene&>(s);
@@ -162,6 +165,7 @@ int main(int argc, char** argv) {
       renderer.render(s, out);
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;
+      if (!std::filesystem::exists(path)) ++unwritten;  // the message says why
       ++frames;
       if (stats) printStats(renderer.stats(), shaders, s, ctx.deviceName());
     });
@@ -175,6 +179,10 @@ int main(int argc, char** argv) {
     }
     if (frames == 0) {
       std::cerr << "slrender: the scene has no WorldEnd: nothing rendered\n";
+      return 1;
+    }
+    if (unwritten > 0) {
+      std::cerr << "slrender: error: " << unwritten << " frame(s) not written\n";
       return 1;
     }
     std::cerr << "slrender: wrote " << written << " (" << ctx.deviceName() << ")\n";

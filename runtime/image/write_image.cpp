@@ -1,12 +1,12 @@
 // A display's channels: exposure and quantisation (with dither) for colour and alpha,
-// depth and output variables in float; written through OpenImageIO.
+// depth and output variables in float; written through the image I/O plugin.
 #include "image/write_image.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+
+#include "image/image_io.h"
 
 namespace slvk {
 
@@ -73,35 +73,35 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
       }
       values[i * nc + c] = v;
     }
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) return "cannot write '" + path + "': " + OIIO::geterror();
-  OIIO::TypeDesc type = !quantized ? OIIO::TypeDesc::FLOAT
-                        : eight    ? OIIO::TypeDesc::UINT8
-                                   : OIIO::TypeDesc::UINT16;
-  OIIO::ImageSpec spec(img.width, img.height, static_cast<int>(nc), type);
-  spec.channelnames.clear();
-  for (const auto& [src, k] : channels)
-    spec.channelnames.push_back(channelName(d.mode, src, k, aov ? aov->comps : 0));
-  spec.alpha_channel = -1;
-  spec.z_channel = -1;
-  for (size_t c = 0; c < nc; ++c) {
-    if (channels[c].first == 'a') spec.alpha_channel = static_cast<int>(c);
-    if (channels[c].first == 'z') spec.z_channel = static_cast<int>(c);
-  }
-  // The crop window's place in the frame.
-  spec.x = img.originX;
-  spec.y = img.originY;
-  spec.full_width = opt.xres;
-  spec.full_height = opt.yres;
-  if (!out->open(path, spec)) return "cannot write '" + path + "': " + out->geterror();
   if (quantized) {
-    // OIIO maps [0, 1] onto the integer type: the file then holds the quantised values.
+    // The plugin maps [0, 1] onto the integer type: the file then holds the quantised values.
     float scale = eight ? 1.f / 255.f : 1.f / 65535.f;
     for (float& v : values) v *= scale;
   }
-  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
-  out->close();
-  return ok ? "" : "cannot write '" + path + "': " + out->geterror();
+  std::vector<std::string> names;
+  std::vector<const char*> namePtrs;
+  for (const auto& [src, k] : channels)
+    names.push_back(channelName(d.mode, src, k, aov ? aov->comps : 0));
+  for (const auto& nm : names) namePtrs.push_back(nm.c_str());
+  SlvkImageFile file{};
+  file.path = path.c_str();
+  file.width = img.width;
+  file.height = img.height;
+  file.channels = static_cast<int>(nc);
+  // The crop window's place in the frame.
+  file.x = img.originX;
+  file.y = img.originY;
+  file.fullWidth = opt.xres;
+  file.fullHeight = opt.yres;
+  file.format = !quantized ? kSlvkFloat : eight ? kSlvkUint8 : kSlvkUint16;
+  file.channelNames = namePtrs.data();
+  file.alphaChannel = file.zChannel = -1;
+  for (size_t c = 0; c < nc; ++c) {
+    if (channels[c].first == 'a') file.alphaChannel = static_cast<int>(c);
+    if (channels[c].first == 'z') file.zChannel = static_cast<int>(c);
+  }
+  file.values = values.data();
+  return image_io::write(file);
 }
 
 void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
