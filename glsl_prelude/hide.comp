@@ -1,5 +1,5 @@
 #version 450
-// The hider: one invocation per micropolygon of a shaded grid (one grid per workgroup),
+// The hider: one invocation per micropolygon of a batch of shaded grids,
 // split into two triangles and tested against the stratified, jittered samples of
 // the bucket's region (keys: sample_keys.glsl).
 //   pass 0 (depth): opaque hits keep the nearest per sample with a 64-bit atomicMin;
@@ -20,6 +20,11 @@ layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 // output variables, one plane of samples per channel.
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
+// The batch's micropolygons counted through its grids: grid g's are the invocations
+// mpStart[g] .. mpStart[g + 1] - 1 (gridCount + 1 entries). One invocation per
+// micropolygon, not a workgroup per grid: grids of fewer than 256 points would leave
+// lanes idle (a third of them on the teapot).
+layout(std430, set = 0, binding = 7) readonly buffer MpStart { uint mpStart[]; };
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
 // [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
@@ -311,15 +316,25 @@ void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
 }
 
 void main() {
-  uint g = gl_WorkGroupID.x;
-  if (g >= pc.gridCount) return;
+  uint t = gl_GlobalInvocationID.x;
+  if (t >= mpStart[pc.gridCount]) return;
+  // The last grid that starts at or before t (grids without micropolygons start where
+  // the next one does, and are passed over).
+  uint lo = 0u, hi = pc.gridCount - 1u;
+  while (lo < hi) {
+    uint mid = (lo + hi + 1u) >> 1;
+    if (mpStart[mid] <= t)
+      lo = mid;
+    else
+      hi = mid - 1u;
+  }
+  uint g = lo;
   uint rec = g * pc.gridWords;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
   uint first = grids[rec + SLVK_GRID_FIRST_POINT], nu = grids[rec + SLVK_GRID_NU],
        nv = grids[rec + SLVK_GRID_NV];
-  uint m = gl_LocalInvocationID.x;
-  if (nu < 2u || nv < 2u || m >= (nu - 1u) * (nv - 1u)) return;
+  uint m = t - mpStart[g];
   uint i = m % (nu - 1u), j = m / (nu - 1u);
   uint k00 = first + j * nu + i, k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
   vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);

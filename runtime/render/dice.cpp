@@ -1,5 +1,6 @@
 // The dice stage: a grid's points into the batch's varying planes, its record into the
 // batch's grid records.
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -16,7 +17,8 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
       gridWords_(gridRecordWords(plan.maxLights)),
       stride_(kGrids * abi::kGridMaxPoints),
       grids_(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4),
-      var_(ctx, static_cast<VkDeviceSize>(plan.planes) * stride_ * 4) {}
+      var_(ctx, static_cast<VkDeviceSize>(plan.planes) * stride_ * 4),
+      mpStart_(ctx, (kGrids + 1) * 4) {}
 
 void GridBatch::add(GridRef& ref, FrameStats& stats) {
   auto t0 = std::chrono::steady_clock::now();
@@ -61,6 +63,8 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u);
   rec.lightBases = &j.lightBases;
   writeGridRecord(grids_.as<uint32_t>() + static_cast<size_t>(used_) * gridWords_, rec);
+  mpStart_.as<uint32_t>()[used_] = micropolygons_;
+  micropolygons_ += static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
   ++used_;
   if (ref.shaded) {
     ++stats.gridsReshaded;

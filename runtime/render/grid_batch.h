@@ -51,6 +51,8 @@ class GridBatch {
   vk::DeviceTimer& timer_;
   uint32_t gridWords_, stride_;
   vk::Buffer grids_, var_;
+  vk::Buffer mpStart_;  // the first micropolygon of each grid, for the hider
+  uint32_t micropolygons_ = 0;
   std::vector<Range> ranges_;
   uint32_t used_ = 0, batchTag_ = 0;
 };

@@ -30,7 +30,7 @@ uint32_t pack16(int a, int b) {
 
 void HiderKernels::build(vk::Context& ctx) {
   if (hide) return;
-  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 7, sizeof(HidePush));
+  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 8, sizeof(HidePush));
   resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
                           sizeof(ResolvePush));
   clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 2, 4);
@@ -114,7 +114,8 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
-                   uint32_t stride, uint32_t gridWords, uint32_t gridCount, uint32_t batchTag) {
+                   const vk::Buffer& mpStart, uint32_t micropolygons, uint32_t stride,
+                   uint32_t gridWords, uint32_t gridCount, uint32_t batchTag) {
   HidePush hp{};
   std::memcpy(hp.toRaster.m, &settings_.toRaster[0][0], 64);
   hp.stride = stride;
@@ -129,13 +130,13 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
   std::vector<const vk::Buffer*> bufs{&grids,      &var,         keys_.get(), colors_.get(),
-                                      pool_.get(), heads_.get(), aovs_.get()};
+                                      pool_.get(), heads_.get(), aovs_.get(), &mpStart};
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
     hp.passTag = (pass ? abi::kHidePassWrite : 0u) | (settings_.fullFloat ? 0u : abi::kHidePacked) |
                  (batchTag << abi::kHideBatchShift);
-    kernels_.hide->dispatch(cmd, bufs, &hp, gridCount);
+    kernels_.hide->dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
 }

@@ -33,7 +33,9 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
     vk::Context::computeBarrier(cmd);
     dispatchStage(cmd, &Range::atmos);
     timer_.stamp(cmd, &stats.device.shade);
-    hider.record(cmd, grids_, var_, stride_, gridWords_, used_, batchTag_++);
+    mpStart_.as<uint32_t>()[used_] = micropolygons_;
+    hider.record(cmd, grids_, var_, mpStart_, micropolygons_, stride_, gridWords_, used_,
+                 batchTag_++);
     timer_.stamp(cmd, &stats.device.hide);
   });
   timer_.collect();
@@ -47,6 +49,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ranges_.clear();
   used_ = 0;
+  micropolygons_ = 0;
   // printf output of this batch, in point order.
   return prints_.flush(kernels.printSites(), strings);
 }
