@@ -134,9 +134,11 @@ int main(int argc, char** argv) {
   }
   try {
     slvk::vk::Context ctx;
-    slvk::image_io::preload();  // OpenImageIO loads while the scene is read and rendered
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
+    // OpenImageIO loads while the scene is read and rendered. After the renderer, whose
+    // threads would otherwise wait: creating a thread takes the loader's lock.
+    slvk::image_io::preload();
     if (progress)
       renderer.progress = [](double f) {
         int n = static_cast<int>(f * 40);

@@ -9,7 +9,9 @@
 namespace slvk::image_io {
 
 // Starts loading the plugin in the background (programs call it early; it returns
-// at once, and a second call does nothing).
+// at once, and a second call does nothing). While it loads, creating a thread or
+// loading a library waits for it (the dynamic loader's lock): start other threads
+// first.
 void preload();
 // Writes a file through the plugin; returns an error or "".
 std::string write(const SlvkImageFile& file);

@@ -14,6 +14,9 @@ int fail(char* error, size_t size, const std::string& what) {
 }  // namespace
 
 extern "C" int slvk_write_image(const SlvkImageFile* f, char* error, size_t errorSize) {
+  // One thread: OIIO's pool spins and yields while it compresses strips, which took
+  // 0.45 s for a 1024x768 TIFF beside the renderer's threads (against 0.04 s alone).
+  OIIO::attribute("threads", 1);
   std::string path = f->path;
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return fail(error, errorSize, "cannot write '" + path + "': " + OIIO::geterror());
