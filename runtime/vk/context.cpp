@@ -33,6 +33,8 @@ bool hasLayer(const char* name) {
 }
 
 constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
+// Storage buffers of one kernel (push descriptors allow 32 on lavapipe, 32+ on GPUs).
+constexpr uint32_t kMaxBindings = 16;
 
 }  // namespace
 
@@ -149,12 +151,25 @@ Context::Context(const ContextOptions& opts) {
   f2.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
   f2.pNext = &f12;
   f2.features.shaderInt64 = VK_TRUE;
+  uint32_t en = 0;
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, nullptr);
+  std::vector<VkExtensionProperties> devExts(en);
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &en, devExts.data());
+  std::vector<const char*> enable;
+  for (const auto& e : devExts)
+    if (std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0)
+      enable.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   VkDeviceCreateInfo dci2{};
   dci2.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
   dci2.pNext = &f2;
   dci2.queueCreateInfoCount = 1;
   dci2.pQueueCreateInfos = &qci;
+  dci2.enabledExtensionCount = static_cast<uint32_t>(enable.size());
+  dci2.ppEnabledExtensionNames = enable.data();
   check(vkCreateDevice(physical_, &dci2, nullptr, &device_), "vkCreateDevice");
+  if (!enable.empty())
+    pushDescriptorSet_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
   VkCommandPoolCreateInfo pci{};
@@ -216,6 +231,28 @@ void Context::submitAndWait(VkCommandBuffer cmd) {
   vkFreeCommandBuffers(device_, cmdPool_, 1, &cmd);
 }
 
+Context::Submission Context::submit(VkCommandBuffer cmd) {
+  vkEndCommandBuffer(cmd);
+  Submission s{cmd, VK_NULL_HANDLE};
+  VkFenceCreateInfo fci{};
+  fci.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  check(vkCreateFence(device_, &fci, nullptr, &s.fence), "vkCreateFence");
+  VkSubmitInfo si{};
+  si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  check(vkQueueSubmit(queue_, 1, &si, s.fence), "vkQueueSubmit");
+  return s;
+}
+
+void Context::wait(Submission& s) {
+  if (!s) return;
+  check(vkWaitForFences(device_, 1, &s.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  vkDestroyFence(device_, s.fence, nullptr);
+  vkFreeCommandBuffers(device_, cmdPool_, 1, &s.cmd);
+  s = {};
+}
+
 void Context::computeBarrier(VkCommandBuffer cmd) {
   VkMemoryBarrier mb{};
   mb.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
@@ -262,6 +299,7 @@ Buffer::~Buffer() {
 ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
                                  uint32_t bufferCount, uint32_t pushBytes)
     : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes) {
+  if (bufferCount > kMaxBindings) throw std::runtime_error("internal: too many kernel bindings");
   VkDevice dev = ctx.device();
   std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
   for (uint32_t i = 0; i < bufferCount; ++i) {
@@ -273,6 +311,7 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   }
   VkDescriptorSetLayoutCreateInfo lci{};
   lci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+  if (ctx.pushDescriptorSet()) lci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   lci.bindingCount = bufferCount;
   lci.pBindings = bindings.data();
   check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &setLayout_), "descriptor set layout");
@@ -300,6 +339,7 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   VkResult r = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_);
   vkDestroyShaderModule(dev, module, nullptr);
   check(r, "compute pipeline");
+  if (ctx.pushDescriptorSet()) return;
   VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount};
   VkDescriptorPoolCreateInfo dpci{};
   dpci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
@@ -311,16 +351,37 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
 
 ComputePipeline::~ComputePipeline() {
   VkDevice dev = ctx_.device();
-  vkDestroyDescriptorPool(dev, pool_, nullptr);
+  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyPipeline(dev, pipeline_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
   vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
 }
 
-void ComputePipeline::resetDescriptors() { vkResetDescriptorPool(ctx_.device(), pool_, 0); }
+void ComputePipeline::resetDescriptors() {
+  if (pool_) vkResetDescriptorPool(ctx_.device(), pool_, 0);
+}
 
 void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
                                const void* push, uint32_t groupsX, uint32_t groupsY) {
+  if (auto pushSet = ctx_.pushDescriptorSet()) {
+    VkDescriptorBufferInfo infos[kMaxBindings];
+    VkWriteDescriptorSet writes[kMaxBindings];
+    for (uint32_t i = 0; i < bufferCount_; ++i) {
+      infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
+      writes[i] = {};
+      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+    pushSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, bufferCount_, writes);
+    if (pushBytes_)
+      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
+    vkCmdDispatch(cmd, groupsX, groupsY, 1);
+    return;
+  }
   VkDescriptorSetAllocateInfo ai{};
   ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
   ai.descriptorPool = pool_;

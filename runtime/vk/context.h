@@ -52,6 +52,7 @@ class ComputePipeline {
   // Records a dispatch with the given buffers bound (descriptor sets are pooled per pipeline).
   void dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers, const void* push,
                 uint32_t groupsX, uint32_t groupsY = 1);
+  // Frees the pooled descriptor sets (nothing to do with push descriptors).
   void resetDescriptors();
 
  private:
@@ -86,6 +87,18 @@ class Context {
   }
   VkCommandBuffer begin();
   void submitAndWait(VkCommandBuffer cmd);
+  // A command buffer submitted and not yet waited for: the host goes on (dicing the
+  // next batch) while the device runs it.
+  struct Submission {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    explicit operator bool() const { return cmd != VK_NULL_HANDLE; }
+  };
+  Submission submit(VkCommandBuffer cmd);
+  void wait(Submission& s);  // then frees it; a second wait does nothing
+  // VK_KHR_push_descriptor: descriptors recorded into the command buffer, so that
+  // submissions in flight need no descriptor pools of their own. Null without it.
+  PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet() const { return pushDescriptorSet_; }
   static void computeBarrier(VkCommandBuffer cmd);
 
   // Messages of severity error reported by the validation layers so far.
@@ -105,6 +118,7 @@ class Context {
   uint32_t queueFamily_ = 0;
   VkCommandPool cmdPool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+  PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
   VkPhysicalDeviceMemoryProperties memProps_{};
   std::string deviceName_;
   bool isCpu_ = false;
