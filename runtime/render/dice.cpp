@@ -8,24 +8,30 @@
 
 namespace slvk {
 
+GridBatch::Slot::Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes)
+    : grids(ctx, gridBytes), var(ctx, varBytes), mpStart(ctx, (kGrids + 1) * 4), timer(ctx) {}
+
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
-                     PrintBuffer& prints, vk::DeviceTimer& timer)
+                     PrintBuffer& prints)
     : ctx_(ctx),
       params_(params),
       prints_(prints),
-      timer_(timer),
       gridWords_(gridRecordWords(plan.maxLights)),
-      stride_(kGrids * abi::kGridMaxPoints),
-      grids_(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4),
-      var_(ctx, static_cast<VkDeviceSize>(plan.planes) * stride_ * 4),
-      mpStart_(ctx, (kGrids + 1) * 4) {}
+      stride_(kGrids * abi::kGridMaxPoints) {
+  for (auto& s : slots_)
+    s = std::make_unique<Slot>(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4,
+                               static_cast<VkDeviceSize>(plan.planes) * stride_ * 4);
+}
 
 void GridBatch::add(GridRef& ref, FrameStats& stats) {
+  Slot& sl = slot();
+  await(sl, stats);  // the slot's last batch may still be on the device
   auto t0 = std::chrono::steady_clock::now();
   const Job& j = *ref.job;
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
-  abi::ShadePush push = shadePush(stride_, gridWords_, used_, 0, j.surfaceBase, j.objectBase,
+  std::vector<Range>& ranges_ = sl.ranges;
+  abi::ShadePush push = shadePush(stride_, gridWords_, sl.used, 0, j.surfaceBase, j.objectBase,
                                   j.lightBases, j.kernelId);
   // A new run unless the grid shares the last one's kernels and every push constant
   // after the grid range.
@@ -50,11 +56,11 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   da.userPlanes = &j.userPlanes;
   da.zeroPlanes = &j.zeroPlanes;
   const geom::GridSpec& g = ref.spec;
-  uint32_t slot = used_ * abi::kGridMaxPoints;
+  uint32_t first = sl.used * abi::kGridMaxPoints;
   geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
-             geom::PlaneWriter{var_.as<float>(), stride_, slot});
+             geom::PlaneWriter{sl.var.as<float>(), stride_, first});
   GridRecord rec;
-  rec.firstPoint = slot;
+  rec.firstPoint = first;
   rec.pointCount = static_cast<uint32_t>(g.nu * g.nv);
   rec.nu = static_cast<uint32_t>(g.nu);
   rec.nv = static_cast<uint32_t>(g.nv);
@@ -62,10 +68,10 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   rec.objectBase = j.objectBase;
   rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u);
   rec.lightBases = &j.lightBases;
-  writeGridRecord(grids_.as<uint32_t>() + static_cast<size_t>(used_) * gridWords_, rec);
-  mpStart_.as<uint32_t>()[used_] = micropolygons_;
-  micropolygons_ += static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
-  ++used_;
+  writeGridRecord(sl.grids.as<uint32_t>() + static_cast<size_t>(sl.used) * gridWords_, rec);
+  sl.mpStart.as<uint32_t>()[sl.used] = sl.micropolygons;
+  sl.micropolygons += static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
+  ++sl.used;
   if (ref.shaded) {
     ++stats.gridsReshaded;
   } else {

@@ -3,8 +3,10 @@
 // are diced into the batch's planes (dice.cpp) behind the run of grids they can share
 // a dispatch with; a flush (shade.cpp) runs every run's displacement, then surface
 // (its lights compiled in), then atmosphere kernels, and records the hider's passes
-// over the shaded batch, all in one submit.
+// over the shaded batch, all in one submit. Two batches take turns: one is diced on
+// the host while the other runs on the device.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,16 +21,20 @@ namespace slvk {
 
 class GridBatch {
  public:
-  static constexpr uint32_t kGrids = 1024;
+  static constexpr uint32_t kGrids = 512;
 
-  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
-            vk::DeviceTimer& timer);
-  bool full() const { return used_ == kGrids; }
-  // Dices the grid into the next slot of the batch (dice.cpp).
+  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints);
+  bool full() const { return slot().used == kGrids; }
+  // Dices the grid into the next place of the batch (dice.cpp).
   void add(GridRef& ref, FrameStats& stats);
-  // Shades the batch and records the hider over it (shade.cpp); returns printf output.
+  // Records the batch's shading and the hider's passes over it and submits them
+  // (shade.cpp). It does not wait: the next batch is diced into the other of two
+  // slots while this one runs, unless printf output must come out in order.
+  // Returns printf output of the batches that completed.
   std::string flush(Hider& hider, const KernelCache& kernels, slc::StringTable& strings,
                     FrameStats& stats);
+  // Waits for the batches in flight (before the hider's results are read).
+  std::string drain(const KernelCache& kernels, slc::StringTable& strings);
 
  private:
   // A shader run over a range's grids with an instance record of its own.
@@ -43,18 +49,32 @@ class GridBatch {
     abi::ShadePush push;
     Stage displace, atmos;
   };
-  void dispatchStage(VkCommandBuffer cmd, Stage Range::*stage);
+  // One batch's device buffers, and its submission while it runs.
+  struct Slot {
+    Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes);
+    vk::Buffer grids, var;
+    vk::Buffer mpStart;  // the first micropolygon of each grid, for the hider
+    std::vector<Range> ranges;
+    uint32_t used = 0, micropolygons = 0;
+    vk::Context::Submission inFlight;
+    vk::DeviceTimer timer;
+    FrameStats* stats = nullptr;  // where its device times go
+  };
+  Slot& slot() { return *slots_[current_]; }
+  const Slot& slot() const { return *slots_[current_]; }
+  void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
+  // Waits for the slot's submission and collects its device times.
+  void await(Slot& s, FrameStats& stats);
+  // await(), then frees what the batch held; returns its printf output.
+  std::string complete(Slot& s, const KernelCache& kernels, slc::StringTable& strings);
 
   vk::Context& ctx_;
   vk::Buffer& params_;
   PrintBuffer& prints_;
-  vk::DeviceTimer& timer_;
   uint32_t gridWords_, stride_;
-  vk::Buffer grids_, var_;
-  vk::Buffer mpStart_;  // the first micropolygon of each grid, for the hider
-  uint32_t micropolygons_ = 0;
-  std::vector<Range> ranges_;
-  uint32_t used_ = 0, batchTag_ = 0;
+  std::unique_ptr<Slot> slots_[2];
+  int current_ = 0;
+  uint32_t batchTag_ = 0;
 };
 
 }  // namespace slvk

@@ -101,6 +101,7 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
       batch.add(ref, stats_);
     }
     print(batch.flush(hider, kernels_, shaders_.strings(), stats_));
+    print(batch.drain(kernels_, shaders_.strings()));
     if (hider.poolHeld()) return;
     ++stats_.bucketRetries;  // more transparent layers than the pool held: once more
   }
@@ -131,7 +132,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   img.rgba.assign(pixels * 4, 0.f);
   img.z.assign(pixels, 0.f);
   for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
-  GridBatch batch(ctx_, frame.plan, *frame.params, prints_, timer_);
+  GridBatch batch(ctx_, frame.plan, *frame.params, prints_);
   std::vector<float> tilePixels;
   for (size_t t = 0; t < tiles.size(); ++t) {
     renderBucket(frame, batch, hider, regionOf(tiles[t], opt, hs), tiles[t], static_cast<double>(t),

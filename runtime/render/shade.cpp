@@ -5,53 +5,88 @@
 
 namespace slvk {
 
-void GridBatch::dispatchStage(VkCommandBuffer cmd, Stage Range::*stage) {
+void GridBatch::dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage) {
   bool ran = false;
-  for (const Range& r : ranges_) {
+  for (const Range& r : s.ranges) {
     const Stage& st = r.*stage;
     if (!st.pipeline) continue;
     abi::ShadePush sp = r.push;
     sp.surfaceBase = st.base;
-    st.pipeline->dispatch(cmd, {&grids_, &params_, &var_, &prints_.buffer()}, &sp, sp.gridCount);
+    st.pipeline->dispatch(cmd, {&s.grids, &params_, &s.var, &prints_.buffer()}, &sp, sp.gridCount);
     ran = true;
   }
   if (ran) vk::Context::computeBarrier(cmd);
 }
 
-std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::StringTable& strings,
-                             FrameStats& stats) {
-  if (used_ == 0) return "";
-  auto t0 = std::chrono::steady_clock::now();
-  ctx_.run([&](VkCommandBuffer cmd) {
-    timer_.start(cmd);
-    // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
-    // hider); a barrier after each stage that ran.
-    dispatchStage(cmd, &Range::displace);
-    for (const Range& r : ranges_)
-      r.pipeline->dispatch(cmd, {&grids_, &params_, &var_, &prints_.buffer()}, &r.push,
-                           r.push.gridCount);
-    vk::Context::computeBarrier(cmd);
-    dispatchStage(cmd, &Range::atmos);
-    timer_.stamp(cmd, &stats.device.shade);
-    mpStart_.as<uint32_t>()[used_] = micropolygons_;
-    hider.record(cmd, grids_, var_, mpStart_, micropolygons_, stride_, gridWords_, used_,
-                 batchTag_++);
-    timer_.stamp(cmd, &stats.device.hide);
-  });
-  timer_.collect();
-  for (const Range& r : ranges_) {
+std::string GridBatch::complete(Slot& s, const KernelCache& kernels, slc::StringTable& strings) {
+  if (!s.inFlight) return "";
+  await(s, *s.stats);
+  // Without push descriptors the pipelines' pooled sets are free only now.
+  for (const Range& r : s.ranges) {
     r.pipeline->resetDescriptors();
     for (const Stage* st : {&r.displace, &r.atmos})
       if (st->pipeline) st->pipeline->resetDescriptors();
   }
-  hider.resetDescriptors();
-  stats.shadeSeconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ranges_.clear();
-  used_ = 0;
-  micropolygons_ = 0;
   // printf output of this batch, in point order.
   return prints_.flush(kernels.printSites(), strings);
+}
+
+std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::StringTable& strings,
+                             FrameStats& stats) {
+  Slot& s = slot();
+  if (s.used == 0) return "";
+  auto t0 = std::chrono::steady_clock::now();
+  VkCommandBuffer cmd = ctx_.begin();
+  // After the batch before it on the queue (the samples it hid).
+  vk::Context::computeBarrier(cmd);
+  s.timer.start(cmd);
+  // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
+  // hider); a barrier after each stage that ran.
+  dispatchStage(cmd, s, &Range::displace);
+  for (const Range& r : s.ranges)
+    r.pipeline->dispatch(cmd, {&s.grids, &params_, &s.var, &prints_.buffer()}, &r.push,
+                         r.push.gridCount);
+  vk::Context::computeBarrier(cmd);
+  dispatchStage(cmd, s, &Range::atmos);
+  s.timer.stamp(cmd, &stats.device.shade);
+  s.mpStart.as<uint32_t>()[s.used] = s.micropolygons;
+  hider.record(cmd, s.grids, s.var, s.mpStart, s.micropolygons, stride_, gridWords_, s.used,
+               batchTag_++);
+  s.timer.stamp(cmd, &stats.device.hide);
+  s.inFlight = ctx_.submit(cmd);
+  s.stats = &stats;
+  s.used = 0;
+  s.micropolygons = 0;
+  stats.shadeSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // printf output must come out batch by batch, and pooled descriptor sets (without
+  // push descriptors) are shared: then each batch completes before the next.
+  bool printing = false;
+  for (const auto* sites : kernels.printSites()) printing |= !sites->empty();
+  std::string out;
+  if (printing || !ctx_.pushDescriptorSet()) {
+    out = complete(s, kernels, strings);
+    hider.resetDescriptors();
+  }
+  s.ranges.clear();
+  current_ ^= 1;
+  return out;
+}
+
+void GridBatch::await(Slot& s, FrameStats& stats) {
+  if (!s.inFlight) return;
+  auto t0 = std::chrono::steady_clock::now();
+  ctx_.wait(s.inFlight);
+  s.timer.collect();
+  stats.shadeSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string GridBatch::drain(const KernelCache& kernels, slc::StringTable& strings) {
+  // The older batch first (printf order).
+  std::string out = complete(*slots_[current_], kernels, strings);
+  out += complete(*slots_[current_ ^ 1], kernels, strings);
+  return out;
 }
 
 }  // namespace slvk
