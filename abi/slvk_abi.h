@@ -17,6 +17,9 @@
   /* Dispatch geometry. */                                                                   \
   X(GridMaxPoints, 256)      /* points per grid and workgroup size */                        \
   X(PushLights, 24)          /* light bases that fit a shading dispatch's push constants */  \
+  /* Coverage tiles: 8x8 pixels of a region, marked by the hider where a micropolygon's  */  \
+  /* bound reaches; the filter and the clear pass skip the tiles nothing reached.        */  \
+  X(CoverageTileShift, 3)                                                                    \
   /* The frame record, at word 0 of the parameter buffer: space matrices, clipping. */       \
   X(FrameWorldToCurrent, 0)                                                                  \
   X(FrameCurrentToWorld, 16)                                                                 \
@@ -126,6 +129,12 @@
   F(f32, lensRadius)   /* depth of field: focallength / (2 fstop), 0 for a pinhole */        \
   F(f32, invFocus)     /* 1 / focaldistance */
 
+// The sample-clearing pass (clear.comp).
+#define SLVK_ABI_CLEAR_PUSH(F, A)                                                            \
+  F(u32, regionSize)   /* w | h << 16: the pixels whose samples are cleared */               \
+  F(u32, samplesXY)                                                                          \
+  F(u32, everyTile)    /* 1: clear every tile, not only those marked */
+
 // The resolve pass (resolve.comp): sorts and composites transparent fragments.
 #define SLVK_ABI_RESOLVE_PUSH(F, A)                                                          \
   F(u32, samples)      /* in the region */                                                   \
@@ -151,6 +160,7 @@
   X(ShadePush, SLVK_ABI_SHADE_PUSH)                                                          \
   X(HidePush, SLVK_ABI_HIDE_PUSH)                                                            \
   X(ResolvePush, SLVK_ABI_RESOLVE_PUSH)                                                      \
+  X(ClearPush, SLVK_ABI_CLEAR_PUSH)                                                          \
   X(FilterPush, SLVK_ABI_FILTER_PUSH)
 // clang-format on
 

@@ -15,6 +15,8 @@ layout(std430, set = 0, binding = 1) readonly buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Aovs { float aovs[]; };
 // Per pixel of the tile: rgba, z, then the output variable channels.
 layout(std430, set = 0, binding = 2) writeonly buffer Pixels { float pixels[]; };
+// The hider's coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT).
+layout(std430, set = 0, binding = 4) readonly buffer Touched { uint touched[]; };
 #include_abi
 layout(push_constant) uniform Push { SLVK_FILTER_PUSH_MEMBERS } pc;
 
@@ -125,10 +127,37 @@ vec4 gather(uint c, out float wsum) {
   return sum;
 }
 
+// Whether any coverage tile within the filter's reach of this workgroup's pixels was
+// marked (the same answer in every invocation of the workgroup).
+bool reached() {
+  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+  ivec2 first = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) +
+                ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy);
+  ivec2 reach = ivec2(ceil(vec2(pc.xwidth, pc.ywidth) * 0.5));
+  ivec2 lo = max(first - reach, ivec2(rx0, ry0)) - ivec2(rx0, ry0);
+  ivec2 hi =
+      min(first + ivec2(gl_WorkGroupSize.xy) - 1 + reach, ivec2(rx0 + rw - 1, ry0 + rh - 1)) -
+      ivec2(rx0, ry0);
+  int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+  bool any = false;
+  for (int ty = lo.y >> SLVK_COVERAGE_TILE_SHIFT; ty <= hi.y >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
+    for (int tx = lo.x >> SLVK_COVERAGE_TILE_SHIFT; tx <= hi.x >> SLVK_COVERAGE_TILE_SHIFT; ++tx)
+      any = any || touched[ty * tilesX + tx] != 0u;
+  return any;
+}
+
 void main() {
   uvec2 t = gl_GlobalInvocationID.xy;
   uint tw = pc.tileSize & 0xffffu, th = pc.tileSize >> 16;
   if (t.x >= tw || t.y >= th) return;
+  if (!reached()) {  // nothing here: no colour, no coverage, no depth
+    uint o = (t.y * tw + t.x) * (5u + pc.aovCount);
+    for (uint c = 0u; c < 4u; ++c) pixels[o + c] = 0.0;
+    pixels[o + 4u] = 3.402823466e38;
+    for (uint c = 0u; c < pc.aovCount; ++c) pixels[o + 5u + c] = 0.0;
+    return;
+  }
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
   int rw = int(pc.regionSize & 0xffffu);
   uint spp = (pc.samplesXY & 0xffffu) * (pc.samplesXY >> 16);
@@ -144,7 +173,8 @@ void main() {
   uint zmin = 0xffffffffu;
   bool packed = gPacked;
   uint own = (uint((gPix.y - ry0) * rw + (gPix.x - rx0))) * spp;
-  for (uint k = 0u; k < spp; ++k) if (keys[own + k] != ~uint64_t(0)) zmin = min(zmin, slvk_key_depth(keys[own + k], packed));
+  for (uint k = 0u; k < spp; ++k)
+    if (keys[own + k] != ~uint64_t(0)) zmin = min(zmin, slvk_key_depth(keys[own + k], packed));
   pixels[out0 + 4u] = zmin == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(zmin);
   for (uint c = 0u; c < pc.aovCount; ++c) pixels[out0 + 5u + c] = gather(c, wsum).x * norm;
 }

@@ -25,11 +25,13 @@ layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // micropolygon, not a workgroup per grid: grids of fewer than 256 points would leave
 // lanes idle (a third of them on the teapot).
 layout(std430, set = 0, binding = 7) readonly buffer MpStart { uint mpStart[]; };
+// Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 1 where a bound reached.
+layout(std430, set = 0, binding = 8) buffer Touched { uint touched[]; };
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
 // [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
-layout(push_constant) uniform Push{SLVK_HIDE_PUSH_MEMBERS} pc;
+layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
 
 #include_sample_pattern
 #include_sample_keys
@@ -253,6 +255,21 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
   }
 }
 
+// Marks the coverage tiles of the pixels x0..x1, y0..y1 (region-absolute, clipped to it).
+// A plain store: every writer writes the same 1, and most find it already set.
+void markTiles(int x0, int y0, int x1, int y1) {
+  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+  int rw = int(pc.regionSize & 0xffffu);
+  int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+  for (int ty = (y0 - ry0) >> SLVK_COVERAGE_TILE_SHIFT;
+       ty <= (y1 - ry0) >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
+    for (int tx = (x0 - rx0) >> SLVK_COVERAGE_TILE_SHIFT;
+         tx <= (x1 - rx0) >> SLVK_COVERAGE_TILE_SHIFT; ++tx) {
+      uint t = uint(ty * tilesX + tx);
+      if (touched[t] == 0u) touched[t] = 1u;
+    }
+}
+
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
 // moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
 // projection's scale. Each sample has its own lens point, so every sample moves the
@@ -356,6 +373,23 @@ void main() {
     float w = e1.x * e2.y - e1.y * e2.x;
     bool front = (gFlags & SLVK_GRID_FLAG_FLIPPED) != 0u ? w < 0.0 : w > 0.0;
     if (!front && abs(w) > 1e-12) return;
+  }
+  // The coverage tiles the micropolygon's bound reaches (in the depth pass; with depth
+  // of field, as far as the lens moves its corners).
+  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
+    vec2 lo = min(min(r[0].xy, r[1].xy), min(r[2].xy, r[3].xy));
+    vec2 hi = max(max(r[0].xy, r[1].xy), max(r[2].xy, r[3].xy));
+    if (pc.lensRadius > 0.0) {
+      vec2 scale = abs(vec2(pc.toRaster[0][0], pc.toRaster[1][1]));
+      float k = max(max(abs(lensShift(r[0].z)), abs(lensShift(r[1].z))),
+                    max(abs(lensShift(r[2].z)), abs(lensShift(r[3].z))));
+      lo -= k * scale;
+      hi += k * scale;
+    }
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+    markTiles(max(int(floor(lo.x)), rx0), max(int(floor(lo.y)), ry0),
+              min(int(floor(hi.x)), rx0 + rw - 1), min(int(floor(hi.y)), ry0 + rh - 1));
   }
   // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
   uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 19) | (g << 9) | (m << 1);

@@ -30,10 +30,11 @@ uint32_t pack16(int a, int b) {
 
 void HiderKernels::build(vk::Context& ctx) {
   if (hide) return;
-  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 8, sizeof(HidePush));
+  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 9, sizeof(HidePush));
   resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
                           sizeof(ResolvePush));
-  clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 2, 4);
+  clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 3,
+                        sizeof(abi::ClearPush));
 }
 
 vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, uint32_t filterType) {
@@ -43,7 +44,7 @@ vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, uint32_t filterType)
     glsl.insert(glsl.find('\n') + 1,
                 "#define SLVK_FILTER_TYPE " + std::to_string(filterType) + "\n");
     f = buildPipeline(ctx, glsl, std::string("the ") + kPixelFilters[filterType] + " filter kernel",
-                      4, sizeof(FilterPush));
+                      5, sizeof(FilterPush));
   }
   return *f;
 }
@@ -76,6 +77,13 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       ctx, std::max<size_t>(samples * 4 * settings.aovPlanes.size(), 4));
   pixels_ = std::make_unique<vk::Buffer>(
       ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
+  maxRegionW_ = maxRegionW;
+  maxRegionH_ = maxRegionH;
+  auto tiles = [](int px) {
+    return (px + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
+  };
+  touched_ = std::make_unique<vk::Buffer>(
+      ctx, static_cast<size_t>(tiles(maxRegionW)) * tiles(maxRegionH) * 4);
   uint64_t first = settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity)
                                                : kFirstPoolCapacity;
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
@@ -91,7 +99,7 @@ void Hider::allocatePool(uint32_t capacity) {
 
 size_t Hider::deviceBytes() const {
   return keys_->size() + heads_->size() + colors_->size() + aovs_->size() + pixels_->size() +
-         pool_->size();
+         pool_->size() + touched_->size();
 }
 
 void Hider::begin(const PixelRect& region, const PixelRect& tile) {
@@ -100,17 +108,18 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   uint32_t* pool = pool_->as<uint32_t>();
   pool[0] = 0;
   pool[1] = poolCapacity_;
-  if (!clean_) {
-    uint32_t samples = static_cast<uint32_t>(maxSamples_);
+  if (!clean_) {  // every sample of the buffers, whatever region wrote them
     ctx_.run([&](VkCommandBuffer cmd) {
       timer_.start(cmd);
-      recordClear(cmd, samples);
+      recordClear(cmd, maxRegionW_, maxRegionH_, true);
       timer_.stamp(cmd, &device_.clear);
     });
     timer_.collect();
     kernels_.clear->resetDescriptors();
   }
   clean_ = false;
+  // No coverage tile reached yet (host-visible memory; the device is idle here).
+  std::memset(touched_->data(), 0, touched_->size());
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
@@ -129,8 +138,9 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   hp.aovCount = static_cast<uint32_t>(settings_.aovPlanes.size());
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
-  std::vector<const vk::Buffer*> bufs{&grids,      &var,         keys_.get(), colors_.get(),
-                                      pool_.get(), heads_.get(), aovs_.get(), &mpStart};
+  std::vector<const vk::Buffer*> bufs{&grids,        &var,        keys_.get(),
+                                      colors_.get(), pool_.get(), heads_.get(),
+                                      aovs_.get(),   &mpStart,    touched_.get()};
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
@@ -141,8 +151,11 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   }
 }
 
-void Hider::recordClear(VkCommandBuffer cmd, uint32_t samples) {
-  kernels_.clear->dispatch(cmd, {keys_.get(), heads_.get()}, &samples, (samples + 255) / 256);
+void Hider::recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile) {
+  abi::ClearPush cp{pack16(w, h), pack16(settings_.samplesX, settings_.samplesY),
+                    everyTile ? 1u : 0u};
+  kernels_.clear->dispatch(cmd, {keys_.get(), heads_.get(), touched_.get()}, &cp,
+                           (static_cast<uint32_t>(w) + 7) / 8, (static_cast<uint32_t>(h) + 7) / 8);
 }
 
 void Hider::resetDescriptors() { kernels_.hide->resetDescriptors(); }
@@ -192,12 +205,12 @@ void Hider::finish(std::vector<float>& tilePixels) {
       timer_.stamp(cmd, &device_.resolve);
     }
     kernels_.filter(ctx_, settings_.filterType)
-        .dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get()}, &fp,
-                  (static_cast<uint32_t>(tile_.w) + 7) / 8,
+        .dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get(), touched_.get()},
+                  &fp, (static_cast<uint32_t>(tile_.w) + 7) / 8,
                   (static_cast<uint32_t>(tile_.h) + 7) / 8);
     timer_.stamp(cmd, &device_.filter);
     vk::Context::computeBarrier(cmd);
-    recordClear(cmd, rp.samples);
+    recordClear(cmd, region_.w, region_.h, false);
     timer_.stamp(cmd, &device_.clear);
   });
   clean_ = true;

@@ -87,7 +87,8 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
-  void recordClear(VkCommandBuffer cmd, uint32_t samples);
+  // Clears the samples of a w x h region: the coverage tiles marked, or every one.
+  void recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile);
 
   vk::Context& ctx_;
   HiderSettings settings_;
@@ -96,6 +97,8 @@ class Hider {
   vk::DeviceTimer& timer_;
   FrameStats::Device& device_;
   std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
+  std::unique_ptr<vk::Buffer> touched_;  // coverage tiles (abi::kCoverageTileShift)
+  int maxRegionW_ = 0, maxRegionH_ = 0;
   size_t maxSamples_ = 0;
   uint32_t poolCapacity_ = 0;
   // Every key and list head of the buffers is clear: finish() clears the bucket's

@@ -1,9 +1,10 @@
 // The frame benchmark: renders the bench scenes (tests/scenes/bench/*.rib, written by
-// make_bench_scenes.py) and the demo, each several times in one process, and prints
-// per-stage medians as JSON, one object per scene. Each scene's first render is left
-// out of the medians and reported as "cold_s" (for the first scene it pays for kernel
-// compilation and Mesa's JIT).
-//   slvk_frame_bench [runs] [scene.rib ...]
+// make_bench_scenes.py), the demo and an empty scene, each several times in a process
+// of its own, and prints per-stage medians as JSON, one object per scene. A scene's
+// first render is left out of the medians and reported as "cold_s" (it pays for
+// kernel compilation and Mesa's JIT); "peak_rss_mb" is the process's, so the empty
+// scene's is the fixed footprint (Vulkan, lavapipe, LLVM, glslang, the hider).
+//   slvk_frame_bench [runs] [scene.rib | demo | empty ...]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -56,10 +57,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> scenes;
   for (int i = 2; i < argc; ++i) scenes.push_back(argv[i]);
   if (scenes.empty()) {
+    // Every scene in a process of its own: each peak resident size is its own.
+    std::vector<std::string> all{"empty"};
     for (const auto& e : std::filesystem::directory_iterator(SLVK_SOURCE_DIR "/tests/scenes/bench"))
-      if (e.path().extension() == ".rib") scenes.push_back(e.path().string());
-    std::sort(scenes.begin(), scenes.end());
-    scenes.push_back("demo");
+      if (e.path().extension() == ".rib") all.push_back(e.path().string());
+    std::sort(all.begin() + 1, all.end());
+    all.push_back("demo");
+    int rc = 0;
+    for (const auto& scene : all) {
+      std::string cmd = std::string(argv[0]) + " " + std::to_string(runs) + " '" + scene + "'";
+      rc |= std::system(cmd.c_str());
+    }
+    return rc == 0 ? 0 : 1;
   }
   auto t0 = std::chrono::steady_clock::now();
   slvk::vk::Context ctx;
@@ -77,6 +86,10 @@ int main(int argc, char** argv) {
       scene.setRenderer([&](const slvk::Scene& s) { renderer.render(s, ""); });
       if (path == "demo")
         slvk::buildDemoScene(scene, "");
+      else if (path == "empty")
+        slvk::readRibText(scene, "empty.rib",
+                          "Format 1024 768 1\nPixelSamples 4 4\nPixelFilter \"gaussian\" 2 2\n"
+                          "WorldBegin\nWorldEnd\n");
       else
         slvk::readRib(scene, path);
       if (k == 0)
