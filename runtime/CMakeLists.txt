@@ -30,14 +30,14 @@ target_compile_definitions(slvk_shade PRIVATE SLVK_BUILTIN_SHADER_DIR="${PROJECT
 slvk_layer(scene SOURCES scene/scene.cpp scene/demo_scene.cpp scene/teapot_data.cpp
   DEPS slvk_geom slvk_shade)
 # Rendered images and their files.
-# OpenImageIO only in the image I/O plugin, which the layer loads at run time.
-add_library(slvk_image_io MODULE image/image_io_plugin.cpp)
-target_include_directories(slvk_image_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OIIO_INCLUDE_DIR})
-target_link_libraries(slvk_image_io PRIVATE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
-slvk_layer(image SOURCES image/write_image.cpp image/image_io.cpp
-  DEPS slvk_scene ${CMAKE_DL_LIBS} Threads::Threads)
-target_compile_definitions(slvk_image PRIVATE SLVK_IMAGE_IO_PLUGIN="$<TARGET_FILE:slvk_image_io>")
-add_dependencies(slvk_image slvk_image_io)
+# OpenImageIO only in the image writer process, which the layer starts at run time.
+add_executable(slvk_image_writer image/image_writer_main.cpp)
+target_include_directories(slvk_image_writer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OIIO_INCLUDE_DIR})
+target_link_libraries(slvk_image_writer PRIVATE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+slvk_layer(image SOURCES image/write_image.cpp image/image_io.cpp DEPS slvk_scene)
+target_compile_definitions(slvk_image PRIVATE
+  SLVK_IMAGE_WRITER_PATH="$<TARGET_FILE:slvk_image_writer>")
+add_dependencies(slvk_image slvk_image_writer)
 # A frame: its stages, from planning to the displays.
 slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kernel_cache.cpp
   render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp

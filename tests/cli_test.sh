@@ -47,10 +47,10 @@ RIB
 check "slrender writes the Display file" '"$bin/slrender" "$tmp/s.rib" 2>/dev/null && [ -s "$tmp/from_rib.tif" ]'
 check "slrender -o and --res" '"$bin/slrender" "$tmp/s.rib" -o "$tmp/o.png" --res 32x24 2>/dev/null && [ -s "$tmp/o.png" ]'
 check "slrender fails without a scene" '! "$bin/slrender" 2>/dev/null'
-# Without its image I/O plugin slrender says why and fails; it does not crash.
-SLVK_IMAGE_IO=/nonexistent/plugin.so "$bin/slrender" "$tmp/s.rib" -o "$tmp/np.png" 2> "$tmp/np.txt"
+# Without its image writer slrender says why and fails; it does not crash.
+SLVK_IMAGE_WRITER=/nonexistent/writer "$bin/slrender" "$tmp/s.rib" -o "$tmp/np.png" 2> "$tmp/np.txt"
 rc=$?
-check "slrender without the image plugin: exit 1 and a message" '[ $rc -eq 1 ] && grep -q "cannot load the image I/O plugin" "$tmp/np.txt"'
+check "slrender without the image writer: exit 1 and a message" '[ $rc -eq 1 ] && grep -q "cannot start the image writer" "$tmp/np.txt"'
 "$bin/slrender" "$tmp/s.rib" -o "$tmp/st.png" --stats > "$tmp/stats.txt" 2>/dev/null
 check "slrender --stats prints the life cycle and cache tables" 'grep -q "^Life cycle" "$tmp/stats.txt" && grep -q "^  evaluate + hide" "$tmp/stats.txt" && grep -q "^  bound instance" "$tmp/stats.txt"'
 check "slrender --stats splits cold start and device time" 'grep -q "^Cold start" "$tmp/stats.txt" && grep -q "^Device time" "$tmp/stats.txt"'

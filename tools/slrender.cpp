@@ -136,8 +136,7 @@ int main(int argc, char** argv) {
     slvk::vk::Context ctx;
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
-    // OpenImageIO loads while the scene is read and rendered. After the renderer, whose
-    // threads would otherwise wait: creating a thread takes the loader's lock.
+    // The image writer (OpenImageIO) loads in its own process while the scene renders.
     slvk::image_io::preload();
     if (progress)
       renderer.progress = [](double f) {

@@ -1,54 +1,125 @@
 #include "image/image_io.h"
 
-#include <dlfcn.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
-#include <future>
+#include <cstring>
 #include <mutex>
+#include <vector>
+
+extern char** environ;
 
 namespace slvk::image_io {
 
 namespace {
 
-struct Plugin {
-  SlvkWriteImageFn write = nullptr;
-  std::string error;  // why it did not load
+// The writer process and the renderer's end of its socket.
+struct Writer {
+  int fd = -1;
+  pid_t pid = -1;
+  std::string error;  // why it could not start
+  ~Writer() {
+    if (fd >= 0) ::close(fd);  // end of input: the writer exits
+    if (pid > 0) ::waitpid(pid, nullptr, 0);
+  }
 };
 
-Plugin load() {
-  Plugin p;
-  const char* env = std::getenv("SLVK_IMAGE_IO");
-  std::string path = env && *env ? env : SLVK_IMAGE_IO_PLUGIN;
-  // RTLD_NOW: every relocation now, on the loading thread, not at the first write.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    const char* e = dlerror();
-    p.error = "cannot load the image I/O plugin '" + path + "': " + (e ? e : "unknown error");
-    return p;
-  }
-  p.write = reinterpret_cast<SlvkWriteImageFn>(dlsym(handle, "slvk_write_image"));
-  if (!p.write) p.error = "the image I/O plugin '" + path + "' has no slvk_write_image";
-  return p;  // the plugin stays loaded for the process's life
+std::mutex mutex;
+Writer writer;
+bool started = false;
+
+std::string writerPath() {
+  const char* env = std::getenv("SLVK_IMAGE_WRITER");
+  return env && *env ? env : SLVK_IMAGE_WRITER_PATH;
 }
 
-std::mutex mutex;
-std::shared_future<Plugin> plugin;
+void startLocked() {
+  if (started) return;
+  started = true;
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    writer.error = std::string("cannot start the image writer: ") + std::strerror(errno);
+    return;
+  }
+  std::string path = writerPath();
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, sv[1], 0);
+  posix_spawn_file_actions_adddup2(&fa, sv[1], 1);
+  char* argv[] = {const_cast<char*>(path.c_str()), nullptr};
+  pid_t pid = -1;
+  int rc = posix_spawn(&pid, path.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(sv[1]);
+  if (rc != 0) {
+    ::close(sv[0]);
+    writer.error = "cannot start the image writer '" + path + "': " + std::strerror(rc);
+    return;
+  }
+  writer.fd = sv[0];
+  writer.pid = pid;
+}
 
-std::shared_future<Plugin> start(std::launch how) {
-  std::lock_guard<std::mutex> lock(mutex);
-  if (!plugin.valid()) plugin = std::async(how, load).share();
-  return plugin;
+bool sendAll(const void* data, size_t n) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    ssize_t w = ::send(writer.fd, p, n, MSG_NOSIGNAL);  // a dead writer is an error
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  return true;
+}
+
+bool receiveAll(void* data, size_t n) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    ssize_t r = ::recv(writer.fd, p, n, 0);
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<size_t>(r);
+  }
+  return true;
 }
 
 }  // namespace
 
-void preload() { start(std::launch::async); }
+void preload() {
+  std::lock_guard<std::mutex> lock(mutex);
+  startLocked();
+}
 
-std::string write(const SlvkImageFile& file) {
-  const Plugin& p = start(std::launch::deferred).get();
-  if (!p.write) return p.error;
-  char error[1024] = "";
-  return p.write(&file, error, sizeof error) == 0 ? "" : std::string(error);
+std::string write(const ImageFile& f) {
+  std::lock_guard<std::mutex> lock(mutex);
+  startLocked();
+  if (writer.fd < 0) return writer.error;
+  std::string names;
+  for (int c = 0; c < f.channels; ++c) names += std::string(f.channelNames[c]) + '\0';
+  WriterRequest q;
+  q.width = f.width, q.height = f.height, q.channels = f.channels;
+  q.x = f.x, q.y = f.y, q.fullWidth = f.fullWidth, q.fullHeight = f.fullHeight;
+  q.format = static_cast<int32_t>(f.format);
+  q.alphaChannel = f.alphaChannel, q.zChannel = f.zChannel;
+  q.pathBytes = static_cast<uint32_t>(std::strlen(f.path));
+  q.namesBytes = static_cast<uint32_t>(names.size());
+  size_t valueBytes = static_cast<size_t>(f.width) * f.height * f.channels * sizeof(float);
+  int32_t status = 1;
+  uint32_t len = 0;
+  if (!sendAll(&q, sizeof q) || !sendAll(f.path, q.pathBytes) ||
+      !sendAll(names.data(), names.size()) || !sendAll(f.values, valueBytes) ||
+      !receiveAll(&status, 4) || !receiveAll(&len, 4)) {
+    ::close(writer.fd);
+    writer.fd = -1;
+    writer.error = "the image writer '" + writerPath() + "' stopped; '" + f.path + "' not written";
+    return writer.error;
+  }
+  std::string error(len, '\0');
+  if (len > 0 && !receiveAll(error.data(), len)) error = "the image writer stopped";
+  return status == 0 ? "" : error;
 }
 
 }  // namespace slvk::image_io

@@ -1,19 +1,17 @@
 #pragma once
-// The host side of the image I/O plugin (image_io_plugin.h): found next to this
-// build's libraries (or at $SLVK_IMAGE_IO), loaded once, on a thread of its own when
-// preloaded, else at the first use.
+// The host side of the image writer process (image_writer_protocol.h): found in this
+// build (or at $SLVK_IMAGE_WRITER), started once, early when asked, else at the
+// first write.
 #include <string>
 
-#include "image/image_io_plugin.h"
+#include "image/image_writer_protocol.h"
 
 namespace slvk::image_io {
 
-// Starts loading the plugin in the background (programs call it early; it returns
-// at once, and a second call does nothing). While it loads, creating a thread or
-// loading a library waits for it (the dynamic loader's lock): start other threads
-// first.
+// Starts the writer process now, so that OpenImageIO loads on another core while
+// the scene is read and rendered (programs call it early; a second call does nothing).
 void preload();
-// Writes a file through the plugin; returns an error or "".
-std::string write(const SlvkImageFile& file);
+// Writes a file through the writer; returns an error or "".
+std::string write(const ImageFile& file);
 
 }  // namespace slvk::image_io

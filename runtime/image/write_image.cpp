@@ -1,5 +1,5 @@
 // A display's channels: exposure and quantisation (with dither) for colour and alpha,
-// depth and output variables in float; written through the image I/O plugin.
+// depth and output variables in float; written by the image writer process.
 #include "image/write_image.h"
 
 #include <algorithm>
@@ -74,7 +74,7 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
       values[i * nc + c] = v;
     }
   if (quantized) {
-    // The plugin maps [0, 1] onto the integer type: the file then holds the quantised values.
+    // The writer maps [0, 1] onto the integer type: the file then holds the quantised values.
     float scale = eight ? 1.f / 255.f : 1.f / 65535.f;
     for (float& v : values) v *= scale;
   }
@@ -83,7 +83,7 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   for (const auto& [src, k] : channels)
     names.push_back(channelName(d.mode, src, k, aov ? aov->comps : 0));
   for (const auto& nm : names) namePtrs.push_back(nm.c_str());
-  SlvkImageFile file{};
+  ImageFile file{};
   file.path = path.c_str();
   file.width = img.width;
   file.height = img.height;
@@ -93,7 +93,7 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   file.y = img.originY;
   file.fullWidth = opt.xres;
   file.fullHeight = opt.yres;
-  file.format = !quantized ? kSlvkFloat : eight ? kSlvkUint8 : kSlvkUint16;
+  file.format = !quantized ? PixelFormat::Float : eight ? PixelFormat::Uint8 : PixelFormat::Uint16;
   file.channelNames = namePtrs.data();
   file.alphaChannel = file.zChannel = -1;
   for (size_t c = 0; c < nc; ++c) {

@@ -1,5 +1,5 @@
 #pragma once
-// Writes a rendered image as one display asks (through the image I/O plugin).
+// Writes a rendered image as one display asks (through the image writer process).
 #include <string>
 #include <vector>
 
@@ -9,7 +9,7 @@
 namespace slvk {
 
 // One display's channels (by its mode), with exposure and quantisation with dither
-// for colour, written through the image I/O plugin (OpenImageIO) to `path`. Returns an error or "".
+// for colour, written by the image writer process (OpenImageIO) to `path`. Returns an error or "".
 std::string writeImage(const RenderedImage& img, const Options& opt, const Options::Display& d,
                        const std::string& path);
 
