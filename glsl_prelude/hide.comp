@@ -10,6 +10,11 @@
 // The resolve kernel then composites each sample's fragments front to back.
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+// Two kernels: SLVK_HIDE_LENS 1 for depth of field, 0 for a pinhole (the host defines
+// it; a kernel holding both took twice as long for Mesa to compile on a fresh machine).
+#ifndef SLVK_HIDE_LENS
+#define SLVK_HIDE_LENS 0
+#endif
 #include_abi
 layout(local_size_x = 256) in;  // SLVK_GRID_MAX_POINTS
 
@@ -123,6 +128,7 @@ bool owns(float e, vec2 v0, vec2 v1) {
   return e > 0.0 || (e == 0.0 && (v1.y > v0.y || (v1.y == v0.y && v1.x < v0.x)));
 }
 
+#if !SLVK_HIDE_LENS
 // The samples of the region inside triangle (a, b, c), each passed to HIT. One loop per
 // kind of hit: lavapipe runs both sides of a divergent branch, so a branch inside the
 // loop would cost every sample the atomics of the transparent path. Triangles are
@@ -255,6 +261,8 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
   }
 }
 
+#endif  // !SLVK_HIDE_LENS
+
 // Marks the coverage tiles of the pixels x0..x1, y0..y1 (region-absolute, clipped to it).
 // A plain store: every writer writes the same 1, and most find it already set.
 void markTiles(int x0, int y0, int x1, int y1) {
@@ -276,6 +284,7 @@ void markTiles(int x0, int y0, int x1, int y1) {
 // triangle's corners by their own amounts and tests the moved triangle.
 float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 
+#if SLVK_HIDE_LENS
 #define RASTER_LENS(NAME, HIT)                                                             \
   void NAME(vec3 a, vec3 b, vec3 c, uint hitId) {                                          \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);            \
@@ -311,25 +320,24 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 RASTER_LENS(lensOpaque, opaqueHit)
 RASTER_LENS(lensTransparent, transparentHit)
 RASTER_LENS(lensWrite, writeHit)
+#endif  // SLVK_HIDE_LENS
 
 void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
-  bool lens = pc.lensRadius > 0.0;
-  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u) {
-    if (lens)
-      lensWrite(a, b, c, hitId);
-    else
-      rasterWrite(a, b, c, hitId);
-  } else if (gOpaque) {
-    if (lens)
-      lensOpaque(a, b, c, hitId);
-    else
-      rasterOpaque(a, b, c, hitId);
-  } else {
-    if (lens)
-      lensTransparent(a, b, c, hitId);
-    else
-      rasterTransparent(a, b, c, hitId);
-  }
+#if SLVK_HIDE_LENS
+  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u)
+    lensWrite(a, b, c, hitId);
+  else if (gOpaque)
+    lensOpaque(a, b, c, hitId);
+  else
+    lensTransparent(a, b, c, hitId);
+#else
+  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u)
+    rasterWrite(a, b, c, hitId);
+  else if (gOpaque)
+    rasterOpaque(a, b, c, hitId);
+  else
+    rasterTransparent(a, b, c, hitId);
+#endif
 }
 
 void main() {
@@ -398,10 +406,12 @@ void main() {
       all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),
                                min(load3(SLVK_PLANE_OI, k01), load3(SLVK_PLANE_OI, k11))),
                            vec3(1.0)));
-  if (opaqueGrid && pc.lensRadius <= 0.0 && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
+#if !SLVK_HIDE_LENS
+  if (opaqueGrid && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
     rasterQuadOpaque(r[0], r[1], r[2], r[3], k00, k10, k01, k11, hitId);
     return;
   }
+#endif
   loadCorners(k00, k10, k11);
   rasterTriangle(r[0], r[1], r[3], hitId);
   loadCorners(k00, k11, k01);

@@ -29,12 +29,24 @@ uint32_t pack16(int a, int b) {
 }  // namespace
 
 void HiderKernels::build(vk::Context& ctx) {
-  if (hide) return;
-  hide = buildPipeline(ctx, slc::prelude::hideKernel(), "the hider kernel", 9, sizeof(HidePush));
+  if (resolve) return;
+  hide(ctx, false);
   resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
                           sizeof(ResolvePush));
   clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 3,
                         sizeof(abi::ClearPush));
+}
+
+vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
+  auto& h = hides[lens ? 1 : 0];
+  if (!h) {
+    std::string glsl = slc::prelude::hideKernel();
+    glsl.insert(glsl.find('\n') + 1,
+                std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") + "\n");
+    h = buildPipeline(ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 9,
+                      sizeof(HidePush));
+  }
+  return *h;
 }
 
 vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, uint32_t filterType) {
@@ -146,7 +158,8 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
     hp.passTag = (pass ? abi::kHidePassWrite : 0u) | (settings_.fullFloat ? 0u : abi::kHidePacked) |
                  (batchTag << abi::kHideBatchShift);
-    kernels_.hide->dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
+    kernels_.hide(ctx_, settings_.lensRadius > 0)
+        .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
 }
@@ -158,7 +171,7 @@ void Hider::recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile) {
                            (static_cast<uint32_t>(w) + 7) / 8, (static_cast<uint32_t>(h) + 7) / 8);
 }
 
-void Hider::resetDescriptors() { kernels_.hide->resetDescriptors(); }
+void Hider::resetDescriptors() { kernels_.hide(ctx_, settings_.lensRadius > 0).resetDescriptors(); }
 
 bool Hider::poolHeld() {
   uint32_t appended = pool_->as<uint32_t>()[0];

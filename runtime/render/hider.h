@@ -47,7 +47,10 @@ struct HiderSettings {
 
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
-  std::unique_ptr<vk::ComputePipeline> hide, resolve, clear;
+  std::unique_ptr<vk::ComputePipeline> resolve, clear;
+  // The hider for a pinhole camera and for depth of field, built when first used.
+  std::unique_ptr<vk::ComputePipeline> hides[2];
+  vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
   // One filter kernel per pixel filter, built when a frame first uses it.
   std::unique_ptr<vk::ComputePipeline> filters[kPixelFilterCount];
   void build(vk::Context& ctx);
