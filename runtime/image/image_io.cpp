@@ -1,6 +1,7 @@
 #include "image/image_io.h"
 
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,6 +63,9 @@ void startLocked() {
   }
   writer.fd = sv[0];
   writer.pid = pid;
+  // The lowest priority while OpenImageIO loads: it takes the cores only where the
+  // frame leaves them idle (at write time, they are).
+  ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid), 19);
 }
 
 bool sendAll(const void* data, size_t n) {
