@@ -11,6 +11,7 @@
 
 #include "geom/dicer.h"
 #include "glsl_emit.h"
+#include "render/kernel_cache.h"
 #include "scene/scene.h"
 #include "shade/param_records.h"
 #include "vk/context.h"
@@ -48,6 +49,7 @@ struct Job {
   std::vector<int> zeroPlanes;  // output variables this primitive's shader does not have
   // Set when the kernels are bound (null: the job's kernels could not be built).
   vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
+  KernelCache::Kernel* kernel = nullptr;  // the surface kernel, for its narrow pipelines
   uint32_t kernelId = 0;
 };
 

@@ -31,10 +31,25 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   k->pipeline =
       buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", 4, sizeof(abi::ShadePush));
   k->prints = src.prints;
+  k->glsl_ = std::move(src.glsl);
+  k->what_ = "the " + shader.name + " kernel";
   k->id = static_cast<uint32_t>(kernels_.size());
   compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++built;
   return *(kernels_[key] = std::move(k));
+}
+
+vk::ComputePipeline& KernelCache::Kernel::forPoints(vk::Context& ctx, int points) {
+  // Only small grids: a grid of more than 64 points fills most of a 256-lane
+  // workgroup's time anyway, and alternating widths would split dispatches.
+  for (int c = 0; c < 2; ++c) {
+    uint32_t lanes = 32u << c;
+    if (points > static_cast<int>(lanes)) continue;
+    if (!narrow_[c])  // the SPIR-V is in the disk cache by now: only the pipeline is new
+      narrow_[c] = buildPipeline(ctx, glsl_, what_, 4, sizeof(abi::ShadePush), lanes);
+    return *narrow_[c];
+  }
+  return *pipeline;
 }
 
 std::vector<const std::vector<slc::PrintSite>*> KernelCache::printSites() const {

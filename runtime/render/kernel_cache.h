@@ -19,9 +19,17 @@ std::string variantKey(const slc::KernelVariant& v);
 class KernelCache {
  public:
   struct Kernel {
-    std::unique_ptr<vk::ComputePipeline> pipeline;
+    std::unique_ptr<vk::ComputePipeline> pipeline;  // workgroups of kGridMaxPoints
     std::vector<slc::PrintSite> prints;
     uint32_t id = 0;  // tags its printf records
+    // The pipeline whose workgroup (32, 64 or 256 lanes) holds a grid of `points`
+    // with the fewest idle lanes; the narrow ones are built when first asked for.
+    vk::ComputePipeline& forPoints(vk::Context& ctx, int points);
+
+   private:
+    friend class KernelCache;
+    std::string glsl_, what_;
+    std::unique_ptr<vk::ComputePipeline> narrow_[2];  // 32 and 64 lanes
   };
   KernelCache(vk::Context& ctx, slc::StringTable& strings) : ctx_(ctx), strings_(strings) {}
   // Throws when the combination cannot be built (a limitation the message names).

@@ -74,6 +74,7 @@ void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>
     }
     for (Job& j : jobs) {
       j.pipeline = kern->pipeline.get();
+      j.kernel = kern;
       j.kernelId = kern->id;
       j.displacePipe = displacePipe;
       j.atmosPipe = atmosPipe;

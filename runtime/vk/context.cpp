@@ -297,7 +297,7 @@ Buffer::~Buffer() {
 }
 
 ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
-                                 uint32_t bufferCount, uint32_t pushBytes)
+                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t localSizeX)
     : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes) {
   if (bufferCount > kMaxBindings) throw std::runtime_error("internal: too many kernel bindings");
   VkDevice dev = ctx.device();
@@ -335,6 +335,9 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   cpci.stage.module = module;
   cpci.stage.pName = "main";
+  VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
+  VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &localSizeX};
+  if (localSizeX) cpci.stage.pSpecializationInfo = &spec;
   cpci.layout = layout_;
   VkResult r = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_);
   vkDestroyShaderModule(dev, module, nullptr);

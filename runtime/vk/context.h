@@ -44,8 +44,9 @@ class Buffer {
 // A compute pipeline over N storage buffers (bindings 0..N-1) with push constants.
 class ComputePipeline {
  public:
+  // `localSizeX`, when not 0, specialises constant 0 (a kernel's local_size_x_id).
   ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
-                  uint32_t pushBytes);
+                  uint32_t pushBytes, uint32_t localSizeX = 0);
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
