@@ -204,6 +204,23 @@ vec4 triWeights(Tri t, vec2 p) {
   return !inside ? vec4(-1.0) : t.flip ? vec4(w0, w2, w1, z) : vec4(w0, w1, w2, z);
 }
 
+// The x extent of the part of triangle t inside the band y0 <= y <= y1: the union of
+// its edges' parts in the band (exact for a triangle); empty (lo > hi) when it misses.
+vec2 edgeSpan(vec2 p, vec2 q, float y0, float y1) {
+  float lo = max(y0, min(p.y, q.y)), hi = min(y1, max(p.y, q.y));
+  float dy = q.y - p.y;
+  bool level = abs(dy) < 1e-12;
+  float ta = level ? 0.0 : (lo - p.y) / dy, tb = level ? 1.0 : (hi - p.y) / dy;
+  float xa = p.x + ta * (q.x - p.x), xb = p.x + tb * (q.x - p.x);
+  return lo > hi ? vec2(1e30, -1e30) : vec2(min(xa, xb), max(xa, xb));
+}
+vec2 triSpan(Tri t, float y0, float y1) {
+  vec2 a = edgeSpan(t.a.xy, t.b.xy, y0, y1), b = edgeSpan(t.b.xy, t.c.xy, y0, y1);
+  vec2 c = edgeSpan(t.c.xy, t.a.xy, y0, y1);
+  vec2 s = vec2(min(a.x, min(b.x, c.x)), max(a.y, max(b.y, c.y)));
+  return t.inv == 0.0 ? vec2(1e30, -1e30) : s;
+}
+
 void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, uint k01, uint k11,
                       uint hitId) {
   Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);
@@ -226,12 +243,19 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
                  ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));
   // Pixel and stratum of the first cell by one division each; the loops step them
   // (a vector integer division is a scalar one per lane on lavapipe).
-  int px0 = s0.x / int(sx), py = s0.y / int(sy);
-  uint sa0 = uint(s0.x - px0 * int(sx)), sb = uint(s0.y - py * int(sy));
+  int py = s0.y / int(sy);
+  uint sb = uint(s0.y - py * int(sy));
   for (int Y = s0.y; Y <= s1.y; ++Y) {
-    int px = px0;
-    uint sa = sa0;
-    for (int X = s0.x; X <= s1.x; ++X) {
+    // Only the strata of this row that the triangles' extent in its band reaches
+    // (with a margin for rounding; the edge tests below decide).
+    float y0 = float(Y) / float(sy), y1 = float(Y + 1) / float(sy);
+    vec2 spanA = triSpan(A, y0, y1), spanB = triSpan(B, y0, y1);
+    float xlo = min(spanA.x, spanB.x) - 1e-3, xhi = max(spanA.y, spanB.y) + 1e-3;
+    int xs = max(s0.x, int(floor(max(xlo, -1e9) * float(sx))));
+    int xe = min(s1.x, int(floor(min(xhi, 1e9) * float(sx))));
+    int px = int(floor((float(xs) + 0.5) / float(sx)));
+    uint sa = uint(xs - px * int(sx));
+    for (int X = xs; X <= xe; ++X) {
       uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);
       vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);
       vec4 wa = triWeights(A, p), wb = triWeights(B, p);

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "scene/demo_scene.h"
@@ -60,17 +59,23 @@ std::string before(const std::string& name) {
   return std::string(SLVK_SOURCE_DIR) + "/tests/images/before_" + name + ".png";
 }
 
+// The line of `text` that starts with `prefix`, replaced by `line`.
+std::string replaceLine(std::string text, const std::string& prefix, const std::string& line) {
+  size_t at = text.find("\n" + prefix);
+  if (at == std::string::npos) return text;
+  size_t end = text.find('\n', at + 1);
+  return text.replace(at + 1, end - at - 1, line);
+}
+
 // A bench scene at `format` ("W H 1"), with its PixelFilter line replaced if asked.
 std::string benchRib(const std::string& scene, const std::string& format, const std::string& filter,
                      const std::string& out) {
   std::ifstream f(std::string(SLVK_SOURCE_DIR) + "/tests/scenes/bench/" + scene + ".rib");
   std::stringstream ss;
   ss << f.rdbuf();
-  std::string rib =
-      std::regex_replace(ss.str(), std::regex("Format 1024 768 1"), "Format " + format);
-  if (!filter.empty())
-    rib = std::regex_replace(rib, std::regex("PixelFilter [^\n]*"), "PixelFilter " + filter);
-  return std::regex_replace(rib, std::regex("Display \"[^\"]*\""), "Display \"" + out + "\"");
+  std::string rib = replaceLine(ss.str(), "Format ", "Format " + format);
+  if (!filter.empty()) rib = replaceLine(rib, "PixelFilter ", "PixelFilter " + filter);
+  return replaceLine(rib, "Display ", "Display \"" + out + "\" \"file\" \"rgba\"");
 }
 
 void expectUnchanged(const std::string& scene, const std::string& format, const std::string& filter,
