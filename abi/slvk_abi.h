@@ -193,6 +193,7 @@ static_assert(sizeof(ShadePush) == kMaxPushBytes, "the shading push constants fi
 static_assert(sizeof(HidePush) <= kMaxPushBytes);
 static_assert(sizeof(ResolvePush) <= kMaxPushBytes);
 static_assert(sizeof(FilterPush) <= kMaxPushBytes);
+static_assert(sizeof(ClearPush) <= kMaxPushBytes);
 static_assert(sizeof(ShadePush::lightBase) / 4 == kPushLights);
 static_assert(sizeof(HidePush::aovPlanes) == kAovMaxChannels);  // a byte per channel
 static_assert(kFrameCoordSysCount > kFramePerspective);
