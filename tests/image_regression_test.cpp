@@ -104,6 +104,25 @@ TEST(ImageRegression, PixelFilters) {
   }
 }
 
+// Buckets must not show: small buckets (each clearing only the coverage tiles it
+// touched, over regions of other widths) give the picture one bucket gives.
+TEST(ImageRegression, BucketsDoNotShow) {
+  std::string rib = benchRib("spheres20", "200 150 1", "", "unused.tif");
+  test::RibFrame one = test::renderRib(rib);
+  test::RibFrame many = test::renderRib(
+      replaceLine(rib, "PixelFilter ",
+                  "PixelFilter \"gaussian\" 2 2\nOption \"limits\" \"bucketsize\" [48 40]"));
+  ASSERT_EQ(one.stats.buckets, 1);
+  ASSERT_GT(many.stats.buckets, 12);
+  ASSERT_EQ(one.image.rgba.size(), many.image.rgba.size());
+  double maxDiff = 0;
+  for (size_t i = 0; i < one.image.rgba.size(); ++i)
+    maxDiff =
+        std::max(maxDiff, static_cast<double>(std::fabs(one.image.rgba[i] - many.image.rgba[i])));
+  EXPECT_LT(maxDiff, 1e-5);
+  EXPECT_GT(one.coverage(), 1000.0);
+}
+
 TEST(ImageRegression, Demo) {
   std::string out = tempImage("demo");
   ShaderLibrary shaders;
