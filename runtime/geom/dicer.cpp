@@ -9,8 +9,17 @@ namespace slvk::geom {
 
 namespace {
 
+// Matrix products written out: GCC leaves glm's operator* out of line, and it was
+// the dicer's largest item (8% of a frame's samples).
+inline glm::vec3 transformPoint(const glm::mat4& m, const glm::vec3& p) {
+  return glm::vec3(m[0]) * p.x + glm::vec3(m[1]) * p.y + glm::vec3(m[2]) * p.z + glm::vec3(m[3]);
+}
+inline glm::vec3 transformVector(const glm::mat3& m, const glm::vec3& v) {
+  return m[0] * v.x + m[1] * v.y + m[2] * v.z;
+}
+
 glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
-  glm::vec4 h = m * glm::vec4(p, 1.f);
+  glm::vec4 h = m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3];
   return {h.x / h.w, h.y / h.w, h.w};
 }
 
@@ -226,7 +235,7 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
   points.resize(static_cast<size_t>(g.nu) * g.nv);
   s.positionGrid(latticeOf(g), points.data());
   for (const glm::vec3& op : points) {
-    glm::vec3 p = glm::vec3(objToCamera * glm::vec4(op, 1.f));
+    glm::vec3 p = transformPoint(objToCamera, op);
     if (p.z < view.near) continue;
     glm::vec3 r = project(view.toRaster, p);
     float depth = perspective ? std::max(p.z - displacement, view.near) : 1.f;
@@ -269,13 +278,13 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
         n = glm::cross(q.dPdu, q.dPdv);
       }
       if (attrs.flipNormals) n = -n;
-      glm::vec3 P = glm::vec3(objToCamera * glm::vec4(sp.P, 1.f));
-      glm::vec3 N = nm * n;
+      glm::vec3 P = transformPoint(objToCamera, sp.P);
+      glm::vec3 N = transformVector(nm, n);
       out.set3(abi::kPlaneP, k, P);
       out.set3(abi::kPlaneN, k, N);
       if (attrs.ngPlane) out.set3(abi::kPlaneNg, k, N);
-      out.set3(abi::kPlaneDPdu, k, m3 * sp.dPdu);
-      out.set3(abi::kPlaneDPdv, k, m3 * sp.dPdv);
+      out.set3(abi::kPlaneDPdu, k, transformVector(m3, sp.dPdu));
+      out.set3(abi::kPlaneDPdv, k, transformVector(m3, sp.dPdv));
       out.set(abi::kPlaneU, k, u);
       out.set(abi::kPlaneV, k, v);
       out.set(abi::kPlaneDu, k, du);
