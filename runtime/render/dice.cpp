@@ -35,15 +35,13 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
                                   j.lightBases, j.kernelId);
   // A new run unless the grid shares the last one's kernels and every push constant
   // after the grid range.
-  // Small grids take a narrower workgroup of the same kernel.
-  vk::ComputePipeline* pipeline =
-      j.kernel ? &j.kernel->forPoints(ctx_, ref.spec.nu * ref.spec.nv) : j.pipeline;
-  if (ranges_.empty() || ranges_.back().pipeline != pipeline ||
+  if (ranges_.empty() || ranges_.back().pipeline != j.pipeline ||
       ranges_.back().displace != displace || ranges_.back().atmos != atmos ||
       std::memcmp(&ranges_.back().push.surfaceBase, &push.surfaceBase,
                   sizeof(abi::ShadePush) - offsetof(abi::ShadePush, surfaceBase)) != 0)
-    ranges_.push_back({pipeline, push, displace, atmos});
+    ranges_.push_back({j.pipeline, push, displace, atmos, j.kernel, 0});
   ++ranges_.back().push.gridCount;
+  ranges_.back().maxPoints = std::max(ranges_.back().maxPoints, ref.spec.nu * ref.spec.nv);
 
   const Attributes& a = *j.prim->attrs;
   geom::DiceAttributes da;

@@ -45,9 +45,16 @@ class GridBatch {
   };
   // A run of grids shaded by one dispatch: same kernels and same instances.
   struct Range {
-    vk::ComputePipeline* pipeline;
+    vk::ComputePipeline* pipeline;  // the kernel's full-width pipeline
     abi::ShadePush push;
     Stage displace, atmos;
+    KernelCache::Kernel* kernel = nullptr;  // for its narrow pipelines
+    int maxPoints = 0;                      // the largest grid of the range
+    // What the range dispatches: a narrow workgroup when every grid is small (chosen
+    // per range, so that grids of mixed sizes do not split dispatches).
+    vk::ComputePipeline& shading(vk::Context& ctx) const {
+      return kernel ? kernel->forPoints(ctx, maxPoints) : *pipeline;
+    }
   };
   // One batch's device buffers, and its submission while it runs.
   struct Slot {

@@ -23,7 +23,7 @@ std::string GridBatch::complete(Slot& s, const KernelCache& kernels, slc::String
   await(s, *s.stats);
   // Without push descriptors the pipelines' pooled sets are free only now.
   for (const Range& r : s.ranges) {
-    r.pipeline->resetDescriptors();
+    r.shading(ctx_).resetDescriptors();
     for (const Stage* st : {&r.displace, &r.atmos})
       if (st->pipeline) st->pipeline->resetDescriptors();
   }
@@ -44,8 +44,8 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   // hider); a barrier after each stage that ran.
   dispatchStage(cmd, s, &Range::displace);
   for (const Range& r : s.ranges)
-    r.pipeline->dispatch(cmd, {&s.grids, &params_, &s.var, &prints_.buffer()}, &r.push,
-                         r.push.gridCount);
+    r.shading(ctx_).dispatch(cmd, {&s.grids, &params_, &s.var, &prints_.buffer()}, &r.push,
+                             r.push.gridCount);
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
