@@ -35,7 +35,7 @@ bool culled(const Bound& b, const glm::mat4& objToCamera, const View& view, floa
   int left = 0, right = 0, top = 0, bottom = 0, nearC = 0, farC = 0;
   for (int k = 0; k < 8; ++k) {
     glm::vec3 c{(k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z};
-    glm::vec3 p = glm::vec3(objToCamera * glm::vec4(c, 1.f));
+    glm::vec3 p = transformPoint(objToCamera, c);
     if (p.z < view.near) {
       ++nearC;
       continue;
@@ -65,7 +65,7 @@ glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const Vie
     for (int i = 0; i < kSamples; ++i) {
       float u = g.u0 + (g.u1 - g.u0) * static_cast<float>(i) / (kSamples - 1);
       float v = g.v0 + (g.v1 - g.v0) * static_cast<float>(j) / (kSamples - 1);
-      glm::vec3 p = glm::vec3(objToCamera * glm::vec4(s.position(u, v), 1.f));
+      glm::vec3 p = transformPoint(objToCamera, s.position(u, v));
       ok[j][i] = p.z >= view.near;
       r[j][i] = project(view.toRaster, p);
     }
@@ -215,7 +215,7 @@ void writeVars(const Surface& s, const std::vector<VarTarget>& targets, float u,
     if (var.space) {
       // Points, vectors and normals are given in object space; shaders see camera space.
       glm::vec3 p(x[0], x[1], x[2]);
-      p = var.space == 'p'   ? glm::vec3(objToCamera * glm::vec4(p, 1.f))
+      p = var.space == 'p'   ? transformPoint(objToCamera, p)
           : var.space == 'v' ? glm::mat3(objToCamera) * p
                              : normalMatrix * p;
       x[0] = p.x, x[1] = p.y, x[2] = p.z;
