@@ -68,28 +68,6 @@ void startLocked() {
   ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid), 19);
 }
 
-bool sendAll(const void* data, size_t n) {
-  const auto* p = static_cast<const char*>(data);
-  while (n > 0) {
-    ssize_t w = ::send(writer.fd, p, n, MSG_NOSIGNAL);  // a dead writer is an error
-    if (w <= 0) return false;
-    p += w;
-    n -= static_cast<size_t>(w);
-  }
-  return true;
-}
-
-bool receiveAll(void* data, size_t n) {
-  auto* p = static_cast<char*>(data);
-  while (n > 0) {
-    ssize_t r = ::recv(writer.fd, p, n, 0);
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<size_t>(r);
-  }
-  return true;
-}
-
 }  // namespace
 
 void preload() {
@@ -113,16 +91,17 @@ std::string write(const ImageFile& f) {
   size_t valueBytes = static_cast<size_t>(f.width) * f.height * f.channels * sizeof(float);
   int32_t status = 1;
   uint32_t len = 0;
-  if (!sendAll(&q, sizeof q) || !sendAll(f.path, q.pathBytes) ||
-      !sendAll(names.data(), names.size()) || !sendAll(f.values, valueBytes) ||
-      !receiveAll(&status, 4) || !receiveAll(&len, 4)) {
+  if (!sendAll(writer.fd, &q, sizeof q) || !sendAll(writer.fd, f.path, q.pathBytes) ||
+      !sendAll(writer.fd, names.data(), names.size()) ||
+      !sendAll(writer.fd, f.values, valueBytes) || !receiveAll(writer.fd, &status, 4) ||
+      !receiveAll(writer.fd, &len, 4)) {
     ::close(writer.fd);
     writer.fd = -1;
     writer.error = "the image writer '" + writerPath() + "' stopped; '" + f.path + "' not written";
     return writer.error;
   }
   std::string error(len, '\0');
-  if (len > 0 && !receiveAll(error.data(), len)) error = "the image writer stopped";
+  if (len > 0 && !receiveAll(writer.fd, error.data(), len)) error = "the image writer stopped";
   return status == 0 ? "" : error;
 }
 

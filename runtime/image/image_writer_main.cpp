@@ -1,8 +1,7 @@
 // slvk_image_writer: writes the renderer's images through OpenImageIO, in a process
-// of its own (image_writer_protocol.h). Reads requests on stdin, answers on stdout,
-// exits at end of input.
+// of its own (image_writer_protocol.h). Reads requests on stdin, answers on stdout
+// (both the renderer's socket), exits at end of input.
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <string>
@@ -11,28 +10,6 @@
 #include "image/image_writer_protocol.h"
 
 namespace {
-
-bool readAll(void* data, size_t n) {
-  auto* p = static_cast<char*>(data);
-  while (n > 0) {
-    ssize_t r = ::read(0, p, n);
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<size_t>(r);
-  }
-  return true;
-}
-
-bool writeAll(const void* data, size_t n) {
-  const auto* p = static_cast<const char*>(data);
-  while (n > 0) {
-    ssize_t w = ::write(1, p, n);
-    if (w <= 0) return false;
-    p += w;
-    n -= static_cast<size_t>(w);
-  }
-  return true;
-}
 
 std::string writeFile(const slvk::WriterRequest& q, const std::string& path,
                       const std::vector<std::string>& names, const std::vector<float>& values) {
@@ -63,14 +40,15 @@ int main() {
   OIIO::attribute("threads", 1);
   for (;;) {
     slvk::WriterRequest q;
-    if (!readAll(&q, sizeof q)) return 0;  // the renderer is done
+    if (!slvk::receiveAll(0, &q, sizeof q)) return 0;  // the renderer is done
     if (q.magic != slvk::WriterRequest::kMagic || q.width <= 0 || q.height <= 0 ||
         q.channels <= 0 || q.channels > 64 || q.pathBytes > 65536 || q.namesBytes > 65536)
       return 2;
     std::string path(q.pathBytes, '\0'), names(q.namesBytes, '\0');
     std::vector<float> values(static_cast<size_t>(q.width) * q.height * q.channels);
-    if (!readAll(path.data(), path.size()) || !readAll(names.data(), names.size()) ||
-        !readAll(values.data(), values.size() * sizeof(float)))
+    if (!slvk::receiveAll(0, path.data(), path.size()) ||
+        !slvk::receiveAll(0, names.data(), names.size()) ||
+        !slvk::receiveAll(0, values.data(), values.size() * sizeof(float)))
       return 2;
     std::vector<std::string> channelNames;
     for (size_t at = 0; at < names.size();) {
@@ -83,6 +61,8 @@ int main() {
     std::string error = writeFile(q, path, channelNames, values);
     int32_t status = error.empty() ? 0 : 1;
     uint32_t len = static_cast<uint32_t>(error.size());
-    if (!writeAll(&status, 4) || !writeAll(&len, 4) || !writeAll(error.data(), len)) return 2;
+    if (!slvk::sendAll(1, &status, 4) || !slvk::sendAll(1, &len, 4) ||
+        !slvk::sendAll(1, error.data(), len))
+      return 2;
   }
 }

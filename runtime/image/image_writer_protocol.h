@@ -10,6 +10,10 @@
 // channel names (each ending in '\0') and width * height * channels floats; the
 // answer is an int32 status (0: written) and a uint32 length, then that many bytes
 // of error message.
+#include <sys/socket.h>
+#include <sys/types.h>
+
+#include <cstddef>
 #include <cstdint>
 
 namespace slvk {
@@ -34,5 +38,28 @@ struct WriterRequest {
   int32_t width, height, channels, x, y, fullWidth, fullHeight, format, alphaChannel, zChannel;
   uint32_t pathBytes, namesBytes;
 };
+
+// Whole messages over the socket, for both ends. MSG_NOSIGNAL: a peer that has gone
+// is an error returned, not SIGPIPE.
+inline bool sendAll(int fd, const void* data, size_t n) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL);
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  return true;
+}
+inline bool receiveAll(int fd, void* data, size_t n) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    ssize_t r = ::recv(fd, p, n, 0);
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<size_t>(r);
+  }
+  return true;
+}
 
 }  // namespace slvk

@@ -30,18 +30,18 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   const Job& j = *ref.job;
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
-  std::vector<Range>& ranges_ = sl.ranges;
+  std::vector<Range>& ranges = sl.ranges;
   abi::ShadePush push = shadePush(stride_, gridWords_, sl.used, 0, j.surfaceBase, j.objectBase,
                                   j.lightBases, j.kernelId);
   // A new run unless the grid shares the last one's kernels and every push constant
   // after the grid range.
-  if (ranges_.empty() || ranges_.back().pipeline != j.pipeline ||
-      ranges_.back().displace != displace || ranges_.back().atmos != atmos ||
-      std::memcmp(&ranges_.back().push.surfaceBase, &push.surfaceBase,
+  if (ranges.empty() || ranges.back().pipeline != j.pipeline ||
+      ranges.back().displace != displace || ranges.back().atmos != atmos ||
+      std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
                   sizeof(abi::ShadePush) - offsetof(abi::ShadePush, surfaceBase)) != 0)
-    ranges_.push_back({j.pipeline, push, displace, atmos, j.kernel, 0});
-  ++ranges_.back().push.gridCount;
-  ranges_.back().maxPoints = std::max(ranges_.back().maxPoints, ref.spec.nu * ref.spec.nv);
+    ranges.push_back({j.pipeline, push, displace, atmos, j.kernel, 0});
+  ++ranges.back().push.gridCount;
+  ranges.back().maxPoints = std::max(ranges.back().maxPoints, ref.spec.nu * ref.spec.nv);
 
   const Attributes& a = *j.prim->attrs;
   geom::DiceAttributes da;
