@@ -221,8 +221,8 @@ vec2 triSpan(Tri t, float y0, float y1) {
   return t.inv == 0.0 ? vec2(1e30, -1e30) : s;
 }
 
-void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, uint k01, uint k11,
-                      uint hitId) {
+void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, vec2 lo, vec2 hi, uint k00, uint k10,
+                      uint k01, uint k11, uint hitId) {
   Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);
   // Corner colours of both triangles (constant interpolation: the first corner's).
   bool constant = (gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u;
@@ -234,9 +234,7 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, uint k00, uint k10, ui
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
   int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
   uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;
-  vec2 lo = min(min(r0.xy, r1.xy), min(r2.xy, r3.xy));
-  vec2 hi = max(max(r0.xy, r1.xy), max(r2.xy, r3.xy));
-  // The strata (sample cells) that the bound touches, in the region: a sample lies
+  // The strata (sample cells) that the bound (lo, hi) touches, in the region: a sample lies
   // in its cell, so no other can be inside.
   ivec2 s0 = max(ivec2(floor(lo * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));
   ivec2 s1 = min(ivec2(floor(hi * vec2(sx, sy))),
@@ -369,15 +367,15 @@ void main() {
   if (t >= mpStart[pc.gridCount]) return;
   // The last grid that starts at or before t (grids without micropolygons start where
   // the next one does, and are passed over).
-  uint lo = 0u, hi = pc.gridCount - 1u;
-  while (lo < hi) {
-    uint mid = (lo + hi + 1u) >> 1;
+  uint below = 0u, above = pc.gridCount - 1u;
+  while (below < above) {
+    uint mid = (below + above + 1u) >> 1;
     if (mpStart[mid] <= t)
-      lo = mid;
+      below = mid;
     else
-      hi = mid - 1u;
+      above = mid - 1u;
   }
-  uint g = lo;
+  uint g = below;
   uint rec = g * pc.gridWords;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
@@ -406,18 +404,18 @@ void main() {
     bool front = (gFlags & SLVK_GRID_FLAG_FLIPPED) != 0u ? w < 0.0 : w > 0.0;
     if (!front && abs(w) > 1e-12) return;
   }
-  // The coverage tiles the micropolygon's bound reaches (in the depth pass; with depth
-  // of field, as far as the lens moves its corners).
+  // The micropolygon's raster bound (with depth of field, as far as the lens moves its
+  // corners), and in the depth pass the coverage tiles it reaches.
+  vec2 lo = min(min(r[0].xy, r[1].xy), min(r[2].xy, r[3].xy));
+  vec2 hi = max(max(r[0].xy, r[1].xy), max(r[2].xy, r[3].xy));
+#if SLVK_HIDE_LENS
+  vec2 scale = abs(vec2(pc.toRaster[0][0], pc.toRaster[1][1]));
+  float k = max(max(abs(lensShift(r[0].z)), abs(lensShift(r[1].z))),
+                max(abs(lensShift(r[2].z)), abs(lensShift(r[3].z))));
+  lo -= k * scale;
+  hi += k * scale;
+#endif
   if ((pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
-    vec2 lo = min(min(r[0].xy, r[1].xy), min(r[2].xy, r[3].xy));
-    vec2 hi = max(max(r[0].xy, r[1].xy), max(r[2].xy, r[3].xy));
-    if (pc.lensRadius > 0.0) {
-      vec2 scale = abs(vec2(pc.toRaster[0][0], pc.toRaster[1][1]));
-      float k = max(max(abs(lensShift(r[0].z)), abs(lensShift(r[1].z))),
-                    max(abs(lensShift(r[2].z)), abs(lensShift(r[3].z))));
-      lo -= k * scale;
-      hi += k * scale;
-    }
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
     markTiles(max(int(floor(lo.x)), rx0), max(int(floor(lo.y)), ry0),
@@ -432,7 +430,7 @@ void main() {
                            vec3(1.0)));
 #if !SLVK_HIDE_LENS
   if (opaqueGrid && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
-    rasterQuadOpaque(r[0], r[1], r[2], r[3], k00, k10, k01, k11, hitId);
+    rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, k00, k10, k01, k11, hitId);
     return;
   }
 #endif
