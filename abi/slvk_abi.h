@@ -20,6 +20,11 @@
   /* Coverage tiles: 8x8 pixels of a region, marked by the hider where a micropolygon's  */  \
   /* bound reaches; the filter and the clear pass skip the tiles nothing reached.        */  \
   X(CoverageTileShift, 3)                                                                    \
+  /* Occlusion culling: the tiles a batch's hider pass reached first are listed (a       */  \
+  /* VkDispatchIndirectCommand, then tile indices) for the pass that keeps each tile's   */  \
+  /* farthest opaque depth; a grid behind every tile it reaches is culled.               */  \
+  X(TileListHeaderWords, 3)                                                                  \
+  X(CullEntryWords, 3)       /* per grid: first tile x | y << 16, last tile, depth bits */  \
   /* The frame record, at word 0 of the parameter buffer: space matrices, clipping. */       \
   X(FrameWorldToCurrent, 0)                                                                  \
   X(FrameCurrentToWorld, 16)                                                                 \
@@ -61,6 +66,7 @@
   X(GridFlagMatte, 4)                                                                        \
   X(GridFlagConstant, 8)        /* ShadingInterpolation "constant" */                        \
   X(GridFlagQuiet, 16)          /* shaded again (not its first bucket): printf is silent */  \
+  X(GridFlagCulled, 32)         /* behind the bucket's opaque samples: not shaded or hidden */ \
   /* An object record: object->current, current->object, the uniform Cs and Os. */          \
   X(ObjectToCurrent, 0)                                                                      \
   X(ObjectFromCurrent, 16)                                                                   \
@@ -169,6 +175,18 @@
   F(u32, samplesXY)                                                                          \
   F(u32, everyTile)    /* 1: clear every tile, not only those marked */
 
+// Occlusion culling (cull.comp): flags the grids of a batch behind its tiles' depths.
+#define SLVK_ABI_CULL_PUSH(F, A)                                                             \
+  F(u32, tilesX)       /* coverage tiles per row of the region */                            \
+  F(u32, gridCount)                                                                          \
+  F(u32, gridWords)
+
+// The tiles' farthest opaque depths (tile_depth.comp), over the tiles a batch reached.
+#define SLVK_ABI_TILE_DEPTH_PUSH(F, A)                                                       \
+  F(u32, regionSize)   /* w | h << 16 */                                                     \
+  F(u32, samplesXY)                                                                          \
+  F(u32, packed)       /* keys hold packed colour: depth bits from bit 33 */
+
 // The resolve pass (resolve.comp): sorts and composites transparent fragments.
 #define SLVK_ABI_RESOLVE_PUSH(F, A)                                                          \
   F(u32, samples)      /* in the region */                                                   \
@@ -195,6 +213,8 @@
   X(HidePush, SLVK_ABI_HIDE_PUSH)                                                            \
   X(ResolvePush, SLVK_ABI_RESOLVE_PUSH)                                                      \
   X(ClearPush, SLVK_ABI_CLEAR_PUSH)                                                          \
+  X(CullPush, SLVK_ABI_CULL_PUSH)                                                            \
+  X(TileDepthPush, SLVK_ABI_TILE_DEPTH_PUSH)                                                 \
   X(FilterPush, SLVK_ABI_FILTER_PUSH)
 // clang-format on
 

@@ -9,6 +9,9 @@ const char* hideKernel();
 const char* filterKernel();
 const char* resolveKernel();
 const char* clearKernel();
+// Occlusion culling: flags hidden grids, and keeps the tiles' farthest depths.
+const char* cullKernel();
+const char* tileDepthKernel();
 // The GLSL view of the host-kernel ABI (abi/slvk_abi.h), for tests that check it.
 const char* abiGlsl();
 }  // namespace slc::prelude

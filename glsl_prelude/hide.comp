@@ -30,8 +30,12 @@ layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // micropolygon, not a workgroup per grid: grids of fewer than 256 points would leave
 // lanes idle (a third of them on the teapot).
 layout(std430, set = 0, binding = 7) readonly buffer MpStart { uint mpStart[]; };
-// Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 1 where a bound reached.
+// Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 0 where no bound reached,
+// else the tag of the last batch that reached it. The tiles a batch reaches first are
+// appended to the tile list (SLVK_TILE_LIST_HEADER_WORDS, then tile indices), over
+// which tile_depth.comp then runs.
 layout(std430, set = 0, binding = 8) buffer Touched { uint touched[]; };
+layout(std430, set = 0, binding = 9) buffer TileList { uint tileList[]; };
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
 // [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
@@ -285,18 +289,21 @@ void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, vec2 lo, vec2 hi, uint
 
 #endif  // !SLVK_HIDE_LENS
 
-// Marks the coverage tiles of the pixels x0..x1, y0..y1 (region-absolute, clipped to it).
-// A plain store: every writer writes the same 1, and most find it already set.
+// Marks the coverage tiles of the pixels x0..x1, y0..y1 (region-absolute, clipped to it)
+// with this batch's tag. Most writers find it already set; the one whose exchange
+// changed it lists the tile.
 void markTiles(int x0, int y0, int x1, int y1) {
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
   int rw = int(pc.regionSize & 0xffffu);
   int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+  uint tag = (pc.passTag >> SLVK_HIDE_BATCH_SHIFT) + 1u;
   for (int ty = (y0 - ry0) >> SLVK_COVERAGE_TILE_SHIFT;
        ty <= (y1 - ry0) >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
     for (int tx = (x0 - rx0) >> SLVK_COVERAGE_TILE_SHIFT;
          tx <= (x1 - rx0) >> SLVK_COVERAGE_TILE_SHIFT; ++tx) {
       uint t = uint(ty * tilesX + tx);
-      if (touched[t] == 0u) touched[t] = 1u;
+      if (touched[t] != tag && atomicExchange(touched[t], tag) != tag)
+        tileList[SLVK_TILE_LIST_HEADER_WORDS + atomicAdd(tileList[0], 1u)] = t;
     }
 }
 
@@ -377,6 +384,8 @@ void main() {
   }
   uint g = below;
   uint rec = g * pc.gridWords;
+  gFlags = grids[rec + SLVK_GRID_FLAGS];
+  if ((gFlags & SLVK_GRID_FLAG_CULLED) != 0u) return;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
   uint first = grids[rec + SLVK_GRID_FIRST_POINT], nu = grids[rec + SLVK_GRID_NU],
@@ -396,7 +405,6 @@ void main() {
   }
   // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
-  gFlags = grids[rec + SLVK_GRID_FLAGS];
   gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
   if ((gFlags & SLVK_GRID_FLAG_ONE_SIDED) != 0u) {
     vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;

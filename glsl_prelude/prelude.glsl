@@ -56,15 +56,19 @@ uint slvk_obase;  // the primitive's object record
 uint slvk_lbase;  // the light instance being evaluated
 vec3 slvk_solar_axis = vec3(0.0);  // where light of solar() without a cone arrives from
 
-void slvk_begin() {
+// Sets up this invocation's grid and point; false for a grid that occlusion culling
+// flagged (the whole workgroup returns).
+bool slvk_begin() {
   uint g = min(gl_WorkGroupID.x, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
   slvk_rec = g * slvk_pc.gridWords;
+  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u) return false;
   slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
   slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
   slvk_obase = slvk_pc.objectBase;
   slvk_lbase = 0u;
+  return true;
 }
 
 float slvk_load1(uint plane) { return slvk_var[plane * slvk_pc.stride + slvk_pt]; }

@@ -194,8 +194,11 @@ TEST(Hider, CropWindowRendersThatPartOfTheFrame) {
 }
 
 TEST(Hider, BucketsGiveTheImageOfOneBucket) {
-  Frame one = render(kLitSphere);
-  Frame many = render(std::string("Option \"limits\" \"bucketsize\" [16 16]\n") + kLitSphere);
+  // Without occlusion culling, which culls per bucket, so that every grid is shaded
+  // whatever the buckets.
+  std::string noCulls = "Option \"hider\" \"occlusion\" [0]\n";
+  Frame one = render(noCulls + kLitSphere);
+  Frame many = render(noCulls + "Option \"limits\" \"bucketsize\" [16 16]\n" + kLitSphere);
   EXPECT_EQ(one.stats.buckets, 1);
   EXPECT_EQ(many.stats.buckets, 9);
   EXPECT_GT(many.stats.gridsReshaded, 0);  // grids reaching into several buckets

@@ -73,6 +73,10 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       m.maps, m.probes, m.read, m.maps > 0 ? 100.0 * (m.maps - m.read) / m.maps : 0.0, m.levels,
       static_cast<double>(m.bytes) / 1048576.0, static_cast<double>(m.budgetBytes) / 1048576.0,
       m.levelsDropped, m.seconds);
+  std::printf(
+      "Occlusion culling\n  %lld grids culled before dicing, %lld diced and culled before "
+      "shading (%lld micropolygons)\n",
+      st.gridsCulled, st.gridsCulledOnDevice, st.micropolygonsCulled);
   slvk::PipelineBuildStats pb = slvk::pipelineBuildStats();
   std::printf("Cold start (this process)\n  %d pipelines: glslang %.4f s, creation %.4f s\n",
               pb.pipelines, pb.glslangSeconds, pb.createSeconds);
@@ -82,10 +86,11 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
   std::printf(
       "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
       "\"kernels\": %d, \"buckets\": %d, \"bucket_retries\": %d, \"grids_reshaded\": %lld, "
+      "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
       "\"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
-      st.bucketRetries, st.gridsReshaded, static_cast<double>(st.hiderBytes) / (1 << 20),
-      peakRssMb(), st.totalSeconds);
+      st.bucketRetries, st.gridsReshaded, st.gridsCulled, st.gridsCulledOnDevice,
+      static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(), st.totalSeconds);
   std::fflush(stdout);
 }
 

@@ -90,6 +90,7 @@ const Declaration* DeclarationTable::standard(const std::string& name) {
                                             {"fov", "float"},
                                             {"bucketsize", "integer[2]"},
                                             {"gridsize", "integer"},
+                                            {"occlusion", "integer"},
                                             {"shader", "string"},
                                             {"texture", "string"},
                                             {"texturememory", "integer"},

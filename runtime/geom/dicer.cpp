@@ -228,7 +228,7 @@ void writeVars(const Surface& s, const std::vector<VarTarget>& targets, float u,
 
 RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
                         const View& view, float displacement) {
-  RasterBound b{{1e30f, 1e30f}, {-1e30f, -1e30f}};
+  RasterBound b{{1e30f, 1e30f}, {-1e30f, -1e30f}, 1e30f};
   bool perspective = view.toRaster[2][3] != 0.f;
   float scale = std::max(std::abs(view.toRaster[0][0]), std::abs(view.toRaster[1][1]));
   thread_local std::vector<glm::vec3> points;
@@ -243,6 +243,7 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
     if (view.lensRadius > 0)
       pad += view.lensRadius *
              std::abs(view.invFocus - 1.f / std::max(p.z - displacement, view.near)) * scale;
+    b.nearZ = std::min(b.nearZ, p.z - displacement);
     b.lo[0] = std::min(b.lo[0], r.x - pad);
     b.lo[1] = std::min(b.lo[1], r.y - pad);
     b.hi[0] = std::max(b.hi[0], r.x + pad);

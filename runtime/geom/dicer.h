@@ -37,6 +37,7 @@ void split(const Surface& s, const glm::mat4& objToCamera, const View& view, flo
 // their micropolygons).
 struct RasterBound {
   float lo[2], hi[2];
+  float nearZ;  // the nearest camera depth any point can reach (displacement included)
 };
 RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
                         const View& view, float displacement);

@@ -9,7 +9,11 @@
 namespace slvk {
 
 GridBatch::Slot::Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes)
-    : grids(ctx, gridBytes), var(ctx, varBytes), mpStart(ctx, (kGrids + 1) * 4), timer(ctx) {}
+    : grids(ctx, gridBytes),
+      var(ctx, varBytes),
+      mpStart(ctx, (kGrids + 1) * 4),
+      cull(ctx, kGrids * abi::kCullEntryWords * 4),
+      timer(ctx) {}
 
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
                      PrintBuffer& prints, const MapStore& maps)
@@ -24,25 +28,29 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
                                static_cast<VkDeviceSize>(plan.planes) * stride_ * 4);
 }
 
-void GridBatch::add(GridRef& ref, FrameStats& stats) {
+void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   Slot& sl = slot();
   await(sl, stats);  // the slot's last batch may still be on the device
   auto t0 = std::chrono::steady_clock::now();
   const Job& j = *ref.job;
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
+  abi::ShadePush push =
+      shadePush(stride_, gridWords_, 0, 0, j.surfaceBase, j.objectBase, j.lightBases, j.kernelId);
+  // The run of the grid's kernels and every push constant after the grid range.
+  auto sameRun = [&](const Range& r) {
+    return r.pipeline == j.pipeline && !(r.displace != displace) && !(r.atmos != atmos) &&
+           std::memcmp(&r.push.surfaceBase, &push.surfaceBase,
+                       sizeof(abi::ShadePush) - offsetof(abi::ShadePush, surfaceBase)) == 0;
+  };
   std::vector<Range>& ranges = sl.ranges;
-  abi::ShadePush push = shadePush(stride_, gridWords_, sl.used, 0, j.surfaceBase, j.objectBase,
-                                  j.lightBases, j.kernelId);
-  // A new run unless the grid shares the last one's kernels and every push constant
-  // after the grid range.
-  if (ranges.empty() || ranges.back().pipeline != j.pipeline ||
-      ranges.back().displace != displace || ranges.back().atmos != atmos ||
-      std::memcmp(&ranges.back().push.surfaceBase, &push.surfaceBase,
-                  sizeof(abi::ShadePush) - offsetof(abi::ShadePush, surfaceBase)) != 0)
-    ranges.push_back({j.pipeline, push, displace, atmos, j.kernel, 0});
-  ++ranges.back().push.gridCount;
-  ranges.back().maxPoints = std::max(ranges.back().maxPoints, ref.spec.nu * ref.spec.nv);
+  auto run = std::find_if(ranges.rbegin(), ranges.rend(), sameRun);
+  Range& range =
+      run != ranges.rend()
+          ? *run
+          : ranges.emplace_back(Range{j.pipeline, push, displace, atmos, j.kernel, 0, {}});
+  range.members.push_back(sl.used);
+  range.maxPoints = std::max(range.maxPoints, ref.spec.nu * ref.spec.nv);
 
   const Attributes& a = *j.prim->attrs;
   geom::DiceAttributes da;
@@ -61,7 +69,8 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   uint32_t first = sl.used * abi::kGridMaxPoints;
   geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
              geom::PlaneWriter{sl.var.as<float>(), stride_, first});
-  GridRecord rec;
+  Added& ad = sl.added.emplace_back();
+  GridRecord& rec = ad.record;
   rec.firstPoint = first;
   rec.pointCount = static_cast<uint32_t>(g.nu * g.nv);
   rec.nu = static_cast<uint32_t>(g.nu);
@@ -70,19 +79,58 @@ void GridBatch::add(GridRef& ref, FrameStats& stats) {
   rec.objectBase = j.objectBase;
   rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u);
   rec.lightBases = &j.lightBases;
-  writeGridRecord(sl.grids.as<uint32_t>() + static_cast<size_t>(sl.used) * gridWords_, rec);
-  sl.mpStart.as<uint32_t>()[sl.used] = sl.micropolygons;
-  sl.micropolygons += static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
+  ad.ref = &ref;
+  ad.micropolygons = static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
+  // A grid the cull pass cannot place (no tile in the region) is never culled.
+  if (!hider.tileSpan(ref.bound, ad.cull[0], ad.cull[1])) ad.cull[0] = ad.cull[1] = 0;
+  ad.cull[2] = hider.occlusion() ? Hider::cullDepth(ref.bound.nearZ) : 0u;
+  sl.micropolygons += ad.micropolygons;
   ++sl.used;
-  if (ref.shaded) {
-    ++stats.gridsReshaded;
-  } else {
-    ref.shaded = true;
-    ++stats.grids;
-    stats.points += g.nu * g.nv;
-    stats.micropolygons += (g.nu - 1) * (g.nv - 1);
-  }
   stats.diceSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void GridBatch::layOut(Slot& s) {
+  uint32_t* grids = s.grids.as<uint32_t>();
+  uint32_t* mpStart = s.mpStart.as<uint32_t>();
+  uint32_t* cull = s.cull.as<uint32_t>();
+  uint32_t next = 0, micropolygons = 0;
+  s.order.clear();
+  for (Range& r : s.ranges) {
+    r.push.firstGrid = next;
+    r.push.gridCount = static_cast<uint32_t>(r.members.size());
+    for (uint32_t m : r.members) {
+      const Added& ad = s.added[m];
+      writeGridRecord(grids + static_cast<size_t>(next) * gridWords_, ad.record);
+      std::memcpy(cull + static_cast<size_t>(next) * abi::kCullEntryWords, ad.cull,
+                  sizeof(ad.cull));
+      mpStart[next] = micropolygons;
+      micropolygons += ad.micropolygons;
+      s.order.push_back(m);
+      ++next;
+    }
+  }
+  mpStart[next] = micropolygons;
+}
+
+void GridBatch::account(Slot& s, FrameStats& stats) {
+  const uint32_t* grids = s.grids.as<uint32_t>();
+  for (size_t i = 0; i < s.order.size(); ++i) {
+    const Added& ad = s.added[s.order[i]];
+    GridRef& ref = *ad.ref;
+    if (grids[i * gridWords_ + abi::kGridFlags] & abi::kGridFlagCulled) {
+      ++stats.gridsCulledOnDevice;
+      stats.micropolygonsCulled += ad.micropolygons;
+    } else if (ref.shaded) {
+      ++stats.gridsReshaded;
+    } else {
+      ref.shaded = true;
+      ++stats.grids;
+      stats.points += ad.record.pointCount;
+      stats.micropolygons += ad.micropolygons;
+    }
+  }
+  s.order.clear();
+  s.added.clear();
 }
 
 }  // namespace slvk

@@ -16,6 +16,9 @@ struct FrameStats {
   // Buckets, and grids shaded again because they reach into more than one bucket.
   int buckets = 0, bucketRetries = 0;
   long long gridsReshaded = 0;
+  // Occlusion culling: grids behind what the bucket had drawn, found by the host before
+  // dicing or by the device before shading, and the micropolygons the device's saved.
+  long long gridsCulled = 0, gridsCulledOnDevice = 0, micropolygonsCulled = 0;
   size_t hiderBytes = 0;  // device memory of the sample buffers
   uint32_t fragmentsDropped = 0;
   int kernelsBuilt = 0, kernelProbes = 0;

@@ -14,6 +14,7 @@
 #include "render/hider.h"
 #include "render/kernel_cache.h"
 #include "render/split.h"
+#include "shade/param_records.h"
 #include "shade/print_buffer.h"
 #include "texture/map_store.h"
 #include "vk/device_timer.h"
@@ -23,12 +24,18 @@ namespace slvk {
 class GridBatch {
  public:
   static constexpr uint32_t kGrids = 512;
+  // A bucket's first batch: small, so that the depths of the nearest grids (they come
+  // first) are there to cull behind before most of the bucket is diced. Each batch
+  // after it holds twice as many, up to kGrids.
+  static constexpr uint32_t kFirstGrids = 32;
 
   GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
             const MapStore& maps);
-  bool full() const { return slot().used == kGrids; }
+  bool full() const { return slot().used == limit_; }
+  // A new bucket (or the same again): batches start small.
+  void beginBucket() { limit_ = kFirstGrids; }
   // Dices the grid into the next place of the batch (dice.cpp).
-  void add(GridRef& ref, FrameStats& stats);
+  void add(GridRef& ref, FrameStats& stats, const Hider& hider);
   // Records the batch's shading and the hider's passes over it and submits them
   // (shade.cpp). It does not wait: the next batch is diced into the other of two
   // slots while this one runs, unless printf output must come out in order.
@@ -45,25 +52,38 @@ class GridBatch {
     uint32_t base = 0;
     bool operator!=(const Stage& o) const { return pipeline != o.pipeline || base != o.base; }
   };
-  // A run of grids shaded by one dispatch: same kernels and same instances.
+  // A run of grids shaded by one dispatch: same kernels and same instances. Grids join
+  // their run in any order (they come front to back); flush() lays the records out
+  // run by run.
   struct Range {
     vk::ComputePipeline* pipeline;  // the kernel's full-width pipeline
     abi::ShadePush push;
     Stage displace, atmos;
     KernelCache::Kernel* kernel = nullptr;  // for its narrow pipelines
     int maxPoints = 0;                      // the largest grid of the range
+    std::vector<uint32_t> members;          // the slot's grids (Slot::added), in order
     // What the range dispatches: a narrow workgroup when every grid is small (chosen
     // per range, so that grids of mixed sizes do not split dispatches).
     vk::ComputePipeline& shading(vk::Context& ctx) const {
       return kernel ? kernel->forPoints(ctx, maxPoints) : *pipeline;
     }
   };
+  // A grid diced into a slot: its record, and what counts it once the batch ran.
+  struct Added {
+    GridRecord record;
+    GridRef* ref;
+    uint32_t cull[abi::kCullEntryWords];  // tiles and depth for the cull pass
+    uint32_t micropolygons;
+  };
   // One batch's device buffers, and its submission while it runs.
   struct Slot {
     Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes);
     vk::Buffer grids, var;
     vk::Buffer mpStart;  // the first micropolygon of each grid, for the hider
+    vk::Buffer cull;     // abi::kCullEntryWords per grid
     std::vector<Range> ranges;
+    std::vector<Added> added;     // in the order diced (points at index * kGridMaxPoints)
+    std::vector<uint32_t> order;  // `added` in record order, while in flight
     uint32_t used = 0, micropolygons = 0;
     vk::Context::Submission inFlight;
     vk::DeviceTimer timer;
@@ -72,6 +92,11 @@ class GridBatch {
   Slot& slot() { return *slots_[current_]; }
   const Slot& slot() const { return *slots_[current_]; }
   void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
+  // Writes the records run by run (and the hider's micropolygon starts and the cull
+  // entries in the same order).
+  void layOut(Slot& s);
+  // Counts what the batch shaded and culled, once it has run.
+  void account(Slot& s, FrameStats& stats);
   std::vector<const vk::Buffer*> buffers(const Slot& s) const;  // a shading dispatch's
   // Waits for the slot's submission and collects its device times.
   void await(Slot& s, FrameStats& stats);
@@ -86,6 +111,7 @@ class GridBatch {
   std::unique_ptr<Slot> slots_[2];
   int current_ = 0;
   uint32_t batchTag_ = 0;
+  uint32_t limit_ = kFirstGrids;  // grids in the batch being diced
 };
 
 }  // namespace slvk

@@ -35,6 +35,10 @@ void HiderKernels::build(vk::Context& ctx) {
                           sizeof(ResolvePush));
   clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 3,
                         sizeof(abi::ClearPush));
+  cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
+                       sizeof(abi::CullPush));
+  tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
+                            sizeof(abi::TileDepthPush));
 }
 
 vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
@@ -43,7 +47,7 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
     std::string glsl = slc::prelude::hideKernel();
     glsl.insert(glsl.find('\n') + 1,
                 std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") + "\n");
-    h = buildPipeline(ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 9,
+    h = buildPipeline(ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 10,
                       sizeof(HidePush));
   }
   return *h;
@@ -94,8 +98,12 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   auto tiles = [](int px) {
     return (px + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
   };
-  touched_ = std::make_unique<vk::Buffer>(
-      ctx, static_cast<size_t>(tiles(maxRegionW)) * tiles(maxRegionH) * 4);
+  size_t tileCount = static_cast<size_t>(tiles(maxRegionW)) * tiles(maxRegionH);
+  touched_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
+  tileList_ = std::make_unique<vk::Buffer>(ctx, (abi::kTileListHeaderWords + tileCount) * 4);
+  tileDepth_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
+  uint32_t* list = tileList_->as<uint32_t>();
+  list[0] = 0, list[1] = 1, list[2] = 1;  // VkDispatchIndirectCommand: x tiles, 1, 1
   uint64_t first = settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity)
                                                : kFirstPoolCapacity;
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
@@ -111,7 +119,7 @@ void Hider::allocatePool(uint32_t capacity) {
 
 size_t Hider::deviceBytes() const {
   return keys_->size() + heads_->size() + colors_->size() + aovs_->size() + pixels_->size() +
-         pool_->size() + touched_->size();
+         pool_->size() + touched_->size() + tileList_->size() + tileDepth_->size();
 }
 
 void Hider::begin(const PixelRect& region, const PixelRect& tile) {
@@ -130,8 +138,52 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
     kernels_.clear->resetDescriptors();
   }
   clean_ = false;
-  // No coverage tile reached yet (host-visible memory; the device is idle here).
+  // No coverage tile reached yet, none covered (host-visible memory; the device is
+  // idle here).
   std::memset(touched_->data(), 0, touched_->size());
+  std::memset(tileDepth_->data(), 0xff, tileDepth_->size());
+  tilesX_ = (region.w + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
+}
+
+bool Hider::tileSpan(const geom::RasterBound& b, uint32_t& first, uint32_t& last) const {
+  // The pixels the hider rasterises for the bound, clipped to the region.
+  float x0 = std::max(std::floor(b.lo[0]), static_cast<float>(region_.x0));
+  float y0 = std::max(std::floor(b.lo[1]), static_cast<float>(region_.y0));
+  float x1 = std::min(std::floor(b.hi[0]), static_cast<float>(region_.x0 + region_.w - 1));
+  float y1 = std::min(std::floor(b.hi[1]), static_cast<float>(region_.y0 + region_.h - 1));
+  if (!(x0 <= x1 && y0 <= y1)) return false;
+  auto tile = [](float px, int origin) {
+    return static_cast<uint32_t>(static_cast<int>(px) - origin) >> abi::kCoverageTileShift;
+  };
+  first = tile(x0, region_.x0) | tile(y0, region_.y0) << 16;
+  last = tile(x1, region_.x0) | tile(y1, region_.y0) << 16;
+  return true;
+}
+
+uint32_t Hider::cullDepth(float nearZ) {
+  if (!(nearZ > 0) || !(nearZ < 1e30f)) return 0;  // never culled
+  float z = nearZ * (1.f - 1e-5f);
+  uint32_t bits;
+  std::memcpy(&bits, &z, 4);
+  return bits;
+}
+
+bool Hider::occluded(const geom::RasterBound& b) const {
+  uint32_t first, last, depth = cullDepth(b.nearZ);
+  if (!settings_.occlusion || !tileSpan(b, first, last)) return false;
+  // Written by the device as batches complete; a 32-bit word is never torn.
+  const volatile uint32_t* tiles = tileDepth_->as<uint32_t>();
+  for (uint32_t ty = first >> 16; ty <= last >> 16; ++ty)
+    for (uint32_t tx = first & 0xffffu; tx <= (last & 0xffffu); ++tx)
+      if (tiles[ty * static_cast<uint32_t>(tilesX_) + tx] >= depth) return false;
+  return true;
+}
+
+void Hider::recordCull(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& entries,
+                       uint32_t gridCount, uint32_t gridWords) {
+  abi::CullPush cp{static_cast<uint32_t>(tilesX_), gridCount, gridWords};
+  kernels_.cull->dispatch(cmd, {&grids, &entries, tileDepth_.get()}, &cp, (gridCount + 63) / 64);
+  vk::Context::computeBarrier(cmd);
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
@@ -150,9 +202,12 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   hp.aovCount = static_cast<uint32_t>(settings_.aovPlanes.size());
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
-  std::vector<const vk::Buffer*> bufs{&grids,        &var,        keys_.get(),
-                                      colors_.get(), pool_.get(), heads_.get(),
-                                      aovs_.get(),   &mpStart,    touched_.get()};
+  std::vector<const vk::Buffer*> bufs{&grids,         &var,           keys_.get(), colors_.get(),
+                                      pool_.get(),    heads_.get(),   aovs_.get(), &mpStart,
+                                      touched_.get(), tileList_.get()};
+  // The batch's list of newly reached tiles starts empty.
+  vkCmdFillBuffer(cmd, tileList_->handle(), 0, 4, 0);
+  vk::Context::computeBarrier(cmd);
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
@@ -162,6 +217,13 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
         .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
+  if (!settings_.occlusion) return;
+  abi::TileDepthPush tp{pack16(region_.w, region_.h),
+                        pack16(settings_.samplesX, settings_.samplesY),
+                        settings_.fullFloat ? 0u : 1u};
+  kernels_.tileDepth->dispatchIndirect(cmd, {keys_.get(), tileList_.get(), tileDepth_.get()}, &tp,
+                                       *tileList_);
+  vk::Context::computeBarrier(cmd);
 }
 
 void Hider::recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile) {
@@ -171,7 +233,11 @@ void Hider::recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile) {
                            (static_cast<uint32_t>(w) + 7) / 8, (static_cast<uint32_t>(h) + 7) / 8);
 }
 
-void Hider::resetDescriptors() { kernels_.hide(ctx_, settings_.lensRadius > 0).resetDescriptors(); }
+void Hider::resetDescriptors() {
+  kernels_.hide(ctx_, settings_.lensRadius > 0).resetDescriptors();
+  kernels_.cull->resetDescriptors();
+  kernels_.tileDepth->resetDescriptors();
+}
 
 bool Hider::poolHeld() {
   uint32_t appended = pool_->as<uint32_t>()[0];

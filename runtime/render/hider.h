@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/filters.h"
+#include "geom/dicer.h"
 #include "render/frame_stats.h"
 #include "vk/context.h"
 #include "vk/device_timer.h"
@@ -43,11 +44,14 @@ struct HiderSettings {
   // Depth of field: the lens radius in camera units (0: a pinhole) and 1 / focal distance.
   float lensRadius = 0, invFocus = 0;
   uint32_t seed = 0x5eed;
+  // Occlusion culling: grids behind the farthest opaque sample of every coverage tile
+  // they reach are not shaded or hidden (Option "hider" "occlusion").
+  bool occlusion = true;
 };
 
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
-  std::unique_ptr<vk::ComputePipeline> resolve, clear;
+  std::unique_ptr<vk::ComputePipeline> resolve, clear, cull, tileDepth;
   // The hider for a pinhole camera and for depth of field, built when first used.
   std::unique_ptr<vk::ComputePipeline> hides[2];
   vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
@@ -79,6 +83,23 @@ class Hider {
               const vk::Buffer& mpStart, uint32_t micropolygons, uint32_t stride,
               uint32_t gridWords, uint32_t gridCount, uint32_t batchTag);
   void resetDescriptors();
+
+  // Occlusion culling. The coverage tiles a raster bound reaches in the region, as
+  // first x | y << 16 and last; false when it reaches none.
+  bool tileSpan(const geom::RasterBound& b, uint32_t& first, uint32_t& last) const;
+  // The depth bits a grid is culled behind (its nearest depth, a little nearer than
+  // rounding in the hider's interpolation can take it).
+  static uint32_t cullDepth(float nearZ);
+  // The bound lies behind the farthest opaque sample of every tile it reaches, by the
+  // depths of the batches the device has hidden so far (an answer that is safe at any
+  // time: the depths only come nearer).
+  bool occluded(const geom::RasterBound& b) const;
+  // Records the cull pass over a batch's grids (before they are shaded): `entries`
+  // holds abi::kCullEntryWords per grid (tileSpan and cullDepth).
+  void recordCull(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& entries,
+                  uint32_t gridCount, uint32_t gridWords);
+  bool occlusion() const { return settings_.occlusion; }
+
   // After the bucket's batches: false when transparent fragments overflowed the pool;
   // the pool has then grown (if it could) and the bucket must be rendered again.
   bool poolHeld();
@@ -101,6 +122,10 @@ class Hider {
   FrameStats::Device& device_;
   std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
   std::unique_ptr<vk::Buffer> touched_;  // coverage tiles (abi::kCoverageTileShift)
+  // Occlusion: the tiles a batch reached first (abi::kTileListHeaderWords, indices),
+  // and each tile's farthest opaque depth bits (host-visible: the host culls by them).
+  std::unique_ptr<vk::Buffer> tileList_, tileDepth_;
+  int tilesX_ = 0;  // in the current region
   int maxRegionW_ = 0, maxRegionH_ = 0;
   size_t maxSamples_ = 0;
   uint32_t poolCapacity_ = 0;

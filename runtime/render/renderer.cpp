@@ -95,6 +95,10 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
   t0 = Clock::now();
   bindKernels(f->plan, kernels_, messages);
   f->grids = splitPrimitives(f->plan, scene);
+  // Front to back, so that occlusion culling finds what is hidden behind what was drawn.
+  std::stable_sort(f->grids.begin(), f->grids.end(), [](const GridRef& a, const GridRef& b) {
+    return a.bound.nearZ < b.bound.nearZ;
+  });
   stats_.diceSeconds += since(t0);
   return f;
 }
@@ -104,16 +108,21 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
                             double of) {
   for (;;) {
     hider.begin(region, tile);
+    batch.beginBucket();
     size_t n = 0;
     for (GridRef& ref : frame.grids) {
       ++n;
       const geom::RasterBound& b = ref.bound;
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;
+      if (hider.occluded(b)) {
+        ++stats_.gridsCulled;
+        continue;
+      }
       if (batch.full()) {
         print(batch.flush(hider, kernels_, shaders_.strings(), stats_));
         if (progress) progress((done + static_cast<double>(n) / frame.grids.size()) / of);
       }
-      batch.add(ref, stats_);
+      batch.add(ref, stats_, hider);
     }
     print(batch.flush(hider, kernels_, shaders_.strings(), stats_));
     print(batch.drain(kernels_, shaders_.strings()));

@@ -1,4 +1,5 @@
 // The shade stage: the kernels of a batch's runs, in one submit with the hider's passes.
+#include <algorithm>
 #include <chrono>
 
 #include "render/grid_batch.h"
@@ -40,10 +41,12 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   Slot& s = slot();
   if (s.used == 0) return "";
   auto t0 = std::chrono::steady_clock::now();
+  layOut(s);
   VkCommandBuffer cmd = ctx_.begin();
   // After the batch before it on the queue (the samples it hid).
   vk::Context::computeBarrier(cmd);
   s.timer.start(cmd);
+  if (hider.occlusion()) hider.recordCull(cmd, s.grids, s.cull, s.used, gridWords_);
   // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
   // hider); a barrier after each stage that ran.
   dispatchStage(cmd, s, &Range::displace);
@@ -52,7 +55,6 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
-  s.mpStart.as<uint32_t>()[s.used] = s.micropolygons;
   hider.record(cmd, s.grids, s.var, s.mpStart, s.micropolygons, stride_, gridWords_, s.used,
                batchTag_++);
   s.timer.stamp(cmd, &stats.device.hide);
@@ -73,6 +75,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   }
   s.ranges.clear();
   current_ ^= 1;
+  limit_ = std::min(limit_ * 2, kGrids);
   return out;
 }
 
@@ -81,6 +84,7 @@ void GridBatch::await(Slot& s, FrameStats& stats) {
   auto t0 = std::chrono::steady_clock::now();
   ctx_.wait(s.inFlight);
   s.timer.collect();
+  account(s, stats);
   stats.shadeSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

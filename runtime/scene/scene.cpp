@@ -168,6 +168,8 @@ void Scene::option(const std::string& name, const ParamList& params) {
     if (key == "limits:bucketsize" && p.floats.size() >= 2) {
       options.bucketSize[0] = std::max(0, static_cast<int>(p.floats[0]));
       options.bucketSize[1] = std::max(0, static_cast<int>(p.floats[1]));
+    } else if (key == "hider:occlusion" && !p.floats.empty()) {
+      options.occlusionCulling = p.floats[0] != 0;
     } else if (key == "limits:gridsize" && !p.floats.empty()) {
       options.gridSize = std::clamp(static_cast<int>(p.floats[0]), 4, 256);
     } else if (key == "limits:texturememory" && !p.floats.empty()) {

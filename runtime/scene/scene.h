@@ -41,6 +41,7 @@ struct Options {
   };
   std::vector<Display> displays{Display{}};
   float crop[4] = {0, 1, 0, 1};   // CropWindow xmin xmax ymin ymax (NDC)
+  bool occlusionCulling = true;   // Option "hider" "occlusion"
   int bucketSize[2] = {0, 0};     // Option "limits" "bucketsize"; 0: as large as memory allows
   int gridSize = 256;             // Option "limits" "gridsize": points per grid (at most 256)
   size_t textureMemoryKB = 0;     // Option "limits" "texturememory"; 0: the device's limit

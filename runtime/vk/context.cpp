@@ -272,9 +272,13 @@ void Context::computeBarrier(VkCommandBuffer cmd) {
   VkMemoryBarrier mb{};
   mb.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
   mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-  mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &mb, 0, nullptr, 0, nullptr);
+  // Indirect dispatches read their counts from buffers that kernels write and reset.
+  mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                     VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+  VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
+                                VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
+                                VK_PIPELINE_STAGE_TRANSFER_BIT;
+  vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &mb, 0, nullptr, 0, nullptr);
 }
 
 Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
@@ -282,7 +286,7 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   bci.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   bci.size = size;
   bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-              VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+              VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer_), "vkCreateBuffer");
   VkMemoryRequirements req;
@@ -381,6 +385,19 @@ void ComputePipeline::resetDescriptors() {
 
 void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
                                const void* push, uint32_t groupsX, uint32_t groupsY) {
+  bind(cmd, buffers, push);
+  vkCmdDispatch(cmd, groupsX, groupsY, 1);
+}
+
+void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd,
+                                       const std::vector<const Buffer*>& buffers, const void* push,
+                                       const Buffer& args, VkDeviceSize offset) {
+  bind(cmd, buffers, push);
+  vkCmdDispatchIndirect(cmd, args.handle(), offset);
+}
+
+void ComputePipeline::bind(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
+                           const void* push) {
   if (auto pushSet = ctx_.pushDescriptorSet()) {
     VkDescriptorBufferInfo infos[kMaxBindings];
     VkWriteDescriptorSet writes[kMaxBindings];
@@ -397,7 +414,6 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buff
     pushSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, bufferCount_, writes);
     if (pushBytes_)
       vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
-    vkCmdDispatch(cmd, groupsX, groupsY, 1);
     return;
   }
   VkDescriptorSetAllocateInfo ai{};
@@ -427,7 +443,6 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, const std::vector<const Buff
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
   if (pushBytes_)
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes_, push);
-  vkCmdDispatch(cmd, groupsX, groupsY, 1);
 }
 
 }  // namespace slvk::vk

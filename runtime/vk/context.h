@@ -59,10 +59,17 @@ class ComputePipeline {
   // Records a dispatch with the given buffers bound (descriptor sets are pooled per pipeline).
   void dispatch(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers, const void* push,
                 uint32_t groupsX, uint32_t groupsY = 1);
+  // The same, with the workgroup count read by the device from `args` (a
+  // VkDispatchIndirectCommand at byte `offset`), as an earlier pass wrote it.
+  void dispatchIndirect(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
+                        const void* push, const Buffer& args, VkDeviceSize offset = 0);
   // Frees the pooled descriptor sets (nothing to do with push descriptors).
   void resetDescriptors();
 
  private:
+  // Binds the pipeline, its buffers and push constants for the next dispatch.
+  void bind(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers, const void* push);
+
   Context& ctx_;
   uint32_t bufferCount_;
   uint32_t pushBytes_;
