@@ -80,6 +80,8 @@ const Declaration* DeclarationTable::standard(const std::string& name) {
                                             {"Pw", "vertex hpoint"},
                                             {"Pz", "vertex float"},
                                             {"N", "varying normal"},
+                                            {"width", "varying float"},
+                                            {"constantwidth", "constant float"},
                                             {"Np", "uniform normal"},
                                             {"Cs", "varying color"},
                                             {"Os", "varying color"},

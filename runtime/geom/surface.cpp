@@ -132,9 +132,7 @@ BicubicPatch::BicubicPatch(const std::array<glm::vec3, 16>& p, const BasisMatrix
                            const BasisMatrix& vbasis)
     : p_(p), ub_(ubasis), vb_(vbasis) {}
 
-namespace {
-// Weights w[i] of control point i for parameter t: [t^3 t^2 t 1] B, and their derivative.
-void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
+void basisWeights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
   float T[4] = {t * t * t, t * t, t, 1}, dT[4] = {3 * t * t, 2 * t, 1, 0};
   for (int i = 0; i < 4; ++i) {
     w[i] = dw[i] = 0;
@@ -144,6 +142,9 @@ void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
     }
   }
 }
+
+namespace {
+void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) { basisWeights(b, t, w, dw); }
 }  // namespace
 
 void Surface::evaluateGrid(const Lattice& l, SurfacePoint* out) const {

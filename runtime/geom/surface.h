@@ -98,6 +98,8 @@ const BasisMatrix& hermiteBasis();
 const BasisMatrix& powerBasis();
 // A basis by its RIB name ("bezier", "b-spline", ...), or null.
 const BasisMatrix* basisByName(const std::string& name);
+// Weights w[i] of control point i at parameter t: [t^3 t^2 t 1] B, and their derivative.
+void basisWeights(const BasisMatrix& b, float t, float w[4], float dw[4]);
 
 class BicubicPatch : public Surface {
  public:

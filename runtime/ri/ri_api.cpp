@@ -556,5 +556,17 @@ RtVoid RiPatchMeshV(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwr
                                      std::strcmp(vwrap, "periodic") == 0);
   geometry("PatchMesh", {float(nu), float(nv)}, {}, counts, n, t, v, {type, uwrap, vwrap});
 }
+RtVoid RiCurves(RtToken type, RtInt ncurves, RtInt nvertices[], RtToken wrap, ...) {
+  SLVK_VARARGS(wrap, RiCurvesV(type, ncurves, nvertices, wrap, n, toks.data(), vals.data()));
+}
+RtVoid RiCurvesV(RtToken type, RtInt ncurves, RtInt nvertices[], RtToken wrap, RtInt n, RtToken t[],
+                 RtPointer v[]) {
+  auto* s = scene();
+  if (!s || !type || !wrap || ncurves < 0 || !nvertices) return;
+  std::vector<int> counts(nvertices, nvertices + ncurves);
+  geometry("Curves", {}, {ints(nvertices, static_cast<size_t>(ncurves))},
+           s->curvesCounts(type, counts, std::strcmp(wrap, "periodic") == 0), n, t, v,
+           {type, wrap});
+}
 
 }  // extern "C"

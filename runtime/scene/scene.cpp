@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/filters.h"
+#include "geom/curves.h"
 #include "geom/triangulate.h"
 #include "scene/aov.h"
 #include "shade/instance_record.h"
@@ -777,6 +778,133 @@ void Scene::patchMesh(const std::string& type, int nu, const std::string& uwrap,
       addPrimitive(std::make_shared<geom::BicubicPatch>(cp, a.ubasis, a.vbasis),
                    pickCorners(vars, corners));
     }
+}
+
+namespace {
+
+// Segments of one curve of n vertices, and the varying values it takes.
+int curveSegments(bool cubic, int n, bool periodic, int vstep) {
+  if (!cubic) return periodic ? n : n - 1;
+  return periodic ? n / vstep : (n - 4) / vstep + 1;
+}
+
+}  // namespace
+
+VarCounts Scene::curvesCounts(const std::string& type, const std::vector<int>& nvertices,
+                              bool periodic) const {
+  bool cubic = type == "cubic";
+  int vstep = attrStack_.back()->vstep;
+  size_t vertices = 0, varying = 0;
+  for (int n : nvertices) {
+    int segs = std::max(curveSegments(cubic, n, periodic, vstep), 0);
+    vertices += static_cast<size_t>(std::max(n, 0));
+    varying += static_cast<size_t>(periodic ? segs : segs + 1);
+  }
+  return {nvertices.size(), varying, vertices, varying};
+}
+
+void Scene::curves(const std::string& type, const std::vector<int>& nvertices,
+                   const std::string& wrap, const ParamList& params) {
+  if (type != "linear" && type != "cubic") {
+    warn("Curves: unknown type '" + type + "' (linear or cubic)");
+    return;
+  }
+  if (wrap != "periodic" && wrap != "nonperiodic") {
+    warn("Curves: unknown wrap '" + wrap + "' (periodic or nonperiodic)");
+    return;
+  }
+  bool cubic = type == "cubic", periodic = wrap == "periodic";
+  const Attributes& a = *attrStack_.back();
+  auto P = points(params);
+  size_t total = 0;
+  for (int n : nvertices) {
+    int segs = curveSegments(cubic, n, periodic, a.vstep);
+    bool fits = cubic ? (n >= 4 && (periodic ? n % a.vstep == 0 : (n - 4) % a.vstep == 0))
+                      : n >= (periodic ? 3 : 2);
+    if (segs <= 0 || !fits) {
+      warn("Curves: a " + type + " " + wrap + " curve of " + std::to_string(n) +
+           " vertices does not fit the basis step " + std::to_string(a.vstep) + "; not drawn");
+      return;
+    }
+    total += static_cast<size_t>(n);
+  }
+  if (P.size() != total) {
+    warn("Curves needs " + std::to_string(total) + " points in \"P\", got " +
+         std::to_string(P.size()));
+    return;
+  }
+  VarCounts counts = curvesCounts(type, nvertices, periodic);
+  auto vars = primVars(params, counts, "Curves");
+  // The widths (object space) and the ribbons' normals, by their class.
+  const VarInput *width = nullptr, *normal = nullptr;
+  float constantWidth = 1;
+  if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
+    constantWidth = cw->floats[0];
+  for (const VarInput& v : vars) {
+    if (v.name == "width" && v.comps == 1) width = &v;
+    if (v.name == "N" && v.comps == 3) normal = &v;
+  }
+  auto pick = [](const VarInput* var, const std::vector<size_t>& idx) {
+    geom::CurveValue cv;
+    cv.comps = var->comps;
+    for (size_t i : idx)
+      for (int c = 0; c < var->comps; ++c)
+        cv.values.push_back(
+            var->data[i * static_cast<size_t>(var->comps) + static_cast<size_t>(c)]);
+    return cv;
+  };
+  geom::Facing facing;
+  glm::mat4 toObject = glm::inverse(ctm_);
+  facing.perspective = options.perspective;
+  facing.eye = options.perspective ? glm::vec3(toObject * glm::vec4(0, 0, 0, 1))
+                                   : glm::vec3(toObject * glm::vec4(0, 0, -1, 0));
+  const geom::BasisMatrix* basis = cubic ? &a.vbasis : nullptr;
+  size_t vertexBase = 0, varyingBase = 0;
+  for (size_t c = 0; c < nvertices.size(); ++c) {
+    int n = nvertices[c];
+    int segs = curveSegments(cubic, n, periodic, a.vstep);
+    int nvary = periodic ? segs : segs + 1;
+    int controls = cubic ? 4 : 2;
+    for (int k = 0; k < segs; ++k) {
+      std::vector<glm::vec3> cp;
+      std::vector<size_t> vtx;
+      std::array<int, 16> vertex16{};
+      for (int b = 0; b < controls; ++b) {
+        size_t i = vertexBase + static_cast<size_t>((k * (cubic ? a.vstep : 1) + b) % n);
+        cp.push_back(P[i]);
+        vtx.push_back(i);
+        for (int col = 0; col < 4; ++col)
+          vertex16[static_cast<size_t>(b * 4 + col)] = static_cast<int>(i);
+      }
+      std::vector<size_t> ends{varyingBase + static_cast<size_t>(k),
+                               varyingBase + static_cast<size_t>((k + 1) % nvary)};
+      auto valueOf = [&](const VarInput* var) {
+        using C = Declaration::Class;
+        if (var->cls == C::Vertex) return pick(var, vtx);
+        if (var->cls == C::Varying || var->cls == C::FaceVarying) return pick(var, ends);
+        if (var->cls == C::Uniform) return pick(var, {c});
+        return pick(var, {0});
+      };
+      geom::CurveValue w;
+      w.values = {constantWidth};
+      if (width) w = valueOf(width);
+      std::optional<geom::CurveValue> nv;
+      if (normal) nv = valueOf(normal);
+      Corners corners;
+      corners.uniform = static_cast<int>(c);
+      corners.varying =
+          corners.faceVarying = {static_cast<int>(ends[0]), static_cast<int>(ends[0]),
+                                 static_cast<int>(ends[1]), static_cast<int>(ends[1])};
+      corners.vertex = {static_cast<int>(vtx.front()), static_cast<int>(vtx.front()),
+                        static_cast<int>(vtx.back()), static_cast<int>(vtx.back())};
+      if (cubic) corners.vertex16 = &vertex16;
+      addPrimitive(std::make_shared<geom::CurveSegment>(std::move(cp), basis, std::move(w),
+                                                        std::move(nv), facing),
+                   pickCorners(vars, corners));
+    }
+    vertexBase += static_cast<size_t>(n);
+    varyingBase += static_cast<size_t>(nvary);
+  }
 }
 
 VarCounts Scene::patchMeshCounts(const std::string& type, int nu, bool uper, int nv,

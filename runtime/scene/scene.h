@@ -202,6 +202,12 @@ class Scene {
   void patch(const std::string& type, const ParamList& params);
   void patchMesh(const std::string& type, int nu, const std::string& uwrap, int nv,
                  const std::string& vwrap, const ParamList& params);
+  // Curves "linear" or "cubic" (the v basis and step), "periodic" or "nonperiodic",
+  // widths from "width" or "constantwidth", ribbons across "N" where given.
+  void curves(const std::string& type, const std::vector<int>& nvertices, const std::string& wrap,
+              const ParamList& params);
+  VarCounts curvesCounts(const std::string& type, const std::vector<int>& nvertices,
+                         bool periodic) const;
   // How many values of each class a patch mesh takes under the current basis steps.
   VarCounts patchMeshCounts(const std::string& type, int nu, bool uperiodic, int nv,
                             bool vperiodic) const;

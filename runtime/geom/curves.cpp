@@ -1,0 +1,119 @@
+#include "geom/curves.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slvk::geom {
+
+namespace {
+
+glm::vec3 safeNormalize(const glm::vec3& v, const glm::vec3& fallback) {
+  float l = glm::length(v);
+  return l > 1e-20f ? v / l : fallback;
+}
+
+// A direction across the tangent t: any, for a tangent along the direction looked along.
+glm::vec3 anyAcross(const glm::vec3& t) {
+  glm::vec3 a = std::abs(t.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  return safeNormalize(glm::cross(t, a), glm::vec3(0, 1, 0));
+}
+
+}  // namespace
+
+float CurveValue::scalarAt(const BasisMatrix* basis, float v) const {
+  if (values.size() == 1) return values[0];
+  if (values.size() == 4 && basis) {
+    float w[4], dw[4];
+    basisWeights(*basis, v, w, dw);
+    return w[0] * values[0] + w[1] * values[1] + w[2] * values[2] + w[3] * values[3];
+  }
+  return (1 - v) * values[0] + v * values[std::min<size_t>(1, values.size() - 1)];
+}
+
+glm::vec3 CurveValue::vectorAt(const BasisMatrix* basis, float v) const {
+  auto at = [&](size_t i) {
+    return glm::vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+  };
+  if (values.size() == 12 && basis) {
+    float w[4], dw[4];
+    basisWeights(*basis, v, w, dw);
+    return w[0] * at(0) + w[1] * at(1) + w[2] * at(2) + w[3] * at(3);
+  }
+  return values.size() >= 6 ? (1 - v) * at(0) + v * at(1) : at(0);
+}
+
+CurveSegment::CurveSegment(std::vector<glm::vec3> controls, const BasisMatrix* basis,
+                           CurveValue width, std::optional<CurveValue> normal, Facing facing)
+    : p_(std::move(controls)),
+      width_(std::move(width)),
+      normal_(std::move(normal)),
+      facing_(facing) {
+  if (basis) basis_ = *basis;
+}
+
+glm::vec3 CurveSegment::center(float v, glm::vec3* tangent) const {
+  if (!basis_) {
+    *tangent = p_[1] - p_[0];
+    return p_[0] + v * (p_[1] - p_[0]);
+  }
+  float w[4], dw[4];
+  basisWeights(*basis_, v, w, dw);
+  glm::vec3 c(0.f), t(0.f);
+  for (int i = 0; i < 4; ++i) {
+    c += w[i] * p_[static_cast<size_t>(i)];
+    t += dw[i] * p_[static_cast<size_t>(i)];
+  }
+  *tangent = t;
+  return c;
+}
+
+glm::vec3 CurveSegment::position(float u, float v) const {
+  glm::vec3 tangent;
+  glm::vec3 c = center(v, &tangent);
+  const BasisMatrix* b = basis_ ? &*basis_ : nullptr;
+  glm::vec3 t = safeNormalize(tangent, glm::vec3(0, 0, 1));
+  // Across the curve: perpendicular to the tangent and to N (a ribbon), or to the
+  // direction to the eye (facing it); in this order dPdu x dPdv points along N, or at
+  // the eye, as the shaders' faceforward(N, I) expects of Ng.
+  glm::vec3 facing =
+      normal_ ? normal_->vectorAt(b, v) : (facing_.perspective ? facing_.eye - c : facing_.eye);
+  glm::vec3 across = safeNormalize(glm::cross(t, facing), anyAcross(t));
+  return c + (u - 0.5f) * width_.scalarAt(b, v) * across;
+}
+
+Bound CurveSegment::bound() const {
+  // The curve's bound (control hulls do not hold every basis: Catmull-Rom overshoots),
+  // grown by the widest half width in every direction.
+  Bound b;
+  float widest = 0;
+  glm::vec3 t;
+  const BasisMatrix* basis = basis_ ? &*basis_ : nullptr;
+  constexpr int n = 32;
+  for (int i = 0; i <= n; ++i) {
+    float v = static_cast<float>(i) / n;
+    b.add(center(v, &t));
+    widest = std::max(widest, std::abs(width_.scalarAt(basis, v)));
+  }
+  glm::vec3 pad = (b.hi - b.lo) * 0.02f + 0.5f * widest * 1.05f + 1e-5f;
+  b.lo -= pad;
+  b.hi += pad;
+  return b;
+}
+
+void CurveSegment::interpolate(const PrimVar& var, float u, float v, float* out) const {
+  // Vertex variables of a cubic curve: its four controls, interpolated by the basis.
+  size_t n = static_cast<size_t>(var.comps);
+  if (!basis_ || var.values.size() != 16 * n) {
+    Surface::interpolate(var, u, v, out);
+    return;
+  }
+  float w[4], dw[4];
+  basisWeights(*basis_, v, w, dw);
+  for (size_t k = 0; k < n; ++k) {
+    float sum = 0;
+    for (size_t j = 0; j < 4; ++j) sum += w[j] * var.values[(j * 4) * n + k];
+    out[k] = sum;
+  }
+}
+
+}  // namespace slvk::geom

@@ -1,0 +1,115 @@
+// Curves against analytic coverage: under an orthographic camera a ribbon of width w
+// and length l covers w * l of the screen, whatever its basis, taper or wrap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "test_util.h"
+
+namespace {
+
+using Frame = slvk::test::RibFrame;
+
+// 64x64 pixels over the screen window [-1, 1]^2: 1024 pixels per square unit.
+constexpr double kPixelsPerArea = 32.0 * 32.0;
+
+Frame render(const std::string& geometry) {
+  return slvk::test::renderRib(
+      "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+      "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nShadingRate 0.5\nWorldBegin\n"
+      "Translate 0 0 5\nSurface \"constant\"\n" +
+      geometry + "WorldEnd\n");
+}
+
+void expectArea(const std::string& geometry, double area, double tolerance = 0.02) {
+  Frame f = render(geometry);
+  EXPECT_TRUE(f.messages.empty()) << f.allMessages();
+  EXPECT_NEAR(f.coverage() / kPixelsPerArea, area, area * tolerance) << geometry;
+}
+
+TEST(Curves, ALinearCurveOfConstantWidthCoversWidthTimesLength) {
+  expectArea(
+      "Curves \"linear\" [2] \"nonperiodic\" \"P\" [-0.6 0 0  0.6 0 0] "
+      "\"constantwidth\" [0.1]\n",
+      0.12);
+  // Several curves of one call, one of them bent at a right angle (two legs of 0.5).
+  expectArea(
+      "Curves \"linear\" [2 3] \"nonperiodic\" \"P\" [-0.8 0.5 0  0.8 0.5 0  "
+      "-0.5 -0.2 0  0 -0.2 0  0 -0.7 0] \"constantwidth\" [0.05]\n",
+      0.05 * (1.6 + 1.0), 0.03);
+}
+
+TEST(Curves, CubicCurvesInEveryBasisCoverTheirLength) {
+  // Collinear, evenly spaced controls: a straight segment for Bezier (the whole
+  // polygon), B-spline (from the 2nd to the 3rd control) and Catmull-Rom (the same).
+  expectArea(
+      "Basis \"bezier\" 3 \"bezier\" 3\nCurves \"cubic\" [4] \"nonperiodic\" "
+      "\"P\" [-0.6 0 0  -0.2 0 0  0.2 0 0  0.6 0 0] \"constantwidth\" [0.1]\n",
+      0.12);
+  expectArea(
+      "Basis \"b-spline\" 1 \"b-spline\" 1\nCurves \"cubic\" [4] \"nonperiodic\" "
+      "\"P\" [-1.2 0 0  -0.4 0 0  0.4 0 0  1.2 0 0] \"constantwidth\" [0.1]\n",
+      0.08);
+  expectArea(
+      "Basis \"catmull-rom\" 1 \"catmull-rom\" 1\nCurves \"cubic\" [5] "
+      "\"nonperiodic\" \"P\" [-1.2 0 0  -0.6 0 0  0 0 0  0.6 0 0  1.2 0 0] "
+      "\"constantwidth\" [0.1]\n",
+      0.12);
+}
+
+TEST(Curves, AVaryingWidthTapers) {
+  // Width 0.2 to 0 along a unit line: a triangle of area 0.1.
+  expectArea(
+      "Curves \"linear\" [2] \"nonperiodic\" \"P\" [-0.5 0 0  0.5 0 0] "
+      "\"width\" [0.2 0]\n",
+      0.1, 0.03);
+}
+
+TEST(Curves, APeriodicCurveCloses) {
+  // A square loop of side 1: four legs, each width 0.04 (corners overlap by w^2).
+  expectArea(
+      "Curves \"linear\" [4] \"periodic\" \"P\" [-0.5 -0.5 0  0.5 -0.5 0  "
+      "0.5 0.5 0  -0.5 0.5 0] \"constantwidth\" [0.04]\n",
+      4 * 0.04, 0.04);
+}
+
+TEST(Curves, NormalsOrientRibbons) {
+  // Across N = -z (towards the eye) the ribbon faces the camera; across N = y it is
+  // seen edge on and covers nothing.
+  std::string line =
+      "Curves \"linear\" [2] \"nonperiodic\" \"P\" [-0.5 0 0  0.5 0 0] "
+      "\"constantwidth\" [0.2] \"N\" ";
+  expectArea(line + "[0 0 -1  0 0 -1]\n", 0.2);
+  Frame edgeOn = render(line + "[0 1 0  0 1 0]\n");
+  EXPECT_LT(edgeOn.coverage() / kPixelsPerArea, 0.01);
+}
+
+TEST(Curves, VertexColorsFollowTheBasis) {
+  // A Bezier curve's vertex colour at its ends is its end controls' (red, blue).
+  Frame f = render(
+      "Basis \"bezier\" 3 \"bezier\" 3\nCurves \"cubic\" [4] \"nonperiodic\" "
+      "\"P\" [-0.9 0 0  -0.3 0 0  0.3 0 0  0.9 0 0] \"constantwidth\" [0.2] "
+      "\"vertex color Cs\" [1 0 0  0 1 0  0 1 0  0 0 1]\n");
+  auto pixel = [&](int x, int y) { return &f.image.rgba[static_cast<size_t>(y * 64 + x) * 4]; };
+  const float* left = pixel(4, 32);
+  const float* right = pixel(59, 32);
+  EXPECT_GT(left[0], 0.8f);
+  EXPECT_LT(left[2], 0.1f);
+  EXPECT_GT(right[2], 0.8f);
+  EXPECT_LT(right[0], 0.1f);
+}
+
+TEST(Curves, BadCountsAreWarnedAbout) {
+  Frame f = render("Curves \"linear\" [3] \"nonperiodic\" \"P\" [0 0 0  1 0 0]\n");
+  EXPECT_NE(f.allMessages().find("Curves needs 3 points"), std::string::npos) << f.allMessages();
+  Frame g = render(
+      "Basis \"bezier\" 3 \"bezier\" 3\nCurves \"cubic\" [5] \"nonperiodic\" "
+      "\"P\" [0 0 0  1 0 0  2 0 0  3 0 0  4 0 0]\n");
+  EXPECT_NE(g.allMessages().find("does not fit the basis step"), std::string::npos)
+      << g.allMessages();
+  Frame h = render("Curves \"quadratic\" [2] \"nonperiodic\" \"P\" [0 0 0  1 0 0]\n");
+  EXPECT_NE(h.allMessages().find("unknown type"), std::string::npos) << h.allMessages();
+}
+
+}  // namespace
