@@ -81,9 +81,11 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   rec.lightBases = &j.lightBases;
   ad.ref = &ref;
   ad.micropolygons = static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
-  // A grid the cull pass cannot place (no tile in the region) is never culled.
-  if (!hider.tileSpan(ref.bound, ad.cull[0], ad.cull[1])) ad.cull[0] = ad.cull[1] = 0;
-  ad.cull[2] = hider.occlusion() ? Hider::cullDepth(ref.bound.nearZ) : 0u;
+  // A grid the cull pass cannot place (no tile in the region) is never culled: depth 0
+  // is behind no tile.
+  bool placed = hider.tileSpan(ref.bound, ad.cull[0], ad.cull[1]);
+  if (!placed) ad.cull[0] = ad.cull[1] = 0;
+  ad.cull[2] = placed ? Hider::cullDepth(ref.bound.nearZ) : 0u;
   sl.micropolygons += ad.micropolygons;
   ++sl.used;
   stats.diceSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
