@@ -20,26 +20,17 @@ glm::vec3 anyAcross(const glm::vec3& t) {
 
 }  // namespace
 
-float CurveValue::scalarAt(const BasisMatrix* basis, float v) const {
-  if (values.size() == 1) return values[0];
-  if (values.size() == 4 && basis) {
-    float w[4], dw[4];
+void CurveValue::at(const BasisMatrix* basis, float v, float* out) const {
+  size_t n = static_cast<size_t>(comps), count = values.size() / n;
+  float w[4] = {1, 0, 0, 0}, dw[4];
+  if (count == 4 && basis)
     basisWeights(*basis, v, w, dw);
-    return w[0] * values[0] + w[1] * values[1] + w[2] * values[2] + w[3] * values[3];
+  else if (count >= 2)
+    w[0] = 1 - v, w[1] = v;
+  for (size_t k = 0; k < n; ++k) {
+    out[k] = 0;
+    for (size_t i = 0; i < std::min<size_t>(count, 4); ++i) out[k] += w[i] * values[i * n + k];
   }
-  return (1 - v) * values[0] + v * values[std::min<size_t>(1, values.size() - 1)];
-}
-
-glm::vec3 CurveValue::vectorAt(const BasisMatrix* basis, float v) const {
-  auto at = [&](size_t i) {
-    return glm::vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
-  };
-  if (values.size() == 12 && basis) {
-    float w[4], dw[4];
-    basisWeights(*basis, v, w, dw);
-    return w[0] * at(0) + w[1] * at(1) + w[2] * at(2) + w[3] * at(3);
-  }
-  return values.size() >= 6 ? (1 - v) * at(0) + v * at(1) : at(0);
 }
 
 CurveSegment::CurveSegment(std::vector<glm::vec3> controls, const BasisMatrix* basis,
@@ -75,10 +66,12 @@ glm::vec3 CurveSegment::position(float u, float v) const {
   // Across the curve: perpendicular to the tangent and to N (a ribbon), or to the
   // direction to the eye (facing it); in this order dPdu x dPdv points along N, or at
   // the eye, as the shaders' faceforward(N, I) expects of Ng.
-  glm::vec3 facing =
-      normal_ ? normal_->vectorAt(b, v) : (facing_.perspective ? facing_.eye - c : facing_.eye);
+  glm::vec3 facing = facing_.perspective ? facing_.eye - c : facing_.eye;
+  if (normal_) normal_->at(b, v, &facing.x);
   glm::vec3 across = safeNormalize(glm::cross(t, facing), anyAcross(t));
-  return c + (u - 0.5f) * width_.scalarAt(b, v) * across;
+  float width;
+  width_.at(b, v, &width);
+  return c + (u - 0.5f) * width * across;
 }
 
 Bound CurveSegment::bound() const {
@@ -92,7 +85,9 @@ Bound CurveSegment::bound() const {
   for (int i = 0; i <= n; ++i) {
     float v = static_cast<float>(i) / n;
     b.add(center(v, &t));
-    widest = std::max(widest, std::abs(width_.scalarAt(basis, v)));
+    float width;
+    width_.at(basis, v, &width);
+    widest = std::max(widest, std::abs(width));
   }
   glm::vec3 pad = (b.hi - b.lo) * 0.02f + 0.5f * widest * 1.05f + 1e-5f;
   b.lo -= pad;

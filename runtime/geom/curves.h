@@ -18,10 +18,11 @@ struct Facing {
 // A value along a segment: at its two ends (varying), or at its control points
 // interpolated by the curve's basis (vertex).
 struct CurveValue {
-  std::vector<float> values;  // 2 or 4 (or 2 / 4 vec3s) values
+  std::vector<float> values;  // 1, 2 or 4 values of `comps` floats each
   int comps = 1;
-  float scalarAt(const BasisMatrix* basis, float v) const;
-  glm::vec3 vectorAt(const BasisMatrix* basis, float v) const;
+  // The value at v into out[0 .. comps): the one value, the two ends' blend, or the
+  // four controls weighted by `basis`.
+  void at(const BasisMatrix* basis, float v, float* out) const;
 };
 
 class CurveSegment : public PositionSurface {

@@ -143,10 +143,6 @@ void basisWeights(const BasisMatrix& b, float t, float w[4], float dw[4]) {
   }
 }
 
-namespace {
-void weights(const BasisMatrix& b, float t, float w[4], float dw[4]) { basisWeights(b, t, w, dw); }
-}  // namespace
-
 void Surface::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
   for (int j = 0; j < l.nv; ++j)
     for (int i = 0; i < l.nu; ++i) out[j * l.nu + i] = evaluate(l.u0 + l.du * i, l.v0 + l.dv * j);
@@ -174,8 +170,8 @@ void BicubicPatch::interpolate(const PrimVar& var, float u, float v, float* out)
     return;
   }
   float wu[4], dwu[4], wv[4], dwv[4];
-  weights(ub_, u, wu, dwu);
-  weights(vb_, v, wv, dwv);
+  basisWeights(ub_, u, wu, dwu);
+  basisWeights(vb_, v, wv, dwv);
   for (size_t k = 0; k < n; ++k) {
     float sum = 0;
     for (int j = 0; j < 4; ++j)
@@ -186,8 +182,8 @@ void BicubicPatch::interpolate(const PrimVar& var, float u, float v, float* out)
 
 glm::vec3 BicubicPatch::position(float u, float v) const {
   float wu[4], dwu[4], wv[4], dwv[4];
-  weights(ub_, u, wu, dwu);
-  weights(vb_, v, wv, dwv);
+  basisWeights(ub_, u, wu, dwu);
+  basisWeights(vb_, v, wv, dwv);
   glm::vec3 P(0.f);
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) P += wu[i] * wv[j] * p_[j * 4 + i];
@@ -196,8 +192,8 @@ glm::vec3 BicubicPatch::position(float u, float v) const {
 
 SurfacePoint BicubicPatch::evaluate(float u, float v) const {
   float wu[4], dwu[4], wv[4], dwv[4];
-  weights(ub_, u, wu, dwu);
-  weights(vb_, v, wv, dwv);
+  basisWeights(ub_, u, wu, dwu);
+  basisWeights(vb_, v, wv, dwv);
   SurfacePoint s{glm::vec3(0), glm::vec3(0), glm::vec3(0)};
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i) {
@@ -216,13 +212,13 @@ namespace {
 struct ColumnWeights {
   std::vector<std::array<float, 4>> w, dw;
   ColumnWeights(const BasisMatrix& b, const Lattice& l) : w(l.nu), dw(l.nu) {
-    for (int i = 0; i < l.nu; ++i) weights(b, l.u0 + l.du * i, w[i].data(), dw[i].data());
+    for (int i = 0; i < l.nu; ++i) basisWeights(b, l.u0 + l.du * i, w[i].data(), dw[i].data());
   }
 };
 void rowCurves(const std::array<glm::vec3, 16>& p, const BasisMatrix& b, float v, glm::vec3 r[4],
                glm::vec3 dr[4]) {
   float wv[4], dwv[4];
-  weights(b, v, wv, dwv);
+  basisWeights(b, v, wv, dwv);
   for (int i = 0; i < 4; ++i) {
     r[i] = dr[i] = glm::vec3(0.f);
     for (int j = 0; j < 4; ++j) {

@@ -22,6 +22,11 @@ constexpr uint32_t kFirstPoolCapacity = 1u << 16;
 // A storage buffer binding holds at most 128 MiB on lavapipe.
 constexpr uint32_t kMaxPoolCapacity = (128u << 20) / (abi::kFragmentWords * 4) - 1;
 
+// Coverage tiles across `px` pixels.
+int tilesAcross(int px) {
+  return (px + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
+}
+
 uint32_t pack16(int a, int b) {
   return static_cast<uint32_t>(a) | (static_cast<uint32_t>(b) << 16);
 }
@@ -95,10 +100,7 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
   maxRegionW_ = maxRegionW;
   maxRegionH_ = maxRegionH;
-  auto tiles = [](int px) {
-    return (px + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
-  };
-  size_t tileCount = static_cast<size_t>(tiles(maxRegionW)) * tiles(maxRegionH);
+  size_t tileCount = static_cast<size_t>(tilesAcross(maxRegionW)) * tilesAcross(maxRegionH);
   touched_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
   tileList_ = std::make_unique<vk::Buffer>(ctx, (abi::kTileListHeaderWords + tileCount) * 4);
   tileDepth_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
@@ -142,7 +144,7 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   // idle here).
   std::memset(touched_->data(), 0, touched_->size());
   std::memset(tileDepth_->data(), 0xff, tileDepth_->size());
-  tilesX_ = (region.w + (1 << abi::kCoverageTileShift) - 1) >> abi::kCoverageTileShift;
+  tilesX_ = tilesAcross(region.w);
 }
 
 bool Hider::tileSpan(const geom::RasterBound& b, uint32_t& first, uint32_t& last) const {
