@@ -53,39 +53,6 @@ TEST(RiApi, MatteSphereThroughTheCBinding) {
     }
 }
 
-TEST(RiApi, CurvesThroughTheCBinding) {
-  // Two linear curves of constant width 0.1 and lengths 1 and 0.5: 0.15 of the screen.
-  std::string out = (std::filesystem::temp_directory_path() / "slvk_ri_curves.tif").string();
-  std::filesystem::remove(out);
-  RiBegin(RI_NULL);
-  RiFormat(64, 64, 1);
-  RiProjection((RtToken) "orthographic", RI_NULL);
-  RiScreenWindow(-1, 1, -1, 1);
-  RiPixelSamples(4, 4);
-  RiPixelFilter(RiBoxFilter, 1, 1);
-  RiQuantize((RtToken) "rgba", 0, 0, 0, 0);
-  RiDisplay(out.c_str(), (RtToken) "file", (RtToken) "rgba", RI_NULL);
-  RiTranslate(0, 0, 5);
-  RiWorldBegin();
-  RiSurface((RtToken) "constant", RI_NULL);
-  RtInt nvertices[] = {2, 2};
-  RtFloat P[] = {-0.5f, 0.3f, 0, 0.5f, 0.3f, 0, -0.25f, -0.3f, 0, 0.25f, -0.3f, 0};
-  RtFloat width = 0.1f;
-  RiCurves((RtToken) "linear", 2, nvertices, (RtToken) "nonperiodic", (RtToken) "P", P,
-           (RtToken) "constantwidth", &width, RI_NULL);
-  RiWorldEnd();
-  RiEnd();
-  auto in = OIIO::ImageInput::open(out);
-  ASSERT_TRUE(in) << "no image at " << out;
-  std::vector<float> px(64 * 64 * 4);
-  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
-  in->close();
-  double alpha = 0;
-  for (size_t i = 3; i < px.size(); i += 4) alpha += px[i];
-  EXPECT_NEAR(alpha / (32.0 * 32.0), 0.15, 0.005);
-  std::filesystem::remove(out);
-}
-
 TEST(RiApi, CallsOutsideBeginAreIgnored) {
   RiWorldBegin();  // warns, does not crash
   RiSphere(1, -1, 1, 360, RI_NULL);

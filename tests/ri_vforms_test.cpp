@@ -137,6 +137,25 @@ TEST(RiVForms, Polygons) {
              }));
 }
 
+TEST(RiVForms, Curves) {
+  // Two linear curves of constant width 0.4 and lengths 2 and 1, a colour at each end:
+  // 1.2 of the screen's 16 square units (100 pixels each).
+  RtInt nvertices[2] = {2, 2};
+  RtPoint P[4] = {{-1, 0.6f, 0}, {1, 0.6f, 0}, {-0.5f, -0.6f, 0}, {0.5f, -0.6f, 0}};
+  RtFloat width = 0.4f;
+  std::vector<float> rib = ribImage(
+      "Curves \"linear\" [2 2] \"nonperiodic\" \"P\" [-1 0.6 0  1 0.6 0  -0.5 -0.6 0  "
+      "0.5 -0.6 0] \"constantwidth\" [0.4] " +
+      std::string(kCs4Rib));
+  expectSame(rib, cImage([&] {
+               RiCurves(tok("linear"), 2, nvertices, tok("nonperiodic"), tok("P"), P,
+                        tok("constantwidth"), &width, tok("Cs"), kCs4, RI_NULL);
+             }));
+  double coverage = 0;
+  for (size_t i = 3; i < rib.size(); i += 4) coverage += rib[i];
+  EXPECT_NEAR(coverage / 100.0, 1.2, 0.04);
+}
+
 TEST(RiVForms, PatchesReadVaryingAndVertexCountsApart) {
   // A bilinear patch's corners in patch order, and a bicubic one's 16 control points
   // with varying colours on its 4 corners only.
