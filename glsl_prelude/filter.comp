@@ -1,18 +1,27 @@
 #version 450
 // Pixel filter over one bucket: each pixel of the tile sums the weighted, resolved
-// samples of the pixels within the filter's half widths (the region holds them, a
+// samples within the filter's half widths of its centre (the region holds them, a
 // margin around the tile). Empty samples count with colour 0 and alpha 0. Depth is
 // the minimum over the pixel's own samples (the "min" depth filter), FLT_MAX when
 // nothing covers it.
-#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
-#ifndef SLVK_FILTER_TYPE
-#define SLVK_FILTER_TYPE 3
-#endif
+//
+// One kernel per variant of the frame (runtime/render/filter_kernel.cpp defines these):
+// SLVK_FILTER_TYPE (the index of core/filters.h), SLVK_FILTER_SX/SY (samples per pixel),
+// SLVK_FILTER_HX/HY (half widths), SLVK_FILTER_RX/RY (their pixel reach, ceil(h)),
+// SLVK_FILTER_KEY_COLOUR (colour in the key), SLVK_FILTER_DIRECT (no transparent fragments:
+// the winners' colours as they are), SLVK_FILTER_AOVS (output variables to filter), and
+// SLVK_FILTER_COLUMNS, the strata of a row of samples that reach the block, listed so
+// that their "can this stratum reach that pixel" is a constant that the compiler folds.
+// A per-sample branch on a setting costs lavapipe as much as the filter itself.
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require  // sample_keys.glsl
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer Keys { uint64_t keys[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Colors { vec4 colors[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Aovs { float aovs[]; };
+// The hider's 64-bit keys as texels of two words (low, high): a texel fetch is a vector
+// gather on lavapipe, a storage buffer read a branch per lane (runtime/vk/context.h),
+// and its code for 64-bit lanes is twice as long.
+layout(set = 0, binding = 0) uniform usamplerBuffer keys;
+layout(set = 0, binding = 1) uniform samplerBuffer colors;
+layout(set = 0, binding = 3) uniform samplerBuffer aovs;
 // Per pixel of the tile: rgba, z, then the output variable channels.
 layout(std430, set = 0, binding = 2) writeonly buffer Pixels { float pixels[]; };
 // The hider's coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT).
@@ -22,6 +31,14 @@ layout(push_constant) uniform Push { SLVK_FILTER_PUSH_MEMBERS } pc;
 
 #include_sample_pattern
 #include_sample_keys
+
+const int SX = SLVK_FILTER_SX, SY = SLVK_FILTER_SY;
+const float HX = SLVK_FILTER_HX, HY = SLVK_FILTER_HY;
+const int RX = SLVK_FILTER_RX, RY = SLVK_FILTER_RY;
+// Each invocation filters a block of BX x BY pixels: a sample within reach of several
+// of them is hashed, read and decoded once (for a 2x2 filter at 4x4 samples, 36 reads
+// per pixel instead of 64, and the depth of the own samples comes with them).
+const int BX = 2, BY = 2;
 
 float catmullRom(float x) {
   x = abs(x);
@@ -35,110 +52,121 @@ float sinc(float x) {
 }
 
 // Filters of RI spec 3.2 as products of one-dimensional factors (d from the pixel
-// centre, h the half width): each is separable, a sample's weight is fx(dx) fy(dy).
-// SLVK_FILTER_TYPE (the index of core/filters.h) is defined when the kernel is built:
-// a branch on it per sample costs lavapipe as much as the filter itself.
+// centre, h the half width), zero at and beyond the half width.
 float factor(float d, float h) {
 #if SLVK_FILTER_TYPE == 0
-  return 1.0;
+  float f = 1.0;
 #elif SLVK_FILTER_TYPE == 1
-  return 1.0 - abs(d) / h;
+  float f = 1.0 - abs(d) / h;
 #elif SLVK_FILTER_TYPE == 2
-  return catmullRom(d / h * 2.0);
+  float f = catmullRom(d / h * 2.0);
 #elif SLVK_FILTER_TYPE == 3
   float x = d / h;
-  return exp(-2.0 * x * x);
+  float f = exp(-2.0 * x * x);
 #else  // windowed sinc: one lobe per unit, a cosine window over the width
-  return sinc(d) * (0.5 + 0.5 * cos(3.14159265 * d / h));
+  float f = sinc(d) * (0.5 + 0.5 * cos(3.14159265 * d / h));
 #endif
+  return abs(d) < h ? f : 0.0;
 }
-float weight(float dx, float dy, float hx, float hy) {
-#if SLVK_FILTER_TYPE == 3  // the gaussian's two factors in one exponential
-  float x = dx / hx, y = dy / hy;
-  float w = exp(-2.0 * (x * x + y * y));
+
+// Whether a sample of column offset d, stratum a (or row offset, stratum) can lie
+// within h of the centre of block pixel i: its band (d + a / s, d + (a + 1) / s)
+// meets (i + 0.5 - h, i + 0.5 + h). Constant when the visits are listed.
+bool reaches(int d, int a, int s, float h, int i) {
+  return float(d) + float(a + 1) / float(s) > float(i) + 0.5 - h &&
+         float(d) + float(a) / float(s) < float(i) + 0.5 + h;
+}
+
+int rx0, ry0, rw, rh;
+uint nsamp;
+ivec2 gBase;  // the block's first pixel
+vec4 gSum[BX * BY];
+float gWeight[BX * BY];
+uint gDepth[BX * BY];
+
+bool isEmpty(uvec2 key) { return (key.x & key.y) == 0xffffffffu; }
+
+// The depth bits of a key (sample_keys.glsl).
+uint keyDepth(uvec2 key) { return SLVK_FILTER_KEY_COLOUR != 0 ? key.y >> 1 : key.y; }
+
+// A sample's premultiplied rgba.
+vec4 sampleColor(uint s, uvec2 key) {
+#if SLVK_FILTER_DIRECT
+#if SLVK_FILTER_KEY_COLOUR
+  vec4 c = vec4(slvk_rgb9e5_decode(key.x), (key.y & 1u) != 0u ? 2.0 : 1.0);
 #else
-  float w = factor(dx, hx) * factor(dy, hy);
+  vec4 c = texelFetch(colors, int(s));
 #endif
-  return abs(dx) <= hx && abs(dy) <= hy ? w : 0.0;
-}
-
-bool gPacked, gDirect;
-
-// A sample's premultiplied rgba. Selects, not branches, where lanes may differ.
-vec4 sampleColor(uint s) {
-  if (!gDirect) return colors[s];
-  uint64_t key = keys[s];
-  vec4 c;
-  if (gPacked)
-    c = vec4(slvk_rgb9e5_decode(uint(key)), (key & (uint64_t(1) << 32)) != 0 ? 2.0 : 1.0);
-  else
-    c = colors[s];
   // Empty samples and matte hits: no colour, no coverage.
-  return key == ~uint64_t(0) || c.a == 2.0 ? vec4(0.0) : vec4(c.rgb, 1.0);
+  return isEmpty(key) || c.a == 2.0 ? vec4(0.0) : vec4(c.rgb, 1.0);
+#else
+  return texelFetch(colors, int(s));
+#endif
 }
 
-float sampleAov(uint c, uint nsamp, uint s) {
-  return gDirect && keys[s] == ~uint64_t(0) ? 0.0 : aovs[c * nsamp + s];
-}
-
-// The weighted sum of channel `c` (or of rgba, c = ~0u) over the samples in reach.
-// The loops run over offsets from the pixel, so their bounds are the same in every
-// lane: only the strata that can lie within the half widths of the centre are visited
-// (64 of the 144 samples of a 3x3 block for a 2x2 filter at 4x4), and a stratum's row
-// hash (sample_pattern.glsl) is shared by the pixel columns that reach it.
-ivec2 gPix;
-vec4 gather(uint c, out float wsum) {
-  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-  uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;
-  uint nsamp = uint(rw * rh) * sx * sy;
-  vec2 centre = vec2(gPix) + 0.5;
-  float hx = pc.xwidth * 0.5, hy = pc.ywidth * 0.5;
-  int rx = int(ceil(hx)), ry = int(ceil(hy));
-  vec4 sum = vec4(0.0);
-  wsum = 0.0;
-  for (int e = -ry; e <= ry; ++e) {
-    int qy = gPix.y + e;
-    bool rowIn = qy >= ry0 && qy < ry0 + rh;
-    // Strata rows b of pixel row qy whose band [b, b + 1) / sy reaches within hy of
-    // the centre, which lies 0.5 - e below the row's top.
-    int b0 = max(int(floor((0.5 - float(e) - hy) * float(sy))), 0);
-    int b1 = min(int(floor((0.5 - float(e) + hy) * float(sy))), int(sy) - 1);
-    for (int b = b0; b <= b1; ++b)
-      for (int a = 0; a < int(sx); ++a) {
-        uint rowHash = slvk_sample_row_hash(uint(qy), uint(a), uint(b), sx, pc.seed);
-        // Pixel columns gPix.x + d whose stratum a reaches within hx of the centre.
-        int d0 = max(int(ceil(0.5 - hx - (float(a) + 1.0) / float(sx))), -rx);
-        int d1 = min(int(floor(0.5 + hx - float(a) / float(sx))), rx);
-        for (int d = d0; d <= d1; ++d) {
-          int qx = gPix.x + d;
-          bool inside = rowIn && qx >= rx0 && qx < rx0 + rw;
-          vec2 p = slvk_sample_pos_from(rowHash, uint(qx), uint(qy), uint(a), uint(b), sx, sy);
-          float w = inside ? weight(p.x - centre.x, p.y - centre.y, hx, hy) : 0.0;
-          uint s = inside ? (uint((qy - ry0) * rw + (qx - rx0)) * sy + uint(b)) * sx + uint(a) : 0u;
-          if (c == ~0u)
-            sum += w * sampleColor(s);
-          else
-            sum.x += w * sampleAov(c, nsamp, s);
-          wsum += w;
-        }
-      }
+// Adds sample (a, b) of the pixel at offset (d, e) from the block to the sums of the
+// block pixels it reaches: rgba when c is ~0u (and the own pixels' depths), else
+// output variable channel c.
+void visit(int e, int b, int d, int a, uint c) {
+  int qx = gBase.x + d, qy = gBase.y + e;
+  bool inside = qx >= rx0 && qx < rx0 + rw && qy >= ry0 && qy < ry0 + rh;
+  uint s = inside ? (uint((qy - ry0) * rw + (qx - rx0)) * uint(SY) + uint(b)) * uint(SX) + uint(a)
+                  : 0u;
+  uvec2 key = texelFetch(keys, int(s)).xy;
+  vec4 v;
+  if (c == ~0u) {
+    v = sampleColor(s, key);
+    if (d >= 0 && d < BX && e >= 0 && e < BY && !isEmpty(key))
+      gDepth[e * BX + d] = min(gDepth[e * BX + d], keyDepth(key));
+  } else {
+#if SLVK_FILTER_DIRECT
+    v = vec4(isEmpty(key) ? 0.0 : texelFetch(aovs, int(c * nsamp + s)).x);
+#else
+    v = vec4(texelFetch(aovs, int(c * nsamp + s)).x);
+#endif
   }
-  return sum;
+  vec2 p = slvk_sample_pos(uint(qx), uint(qy), uint(a), uint(b), uint(SX), uint(SY), pc.seed) -
+           (vec2(gBase) + 0.5);
+  float wx[BX], wy[BY];
+  for (int i = 0; i < BX; ++i) wx[i] = reaches(d, a, SX, HX, i) ? factor(p.x - float(i), HX) : 0.0;
+  for (int j = 0; j < BY; ++j) wy[j] = reaches(e, b, SY, HY, j) ? factor(p.y - float(j), HY) : 0.0;
+  for (int j = 0; j < BY; ++j)
+    for (int i = 0; i < BX; ++i) {
+      float w = inside ? wx[i] * wy[j] : 0.0;
+      gSum[j * BX + i] += w * v;
+      gWeight[j * BX + i] += w;
+    }
+}
+
+// Every sample within reach of the block, and every own sample of its pixels. The
+// rows are a loop; the columns, when listed (SLVK_FILTER_COLUMNS), are calls with
+// constant column arguments (all of them unrolled take LLVM seconds to compile).
+void visitAll(uint c) {
+  for (int k = 0; k < BX * BY; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
+  for (int e = -RY; e < BY + RY; ++e)
+    for (int b = 0; b < SY; ++b) {
+      bool own = e >= 0 && e < BY;
+      if (!own && !reaches(e, b, SY, HY, 0) && !reaches(e, b, SY, HY, BY - 1)) continue;
+#ifdef SLVK_FILTER_COLUMNS
+      SLVK_FILTER_COLUMNS
+#else
+      for (int d = -RX; d < BX + RX; ++d)
+        for (int a = 0; a < SX; ++a)
+          if ((d >= 0 && d < BX) || reaches(d, a, SX, HX, 0) || reaches(d, a, SX, HX, BX - 1))
+            visit(e, b, d, a, c);
+#endif
+    }
 }
 
 // Whether any coverage tile within the filter's reach of this workgroup's pixels was
 // marked (the same answer in every invocation of the workgroup).
 bool reached() {
-  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
   ivec2 first = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) +
-                ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy);
-  ivec2 reach = ivec2(ceil(vec2(pc.xwidth, pc.ywidth) * 0.5));
-  ivec2 lo = max(first - reach, ivec2(rx0, ry0)) - ivec2(rx0, ry0);
-  ivec2 hi =
-      min(first + ivec2(gl_WorkGroupSize.xy) - 1 + reach, ivec2(rx0 + rw - 1, ry0 + rh - 1)) -
-      ivec2(rx0, ry0);
+                ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) * ivec2(BX, BY);
+  ivec2 lo = max(first - ivec2(RX, RY), ivec2(rx0, ry0)) - ivec2(rx0, ry0);
+  ivec2 hi = min(first + ivec2(gl_WorkGroupSize.xy) * ivec2(BX, BY) - 1 + ivec2(RX, RY),
+                 ivec2(rx0 + rw - 1, ry0 + rh - 1)) -
+             ivec2(rx0, ry0);
   int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
   bool any = false;
   for (int ty = lo.y >> SLVK_COVERAGE_TILE_SHIFT; ty <= hi.y >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
@@ -148,33 +176,43 @@ bool reached() {
 }
 
 void main() {
-  uvec2 t = gl_GlobalInvocationID.xy;
+  rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+  rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+  nsamp = uint(rw * rh * SX * SY);
   uint tw = pc.tileSize & 0xffffu, th = pc.tileSize >> 16;
-  if (t.x >= tw || t.y >= th) return;
+  uvec2 t0 = gl_GlobalInvocationID.xy * uvec2(BX, BY);  // the block in the tile
+  if (t0.x >= tw || t0.y >= th) return;
+  gBase = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) + ivec2(t0);
+  uint stride = 5u + pc.aovCount;
   if (!reached()) {  // nothing here: no colour, no coverage, no depth
-    uint o = (t.y * tw + t.x) * (5u + pc.aovCount);
-    for (uint c = 0u; c < 4u; ++c) pixels[o + c] = 0.0;
-    pixels[o + 4u] = 3.402823466e38;
-    for (uint c = 0u; c < pc.aovCount; ++c) pixels[o + 5u + c] = 0.0;
+    for (int k = 0; k < BX * BY; ++k) {
+      uvec2 t = t0 + uvec2(k % BX, k / BX);
+      if (t.x >= tw || t.y >= th) continue;
+      uint o = (t.y * tw + t.x) * stride;
+      for (uint c = 0u; c < 4u; ++c) pixels[o + c] = 0.0;
+      pixels[o + 4u] = 3.402823466e38;
+      for (uint c = 0u; c < pc.aovCount; ++c) pixels[o + 5u + c] = 0.0;
+    }
     return;
   }
-  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu);
-  uint spp = (pc.samplesXY & 0xffffu) * (pc.samplesXY >> 16);
-  gPacked = (pc.packed & SLVK_FILTER_PACKED) != 0u;
-  gDirect = (pc.packed & SLVK_FILTER_UNRESOLVED) != 0u;
-  gPix = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) + ivec2(t);
-  uint out0 = (t.y * tw + t.x) * (5u + pc.aovCount);
-  float wsum;
-  vec4 rgba = gather(~0u, wsum);
-  float norm = wsum != 0.0 ? 1.0 / wsum : 0.0;
-  for (uint c = 0u; c < 4u; ++c) pixels[out0 + c] = rgba[c] * norm;
-  // Depth: the nearest opaque hit among the pixel's own samples.
-  uint zmin = 0xffffffffu;
-  bool packed = gPacked;
-  uint own = (uint((gPix.y - ry0) * rw + (gPix.x - rx0))) * spp;
-  for (uint k = 0u; k < spp; ++k)
-    if (keys[own + k] != ~uint64_t(0)) zmin = min(zmin, slvk_key_depth(keys[own + k], packed));
-  pixels[out0 + 4u] = zmin == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(zmin);
-  for (uint c = 0u; c < pc.aovCount; ++c) pixels[out0 + 5u + c] = gather(c, wsum).x * norm;
+  for (int k = 0; k < BX * BY; ++k) gDepth[k] = 0xffffffffu;
+  visitAll(~0u);
+  float norm[BX * BY];
+  for (int k = 0; k < BX * BY; ++k) {
+    norm[k] = gWeight[k] != 0.0 ? 1.0 / gWeight[k] : 0.0;
+    uvec2 t = t0 + uvec2(k % BX, k / BX);
+    if (t.x >= tw || t.y >= th) continue;
+    uint o = (t.y * tw + t.x) * stride;
+    for (uint c = 0u; c < 4u; ++c) pixels[o + c] = gSum[k][c] * norm[k];
+    pixels[o + 4u] = gDepth[k] == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(gDepth[k]);
+  }
+#if SLVK_FILTER_AOVS
+  for (uint c = 0u; c < pc.aovCount; ++c) {
+    visitAll(c);
+    for (int k = 0; k < BX * BY; ++k) {
+      uvec2 t = t0 + uvec2(k % BX, k / BX);
+      if (t.x < tw && t.y < th) pixels[(t.y * tw + t.x) * stride + 5u + c] = gSum[k].x * norm[k];
+    }
+  }
+#endif
 }

@@ -58,15 +58,13 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
   return *h;
 }
 
-vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, uint32_t filterType) {
-  auto& f = filters[std::min(filterType, kPixelFilterCount - 1)];
-  if (!f) {
-    std::string glsl = slc::prelude::filterKernel();
-    glsl.insert(glsl.find('\n') + 1,
-                "#define SLVK_FILTER_TYPE " + std::to_string(filterType) + "\n");
-    f = buildPipeline(ctx, glsl, std::string("the ") + kPixelFilters[filterType] + " filter kernel",
-                      5, sizeof(FilterPush));
-  }
+vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, const FilterVariant& v) {
+  std::lock_guard<std::mutex> lock(filterLock_);
+  auto& f = filters_[v];
+  if (!f)
+    f = buildPipeline(ctx, filterKernelSource(v), filterKernelName(v), 5, sizeof(FilterPush), 0,
+                      {VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_UNDEFINED,
+                       VK_FORMAT_R32_SFLOAT});
   return *f;
 }
 
@@ -109,9 +107,13 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   uint64_t first = settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity)
                                                : kFirstPoolCapacity;
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
+  filterReady_ = std::async(std::launch::async,
+                            [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
 }
 
-Hider::~Hider() = default;
+Hider::~Hider() {
+  if (filterReady_.valid()) filterReady_.wait();
+}
 
 void Hider::allocatePool(uint32_t capacity) {
   pool_ = std::make_unique<vk::Buffer>(
@@ -276,6 +278,9 @@ void Hider::finish(std::vector<float>& tilePixels) {
   if (!resolve) fp.packed |= abi::kFilterUnresolved;
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
+  if (filterReady_.valid()) filterReady_.get();  // rethrows what failed there
+  vk::ComputePipeline& filter = kernels_.filter(ctx_, filterVariant(settings_, resolve));
+  const uint32_t pixelsPerGroup = 8 * kFilterBlock;  // filter.comp: 8x8 blocks
   ctx_.run([&](VkCommandBuffer cmd) {
     timer_.start(cmd);
     if (resolve) {
@@ -285,10 +290,9 @@ void Hider::finish(std::vector<float>& tilePixels) {
       vk::Context::computeBarrier(cmd);
       timer_.stamp(cmd, &device_.resolve);
     }
-    kernels_.filter(ctx_, settings_.filterType)
-        .dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get(), touched_.get()},
-                  &fp, (static_cast<uint32_t>(tile_.w) + 7) / 8,
-                  (static_cast<uint32_t>(tile_.h) + 7) / 8);
+    filter.dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get(), touched_.get()},
+                    &fp, (static_cast<uint32_t>(tile_.w) + pixelsPerGroup - 1) / pixelsPerGroup,
+                    (static_cast<uint32_t>(tile_.h) + pixelsPerGroup - 1) / pixelsPerGroup);
     timer_.stamp(cmd, &device_.filter);
     vk::Context::computeBarrier(cmd);
     recordClear(cmd, region_.w, region_.h, false);
@@ -298,7 +302,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
   kernels_.clear->resetDescriptors();
   timer_.collect();
   kernels_.resolve->resetDescriptors();
-  kernels_.filter(ctx_, settings_.filterType).resetDescriptors();
+  filter.resetDescriptors();
   size_t n = static_cast<size_t>(tile_.w) * tile_.h * (5 + aovs);
   tilePixels.assign(pixels_->as<float>(), pixels_->as<float>() + n);
 }

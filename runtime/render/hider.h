@@ -8,12 +8,16 @@
 // Device memory is bounded by the largest region: per sample 8 bytes of key, 4 of list
 // head and 4 per channel (rgba and the output variables), plus the fragment pool,
 // which starts small and grows when a bucket overflows it (the bucket is then redone).
+#include <future>
 #include <glm/glm.hpp>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/filters.h"
 #include "geom/dicer.h"
+#include "render/filter_kernel.h"
 #include "render/frame_stats.h"
 #include "vk/context.h"
 #include "vk/device_timer.h"
@@ -55,10 +59,13 @@ struct HiderKernels {
   // The hider for a pinhole camera and for depth of field, built when first used.
   std::unique_ptr<vk::ComputePipeline> hides[2];
   vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
-  // One filter kernel per pixel filter, built when a frame first uses it.
-  std::unique_ptr<vk::ComputePipeline> filters[kPixelFilterCount];
   void build(vk::Context& ctx);
-  vk::ComputePipeline& filter(vk::Context& ctx, uint32_t filterType);
+  // The filter kernel of a variant, built when a frame first uses it (from any thread).
+  vk::ComputePipeline& filter(vk::Context& ctx, const FilterVariant& v);
+
+ private:
+  std::mutex filterLock_;
+  std::map<FilterVariant, std::unique_ptr<vk::ComputePipeline>> filters_;
 };
 
 class Hider {
@@ -133,6 +140,9 @@ class Hider {
   // region behind its filter, so begin() need not.
   bool clean_ = false;
   uint32_t dropped_ = 0;
+  // The frame's filter kernel without a resolve pass, built while the first bucket is
+  // diced and shaded.
+  std::future<void> filterReady_;
 };
 
 }  // namespace slvk

@@ -48,10 +48,7 @@ Renderer::Renderer(vk::Context& ctx, ShaderLibrary& shaders)
       maps_(ctx),
       prints_(ctx),
       timer_(ctx) {
-  hiderKernelsReady_ = std::async(std::launch::async, [this] {
-    hiderKernels_.build(ctx_);
-    hiderKernels_.filter(ctx_, kDefaultPixelFilter);
-  });
+  hiderKernelsReady_ = std::async(std::launch::async, [this] { hiderKernels_.build(ctx_); });
   printOutput = [](const std::string& text) {
     std::fputs(text.c_str(), stdout);
     std::fflush(stdout);

@@ -4,15 +4,18 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "vk/context.h"
 
 namespace slvk {
 
-// `localSizeX`, when not 0, specialises the kernel's workgroup width (constant 0).
+// `localSizeX`, when not 0, specialises the kernel's workgroup width (constant 0);
+// `texelFormats` makes bindings uniform texel buffers (vk::ComputePipeline).
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
-                                                   uint32_t pushBytes, uint32_t localSizeX = 0);
+                                                   uint32_t pushBytes, uint32_t localSizeX = 0,
+                                                   const std::vector<VkFormat>& texelFormats = {});
 
 // The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V
 // (glslang), and pipeline creation (SPIR-V to NIR to LLVM on lavapipe, or a hit in

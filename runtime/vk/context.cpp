@@ -286,7 +286,8 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   bci.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   bci.size = size;
   bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-              VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+              VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer_), "vkCreateBuffer");
   VkMemoryRequirements req;
@@ -310,21 +311,46 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
 }
 
 Buffer::~Buffer() {
+  for (auto& [format, view] : views_) vkDestroyBufferView(ctx_.device(), view, nullptr);
   vkUnmapMemory(ctx_.device(), memory_);
   vkDestroyBuffer(ctx_.device(), buffer_, nullptr);
   vkFreeMemory(ctx_.device(), memory_, nullptr);
 }
 
+VkBufferView Buffer::texelView(VkFormat format) const {
+  for (auto& [f, view] : views_)
+    if (f == format) return view;
+  VkBufferViewCreateInfo vci{};
+  vci.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
+  vci.buffer = buffer_;
+  vci.format = format;
+  vci.offset = 0;
+  vci.range = VK_WHOLE_SIZE;
+  VkBufferView view;
+  check(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view), "vkCreateBufferView");
+  views_.emplace_back(format, view);
+  return view;
+}
+
+namespace {
+VkDescriptorType descriptorType(VkFormat texelFormat) {
+  return texelFormat == VK_FORMAT_UNDEFINED ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                            : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+}
+}  // namespace
+
 ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
-                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t localSizeX)
-    : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes) {
+                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t localSizeX,
+                                 const std::vector<VkFormat>& texelFormats)
+    : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes), texelFormats_(texelFormats) {
   if (bufferCount > kMaxBindings) throw std::runtime_error("internal: too many kernel bindings");
+  texelFormats_.resize(bufferCount, VK_FORMAT_UNDEFINED);
   VkDevice dev = ctx.device();
   std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
   for (uint32_t i = 0; i < bufferCount; ++i) {
     bindings[i] = {};
     bindings[i].binding = i;
-    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorType = descriptorType(texelFormats_[i]);
     bindings[i].descriptorCount = 1;
     bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }
@@ -362,12 +388,13 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   vkDestroyShaderModule(dev, module, nullptr);
   check(r, "compute pipeline");
   if (ctx.pushDescriptorSet()) return;
-  VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount};
+  VkDescriptorPoolSize ps[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount},
+                                {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256 * bufferCount}};
   VkDescriptorPoolCreateInfo dpci{};
   dpci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dpci.maxSets = 256;
-  dpci.poolSizeCount = 1;
-  dpci.pPoolSizes = &ps;
+  dpci.poolSizeCount = 2;
+  dpci.pPoolSizes = ps;
   check(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool_), "descriptor pool");
 }
 
@@ -396,20 +423,30 @@ void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd,
   vkCmdDispatchIndirect(cmd, args.handle(), offset);
 }
 
+void ComputePipeline::describe(const Buffer& buffer, uint32_t binding, VkDescriptorBufferInfo& info,
+                               VkBufferView& view, VkWriteDescriptorSet& write) const {
+  write = {};
+  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = descriptorType(texelFormats_[binding]);
+  if (texelFormats_[binding] != VK_FORMAT_UNDEFINED) {
+    view = buffer.texelView(texelFormats_[binding]);
+    write.pTexelBufferView = &view;
+  } else {
+    info = {buffer.handle(), 0, VK_WHOLE_SIZE};
+    write.pBufferInfo = &info;
+  }
+}
+
 void ComputePipeline::bind(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,
                            const void* push) {
   if (auto pushSet = ctx_.pushDescriptorSet()) {
     VkDescriptorBufferInfo infos[kMaxBindings];
+    VkBufferView views[kMaxBindings];
     VkWriteDescriptorSet writes[kMaxBindings];
-    for (uint32_t i = 0; i < bufferCount_; ++i) {
-      infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
-      writes[i] = {};
-      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
+    for (uint32_t i = 0; i < bufferCount_; ++i)
+      describe(*buffers[i], i, infos[i], views[i], writes[i]);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     pushSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, bufferCount_, writes);
     if (pushBytes_)
@@ -427,18 +464,14 @@ void ComputePipeline::bind(VkCommandBuffer cmd, const std::vector<const Buffer*>
     resetDescriptors();
     check(vkAllocateDescriptorSets(ctx_.device(), &ai, &set), "descriptor set");
   }
-  std::vector<VkDescriptorBufferInfo> infos(bufferCount_);
-  std::vector<VkWriteDescriptorSet> writes(bufferCount_);
+  VkDescriptorBufferInfo infos[kMaxBindings];
+  VkBufferView views[kMaxBindings];
+  VkWriteDescriptorSet writes[kMaxBindings];
   for (uint32_t i = 0; i < bufferCount_; ++i) {
-    infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
-    writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    describe(*buffers[i], i, infos[i], views[i], writes[i]);
     writes[i].dstSet = set;
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
   }
-  vkUpdateDescriptorSets(ctx_.device(), bufferCount_, writes.data(), 0, nullptr);
+  vkUpdateDescriptorSets(ctx_.device(), bufferCount_, writes, 0, nullptr);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
   if (pushBytes_)

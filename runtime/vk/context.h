@@ -24,7 +24,8 @@ struct ContextOptions {
 
 class Context;
 
-// A host-visible, persistently mapped storage buffer.
+// A host-visible, persistently mapped storage buffer, also readable as a uniform texel
+// buffer.
 class Buffer {
  public:
   Buffer(Context& ctx, VkDeviceSize size);
@@ -38,21 +39,28 @@ class Buffer {
   T* as() const {
     return static_cast<T*>(mapped_);
   }
+  // A view of the whole buffer as texels of `format`, made when first asked for.
+  VkBufferView texelView(VkFormat format) const;
 
  private:
   Context& ctx_;
   VkBuffer buffer_ = VK_NULL_HANDLE;
+  mutable std::vector<std::pair<VkFormat, VkBufferView>> views_;
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
 };
 
-// A compute pipeline over N storage buffers (bindings 0..N-1) with push constants.
+// A compute pipeline over N buffers (bindings 0..N-1) with push constants. Each binding
+// is a storage buffer, or a uniform texel buffer where `texelFormats` gives it a format
+// (VK_FORMAT_UNDEFINED: storage). Reads that differ per lane cost lavapipe (Mesa 22) a
+// branch per lane from a storage buffer, and a vector gather from a texel buffer.
 class ComputePipeline {
  public:
   // `localSizeX`, when not 0, specialises constant 0 (a kernel's local_size_x_id).
   ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
-                  uint32_t pushBytes, uint32_t localSizeX = 0);
+                  uint32_t pushBytes, uint32_t localSizeX = 0,
+                  const std::vector<VkFormat>& texelFormats = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -67,12 +75,16 @@ class ComputePipeline {
   void resetDescriptors();
 
  private:
+  // The descriptor write of `buffer` at `binding` (its info or view kept in `info`, `view`).
+  void describe(const Buffer& buffer, uint32_t binding, VkDescriptorBufferInfo& info,
+                VkBufferView& view, VkWriteDescriptorSet& write) const;
   // Binds the pipeline, its buffers and push constants for the next dispatch.
   void bind(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers, const void* push);
 
   Context& ctx_;
   uint32_t bufferCount_;
   uint32_t pushBytes_;
+  std::vector<VkFormat> texelFormats_;  // per binding
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

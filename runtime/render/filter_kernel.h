@@ -1,0 +1,32 @@
+#pragma once
+// The pixel filter's kernels: one per variant of a frame's settings (filter, widths,
+// samples per pixel, how colour is stored), so that glsl_prelude/filter.comp sees them
+// as constants, and the strata of a row of samples listed when they are few enough.
+#include <compare>
+#include <cstdint>
+#include <string>
+
+namespace slvk {
+
+struct HiderSettings;
+
+struct FilterVariant {
+  uint32_t type = 3;  // the index of core/filters.h
+  int samplesX = 2, samplesY = 2;
+  float width[2] = {2, 2};
+  bool packed = true;  // the colour is in the sample key
+  bool direct = true;  // no transparent fragments: the winners' colours as they are
+  bool aovs = false;   // output variables to filter
+  auto operator<=>(const FilterVariant&) const = default;
+};
+
+// The variant of a frame's settings, with or without a resolve pass before it.
+FilterVariant filterVariant(const HiderSettings& s, bool resolved);
+// Pixels per invocation in x and y (the kernel's BX, BY).
+inline constexpr int kFilterBlock = 2;
+// The kernel's GLSL for `v`.
+std::string filterKernelSource(const FilterVariant& v);
+// A name for diagnostics, such as "the gaussian 2x2 filter kernel (4x4 samples)".
+std::string filterKernelName(const FilterVariant& v);
+
+}  // namespace slvk
