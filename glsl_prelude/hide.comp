@@ -18,18 +18,23 @@
 #include_abi
 layout(local_size_x = 256) in;  // SLVK_GRID_MAX_POINTS
 
-layout(std430, set = 0, binding = 0) readonly buffer Grids { uint grids[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Varying { float var[]; };
+// The inputs are uniform texel buffers: a read that differs per lane is a vector gather
+// on lavapipe, where a storage buffer's is a branch per lane (runtime/vk/context.h).
+layout(set = 0, binding = 0) uniform usamplerBuffer gridTexels;
+layout(set = 0, binding = 1) uniform samplerBuffer varTexels;
 layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 // Per sample: rgba (the winner's Ci and its kind, then the resolved colour), and the
 // output variables, one plane of samples per channel.
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // The batch's micropolygons counted through its grids: grid g's are the invocations
-// mpStart[g] .. mpStart[g + 1] - 1 (gridCount + 1 entries). One invocation per
+// mpStart(g) .. mpStart(g + 1) - 1 (gridCount + 1 entries). One invocation per
 // micropolygon, not a workgroup per grid: grids of fewer than 256 points would leave
 // lanes idle (a third of them on the teapot).
-layout(std430, set = 0, binding = 7) readonly buffer MpStart { uint mpStart[]; };
+layout(set = 0, binding = 7) uniform usamplerBuffer mpStartTexels;
+uint grids(uint i) { return texelFetch(gridTexels, int(i)).x; }
+float var(uint i) { return texelFetch(varTexels, int(i)).x; }
+uint mpStart(uint i) { return texelFetch(mpStartTexels, int(i)).x; }
 // Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 0 where no bound reached,
 // else the tag of the last batch that reached it. The tiles a batch reaches first are
 // appended to the tile list (SLVK_TILE_LIST_HEADER_WORDS, then tile indices), over
@@ -54,10 +59,10 @@ vec3 gCi0, gCi1, gCi2, gOi0, gOi1, gOi2;
 bool gOpaque;  // every corner has Oi >= 1 (or the grid is matte)
 
 vec3 load3(uint plane, uint i) {
-  return vec3(var[plane * pc.stride + i], var[(plane + 1u) * pc.stride + i],
-              var[(plane + 2u) * pc.stride + i]);
+  return vec3(var(plane * pc.stride + i), var((plane + 1u) * pc.stride + i),
+              var((plane + 2u) * pc.stride + i));
 }
-float load1(uint plane, uint i) { return var[plane * pc.stride + i]; }
+float load1(uint plane, uint i) { return var(plane * pc.stride + i); }
 uint aovPlane(uint c) { return (pc.aovPlanes[c / 4u] >> (8u * (c % 4u))) & 255u; }
 
 // The corners' colours, loaded once per triangle (ShadingInterpolation "constant"
@@ -371,26 +376,26 @@ void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
 
 void main() {
   uint t = gl_GlobalInvocationID.x;
-  if (t >= mpStart[pc.gridCount]) return;
+  if (t >= mpStart(pc.gridCount)) return;
   // The last grid that starts at or before t (grids without micropolygons start where
   // the next one does, and are passed over).
   uint below = 0u, above = pc.gridCount - 1u;
   while (below < above) {
     uint mid = (below + above + 1u) >> 1;
-    if (mpStart[mid] <= t)
+    if (mpStart(mid) <= t)
       below = mid;
     else
       above = mid - 1u;
   }
   uint g = below;
   uint rec = g * pc.gridWords;
-  gFlags = grids[rec + SLVK_GRID_FLAGS];
+  gFlags = grids(rec + SLVK_GRID_FLAGS);
   if ((gFlags & SLVK_GRID_FLAG_CULLED) != 0u) return;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
-  uint first = grids[rec + SLVK_GRID_FIRST_POINT], nu = grids[rec + SLVK_GRID_NU],
-       nv = grids[rec + SLVK_GRID_NV];
-  uint m = t - mpStart[g];
+  uint first = grids(rec + SLVK_GRID_FIRST_POINT), nu = grids(rec + SLVK_GRID_NU),
+       nv = grids(rec + SLVK_GRID_NV);
+  uint m = t - mpStart(g);
   uint i = m % (nu - 1u), j = m / (nu - 1u);
   uint k00 = first + j * nu + i, k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
   vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);

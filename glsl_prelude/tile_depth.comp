@@ -4,11 +4,11 @@
 // far. Depths only come nearer as batches are hidden, so a value read before the last
 // batch finished is still a safe bound for culling (cull.comp, and the host's check).
 // One workgroup per listed tile, a lane per pixel; dispatched indirectly from the list.
-#extension GL_EXT_shader_atomic_int64 : require
-#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include_abi
 layout(local_size_x = 8, local_size_y = 8) in;  // one coverage tile
-layout(std430, set = 0, binding = 0) readonly buffer Keys { uint64_t keys[]; };
+// The sample keys as texels of two words (low, high; sample_keys.glsl): a vector gather
+// on lavapipe, where a storage buffer read branches per lane (runtime/vk/context.h).
+layout(set = 0, binding = 0) uniform usamplerBuffer keys;
 layout(std430, set = 0, binding = 1) readonly buffer TileList { uint tileList[]; };
 layout(std430, set = 0, binding = 2) buffer TileDepth { uint tileDepth[]; };
 layout(push_constant) uniform Push { SLVK_TILE_DEPTH_PUSH_MEMBERS } pc;
@@ -26,8 +26,8 @@ void main() {
   if (p.x < rw && p.y < rh) {
     uint spp = (pc.samplesXY & 0xffffu) * (pc.samplesXY >> 16);
     uint s0 = (p.y * rw + p.x) * spp;
-    uint shift = pc.packed != 0u ? 33u : 32u;
-    for (uint k = 0u; k < spp; ++k) depth = max(depth, uint(keys[s0 + k] >> shift));
+    uint shift = pc.packed != 0u ? 1u : 0u;  // the depth bits start at bit 33 or 32
+    for (uint k = 0u; k < spp; ++k) depth = max(depth, texelFetch(keys, int(s0 + k)).y >> shift);
   }
   atomicMax(farthest, depth);
   barrier();

@@ -43,7 +43,7 @@ void HiderKernels::build(vk::Context& ctx) {
   cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
                        sizeof(abi::CullPush));
   tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
-                            sizeof(abi::TileDepthPush));
+                            sizeof(abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
 }
 
 vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
@@ -52,8 +52,11 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
     std::string glsl = slc::prelude::hideKernel();
     glsl.insert(glsl.find('\n') + 1,
                 std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") + "\n");
-    h = buildPipeline(ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 10,
-                      sizeof(HidePush));
+    h = buildPipeline(
+        ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 10,
+        sizeof(HidePush), 0,
+        {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
+         VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT});
   }
   return *h;
 }

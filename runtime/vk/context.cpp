@@ -124,6 +124,7 @@ Context::Context(const ContextOptions& opts) {
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(physical_, &props);
   deviceName_ = props.deviceName;
+  maxTexelBufferElements_ = props.limits.maxTexelBufferElements;
   isCpu_ = props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   vkGetPhysicalDeviceMemoryProperties(physical_, &memProps_);
 
@@ -325,7 +326,12 @@ VkBufferView Buffer::texelView(VkFormat format) const {
   vci.buffer = buffer_;
   vci.format = format;
   vci.offset = 0;
-  vci.range = VK_WHOLE_SIZE;
+  // A view reaches at most the device's texel limit (past it, reads return 0).
+  VkDeviceSize texel = format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16
+                       : format == VK_FORMAT_R32G32_UINT       ? 8
+                                                               : 4;
+  VkDeviceSize most = static_cast<VkDeviceSize>(ctx_.maxTexelBufferElements()) * texel;
+  vci.range = size_ <= most ? VK_WHOLE_SIZE : most;
   VkBufferView view;
   check(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view), "vkCreateBufferView");
   views_.emplace_back(format, view);

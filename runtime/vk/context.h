@@ -106,6 +106,7 @@ class Context {
   VkPhysicalDevice physicalDevice() const { return physical_; }
   const std::string& deviceName() const { return deviceName_; }
   bool isCpu() const { return isCpu_; }
+  uint32_t maxTexelBufferElements() const { return maxTexelBufferElements_; }
   uint32_t findMemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;
 
   // Records commands into a fresh command buffer, submits and waits.
@@ -150,6 +151,7 @@ class Context {
   VkCommandPool cmdPool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
+  uint32_t maxTexelBufferElements_ = 65536;  // the spec's least
   VkPhysicalDeviceMemoryProperties memProps_{};
   std::string deviceName_;
   bool isCpu_ = false;
