@@ -37,7 +37,7 @@ target_include_directories(slvk_map_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${O
 target_link_libraries(slvk_map_files PUBLIC ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
 add_executable(slvk_image_writer image/image_writer_main.cpp)
 target_link_libraries(slvk_image_writer PRIVATE slvk_map_files)
-slvk_layer(image SOURCES image/write_image.cpp image/image_io.cpp image/map_image.cpp
+slvk_layer(image SOURCES image/write_image.cpp image/tiff_file.cpp image/image_io.cpp image/map_image.cpp
   DEPS slvk_scene)
 target_compile_definitions(slvk_image PRIVATE
   SLVK_IMAGE_WRITER_PATH="$<TARGET_FILE:slvk_image_writer>")

@@ -51,6 +51,8 @@ check "slrender fails without a scene" '! "$bin/slrender" 2>/dev/null'
 SLVK_IMAGE_WRITER=/nonexistent/writer "$bin/slrender" "$tmp/s.rib" -o "$tmp/np.png" 2> "$tmp/np.txt"
 rc=$?
 check "slrender without the image writer: exit 1 and a message" '[ $rc -eq 1 ] && grep -q "cannot start the image writer" "$tmp/np.txt"'
+# A TIFF of the whole frame is the renderer's own: no image process starts for it.
+check "slrender writes a TIFF without the image writer" 'SLVK_IMAGE_WRITER=/nonexistent/writer "$bin/slrender" "$tmp/s.rib" -o "$tmp/own.tif" 2>/dev/null && [ -s "$tmp/own.tif" ] && ! ls "$tmp"/own.tif.partial-* 2>/dev/null'
 "$bin/slrender" "$tmp/s.rib" -o "$tmp/st.png" --stats > "$tmp/stats.txt" 2>/dev/null
 check "slrender --stats prints the life cycle and cache tables" 'grep -q "^Life cycle" "$tmp/stats.txt" && grep -q "^  evaluate + hide" "$tmp/stats.txt" && grep -q "^  bound instance" "$tmp/stats.txt"'
 check "slrender --stats splits cold start and device time" 'grep -q "^Cold start" "$tmp/stats.txt" && grep -q "^Device time" "$tmp/stats.txt"'

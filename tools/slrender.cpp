@@ -7,7 +7,6 @@
 #include <iostream>
 #include <string>
 
-#include "image/image_io.h"
 #include "image/write_image.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
@@ -150,8 +149,8 @@ int main(int argc, char** argv) {
     slvk::vk::Context ctx;
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
-    // The image writer (OpenImageIO) loads in its own process while the scene renders.
-    slvk::image_io::preload();
+    // The image process (OpenImageIO) starts when a frame first needs it: for maps, and
+    // pictures other than the TIFFs the renderer writes itself (image/tiff_file.h).
     if (progress)
       renderer.progress = [](double f) {
         int n = static_cast<int>(f * 40);

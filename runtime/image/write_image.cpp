@@ -1,5 +1,6 @@
 // A display's channels: exposure and quantisation (with dither) for colour and alpha,
-// depth and output variables in float; written by the image writer process.
+// depth and output variables in float; written by the renderer (tiff_file.h) or the
+// image writer process.
 #include "image/write_image.h"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdint>
 
 #include "image/image_io.h"
+#include "image/tiff_file.h"
 
 namespace slvk {
 
@@ -113,7 +115,7 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   file.depthFile = depth;
   file.worldToCamera = img.worldToCamera;
   file.worldToScreen = img.worldToScreen;
-  return image_io::write(file);
+  return tiff_file::writesNatively(file) ? tiff_file::write(file) : image_io::write(file);
 }
 
 void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
