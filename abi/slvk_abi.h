@@ -169,12 +169,6 @@
   F(f32, lensRadius)   /* depth of field: focallength / (2 fstop), 0 for a pinhole */        \
   F(f32, invFocus)     /* 1 / focaldistance */
 
-// The sample-clearing pass (clear.comp).
-#define SLVK_ABI_CLEAR_PUSH(F, A)                                                            \
-  F(u32, regionSize)   /* w | h << 16: the pixels whose samples are cleared */               \
-  F(u32, samplesXY)                                                                          \
-  F(u32, everyTile)    /* 1: clear every tile, not only those marked */
-
 // Occlusion culling (cull.comp): flags the grids of a batch behind its tiles' depths.
 #define SLVK_ABI_CULL_PUSH(F, A)                                                             \
   F(u32, tilesX)       /* coverage tiles per row of the region */                            \
@@ -212,7 +206,6 @@
   X(ShadePush, SLVK_ABI_SHADE_PUSH)                                                          \
   X(HidePush, SLVK_ABI_HIDE_PUSH)                                                            \
   X(ResolvePush, SLVK_ABI_RESOLVE_PUSH)                                                      \
-  X(ClearPush, SLVK_ABI_CLEAR_PUSH)                                                          \
   X(CullPush, SLVK_ABI_CULL_PUSH)                                                            \
   X(TileDepthPush, SLVK_ABI_TILE_DEPTH_PUSH)                                                 \
   X(FilterPush, SLVK_ABI_FILTER_PUSH)
@@ -247,7 +240,6 @@ static_assert(sizeof(ShadePush) == kMaxPushBytes, "the shading push constants fi
 static_assert(sizeof(HidePush) <= kMaxPushBytes);
 static_assert(sizeof(ResolvePush) <= kMaxPushBytes);
 static_assert(sizeof(FilterPush) <= kMaxPushBytes);
-static_assert(sizeof(ClearPush) <= kMaxPushBytes);
 static_assert(sizeof(ShadePush::lightBase) / 4 == kPushLights);
 static_assert(sizeof(HidePush::aovPlanes) == kAovMaxChannels);  // a byte per channel
 static_assert(kFrameCoordSysCount > kFramePerspective);

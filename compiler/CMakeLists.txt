@@ -3,11 +3,11 @@ add_custom_command(
   OUTPUT ${PRELUDE_CPP}
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/glsl_prelude -DGENDIR=${PROJECT_BINARY_DIR}/abi -DOUT=${PRELUDE_CPP}
           -DHEADER=prelude_sources.h -DNAMESPACE=slc::prelude
-          "-DITEMS=glsl=prelude.glsl\;stdlibSl=stdlib.sl\;hideKernel=hide.comp\;filterKernel=filter.comp\;resolveKernel=resolve.comp\;clearKernel=clear.comp\;cullKernel=cull.comp\;tileDepthKernel=tile_depth.comp\;abiGlsl=abi.glsl"
+          "-DITEMS=glsl=prelude.glsl\;stdlibSl=stdlib.sl\;hideKernel=hide.comp\;filterKernel=filter.comp\;resolveKernel=resolve.comp\;cullKernel=cull.comp\;tileDepthKernel=tile_depth.comp\;abiGlsl=abi.glsl"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/glsl_prelude/prelude.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/stdlib.sl ${PROJECT_SOURCE_DIR}/glsl_prelude/hide.comp
-          ${PROJECT_SOURCE_DIR}/glsl_prelude/filter.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/resolve.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/clear.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/cull.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/tile_depth.comp
+          ${PROJECT_SOURCE_DIR}/glsl_prelude/filter.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/resolve.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/cull.comp ${PROJECT_SOURCE_DIR}/glsl_prelude/tile_depth.comp
           ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_pattern.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/sample_keys.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/noise.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/color.glsl
           ${PROJECT_SOURCE_DIR}/glsl_prelude/derivs.glsl ${PROJECT_SOURCE_DIR}/glsl_prelude/hash.glsl

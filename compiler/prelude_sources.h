@@ -8,7 +8,6 @@ const char* stdlibSl();
 const char* hideKernel();
 const char* filterKernel();
 const char* resolveKernel();
-const char* clearKernel();
 // Occlusion culling: flags hidden grids, and keeps the tiles' farthest depths.
 const char* cullKernel();
 const char* tileDepthKernel();

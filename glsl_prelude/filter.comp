@@ -184,17 +184,9 @@ void main() {
   if (t0.x >= tw || t0.y >= th) return;
   gBase = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) + ivec2(t0);
   uint stride = 5u + pc.aovCount;
-  if (!reached()) {  // nothing here: no colour, no coverage, no depth
-    for (int k = 0; k < BX * BY; ++k) {
-      uvec2 t = t0 + uvec2(k % BX, k / BX);
-      if (t.x >= tw || t.y >= th) continue;
-      uint o = (t.y * tw + t.x) * stride;
-      for (uint c = 0u; c < 4u; ++c) pixels[o + c] = 0.0;
-      pixels[o + 4u] = 3.402823466e38;
-      for (uint c = 0u; c < pc.aovCount; ++c) pixels[o + 5u + c] = 0.0;
-    }
-    return;
-  }
+  // Nothing here: the host filled the pixels as empty (no colour, no coverage, no
+  // depth) before the pass, which is cheaper than this pass's stores.
+  if (!reached()) return;
   for (int k = 0; k < BX * BY; ++k) gDepth[k] = 0xffffffffu;
   visitAll(~0u);
   float norm[BX * BY];

@@ -70,13 +70,18 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
     rng ^= rng << 5;
     return (rng & 0xffffff) / 16777216.0f;
   };
+  // Exposure (RI spec: gain, then gamma); pow(x, 1) is x, and the common case.
+  const bool identity = opt.gain == 1.f && opt.gamma == 1.f;
+  auto exposed = [&](float v) {
+    return identity ? std::max(0.f, v) : std::pow(std::max(0.f, v * opt.gain), 1.f / opt.gamma);
+  };
   for (size_t i = 0; i < n; ++i)
     for (size_t c = 0; c < nc; ++c) {
       auto [src, k] = channels[c];
       float v = src == 'z'   ? img.z[i]
                 : src == 'v' ? aov->data[i * static_cast<size_t>(aov->comps) + k]
                              : img.rgba[i * 4 + static_cast<size_t>(k)];
-      if (src == 'c') v = std::pow(std::max(0.f, v * opt.gain), 1.f / opt.gamma);
+      if (src == 'c') v = exposed(v);
       if (quantized) {
         // RI spec: value = round(one * v + dither * random(-1, 1)), clamped to [min, max].
         float q = std::round(opt.quantOne * v + opt.dither * (2.f * random() - 1.f));

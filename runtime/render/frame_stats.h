@@ -8,7 +8,8 @@ namespace slvk {
 struct FrameStats {
   double diceSeconds = 0, shadeSeconds = 0, compileSeconds = 0, filterSeconds = 0, totalSeconds = 0;
   // Device time of the stages that share a submit (timestamp queries): the shading
-  // kernels, the hider's passes, clearing the samples, resolving and filtering them.
+  // kernels, the hider's passes, resolving and filtering the samples; and the time the
+  // host takes to clear them between buckets (in this row, as it sits between them).
   struct Device {
     double shade = 0, hide = 0, clear = 0, resolve = 0, filter = 0;
   } device;

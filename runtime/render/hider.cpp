@@ -1,8 +1,10 @@
 #include "render/hider.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "globals.h"
@@ -38,8 +40,6 @@ void HiderKernels::build(vk::Context& ctx) {
   hide(ctx, false);
   resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
                           sizeof(ResolvePush));
-  clear = buildPipeline(ctx, slc::prelude::clearKernel(), "the sample-clearing kernel", 3,
-                        sizeof(abi::ClearPush));
   cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
                        sizeof(abi::CullPush));
   tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
@@ -136,13 +136,10 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   pool[0] = 0;
   pool[1] = poolCapacity_;
   if (!clean_) {  // every sample of the buffers, whatever region wrote them
-    ctx_.run([&](VkCommandBuffer cmd) {
-      timer_.start(cmd);
-      recordClear(cmd, maxRegionW_, maxRegionH_, true);
-      timer_.stamp(cmd, &device_.clear);
-    });
-    timer_.collect();
-    kernels_.clear->resetDescriptors();
+    auto t0 = std::chrono::steady_clock::now();
+    std::memset(keys_->data(), 0xff, keys_->size());
+    std::memset(heads_->data(), 0xff, heads_->size());
+    device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   clean_ = false;
   // No coverage tile reached yet, none covered (host-visible memory; the device is
@@ -233,11 +230,34 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   vk::Context::computeBarrier(cmd);
 }
 
-void Hider::recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile) {
-  abi::ClearPush cp{pack16(w, h), pack16(settings_.samplesX, settings_.samplesY),
-                    everyTile ? 1u : 0u};
-  kernels_.clear->dispatch(cmd, {keys_.get(), heads_.get(), touched_.get()}, &cp,
-                           (static_cast<uint32_t>(w) + 7) / 8, (static_cast<uint32_t>(h) + 7) / 8);
+void Hider::clearTouchedSamples() {
+  // Runs of marked tiles along each pixel row: a memset each, of their keys ("no hit")
+  // and list heads (empty). The host does it while the device is idle between buckets:
+  // one thread's memset is several times faster than a lavapipe pass, whose stores
+  // branch per lane.
+  const uint32_t* touched = touched_->as<const uint32_t>();
+  const size_t spp = static_cast<size_t>(settings_.samplesX) * settings_.samplesY;
+  const int tile = 1 << abi::kCoverageTileShift, tilesY = tilesAcross(region_.h);
+  auto* keys = keys_->as<uint64_t>();
+  auto* heads = heads_->as<uint32_t>();
+  for (int ty = 0; ty < tilesY; ++ty)
+    for (int tx = 0; tx < tilesX_;) {
+      if (!touched[ty * tilesX_ + tx]) {
+        ++tx;
+        continue;
+      }
+      int end = tx;
+      while (end < tilesX_ && touched[ty * tilesX_ + end]) ++end;
+      size_t x0 = static_cast<size_t>(tx) * tile;
+      size_t x1 = std::min(static_cast<size_t>(end) * tile, static_cast<size_t>(region_.w));
+      for (int py = ty * tile; py < std::min((ty + 1) * tile, region_.h); ++py) {
+        size_t first = (static_cast<size_t>(py) * region_.w + x0) * spp;
+        size_t count = (x1 - x0) * spp;
+        std::memset(keys + first, 0xff, count * sizeof *keys);
+        std::memset(heads + first, 0xff, count * sizeof *heads);
+      }
+      tx = end;
+    }
 }
 
 void Hider::resetDescriptors() {
@@ -282,6 +302,13 @@ void Hider::finish(std::vector<float>& tilePixels) {
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   if (filterReady_.valid()) filterReady_.get();  // rethrows what failed there
+  // Pixels that no sample in reach covered stay as this (filter.comp skips them).
+  float* px = pixels_->as<float>();
+  for (size_t p = 0, n = static_cast<size_t>(tile_.w) * tile_.h; p < n; ++p) {
+    float* o = px + p * (5 + aovs);
+    std::fill(o, o + 5 + aovs, 0.f);
+    o[4] = std::numeric_limits<float>::max();
+  }
   vk::ComputePipeline& filter = kernels_.filter(ctx_, filterVariant(settings_, resolve));
   const uint32_t pixelsPerGroup = 8 * kFilterBlock;  // filter.comp: 8x8 blocks
   ctx_.run([&](VkCommandBuffer cmd) {
@@ -297,12 +324,11 @@ void Hider::finish(std::vector<float>& tilePixels) {
                     &fp, (static_cast<uint32_t>(tile_.w) + pixelsPerGroup - 1) / pixelsPerGroup,
                     (static_cast<uint32_t>(tile_.h) + pixelsPerGroup - 1) / pixelsPerGroup);
     timer_.stamp(cmd, &device_.filter);
-    vk::Context::computeBarrier(cmd);
-    recordClear(cmd, region_.w, region_.h, false);
-    timer_.stamp(cmd, &device_.clear);
   });
+  auto t0 = std::chrono::steady_clock::now();
+  clearTouchedSamples();
+  device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   clean_ = true;
-  kernels_.clear->resetDescriptors();
   timer_.collect();
   kernels_.resolve->resetDescriptors();
   filter.resetDescriptors();

@@ -55,7 +55,7 @@ struct HiderSettings {
 
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
-  std::unique_ptr<vk::ComputePipeline> resolve, clear, cull, tileDepth;
+  std::unique_ptr<vk::ComputePipeline> resolve, cull, tileDepth;
   // The hider for a pinhole camera and for depth of field, built when first used.
   std::unique_ptr<vk::ComputePipeline> hides[2];
   vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
@@ -118,8 +118,8 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
-  // Clears the samples of a w x h region: the coverage tiles marked, or every one.
-  void recordClear(VkCommandBuffer cmd, int w, int h, bool everyTile);
+  // Clears the samples of the coverage tiles the bucket marked (on the host).
+  void clearTouchedSamples();
 
   vk::Context& ctx_;
   HiderSettings settings_;
