@@ -36,14 +36,23 @@ uint32_t pack16(int a, int b) {
 }  // namespace
 
 void HiderKernels::build(vk::Context& ctx) {
-  if (resolve) return;
+  if (cull) return;
+  // On two threads: a frame waits for these before its first bucket.
+  auto culling = std::async(std::launch::async, [&] {
+    cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
+                         sizeof(abi::CullPush));
+    tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
+                              sizeof(abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
+  });
   hide(ctx, false);
-  resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
-                          sizeof(ResolvePush));
-  cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
-                       sizeof(abi::CullPush));
-  tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
-                            sizeof(abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
+  culling.get();
+}
+
+vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
+  if (!resolve)
+    resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
+                            sizeof(ResolvePush));
+  return *resolve;
 }
 
 vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
@@ -314,7 +323,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
   ctx_.run([&](VkCommandBuffer cmd) {
     timer_.start(cmd);
     if (resolve) {
-      kernels_.resolve->dispatch(
+      kernels_.resolveKernel(ctx_).dispatch(
           cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get()}, &rp,
           (rp.samples + 255) / 256);
       vk::Context::computeBarrier(cmd);
@@ -330,7 +339,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
   device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   clean_ = true;
   timer_.collect();
-  kernels_.resolve->resetDescriptors();
+  if (resolve) kernels_.resolveKernel(ctx_).resetDescriptors();
   filter.resetDescriptors();
   size_t n = static_cast<size_t>(tile_.w) * tile_.h * (5 + aovs);
   tilePixels.assign(pixels_->as<float>(), pixels_->as<float>() + n);

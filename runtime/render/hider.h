@@ -55,7 +55,10 @@ struct HiderSettings {
 
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
-  std::unique_ptr<vk::ComputePipeline> resolve, cull, tileDepth;
+  std::unique_ptr<vk::ComputePipeline> cull, tileDepth;
+  // The resolve kernel, built when a bucket first has transparent fragments (on the
+  // renderer's thread).
+  vk::ComputePipeline& resolveKernel(vk::Context& ctx);
   // The hider for a pinhole camera and for depth of field, built when first used.
   std::unique_ptr<vk::ComputePipeline> hides[2];
   vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
@@ -64,6 +67,7 @@ struct HiderKernels {
   vk::ComputePipeline& filter(vk::Context& ctx, const FilterVariant& v);
 
  private:
+  std::unique_ptr<vk::ComputePipeline> resolve;
   std::mutex filterLock_;
   std::map<FilterVariant, std::unique_ptr<vk::ComputePipeline>> filters_;
 };
