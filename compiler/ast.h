@@ -38,6 +38,7 @@ struct Expr {
   std::string name;  // identifier, call name, operator, string value
   double number = 0;
   std::vector<ExprPtr> kids;
+  int height = 1;  // levels of the tree from here down (the parser bounds it)
   Type castType;
   bool hasSpace = false;
   // Filled by the checker.

@@ -285,7 +285,7 @@ class Parser {
         while (accept(","));
       }
       expect("}");
-      return e;
+      return grown(std::move(e));
     }
     return expression();
   }
@@ -325,6 +325,7 @@ class Parser {
   }
 
   StmtPtr statement() {
+    Nested n(*this);
     auto s = std::make_unique<Stmt>();
     s->loc = cur().loc;
     if (is("{")) return block();
@@ -483,7 +484,30 @@ class Parser {
     return e;
   }
 
-  ExprPtr expression() { return assignment(); }
+  // Every later pass walks the tree recursively, so the parser bounds it: its own
+  // recursion (parentheses, unary operators, nested statements) and the tree's height
+  // (a chain of 30,000 sums is one loop here, and 30,000 levels below).
+  static constexpr int kMaxNesting = 256, kMaxHeight = 1000;
+  struct Nested {
+    Parser& p;
+    Nested(Parser& parser) : p(parser) {
+      if (++p.nesting_ > kMaxNesting)
+        p.fail("too deeply nested (more than " + std::to_string(kMaxNesting) + " levels)");
+    }
+    ~Nested() { --p.nesting_; }
+  };
+  ExprPtr grown(ExprPtr e) {
+    for (const auto& k : e->kids) e->height = std::max(e->height, k->height + 1);
+    if (e->height > kMaxHeight)
+      fail(e->loc, "expression too deeply nested (more than " + std::to_string(kMaxHeight) +
+                       " levels): split it with variables");
+    return e;
+  }
+
+  ExprPtr expression() {
+    Nested n(*this);
+    return assignment();
+  }
 
   ExprPtr assignment() {
     ExprPtr lhs = ternary();
@@ -496,8 +520,9 @@ class Parser {
           fail(loc, "the left side of '" + std::string(op) + "' must be a variable");
         auto e = make(ExprKind::Assign, loc, op);
         e->kids.push_back(std::move(lhs));
+        Nested n(*this);
         e->kids.push_back(assignment());
-        return e;
+        return grown(std::move(e));
       }
     return lhs;
   }
@@ -508,10 +533,11 @@ class Parser {
       auto e = make(ExprKind::Ternary, cur().loc, "?");
       ++i_;
       e->kids.push_back(std::move(c));
+      Nested n(*this);
       e->kids.push_back(assignment());
       expect(":");
       e->kids.push_back(assignment());
-      return e;
+      return grown(std::move(e));
     }
     return c;
   }
@@ -528,7 +554,7 @@ class Parser {
       ++i_;
       e->kids.push_back(std::move(lhs));
       e->kids.push_back((this->*next)());
-      lhs = std::move(e);
+      lhs = grown(std::move(e));
     }
   }
   ExprPtr logicalOr() { return binaryLevel(&Parser::logicalAnd, {"||"}); }
@@ -541,12 +567,13 @@ class Parser {
   ExprPtr dot() { return binaryLevel(&Parser::unary, {"."}); }
 
   ExprPtr unary() {
+    Nested n(*this);
     if (is("-") || is("!") || is("+")) {
       auto e = make(ExprKind::Unary, cur().loc, cur().text);
       ++i_;
       e->kids.push_back(unary());
       if (e->name == "+") return std::move(e->kids[0]);
-      return e;
+      return grown(std::move(e));
     }
     Base b;
     if (typeKeyword(cur(), b) && b != Base::Void) {
@@ -564,7 +591,7 @@ class Parser {
         e->hasSpace = true;
         e->kids.push_back(std::move(space));
       }
-      return e;
+      return grown(std::move(e));
     }
     return postfix();
   }
@@ -577,7 +604,7 @@ class Parser {
       ix->kids.push_back(std::move(e));
       ix->kids.push_back(expression());
       expect("]");
-      e = std::move(ix);
+      e = grown(std::move(ix));
     }
     return e;
   }
@@ -612,7 +639,7 @@ class Parser {
           while (accept(","));
         }
         expect(")");
-        return e;
+        return grown(std::move(e));
       }
       return make(ExprKind::Ident, t.loc, t.text);
     }
@@ -628,7 +655,7 @@ class Parser {
       if (e->kids.size() != 3 && e->kids.size() != 16)
         fail(loc, "a tuple needs 3 components (a point or colour) or 16 (a matrix), not " +
                       std::to_string(e->kids.size()));
-      return e;
+      return grown(std::move(e));
     }
     fail("expected an expression before " + describe(t));
   }
@@ -637,6 +664,7 @@ class Parser {
   Diagnostics& d_;
   bool lib_;
   size_t i_ = 0;
+  int nesting_ = 0;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "preprocessor.h"
 
+#include <cmath>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -51,8 +52,21 @@ class CondParser {
     }
     return false;
   }
+  // Nesting past this (parentheses, unary operators, ?:) is refused, not recursed into
+  // until the stack overflows.
+  static constexpr int kMaxDepth = 256;
+  bool deeper() {
+    if (++depth_ <= kMaxDepth) return true;
+    fail("#if expression nests too deeply (more than 256 levels)");
+    return false;
+  }
+  // Two's complement arithmetic, defined for every operand (no overflow, no trap).
+  static long long wrap(unsigned long long v) { return static_cast<long long>(v); }
+  static unsigned long long bits(long long v) { return static_cast<unsigned long long>(v); }
   long long ternary() {
+    if (!deeper()) return 0;
     long long c = binary(0);
+    --depth_;
     if (accept("?")) {
       long long a = ternary();
       if (!accept(":")) fail("expected ':' in #if expression");
@@ -99,18 +113,22 @@ class CondParser {
         lhs = lhs <= rhs;
       else if (op == ">=")
         lhs = lhs >= rhs;
+      else if ((op == "<<" || op == ">>") && (rhs < 0 || rhs > 63))
+        fail("shift count out of range in #if expression");
       else if (op == "<<")
-        lhs <<= rhs;
+        lhs = wrap(bits(lhs) << rhs);
       else if (op == ">>")
         lhs >>= rhs;
       else if (op == "+")
-        lhs += rhs;
+        lhs = wrap(bits(lhs) + bits(rhs));
       else if (op == "-")
-        lhs -= rhs;
+        lhs = wrap(bits(lhs) - bits(rhs));
       else if (op == "*")
-        lhs *= rhs;
+        lhs = wrap(bits(lhs) * bits(rhs));
       else if (rhs == 0)
         fail("division by zero in #if expression");
+      else if (rhs == -1)  // the one quotient that overflows (LLONG_MIN / -1) wraps
+        lhs = op == "/" ? wrap(0ull - bits(lhs)) : 0;
       else if (op == "/")
         lhs /= rhs;
       else
@@ -119,8 +137,14 @@ class CondParser {
     return lhs;
   }
   long long unary() {
+    if (!deeper()) return 0;
+    long long v = operand();
+    --depth_;
+    return v;
+  }
+  long long operand() {
     if (accept("!")) return !unary();
-    if (accept("-")) return -unary();
+    if (accept("-")) return wrap(0ull - bits(unary()));
     if (accept("+")) return unary();
     if (accept("~")) return ~unary();
     if (accept("(")) {
@@ -131,9 +155,19 @@ class CondParser {
     if (i_ < t_.size() && t_[i_].kind == Tok::Number) {
       const std::string& s = t_[i_++].text;
       try {
-        return static_cast<long long>(std::stod(s.find_first_of("xX") != std::string::npos
-                                                    ? std::to_string(std::stoll(s, nullptr, 16))
-                                                    : s));
+        // Integers exactly (as unsigned, wrapping into long long like C's), others
+        // through double.
+        size_t end = 0;
+        bool hex = s.size() > 1 && (s[1] == 'x' || s[1] == 'X');
+        unsigned long long u = std::stoull(s, &end, hex ? 16 : 10);
+        if (end == s.size() || s.find_first_not_of("uUlL", end) == std::string::npos)
+          return wrap(u);
+        double d = std::stod(s);
+        if (!(std::abs(d) < 9.2e18)) {  // past long long, or not a number
+          fail("number out of range in #if expression");
+          return 0;
+        }
+        return static_cast<long long>(d);
       } catch (...) {
         fail("bad number in #if expression");
         return 0;
@@ -147,6 +181,7 @@ class CondParser {
   Diagnostics& d_;
   SourceLoc loc_;
   size_t i_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -222,16 +257,21 @@ void Preprocessor::processFile(int file, int depth, std::vector<Token>& out) {
 }
 
 std::string Preprocessor::findInclude(const std::string& name, bool quoted, int fromFile) const {
-  if (fs::path(name).is_absolute()) return fs::exists(name) ? name : "";
+  // A name the file system refuses (too long, say) is not found, rather than thrown.
+  auto exists = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  };
+  if (fs::path(name).is_absolute()) return exists(name) ? name : "";
   if (quoted && fromFile >= 0) {
     fs::path p = fs::path(sources_.name(fromFile)).parent_path() / name;
-    if (fs::exists(p)) return p.string();
+    if (exists(p)) return p.string();
   }
   for (const auto& d : includeDirs_) {
     fs::path p = fs::path(d) / name;
-    if (fs::exists(p)) return p.string();
+    if (exists(p)) return p.string();
   }
-  if (quoted && fs::exists(name)) return name;
+  if (quoted && exists(name)) return name;
   return "";
 }
 

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Compiler-only tests: no Vulkan, linked against the compiler alone.
-add_executable(slc_tests compiler_test.cpp diagnostics_test.cpp compile_util.cpp)
+add_executable(slc_tests compiler_test.cpp diagnostics_test.cpp hostile_input_test.cpp
+  compile_util.cpp)
 target_link_libraries(slc_tests PRIVATE slc_internals GTest::gtest GTest::gtest_main)
 target_compile_definitions(slc_tests PRIVATE SLVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slc_tests DISCOVERY_TIMEOUT 60)

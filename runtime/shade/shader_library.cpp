@@ -13,6 +13,14 @@ namespace slvk {
 
 namespace fs = std::filesystem;
 
+namespace {
+// A name the file system refuses (too long, say) names no shader; it is not thrown.
+bool isFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+}  // namespace
+
 ShaderLibrary::ShaderLibrary(std::vector<std::string> searchPath) : path_(std::move(searchPath)) {
   if (const char* env = std::getenv("SLVK_SHADERPATH")) {
     std::stringstream ss(env);
@@ -43,13 +51,13 @@ std::shared_ptr<const slc::ShaderInterface> ShaderLibrary::reload(const std::str
     if (found.empty()) {
       std::string f = fs::path(name).extension() == ".sl" ? name : name + ".sl";
       for (const auto& dir : path_)
-        if (fs::exists(fs::path(dir) / f)) {
+        if (isFile(fs::path(dir) / f)) {
           found = (fs::path(dir) / f).string();
           break;
         }
     }
   }
-  if (found.empty() || !fs::exists(found)) {
+  if (found.empty() || !isFile(found)) {
     error =
         "shader '" + name + "' not found" + (file.empty() ? " on the search path" : " at " + file);
     return nullptr;
@@ -82,11 +90,11 @@ std::shared_ptr<const slc::ShaderInterface> ShaderLibrary::find(const std::strin
   std::string file = name;
   if (fs::path(file).extension() != ".sl") file += ".sl";
   std::string found;
-  if (fs::path(file).is_absolute() && fs::exists(file)) found = file;
+  if (fs::path(file).is_absolute() && isFile(file)) found = file;
   for (const auto& dir : path_) {
     if (!found.empty()) break;
     fs::path p = fs::path(dir) / file;
-    if (fs::exists(p)) found = p.string();
+    if (isFile(p)) found = p.string();
   }
   if (found.empty()) {
     error = "shader '" + name + "' not found on the search path";

@@ -1,0 +1,77 @@
+// Hostile shader sources (issue 11): nesting and sums deep enough to overflow a
+// recursive compiler's stack, #if arithmetic that traps or overflows, and names the file
+// system refuses. Each must be a file:line:col error, never a crash.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "compiler.h"
+
+namespace {
+
+slc::CompileResult compile(const std::string& text) {
+  slc::StringTable st;
+  return slc::compileSource("hostile.sl", text, {}, st);
+}
+
+void expectError(const std::string& text, const std::string& words) {
+  auto r = compile(text);
+  EXPECT_GT(r.errors, 0);
+  EXPECT_FALSE(r.interface);
+  EXPECT_NE(r.diagnostics.find("hostile.sl:"), std::string::npos) << r.diagnostics;
+  EXPECT_NE(r.diagnostics.find(words), std::string::npos) << r.diagnostics;
+}
+
+std::string repeat(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+TEST(HostileInput, DeepParenthesesAreAnError) {
+  expectError("surface s() { Ci = " + repeat("(", 20000) + "1" + repeat(")", 20000) + "; }\n",
+              "too deeply nested");
+}
+
+TEST(HostileInput, LongSumsAreAnError) {
+  // One loop in the parser, 30,000 levels for every pass after it.
+  expectError("surface s() { float x = 1; Ci = x" + repeat(" + x", 30000) + "; }\n",
+              "expression too deeply nested (more than 1000 levels)");
+}
+
+TEST(HostileInput, DeepUnaryAndStatementsAreAnError) {
+  expectError("surface s() { Ci = " + repeat("- ", 20000) + "1; }\n", "too deeply nested");
+  expectError("surface s() { " + repeat("if (u > 0) ", 20000) + "Ci = 1; }\n", "too deeply nested");
+  expectError("surface s() { " + repeat("{", 20000) + repeat("}", 20000) + " }\n",
+              "too deeply nested");
+}
+
+TEST(HostileInput, NestingThatShadersUseCompiles) {
+  auto r = compile("surface s() { float x = 1; Ci = " + repeat("(", 50) + "x" + repeat(")", 50) +
+                   repeat(" + x", 200) + "; }\n");
+  EXPECT_EQ(r.errors, 0) << r.diagnostics;
+}
+
+TEST(HostileInput, IfArithmeticIsDefined) {
+  // LLONG_MIN / -1 traps in C++; shifts past 63 and overflowing sums are undefined.
+  auto r = compile(
+      "#if (-9223372036854775807 - 1) / -1 < 0 && (1 << 62) * 4 == 0\n"
+      "surface s() { Ci = 1; }\n#else\nsurface s() { Ci = 0; }\n#endif\n");
+  EXPECT_EQ(r.errors, 0) << r.diagnostics;
+  expectError("#if 1 << 64\n#endif\nsurface s() { Ci = 1; }\n", "shift count out of range");
+  expectError("#if 1e300\n#endif\nsurface s() { Ci = 1; }\n", "number out of range");
+  expectError("#if " + repeat("(", 20000) + "1" + repeat(")", 20000) +
+                  "\n#endif\nsurface s() { Ci = 1; }\n",
+              "#if expression nests too deeply");
+  expectError("#if " + repeat("- ", 20000) + "1\n#endif\nsurface s() { Ci = 1; }\n",
+              "#if expression nests too deeply");
+}
+
+TEST(HostileInput, IncludesThatAreNoFile) {
+  // Too long for the file system, and a device that never ends.
+  expectError("#include \"" + std::string(5000, 'a') + ".h\"\nsurface s() { Ci = 1; }\n",
+              "include");
+  expectError("#include \"/dev/zero\"\nsurface s() { Ci = 1; }\n", "include");
+}
+
+}  // namespace
