@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "core/numbers.h"
 #include "image/image_io.h"
 #include "scene/demo_scene.h"
 
@@ -17,13 +18,18 @@ glm::mat4 matrix(const std::vector<float>& m) {
   return r;
 }
 glm::vec3 vec3(const std::vector<float>& v) { return {v[0], v[1], v[2]}; }
-std::vector<int> ints(const std::vector<float>& v) { return {v.begin(), v.end()}; }
+std::vector<int> ints(const std::vector<float>& v) {
+  std::vector<int> out;
+  out.reserve(v.size());
+  for (float f : v) out.push_back(saturatingInt(f));
+  return out;
+}
 geom::BasisMatrix basis(const std::vector<float>& v) {
   geom::BasisMatrix b;
   std::copy(v.begin(), v.end(), b.begin());
   return b;
 }
-int toInt(float f) { return static_cast<int>(f); }
+int toInt(float f) { return saturatingInt(f); }
 
 // The Make* requests run when they are read, between frames (a shadow map made from
 // the depth pass before it is used); the image process writes the map.

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/numbers.h"
 #include "ri/requests.h"
 
 namespace slvk {
@@ -302,7 +303,7 @@ class RibReader {
       }
     } else if (req == "LightSource" || req == "AreaLightSource") {
       std::string n = c.str();
-      int id = static_cast<int>(c.num());
+      int id = saturatingInt(c.num());
       ParamList p = c.params();
       if (!c.ok) return true;
       // The area's geometry is not sampled: the light acts as an ordinary light source,
@@ -312,7 +313,7 @@ class RibReader {
       lightIds_[id] = s.lightSource(n, p);
       s.setLightId(lightIds_[id], id);
     } else if (req == "Illuminate") {
-      int id = static_cast<int>(c.num());
+      int id = saturatingInt(c.num());
       bool on = c.num() != 0;
       if (c.ok) {
         auto it = lightIds_.find(id);

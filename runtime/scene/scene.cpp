@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/filters.h"
+#include "core/numbers.h"
 #include "geom/curves.h"
 #include "geom/triangulate.h"
 #include "scene/aov.h"
@@ -86,6 +87,14 @@ void Scene::format(int x, int y, float aspect) {
     warn("Format needs a positive resolution");
     return;
   }
+  // The frame's float image alone takes 20 bytes a pixel (rgba and depth).
+  if (x > kMaxResolution || y > kMaxResolution ||
+      static_cast<double>(x) * y > static_cast<double>(kMaxPixels)) {
+    error("Format " + std::to_string(x) + " " + std::to_string(y) + " is past the limits (" +
+          std::to_string(kMaxResolution) + " pixels a side, " + std::to_string(kMaxPixels) +
+          " in all); keeping " + std::to_string(options.xres) + " " + std::to_string(options.yres));
+    return;
+  }
   options.xres = x;
   options.yres = y;
   options.pixelAspect = aspect > 0 ? aspect : 1.f;
@@ -124,8 +133,8 @@ void Scene::screenWindow(float l, float r, float b, float t) {
 }
 
 void Scene::pixelSamples(float x, float y) {
-  options.samplesX = std::clamp(static_cast<int>(std::lround(x)), 1, 16);
-  options.samplesY = std::clamp(static_cast<int>(std::lround(y)), 1, 16);
+  options.samplesX = std::clamp(saturatingInt(std::round(x)), 1, 16);
+  options.samplesY = std::clamp(saturatingInt(std::round(y)), 1, 16);
 }
 
 void Scene::pixelFilter(const std::string& name, float xw, float yw) {
@@ -167,14 +176,15 @@ void Scene::option(const std::string& name, const ParamList& params) {
   for (const ParamValue& p : params) {
     std::string key = name + ":" + p.name;
     if (key == "limits:bucketsize" && p.floats.size() >= 2) {
-      options.bucketSize[0] = std::max(0, static_cast<int>(p.floats[0]));
-      options.bucketSize[1] = std::max(0, static_cast<int>(p.floats[1]));
+      options.bucketSize[0] = std::clamp(saturatingInt(p.floats[0]), 0, kMaxResolution);
+      options.bucketSize[1] = std::clamp(saturatingInt(p.floats[1]), 0, kMaxResolution);
     } else if (key == "hider:occlusion" && !p.floats.empty()) {
       options.occlusionCulling = p.floats[0] != 0;
     } else if (key == "limits:gridsize" && !p.floats.empty()) {
-      options.gridSize = std::clamp(static_cast<int>(p.floats[0]), 4, 256);
+      options.gridSize = std::clamp(saturatingInt(p.floats[0]), 4, 256);
     } else if (key == "limits:texturememory" && !p.floats.empty()) {
-      options.textureMemoryKB = static_cast<size_t>(std::clamp(p.floats[0], 0.f, 1e12f));
+      options.textureMemoryKB =
+          std::isnan(p.floats[0]) ? 0 : static_cast<size_t>(std::clamp(p.floats[0], 0.f, 1e12f));
     } else if (key == "searchpath:texture" && !p.strings.empty()) {
       options.textureSearchPath = p.strings[0];
     } else if (key == "shadow:bias" && !p.floats.empty()) {

@@ -20,6 +20,11 @@ namespace slvk {
 class ShaderLibrary;
 class Renderer;
 
+// The largest Format taken (an error past it keeps the one before): a side, and the
+// pixels in all (the frame's float image is 20 bytes a pixel: 5 GB at this limit).
+inline constexpr int kMaxResolution = 65536;
+inline constexpr long long kMaxPixels = 1ll << 28;
+
 struct Options {
   int xres = 640, yres = 480;
   float pixelAspect = 1.f;
