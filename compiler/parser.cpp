@@ -567,10 +567,10 @@ class Parser {
   ExprPtr dot() { return binaryLevel(&Parser::unary, {"."}); }
 
   ExprPtr unary() {
-    Nested n(*this);
     if (is("-") || is("!") || is("+")) {
       auto e = make(ExprKind::Unary, cur().loc, cur().text);
       ++i_;
+      Nested n(*this);
       e->kids.push_back(unary());
       if (e->name == "+") return std::move(e->kids[0]);
       return grown(std::move(e));
@@ -586,6 +586,7 @@ class Parser {
         space = make(ExprKind::String, cur().loc, cur().text);
         ++i_;
       }
+      Nested n(*this);
       e->kids.push_back(unary());
       if (space) {
         e->hasSpace = true;
