@@ -51,6 +51,12 @@ check "slrender fails without a scene" '! "$bin/slrender" 2>/dev/null'
 SLVK_IMAGE_WRITER=/nonexistent/writer "$bin/slrender" "$tmp/s.rib" -o "$tmp/np.png" 2> "$tmp/np.txt"
 rc=$?
 check "slrender without the image writer: exit 1 and a message" '[ $rc -eq 1 ] && grep -q "cannot start the image writer" "$tmp/np.txt"'
+# A picture that cannot be written (a folder is in the way) is an error, and neither the
+# renderer (TIFF) nor the image process (PNG) leaves a partial file.
+mkdir -p "$tmp/taken.png" "$tmp/taken.tif"
+"$bin/slrender" "$tmp/s.rib" -o "$tmp/taken.png" 2> "$tmp/taken_png.txt"; rc_png=$?
+"$bin/slrender" "$tmp/s.rib" -o "$tmp/taken.tif" 2> "$tmp/taken_tif.txt"; rc_tif=$?
+check "an unwritable picture: exit 1, 'cannot write', no partial file" '[ $rc_png -eq 1 ] && [ $rc_tif -eq 1 ] && grep -q "cannot write" "$tmp/taken_png.txt" && grep -q "cannot write" "$tmp/taken_tif.txt" && ! ls "$tmp" | grep -q partial'
 # A TIFF of the whole frame is the renderer's own: no image process starts for it.
 check "slrender writes a TIFF without the image writer" 'SLVK_IMAGE_WRITER=/nonexistent/writer "$bin/slrender" "$tmp/s.rib" -o "$tmp/own.tif" 2>/dev/null && [ -s "$tmp/own.tif" ] && ! ls "$tmp"/own.tif.partial-* 2>/dev/null'
 "$bin/slrender" "$tmp/s.rib" -o "$tmp/st.png" --stats > "$tmp/stats.txt" 2>/dev/null

@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       renderer.render(s, out);
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;
-      if (!std::filesystem::exists(path)) ++unwritten;  // the message says why
+      if (renderer.stats().displaysNotWritten > 0) ++unwritten;  // the message says why
       ++frames;
       if (stats) printStats(renderer.stats(), shaders, s, ctx.deviceName());
     });

@@ -2,8 +2,10 @@
 // images, makes maps and reads them through OpenImageIO; it reads requests on stdin,
 // answers on stdout (both the renderer's socket) and exits at end of input.
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -37,10 +39,21 @@ std::string writeFile(const slvk::WriterRequest& q, const std::string& path,
     spec.attribute("worldtoscreen", OIIO::TypeMatrix, q.worldToScreen);
     if (q.depthFile == slvk::DepthFile::Shadow) spec.attribute("textureformat", "Shadow");
   }
-  if (!out->open(path, spec)) return "cannot write '" + path + "': " + out->geterror();
+  // Written beside the picture under a temporary name that keeps its extension (the
+  // format comes from it), then renamed over it: a failed write leaves what was there.
+  std::filesystem::path p(path);
+  std::string temp = (p.parent_path() / (p.stem().string() + ".partial-" +
+                                         std::to_string(::getpid()) + p.extension().string()))
+                         .string();
+  if (!out->open(temp, spec)) return "cannot write '" + path + "': " + out->geterror();
   bool ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
-  out->close();
-  return ok ? "" : "cannot write '" + path + "': " + out->geterror();
+  ok = out->close() && ok;
+  std::string error = ok ? "" : "cannot write '" + path + "': " + out->geterror();
+  std::error_code ec;
+  if (ok) std::filesystem::rename(temp, path, ec);
+  if (ok && ec) error = "cannot write '" + path + "': " + ec.message();
+  if (!error.empty()) std::filesystem::remove(temp, ec);
+  return error;
 }
 
 bool reply(const std::string& error) {

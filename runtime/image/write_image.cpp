@@ -123,16 +123,18 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   return tiff_file::writesNatively(file) ? tiff_file::write(file) : image_io::write(file);
 }
 
-void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
-                   std::vector<std::string>& messages) {
+int writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
+                  std::vector<std::string>& messages) {
+  int failed = 0;
   for (size_t d = 0; d < opt.displays.size(); ++d) {
     // -o names the frame's picture: a depth pass keeps its own file name.
     bool picture = depthFileOf(opt.displays[d]) == DepthFile::None;
     std::string path = d == 0 && picture && !outputPath.empty() ? outputPath : opt.displays[d].name;
     if (path.empty()) continue;
     std::string e = writeImage(img, opt, opt.displays[d], path);
-    if (!e.empty()) messages.push_back(e);
+    if (!e.empty()) messages.push_back(e), ++failed;
   }
+  return failed;
 }
 
 }  // namespace slvk

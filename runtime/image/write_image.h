@@ -19,8 +19,8 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
 
 // The output stage: every display of the options; `outputPath`, when not empty,
 // replaces the main display's file name (unless that display is a depth map). Errors go to
-// `messages`.
-void writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
-                   std::vector<std::string>& messages);
+// `messages`; returns how many displays were not written.
+int writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
+                  std::vector<std::string>& messages);
 
 }  // namespace slvk

@@ -180,7 +180,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   if (opt.imager)
     print(applyImager(ctx_, shaders_.strings(), *opt.imager, img, opt.xres, opt.yres, maps_,
                       messages));
-  if (writeFiles) writeDisplays(img, opt, outputPath, messages);
+  if (writeFiles) stats_.displaysNotWritten = writeDisplays(img, opt, outputPath, messages);
   return img;
 }
 
