@@ -7,6 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include "image/image_io.h"
+#include "image/tiff_file.h"
 #include "image/write_image.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
@@ -149,8 +151,11 @@ int main(int argc, char** argv) {
     slvk::vk::Context ctx;
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
-    // The image process (OpenImageIO) starts when a frame first needs it: for maps, and
-    // pictures other than the TIFFs the renderer writes itself (image/tiff_file.h).
+    // The image process (OpenImageIO) starts when a frame will need it: for maps, and
+    // pictures other than the TIFFs the renderer writes itself (image/tiff_file.h). Named
+    // on the command line, it starts now, to load while the scene is read and rendered.
+    std::string named = demo && output.empty() ? "slvk_demo.png" : output;
+    if (!named.empty() && !slvk::tiff_file::nativeName(named)) slvk::image_io::preload();
     if (progress)
       renderer.progress = [](double f) {
         int n = static_cast<int>(f * 40);
@@ -179,6 +184,7 @@ int main(int argc, char** argv) {
       }
       std::string path = out.empty() ? s.options.displays.front().name : out;
       pictures += picture;
+      if (slvk::needsImageProcess(s.options, out)) slvk::image_io::preload();
       renderer.render(s, out);
       for (auto& m : renderer.messages) std::cerr << "slrender: " << m << "\n";
       written = path;

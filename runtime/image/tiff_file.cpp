@@ -30,13 +30,17 @@ int photometricChannels(const ImageFile& f) {
   return 0;
 }
 
-bool tiffName(const std::string& path) {
+}  // namespace
+
+bool nativeName(const std::string& path) {
   auto dot = path.rfind('.');
   if (dot == std::string::npos) return false;
   std::string ext = path.substr(dot + 1);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == "tif" || ext == "tiff";
 }
+
+namespace {
 
 int bytesPerSample(PixelFormat f) {
   return f == PixelFormat::Uint8 ? 1 : f == PixelFormat::Uint16 ? 2 : 4;
@@ -68,7 +72,7 @@ bool writesNatively(const ImageFile& f) {
   if (f.depthFile != DepthFile::None || f.x != 0 || f.y != 0 || f.fullWidth != f.width ||
       f.fullHeight != f.height || f.width <= 0 || f.height <= 0)
     return false;
-  if (!tiffName(f.path) || photometricChannels(f) == 0) return false;
+  if (!nativeName(f.path) || photometricChannels(f) == 0) return false;
   // One strip, addressed by 32-bit offsets.
   double bytes = double(f.width) * f.height * f.channels * bytesPerSample(f.format);
   return bytes < 4.0e9;

@@ -11,6 +11,8 @@ namespace slvk::tiff_file {
 
 // Whether `file` is such a picture (else the image process writes it).
 bool writesNatively(const ImageFile& file);
+// Whether a picture of this name can be (a .tif or .tiff).
+bool nativeName(const std::string& path);
 // Writes it uncompressed, to a temporary file renamed over `file.path` when complete (a
 // failed write leaves what was there); returns an error or "".
 std::string write(const ImageFile& file);

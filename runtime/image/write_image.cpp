@@ -123,6 +123,18 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   return tiff_file::writesNatively(file) ? tiff_file::write(file) : image_io::write(file);
 }
 
+bool needsImageProcess(const Options& opt, const std::string& outputPath) {
+  for (size_t d = 0; d < opt.displays.size(); ++d) {
+    const Options::Display& disp = opt.displays[d];
+    bool depth = depthFileOf(disp) != DepthFile::None;
+    std::string path = d == 0 && !depth && !outputPath.empty() ? outputPath : disp.name;
+    if (path.empty()) continue;
+    bool colourOnly = disp.mode.find_first_not_of("rgba") == std::string::npos;
+    if (depth || !colourOnly || !tiff_file::nativeName(path)) return true;
+  }
+  return false;
+}
+
 int writeDisplays(const RenderedImage& img, const Options& opt, const std::string& outputPath,
                   std::vector<std::string>& messages) {
   int failed = 0;

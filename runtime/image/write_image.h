@@ -17,6 +17,11 @@ DepthFile depthFileOf(const Options::Display& d);
 std::string writeImage(const RenderedImage& img, const Options& opt, const Options::Display& d,
                        const std::string& path);
 
+// Whether writing the displays will need the image process (OpenImageIO): depth maps,
+// output variables and depth channels, and names other than .tif. Programs start it
+// early when it will (image_io::preload), so that it loads while the frame renders.
+bool needsImageProcess(const Options& opt, const std::string& outputPath);
+
 // The output stage: every display of the options; `outputPath`, when not empty,
 // replaces the main display's file name (unless that display is a depth map). Errors go to
 // `messages`; returns how many displays were not written.
