@@ -384,6 +384,12 @@ void Preprocessor::directive(const std::vector<Token>& line, int file, int depth
       diags_.error(d.loc, "#include nested too deeply");
       return;
     }
+    if (++includes_ > kMaxIncludes || out.size() > kMaxTokens) {
+      overBudget(d.loc, includes_ > kMaxIncludes
+                            ? "more than 10000 #include files read (does a file include itself?)"
+                            : "the preprocessed source passes 4000000 tokens");
+      return;
+    }
     std::string path = findInclude(target, quoted, file);
     std::string text;
     if (path.empty() || !readFile(path, text)) {
@@ -447,6 +453,12 @@ bool Preprocessor::evalCondition(const std::vector<Token>& tokens, SourceLoc loc
   return !p.failed && v != 0;
 }
 
+bool Preprocessor::overBudget(SourceLoc loc, const std::string& what) {
+  if (!overBudget_) diags_.error(loc, what + "; the rest is not preprocessed");
+  overBudget_ = true;
+  return true;
+}
+
 void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
   std::deque<Token> q(in.begin(), in.end());
   int steps = 0;
@@ -460,6 +472,12 @@ void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
     }
     if (++steps > 100000) {
       diags_.error(t.loc, "macro expansion does not terminate");
+      return;
+    }
+    if (++substitutions_ > kMaxSubstitutions || out.size() > kMaxTokens) {
+      overBudget(t.loc, substitutions_ > kMaxSubstitutions
+                            ? "more than 1000000 macro substitutions"
+                            : "the preprocessed source passes 4000000 tokens");
       return;
     }
     const Macro& m = it->second;

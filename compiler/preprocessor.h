@@ -44,6 +44,16 @@ class Preprocessor {
     bool parentLive;  // the enclosing region is emitted
   };
   std::vector<Cond> conds_;
+  // Budgets of one run, against sources that grow without end (a file including itself
+  // twice, macros that double at each level): macro substitutions, #includes read, and
+  // tokens made. Each is reported once.
+  static constexpr long long kMaxSubstitutions = 1000000;
+  static constexpr int kMaxIncludes = 10000;
+  static constexpr size_t kMaxTokens = 4000000;
+  long long substitutions_ = 0;
+  int includes_ = 0;
+  bool overBudget_ = false;
+  bool overBudget(SourceLoc loc, const std::string& what);
 };
 
 }  // namespace slc

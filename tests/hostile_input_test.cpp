@@ -3,6 +3,8 @@
 // system refuses. Each must be a file:line:col error, never a crash.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "compiler.h"
@@ -72,6 +74,30 @@ TEST(HostileInput, IncludesThatAreNoFile) {
   expectError("#include \"" + std::string(5000, 'a') + ".h\"\nsurface s() { Ci = 1; }\n",
               "include");
   expectError("#include \"/dev/zero\"\nsurface s() { Ci = 1; }\n", "include");
+}
+
+TEST(HostileInput, SourcesThatGrowWithoutEndStop) {
+  // A header that includes itself twice: 2^64 reads under the depth limit alone.
+  auto dir = std::filesystem::temp_directory_path() / "slvk_hostile_input";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "self.h") << "#include \"self.h\"\n#include \"self.h\"\n";
+  slc::StringTable st;
+  slc::CompileOptions opts;
+  opts.includeDirs = {dir.string()};
+  auto r =
+      slc::compileSource("hostile.sl", "#include \"self.h\"\nsurface s() { Ci = 1; }\n", opts, st);
+  EXPECT_GT(r.errors, 0);
+  EXPECT_NE(r.diagnostics.find("more than 10000 #include files read"), std::string::npos)
+      << r.diagnostics.substr(0, 2000);
+  // Macros that double at each level, used on many lines between directives: each
+  // expansion stays under its own guard, the run does not.
+  std::string text;
+  text += "#define A0 x\n";
+  for (int k = 1; k <= 12; ++k)
+    text += "#define A" + std::to_string(k) + " A" + std::to_string(k - 1) + " A" +
+            std::to_string(k - 1) + "\n";
+  text += "surface s() {\n" + repeat("A12\n#undef NOTHING\n", 200) + "}\n";
+  expectError(text, "more than 1000000 macro substitutions");
 }
 
 }  // namespace

@@ -3,8 +3,13 @@
 // converting with undefined behaviour (the UBSan build checks that).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "ri/rib_reader.h"
+#include "scene/scene.h"
+#include "shade/shader_library.h"
 #include "test_util.h"
 
 namespace {
@@ -32,6 +37,30 @@ TEST(HostileRib, HugeNumbersWhereIntegersAreMeantSaturate) {
   EXPECT_GT(f.coverage(), 0);  // the sphere still renders
   EXPECT_NE(f.allMessages().find("Illuminate: no light with id"), std::string::npos)
       << f.allMessages();
+}
+
+TEST(HostileRib, ArchivesThatReadThemselvesAreSkipped) {
+  // A file reading itself twice was read 2^32 times under the depth limit alone, and an
+  // inline archive playing itself wrote errors without end.
+  auto dir = std::filesystem::temp_directory_path() / "slvk_hostile_rib";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "self.rib") << "ReadArchive \"self.rib\"\nReadArchive \"self.rib\"\n";
+  std::string path = (dir / "main.rib").string();
+  std::ofstream(path) << "Format 8 8 1\nWorldBegin\nReadArchive \"self.rib\"\n"
+                         "ArchiveBegin \"loop\"\nReadArchive \"loop\"\nReadArchive \"loop\"\n"
+                         "ArchiveEnd\nReadArchive \"loop\"\nWorldEnd\n";
+  std::vector<std::string> messages;
+  slvk::ShaderLibrary shaders;
+  slvk::Scene scene(shaders, [&](const std::string& m) { messages.push_back(m); });
+  int frames = 0;
+  scene.setRenderer([&](const slvk::Scene&) { ++frames; });
+  slvk::readRib(scene, path);
+  EXPECT_EQ(frames, 1);
+  std::string all;
+  for (const auto& m : messages) all += m + "\n";
+  EXPECT_NE(all.find("self.rib' is read inside itself; skipped"), std::string::npos) << all;
+  EXPECT_NE(all.find("archive 'loop' is read inside itself; skipped"), std::string::npos) << all;
+  EXPECT_LT(messages.size(), 10u) << all;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -40,10 +41,28 @@ struct Arg {
   int line = 0;
 };
 
+// Archives are read by the reader of the top-level file and of every archive in it:
+// which files and inline archives are open (reading one inside itself is refused, or a
+// file that reads itself twice would be read 2^32 times), and a budget of expansions
+// against a wide fan-out.
+struct ArchiveReads {
+  std::vector<std::string> files, inlines;
+  long long expansions = 0;
+};
+constexpr long long kMaxArchiveExpansions = 1000000;
+
+std::string canonicalName(const std::string& file) {
+  std::error_code ec;
+  auto p = std::filesystem::weakly_canonical(file, ec);
+  return ec ? file : p.string();
+}
+
 class RibReader {
  public:
-  RibReader(Scene& scene, std::string name, const std::string& text)
-      : scene_(scene), name_(std::move(name)), text_(text) {}
+  RibReader(Scene& scene, std::string name, const std::string& text, ArchiveReads* reads = nullptr)
+      : scene_(scene), name_(std::move(name)), text_(text), reads_(reads ? reads : &ownReads_) {
+    if (!reads) ownReads_.files.push_back(canonicalName(name_));
+  }
 
   int run() {
     std::string request;
@@ -326,15 +345,23 @@ class RibReader {
       std::string file = c.str();
       if (c.ok) {
         auto it = archives_.find(file);
+        auto& open = reads_->inlines;
         if (it == archives_.end()) {
           readArchive(file, line);
+        } else if (std::find(open.begin(), open.end(), file) != open.end()) {
+          error(line, "ReadArchive: archive '" + file + "' is read inside itself; skipped");
         } else if (replaying_ > 32) {
           error(line, "ReadArchive nested too deeply");
+        } else if (++reads_->expansions > kMaxArchiveExpansions) {
+          error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
+                          " archives read; skipped");
         } else {
           // An archive defined in this file by ArchiveBegin: play its requests back.
           ++replaying_;
+          open.push_back(file);
           std::vector<Recorded> calls = it->second;
           for (Recorded& r : calls) execute(r.req, r.line, r.args);
+          open.pop_back();
           --replaying_;
         }
       }
@@ -402,15 +429,28 @@ class RibReader {
       error(line, "ReadArchive nested too deeply");
       return;
     }
+    std::string canonical = canonicalName(p.string());
+    auto& open = reads_->files;
+    if (std::find(open.begin(), open.end(), canonical) != open.end()) {
+      error(line, "ReadArchive: '" + p.string() + "' is read inside itself; skipped");
+      return;
+    }
+    if (++reads_->expansions > kMaxArchiveExpansions) {
+      error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
+                      " archives read; skipped");
+      return;
+    }
     std::string text;
     if (!loadRibFile(p.string(), text)) {
       error(line, "ReadArchive: cannot read '" + p.string() + "'");
       return;
     }
-    RibReader inner(scene_, p.string(), text);
+    RibReader inner(scene_, p.string(), text, reads_);
     inner.lightIds_ = lightIds_;
     inner.depth_ = depth_ + 1;
+    open.push_back(canonical);
     errors_ += inner.run();
+    open.pop_back();
     lightIds_ = inner.lightIds_;
   }
 
@@ -435,6 +475,8 @@ class RibReader {
   std::string recording_;
   std::map<std::string, std::vector<Recorded>> archives_;
   int replaying_ = 0;
+  ArchiveReads ownReads_;  // the top-level file's
+  ArchiveReads* reads_;
 };
 
 }  // namespace
