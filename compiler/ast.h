@@ -115,6 +115,7 @@ struct Function {
   bool fromBuiltinLibrary = false;
   // Filled by the checker.
   bool checked = false;
+  bool checking = false;  // its body is being checked: a call to it now is recursion
   bool usesIlluminance = false;
   bool usesLightStatement = false;
   bool readsVarying = false;

@@ -218,6 +218,12 @@ void Checker::checkCall(Expr& e) {
       ok = convertible(e.kids[i]->type, f->params[i].type);
     if (!ok) continue;
     checkFunction(*f);
+    if (f->checking) {  // in its own body, or in a function its body calls
+      d_.error(e.loc, "'" + e.name + "' calls itself: shading language functions are " +
+                          "expanded in place and cannot recurse");
+      e.type = T(Base::Error);
+      return;
+    }
     if (currentFunction_) currentFunction_->callees.push_back(f);
     if (f->usesDerivatives) requireUniformFlow(e, "'" + e.name + "' (it takes derivatives)");
     e.func = f;

@@ -25,6 +25,20 @@ void Checker::run() {
       auto& v = topFunctions_[f->name];
       v.erase(std::remove_if(v.begin(), v.end(), [](Function* g) { return g->fromBuiltinLibrary; }),
               v.end());
+      // A second body for the same parameter types would never be called.
+      auto same = std::find_if(v.begin(), v.end(), [&](Function* g) {
+        if (g->params.size() != f->params.size()) return false;
+        for (size_t i = 0; i < g->params.size(); ++i)
+          if (!(g->params[i].type == f->params[i].type)) return false;
+        return true;
+      });
+      if (same != v.end()) {
+        d_.error(f->loc, "function '" + f->name +
+                             "' is defined twice with these parameter "
+                             "types (first at line " +
+                             std::to_string((*same)->loc.line) + ")");
+        continue;
+      }
       v.push_back(f.get());
     }
   checkShader(*shader);
@@ -203,7 +217,9 @@ void Checker::checkFunction(Function& f) {
     p.sym = s;
     declare(s);
   }
+  f.checking = true;
   checkStmt(*f.body);
+  f.checking = false;
   popScope();
   scopes_ = std::move(savedScopes);
   currentFunction_ = savedFn;

@@ -76,6 +76,27 @@ TEST(HostileInput, IncludesThatAreNoFile) {
   expectError("#include \"/dev/zero\"\nsurface s() { Ci = 1; }\n", "include");
 }
 
+TEST(HostileInput, RecursionAndRedefinitionAreErrors) {
+  // Both reached glslang before ("internal: generated GLSL does not compile"), and a
+  // second definition was silently ignored.
+  expectError("float f(float x) { return x > 0 ? f(x - 1) : 0; }\nsurface s() { Ci = f(u); }\n",
+              "hostile.sl:1:35: error: 'f' calls itself");
+  expectError(
+      "float a(float x) { return b(x); }\nfloat b(float x) { return a(x); }\n"
+      "surface s() { Ci = a(u); }\n",
+      "hostile.sl:2:27: error: 'a' calls itself");
+  expectError(
+      "float f(float x) { return x; }\nfloat f(float y) { return 2 * y; }\n"
+      "surface s() { Ci = f(u); }\n",
+      "hostile.sl:2:7: error: function 'f' is defined twice with these parameter types "
+      "(first at line 1)");
+  // Overloads by parameter type stay allowed.
+  auto r = compile(
+      "float f(float x) { return x; }\nfloat f(point p) { return xcomp(p); }\n"
+      "surface s() { Ci = f(u) + f(P); }\n");
+  EXPECT_EQ(r.errors, 0) << r.diagnostics;
+}
+
 TEST(HostileInput, SourcesThatGrowWithoutEndStop) {
   // A header that includes itself twice: 2^64 reads under the depth limit alone.
   auto dir = std::filesystem::temp_directory_path() / "slvk_hostile_input";
