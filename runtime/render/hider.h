@@ -75,7 +75,7 @@ struct HiderKernels {
 class Hider {
  public:
   // `maxRegion` is the largest region of any bucket of the frame.
-  // Device time of clearing, resolving and filtering goes to `device`.
+  // Time of clearing (the host's), resolving and filtering (the device's) goes to `device`.
   Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
         int maxRegionH, vk::DeviceTimer& timer, FrameStats::Device& device);
   ~Hider();
