@@ -1,9 +1,25 @@
 // Expressions: types and promotions, operators, casts, assignments, globals used.
 #include <algorithm>
+#include <cstdio>
 
 #include "checker.h"
 
 namespace slc {
+
+namespace {
+// A literal index, written n or -n: its value.
+bool literalNumber(const Expr& e, double& value) {
+  if (e.kind == ExprKind::Number) return value = e.number, true;
+  if (e.kind == ExprKind::Unary && e.name == "-" && e.kids[0]->kind == ExprKind::Number)
+    return value = -e.kids[0]->number, true;
+  return false;
+}
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
 
 void Checker::markGlobal(const Symbol* s, bool write, SourceLoc loc) {
   if (!s || s->kind != SymKind::Global) return;
@@ -99,6 +115,9 @@ void Checker::checkExpr(Expr& e) {
         return;
       }
       if (e.kids[1]->type.base != Base::Float) error(*e.kids[1], "an array index must be a float");
+      if (double k; bt.arrayLen > 0 && literalNumber(*e.kids[1], k) && (k < 0 || k >= bt.arrayLen))
+        error(*e.kids[1], "index " + formatNumber(k) + " is out of range for " + typeName(bt) +
+                              " (0 to " + std::to_string(bt.arrayLen - 1) + ")");
       e.type = bt.element();
       e.varying = e.kids[0]->varying || e.kids[1]->varying;
       break;

@@ -1,6 +1,7 @@
 #include "parser.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -252,8 +253,7 @@ class Parser {
         v.output = output;
         if (accept("[")) {
           if (cur().kind == Tok::Number) {
-            v.type.arrayLen = std::atoi(cur().text.c_str());
-            ++i_;
+            v.type.arrayLen = arrayLength();
           } else {
             v.type.arrayLen = -1;
           }
@@ -466,14 +466,24 @@ class Parser {
       v.output = output;
       if (accept("[")) {
         if (cur().kind != Tok::Number) fail("array length must be a number");
-        v.type.arrayLen = std::atoi(cur().text.c_str());
-        if (v.type.arrayLen <= 0) fail("array length must be positive");
-        ++i_;
+        v.type.arrayLen = arrayLength();
         expect("]");
       }
       if (accept("=")) v.init = initializer();
       s.decls.push_back(std::move(v));
     } while (accept(","));
+  }
+
+  // The length of an array declaration: a whole number from 1 to kMaxArrayLength (every
+  // point of a grid holds a varying array: 4 MB a grid at the limit).
+  static constexpr int kMaxArrayLength = 4096;
+  int arrayLength() {
+    double n = std::strtod(cur().text.c_str(), nullptr);
+    if (!(n >= 1 && n <= kMaxArrayLength && n == std::floor(n)))
+      fail("array length must be a whole number from 1 to " + std::to_string(kMaxArrayLength) +
+           ", not " + cur().text);
+    ++i_;
+    return static_cast<int>(n);
   }
 
   ExprPtr make(ExprKind k, SourceLoc loc, std::string name = {}) {

@@ -97,6 +97,21 @@ TEST(HostileInput, RecursionAndRedefinitionAreErrors) {
   EXPECT_EQ(r.errors, 0) << r.diagnostics;
 }
 
+TEST(HostileInput, ArraySizesAndConstantIndicesAreChecked) {
+  // 4 GB of varying array (a time-out), a length that wrapped to 1, and indices the
+  // kernel clamped silently.
+  expectError("surface s() { float a[100000000]; Ci = 1; }\n",
+              "hostile.sl:1:23: error: array length must be a whole number from 1 to 4096, not "
+              "100000000");
+  expectError("surface s() { float a[4294967297]; Ci = 1; }\n", "not 4294967297");
+  expectError("surface s(float k[0] = {}) { Ci = 1; }\n", "array length must be");
+  expectError("surface s() { float a[4]; a[0] = 1; Ci = a[4]; }\n",
+              "hostile.sl:1:44: error: index 4 is out of range for float[4] (0 to 3)");
+  expectError("surface s() { float a[4]; a[0] = 1; Ci = a[-1]; }\n", "index -1 is out of range");
+  auto r = compile("surface s() { float a[4] = {1, 2, 3, 4}; Ci = a[0] + a[3]; }\n");
+  EXPECT_EQ(r.errors, 0) << r.diagnostics;
+}
+
 TEST(HostileInput, SourcesThatGrowWithoutEndStop) {
   // A header that includes itself twice: 2^64 reads under the depth limit alone.
   auto dir = std::filesystem::temp_directory_path() / "slvk_hostile_input";
