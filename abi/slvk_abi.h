@@ -135,10 +135,7 @@
   /* HidePush.passTag bits, then the batch tag of the hit ids from bit 2. */                 \
   X(HidePassWrite, 1)        /* the write pass (full-float colour and AOVs) */               \
   X(HidePacked, 2)           /* colour packed into the sample key (RGB9E5) */                \
-  X(HideBatchShift, 2)                                                                       \
-  /* FilterPush.packed bits. */                                                              \
-  X(FilterPacked, 1)         /* keys hold packed colour */                                   \
-  X(FilterUnresolved, 2)     /* no transparent fragments: colour from the winning hit */
+  X(HideBatchShift, 2)
 
 // The push constants of a shading dispatch (and of instance initialisation).
 #define SLVK_ABI_SHADE_PUSH(F, A)                                                            \
@@ -187,19 +184,15 @@
   F(u32, aovCount)     /* output variable channels after rgba */                             \
   F(u32, packed)       /* the winner's colour is in its key (sample_keys.glsl) */
 
-// The pixel filter (filter.comp).
+// The pixel filter (filter.comp). The filter, its widths, the samples per pixel and how
+// colour is stored are constants of each kernel variant (render/filter_kernel.h).
 #define SLVK_ABI_FILTER_PUSH(F, A)                                                           \
   F(u32, regionOrigin) /* x | y << 16 */                                                     \
   F(u32, regionSize)   /* w | h << 16 */                                                     \
   F(u32, tileOrigin)   /* the pixels written, inside the region */                           \
   F(u32, tileSize)                                                                           \
-  F(u32, samplesXY)                                                                          \
   F(u32, seed)                                                                               \
-  F(u32, filterType)   /* 0 box, 1 triangle, 2 catmull-rom, 3 gaussian, 4 sinc */            \
-  F(f32, xwidth)                                                                             \
-  F(f32, ywidth)                                                                             \
-  F(u32, aovCount)                                                                           \
-  F(u32, packed)       /* FilterPacked, FilterUnresolved */
+  F(u32, aovCount)
 
 // Every push struct: X(Name, rows).
 #define SLVK_ABI_PUSH_STRUCTS(X)                                                             \

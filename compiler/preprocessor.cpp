@@ -57,7 +57,8 @@ class CondParser {
   static constexpr int kMaxDepth = 256;
   bool deeper() {
     if (++depth_ <= kMaxDepth) return true;
-    fail("#if expression nests too deeply (more than 256 levels)");
+    fail(("#if expression nests too deeply (more than " + std::to_string(kMaxDepth) + " levels)")
+             .c_str());
     return false;
   }
   // Two's complement arithmetic, defined for every operand (no overflow, no trap).
@@ -386,8 +387,9 @@ void Preprocessor::directive(const std::vector<Token>& line, int file, int depth
     }
     if (++includes_ > kMaxIncludes || out.size() > kMaxTokens) {
       overBudget(d.loc, includes_ > kMaxIncludes
-                            ? "more than 10000 #include files read (does a file include itself?)"
-                            : "the preprocessed source passes 4000000 tokens");
+                            ? "more than " + std::to_string(kMaxIncludes) +
+                                  " #include files read (does a file include itself?)"
+                            : tooManyTokens());
       return;
     }
     std::string path = findInclude(target, quoted, file);
@@ -453,10 +455,13 @@ bool Preprocessor::evalCondition(const std::vector<Token>& tokens, SourceLoc loc
   return !p.failed && v != 0;
 }
 
-bool Preprocessor::overBudget(SourceLoc loc, const std::string& what) {
+void Preprocessor::overBudget(SourceLoc loc, const std::string& what) {
   if (!overBudget_) diags_.error(loc, what + "; the rest is not preprocessed");
   overBudget_ = true;
-  return true;
+}
+
+std::string Preprocessor::tooManyTokens() {
+  return "the preprocessed source passes " + std::to_string(kMaxTokens) + " tokens";
 }
 
 void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
@@ -475,9 +480,10 @@ void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
       return;
     }
     if (++substitutions_ > kMaxSubstitutions || out.size() > kMaxTokens) {
-      overBudget(t.loc, substitutions_ > kMaxSubstitutions
-                            ? "more than 1000000 macro substitutions"
-                            : "the preprocessed source passes 4000000 tokens");
+      overBudget(t.loc,
+                 substitutions_ > kMaxSubstitutions
+                     ? "more than " + std::to_string(kMaxSubstitutions) + " macro substitutions"
+                     : tooManyTokens());
       return;
     }
     const Macro& m = it->second;

@@ -53,7 +53,8 @@ class Preprocessor {
   long long substitutions_ = 0;
   int includes_ = 0;
   bool overBudget_ = false;
-  bool overBudget(SourceLoc loc, const std::string& what);
+  void overBudget(SourceLoc loc, const std::string& what);
+  static std::string tooManyTokens();
 };
 
 }  // namespace slc

@@ -103,8 +103,13 @@ std::string write(const ImageFile& f) {
   b.u16(42);
   b.u32(8);
   b.u16(uint16_t(entries.size()));
-  // Values that do not fit an entry's four bytes follow the directory.
-  size_t valuesAt = 8 + 2 + entries.size() * 12 + 4;
+  auto putValues = [&](const Entry& e) {
+    for (uint32_t v : e.values) e.type == kLong ? b.u32(v) : b.u16(uint16_t(v));
+    for (char c : e.text) b.data.push_back(uint8_t(c));
+    if (e.type == kAscii) b.data.push_back(0);
+  };
+  // Values that do not fit an entry's four bytes follow the directory, word aligned;
+  // their offsets are filled in when they are written.
   std::vector<std::pair<size_t, const Entry*>> outOfLine;
   size_t stripOffsetAt = 0;
   for (const Entry& e : entries) {
@@ -116,22 +121,17 @@ std::string write(const ImageFile& f) {
     if (e.tag == 273) stripOffsetAt = b.data.size();
     if (size <= 4) {
       size_t start = b.data.size();
-      for (uint32_t v : e.values) e.type == kLong ? b.u32(v) : b.u16(uint16_t(v));
-      for (char c : e.text) b.data.push_back(uint8_t(c));
-      if (e.type == kAscii) b.data.push_back(0);
+      putValues(e);
       while (b.data.size() < start + 4) b.data.push_back(0);
     } else {
       outOfLine.emplace_back(b.data.size(), &e);
-      b.u32(uint32_t(valuesAt));
-      valuesAt += (size + 1) & ~size_t(1);  // word aligned
+      b.u32(0);
     }
   }
   b.u32(0);  // no next directory
   for (auto& [at, e] : outOfLine) {
     b.put32(at, uint32_t(b.data.size()));
-    for (uint32_t v : e->values) e->type == kLong ? b.u32(v) : b.u16(uint16_t(v));
-    for (char c : e->text) b.data.push_back(uint8_t(c));
-    if (e->type == kAscii) b.data.push_back(0);
+    putValues(*e);
     if (b.data.size() & 1) b.data.push_back(0);
   }
   while (b.data.size() % 16) b.data.push_back(0);

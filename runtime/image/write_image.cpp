@@ -123,14 +123,22 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   return tiff_file::writesNatively(file) ? tiff_file::write(file) : image_io::write(file);
 }
 
+namespace {
+// Display d's file: -o names the frame's picture; a depth pass keeps its own name.
+std::string displayPath(const Options& opt, size_t d, const std::string& outputPath) {
+  bool picture = depthFileOf(opt.displays[d]) == DepthFile::None;
+  return d == 0 && picture && !outputPath.empty() ? outputPath : opt.displays[d].name;
+}
+}  // namespace
+
 bool needsImageProcess(const Options& opt, const std::string& outputPath) {
   for (size_t d = 0; d < opt.displays.size(); ++d) {
     const Options::Display& disp = opt.displays[d];
-    bool depth = depthFileOf(disp) != DepthFile::None;
-    std::string path = d == 0 && !depth && !outputPath.empty() ? outputPath : disp.name;
+    std::string path = displayPath(opt, d, outputPath);
     if (path.empty()) continue;
     bool colourOnly = disp.mode.find_first_not_of("rgba") == std::string::npos;
-    if (depth || !colourOnly || !tiff_file::nativeName(path)) return true;
+    if (depthFileOf(disp) != DepthFile::None || !colourOnly || !tiff_file::nativeName(path))
+      return true;
   }
   return false;
 }
@@ -139,9 +147,7 @@ int writeDisplays(const RenderedImage& img, const Options& opt, const std::strin
                   std::vector<std::string>& messages) {
   int failed = 0;
   for (size_t d = 0; d < opt.displays.size(); ++d) {
-    // -o names the frame's picture: a depth pass keeps its own file name.
-    bool picture = depthFileOf(opt.displays[d]) == DepthFile::None;
-    std::string path = d == 0 && picture && !outputPath.empty() ? outputPath : opt.displays[d].name;
+    std::string path = displayPath(opt, d, outputPath);
     if (path.empty()) continue;
     std::string e = writeImage(img, opt, opt.displays[d], path);
     if (!e.empty()) messages.push_back(e), ++failed;

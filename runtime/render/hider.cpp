@@ -108,8 +108,6 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       ctx, std::max<size_t>(samples * 4 * settings.aovPlanes.size(), 4));
   pixels_ = std::make_unique<vk::Buffer>(
       ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
-  maxRegionW_ = maxRegionW;
-  maxRegionH_ = maxRegionH;
   size_t tileCount = static_cast<size_t>(tilesAcross(maxRegionW)) * tilesAcross(maxRegionH);
   touched_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
   tileList_ = std::make_unique<vk::Buffer>(ctx, (abi::kTileListHeaderWords + tileCount) * 4);
@@ -144,12 +142,7 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   uint32_t* pool = pool_->as<uint32_t>();
   pool[0] = 0;
   pool[1] = poolCapacity_;
-  if (!clean_) {  // every sample of the buffers, whatever region wrote them
-    auto t0 = std::chrono::steady_clock::now();
-    std::memset(keys_->data(), 0xff, keys_->size());
-    std::memset(heads_->data(), 0xff, heads_->size());
-    device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
+  if (!clean_) clearSamples(true);  // every sample, whatever region wrote them
   clean_ = false;
   // No coverage tile reached yet, none covered (host-visible memory; the device is
   // idle here).
@@ -239,11 +232,22 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   vk::Context::computeBarrier(cmd);
 }
 
-void Hider::clearTouchedSamples() {
-  // Runs of marked tiles along each pixel row: a memset each, of their keys ("no hit")
-  // and list heads (empty). The host does it while the device is idle between buckets:
-  // one thread's memset is several times faster than a lavapipe pass, whose stores
-  // branch per lane.
+void Hider::clearSamples(bool everySample) {
+  // Keys to "no hit", list heads to empty. The host does it while the device is idle
+  // between buckets: one thread's memset is several times faster than a lavapipe pass,
+  // whose stores branch per lane. Only the runs of marked tiles along each pixel row,
+  // unless every sample.
+  auto t0 = std::chrono::steady_clock::now();
+  if (everySample) {
+    std::memset(keys_->data(), 0xff, keys_->size());
+    std::memset(heads_->data(), 0xff, heads_->size());
+  } else {
+    clearTouchedTiles();
+  }
+  device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Hider::clearTouchedTiles() {
   const uint32_t* touched = touched_->as<const uint32_t>();
   const size_t spp = static_cast<size_t>(settings_.samplesX) * settings_.samplesY;
   const int tile = 1 << abi::kCoverageTileShift, tilesY = tilesAcross(region_.h);
@@ -298,16 +302,10 @@ void Hider::finish(std::vector<float>& tilePixels) {
                 pack16(region_.w, region_.h),
                 pack16(tile_.x0, tile_.y0),
                 pack16(tile_.w, tile_.h),
-                pack16(settings_.samplesX, settings_.samplesY),
                 settings_.seed,
-                settings_.filterType,
-                settings_.filterWidth[0],
-                settings_.filterWidth[1],
-                aovs,
-                settings_.fullFloat ? 0u : abi::kFilterPacked};
+                aovs};
   // Without transparent fragments the filter reads the winning hits as they are.
   bool resolve = pool_->as<uint32_t>()[0] > 0;
-  if (!resolve) fp.packed |= abi::kFilterUnresolved;
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   if (filterReady_.valid()) filterReady_.get();  // rethrows what failed there
@@ -334,9 +332,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
                     (static_cast<uint32_t>(tile_.h) + pixelsPerGroup - 1) / pixelsPerGroup);
     timer_.stamp(cmd, &device_.filter);
   });
-  auto t0 = std::chrono::steady_clock::now();
-  clearTouchedSamples();
-  device_.clear += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clearSamples(false);
   clean_ = true;
   timer_.collect();
   if (resolve) kernels_.resolveKernel(ctx_).resetDescriptors();

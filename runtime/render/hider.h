@@ -122,8 +122,10 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
-  // Clears the samples of the coverage tiles the bucket marked (on the host).
-  void clearTouchedSamples();
+  // Clears the samples on the host, every one or those of the coverage tiles the bucket
+  // marked, timed as the clear stage.
+  void clearSamples(bool everySample);
+  void clearTouchedTiles();
 
   vk::Context& ctx_;
   HiderSettings settings_;
@@ -137,7 +139,6 @@ class Hider {
   // and each tile's farthest opaque depth bits (host-visible: the host culls by them).
   std::unique_ptr<vk::Buffer> tileList_, tileDepth_;
   int tilesX_ = 0;  // in the current region
-  int maxRegionW_ = 0, maxRegionH_ = 0;
   size_t maxSamples_ = 0;
   uint32_t poolCapacity_ = 0;
   // Every key and list head of the buffers is clear: finish() clears the bucket's

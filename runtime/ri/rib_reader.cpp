@@ -352,10 +352,7 @@ class RibReader {
           error(line, "ReadArchive: archive '" + file + "' is read inside itself; skipped");
         } else if (replaying_ > 32) {
           error(line, "ReadArchive nested too deeply");
-        } else if (++reads_->expansions > kMaxArchiveExpansions) {
-          error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
-                          " archives read; skipped");
-        } else {
+        } else if (oneMoreArchive(line)) {
           // An archive defined in this file by ArchiveBegin: play its requests back.
           ++replaying_;
           open.push_back(file);
@@ -420,6 +417,14 @@ class RibReader {
       error(line, req + ": " + std::to_string(args.size() - c.next) + " extra argument(s) ignored");
   }
 
+  // Counts an archive read against the budget; false (with the error) past it.
+  bool oneMoreArchive(int line) {
+    if (++reads_->expansions <= kMaxArchiveExpansions) return true;
+    error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
+                    " archives read; skipped");
+    return false;
+  }
+
   // ReadArchive: the file relative to this one, read into the same scene and light ids.
   void readArchive(const std::string& file, int line) {
     namespace fs = std::filesystem;
@@ -435,11 +440,7 @@ class RibReader {
       error(line, "ReadArchive: '" + p.string() + "' is read inside itself; skipped");
       return;
     }
-    if (++reads_->expansions > kMaxArchiveExpansions) {
-      error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
-                      " archives read; skipped");
-      return;
-    }
+    if (!oneMoreArchive(line)) return;
     std::string text;
     if (!loadRibFile(p.string(), text)) {
       error(line, "ReadArchive: cannot read '" + p.string() + "'");
