@@ -10,8 +10,8 @@
 // SLVK_FILTER_HX/HY (half widths), SLVK_FILTER_RX/RY (their pixel reach, ceil(h)),
 // SLVK_FILTER_KEY_COLOUR (colour in the key), SLVK_FILTER_DIRECT (no transparent fragments:
 // the winners' colours as they are), SLVK_FILTER_AOVS (output variables to filter), and
-// SLVK_FILTER_COLUMNS, the strata of a row of samples that reach the block, listed so
-// that their "can this stratum reach that pixel" is a constant that the compiler folds.
+// SLVK_FILTER_COLUMNS, the columns of a row of samples that reach the block: a loop over
+// pixel offsets per stratum, with constant bounds.
 // A per-sample branch on a setting costs lavapipe as much as the filter itself.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require  // sample_keys.glsl
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -71,7 +71,7 @@ float factor(float d, float h) {
 
 // Whether a sample of column offset d, stratum a (or row offset, stratum) can lie
 // within h of the centre of block pixel i: its band (d + a / s, d + (a + 1) / s)
-// meets (i + 0.5 - h, i + 0.5 + h). Constant when the visits are listed.
+// meets (i + 0.5 - h, i + 0.5 + h).
 bool reaches(int d, int a, int s, float h, int i) {
   return float(d) + float(a + 1) / float(s) > float(i) + 0.5 - h &&
          float(d) + float(a) / float(s) < float(i) + 0.5 + h;
@@ -138,23 +138,16 @@ void visit(int e, int b, int d, int a, uint c) {
     }
 }
 
-// Every sample within reach of the block, and every own sample of its pixels. The
-// rows are a loop; the columns, when listed (SLVK_FILTER_COLUMNS), are calls with
-// constant column arguments (all of them unrolled take LLVM seconds to compile).
+// Every sample within reach of the block, and every own sample of its pixels: rows in
+// a loop, columns as SLVK_FILTER_COLUMNS lists them (all of them unrolled took LLVM
+// seconds to compile).
 void visitAll(uint c) {
   for (int k = 0; k < BX * BY; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
   for (int e = -RY; e < BY + RY; ++e)
     for (int b = 0; b < SY; ++b) {
       bool own = e >= 0 && e < BY;
       if (!own && !reaches(e, b, SY, HY, 0) && !reaches(e, b, SY, HY, BY - 1)) continue;
-#ifdef SLVK_FILTER_COLUMNS
       SLVK_FILTER_COLUMNS
-#else
-      for (int d = -RX; d < BX + RX; ++d)
-        for (int a = 0; a < SX; ++a)
-          if ((d >= 0 && d < BX) || reaches(d, a, SX, HX, 0) || reaches(d, a, SX, HX, BX - 1))
-            visit(e, b, d, a, c);
-#endif
     }
 }
 

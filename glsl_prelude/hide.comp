@@ -447,8 +447,11 @@ void main() {
     return;
   }
 #endif
-  loadCorners(k00, k10, k11);
-  rasterTriangle(r[0], r[1], r[3], hitId);
-  loadCorners(k00, k11, k01);
-  rasterTriangle(r[0], r[3], r[2], hitId | 1u);
+  // Triangle A (P00, P10, P11), then B (P00, P11, P01), through one call site: the
+  // rasterisers are large, and each call site is a copy of them for Mesa to compile.
+  for (uint tri = 0u; tri < 2u; ++tri) {
+    bool b = tri == 1u;
+    loadCorners(k00, b ? k11 : k10, b ? k01 : k11);
+    rasterTriangle(r[0], b ? r[3] : r[1], b ? r[2] : r[3], hitId | tri);
+  }
 }

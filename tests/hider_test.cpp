@@ -76,6 +76,21 @@ TEST(Hider, ManyLayersGrowTheFragmentPool) {
   expectEverywhere(f.image, a, a, a, a, 1e-4f);
 }
 
+TEST(Hider, TransparencyFromAShaderAloneIsComposited) {
+  // No Opacity attribute below one: the hider starts with no fragment pool (and no list
+  // heads), the veil's fragments overflow it, and the bucket is redone with one. Red at
+  // opacity 0.5 over opaque white: 0.5 red + 0.5 white.
+  std::string rib = std::string(kOrtho) + "Option \"searchpath\" \"shader\" [\"" +
+                    SLVK_SOURCE_DIR + "/tests/shaders:&\"]\nWorldBegin\n" +
+                    "AttributeBegin\nSurface \"veil\"\n" + square(2, "1 0 0", 1.f) +
+                    "AttributeEnd\nSurface \"constant\"\n" + square(3, "1 1 1", 1.f) +
+                    "WorldEnd\n";
+  Frame f = render(rib);
+  ASSERT_EQ(f.frames, 1);
+  EXPECT_GE(f.stats.bucketRetries, 1);
+  expectEverywhere(f.image, 1.f, 0.5f, 0.5f, 1.f, 1e-4f);
+}
+
 TEST(Hider, DepthOfATiltedPlaneFollowsItsEquation) {
   // The plane z = 3 + x/2 seen in perspective (fov 90): along the ray through screen
   // x = X, z = 3 / (1 - X/2). The "min" depth of a pixel lies between the values at

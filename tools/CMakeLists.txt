@@ -49,3 +49,7 @@ find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
 add_executable(slview slview/main.cpp slview/presenter.cpp slview/view.cpp slview/panel.cpp)
 target_include_directories(slview PRIVATE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(slview PRIVATE slvk_runtime glfw ${IMGUI_LIBRARY} ${STB_LIBRARY})
+
+# Pipeline creation of the renderer's own kernels (the cold start a process pays).
+add_executable(slvk_kernel_build_bench bench/kernel_build_bench.cpp)
+target_link_libraries(slvk_kernel_build_bench PRIVATE slvk_runtime)

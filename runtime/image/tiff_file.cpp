@@ -78,7 +78,7 @@ bool writesNatively(const ImageFile& f) {
   return bytes < 4.0e9;
 }
 
-std::string write(const ImageFile& f) {
+std::string write(const ImageFile& f, const RowSource& rows) {
   const int n = f.channels, bps = bytesPerSample(f.format);
   const bool colour = photometricChannels(f) == 3;
   const uint32_t pixelBytes = uint32_t(f.width) * uint32_t(f.height) * uint32_t(n * bps);
@@ -137,25 +137,34 @@ std::string write(const ImageFile& f) {
   while (b.data.size() % 16) b.data.push_back(0);
   b.put32(stripOffsetAt, uint32_t(b.data.size()));
 
-  size_t head = b.data.size(), count = size_t(f.width) * f.height * n;
-  b.data.resize(head + pixelBytes);
-  uint8_t* px = b.data.data() + head;
-  for (size_t i = 0; i < count; ++i) {
-    float v = f.values[i];
-    if (f.format == PixelFormat::Float) {
-      std::memcpy(px + i * 4, &v, 4);  // x86 and ARM hosts are little-endian, as the file
-    } else if (f.format == PixelFormat::Uint8) {
-      px[i] = uint8_t(std::clamp(std::lround(v * 255.f), 0l, 255l));
-    } else {
-      uint16_t q = uint16_t(std::clamp(std::lround(v * 65535.f), 0l, 65535l));
-      px[i * 2] = uint8_t(q), px[i * 2 + 1] = uint8_t(q >> 8);
+  // The pixels follow the header, a row at a time.
+  const size_t rowValues = size_t(f.width) * size_t(n);
+  std::vector<float> row(rowValues);
+  std::vector<uint8_t> rowBytes(rowValues * size_t(bps));
+  auto convert = [&] {
+    uint8_t* px = rowBytes.data();
+    for (size_t i = 0; i < rowValues; ++i) {
+      float v = row[i];
+      if (f.format == PixelFormat::Float) {
+        std::memcpy(px + i * 4, &v, 4);  // x86 and ARM hosts are little-endian, as the file
+      } else if (f.format == PixelFormat::Uint8) {
+        px[i] = uint8_t(std::clamp(std::lround(v * 255.f), 0l, 255l));
+      } else {
+        uint16_t q = uint16_t(std::clamp(std::lround(v * 65535.f), 0l, 65535l));
+        px[i * 2] = uint8_t(q), px[i * 2 + 1] = uint8_t(q >> 8);
+      }
     }
-  }
+  };
 
   std::string path = f.path, temp = path + ".partial-" + std::to_string(::getpid());
   std::FILE* out = std::fopen(temp.c_str(), "wb");
   if (!out) return "cannot write '" + path + "': " + std::strerror(errno);
   bool ok = std::fwrite(b.data.data(), 1, b.data.size(), out) == b.data.size();
+  for (int y = 0; ok && y < f.height; ++y) {
+    rows(y, row.data());
+    convert();
+    ok = std::fwrite(rowBytes.data(), 1, rowBytes.size(), out) == rowBytes.size();
+  }
   int err = ok ? 0 : errno;
   if (std::fclose(out) != 0 && ok) ok = false, err = errno;
   if (ok && std::rename(temp.c_str(), path.c_str()) != 0) ok = false, err = errno;
@@ -164,6 +173,12 @@ std::string write(const ImageFile& f) {
     return "cannot write '" + path + "': " + std::strerror(err ? err : EIO);
   }
   return "";
+}
+
+std::string write(const ImageFile& f) {
+  const size_t rowValues = size_t(f.width) * size_t(f.channels);
+  return write(
+      f, [&](int y, float* row) { std::copy_n(f.values + size_t(y) * rowValues, rowValues, row); });
 }
 
 }  // namespace slvk::tiff_file

@@ -60,9 +60,23 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
       opt.quantOne > 0 && !aov &&
       std::none_of(channels.begin(), channels.end(), [](const auto& c) { return c.first == 'z'; });
   bool eight = quantized && opt.quantMax <= 255;
-  size_t n = static_cast<size_t>(img.width) * img.height;
-  size_t nc = channels.size();
-  std::vector<float> values(n * nc);
+  const size_t nc = channels.size(), width = static_cast<size_t>(img.width);
+  // Each channel's values: where its first pixel's is, and the step between pixels.
+  struct Source {
+    const float* first;
+    size_t step;
+    bool colour;
+  };
+  std::vector<Source> sources;
+  for (const auto& [src, k] : channels) {
+    auto kk = static_cast<size_t>(k);
+    if (src == 'z')
+      sources.push_back({img.z.data(), 1, false});
+    else if (src == 'v')
+      sources.push_back({aov->data.data() + kk, static_cast<size_t>(aov->comps), false});
+    else
+      sources.push_back({img.rgba.data() + kk, 4, src == 'c'});
+  }
   uint32_t rng = 0x12345678u;
   auto random = [&] {
     rng ^= rng << 13;
@@ -75,25 +89,24 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   auto exposed = [&](float v) {
     return identity ? std::max(0.f, v) : std::pow(std::max(0.f, v * opt.gain), 1.f / opt.gamma);
   };
-  for (size_t i = 0; i < n; ++i)
-    for (size_t c = 0; c < nc; ++c) {
-      auto [src, k] = channels[c];
-      float v = src == 'z'   ? img.z[i]
-                : src == 'v' ? aov->data[i * static_cast<size_t>(aov->comps) + k]
-                             : img.rgba[i * 4 + static_cast<size_t>(k)];
-      if (src == 'c') v = exposed(v);
-      if (quantized) {
-        // RI spec: value = round(one * v + dither * random(-1, 1)), clamped to [min, max].
-        float q = std::round(opt.quantOne * v + opt.dither * (2.f * random() - 1.f));
-        v = std::clamp(q, opt.quantMin, opt.quantMax);
+  // The writer maps [0, 1] onto the integer type: the file then holds the quantised values.
+  const float scale = !quantized ? 1.f : eight ? 1.f / 255.f : 1.f / 65535.f;
+  // Row y in order (the dither's sequence runs through the rows).
+  auto fillRow = [&](int y, float* row) {
+    const size_t first = static_cast<size_t>(y) * width;
+    for (size_t x = 0; x < width; ++x)
+      for (size_t c = 0; c < nc; ++c) {
+        const Source& src = sources[c];
+        float v = src.first[(first + x) * src.step];
+        if (src.colour) v = exposed(v);
+        if (quantized) {
+          // RI spec: value = round(one * v + dither * random(-1, 1)), clamped to [min, max].
+          float q = std::round(opt.quantOne * v + opt.dither * (2.f * random() - 1.f));
+          v = std::clamp(q, opt.quantMin, opt.quantMax) * scale;
+        }
+        row[x * nc + c] = v;
       }
-      values[i * nc + c] = v;
-    }
-  if (quantized) {
-    // The writer maps [0, 1] onto the integer type: the file then holds the quantised values.
-    float scale = eight ? 1.f / 255.f : 1.f / 65535.f;
-    for (float& v : values) v *= scale;
-  }
+  };
   std::vector<std::string> names;
   std::vector<const char*> namePtrs;
   for (const auto& [src, k] : channels)
@@ -116,11 +129,15 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
     if (channels[c].first == 'a') file.alphaChannel = static_cast<int>(c);
     if (channels[c].first == 'z') file.zChannel = static_cast<int>(c);
   }
-  file.values = values.data();
   file.depthFile = depth;
   file.worldToCamera = img.worldToCamera;
   file.worldToScreen = img.worldToScreen;
-  return tiff_file::writesNatively(file) ? tiff_file::write(file) : image_io::write(file);
+  if (tiff_file::writesNatively(file)) return tiff_file::write(file, fillRow);
+  std::vector<float> values(width * static_cast<size_t>(img.height) * nc);
+  for (int y = 0; y < img.height; ++y)
+    fillRow(y, values.data() + static_cast<size_t>(y) * width * nc);
+  file.values = values.data();
+  return image_io::write(file);
 }
 
 namespace {

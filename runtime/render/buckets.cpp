@@ -12,7 +12,12 @@ namespace slvk {
 namespace {
 
 // Device memory the samples of one bucket may take, and the most one binding holds.
-constexpr size_t kSampleBudget = size_t(192) << 20;
+// Small buckets cost grids shaded twice at their edges; large ones cost memory first
+// touched (on lavapipe, whose device memory is the host's, 2 ns a byte on the project's
+// machine: the teapot's 83 MB took 0.19 s to clear before its first bucket). 32 MiB is
+// 512x512 pixels at 16 opaque samples; the 1024x768 bench scenes, in six tiles of
+// 352x384, ran fastest near there.
+constexpr size_t kSampleBudget = size_t(32) << 20;
 constexpr size_t kBindingBytes = size_t(120) << 20;
 
 }  // namespace
@@ -76,7 +81,15 @@ std::vector<PixelRect> planTiles(const PixelRect& crop, const Options& o, const 
     } else {
       int side =
           static_cast<int>(std::sqrt(static_cast<double>(maxSamples / spp))) - 2 * std::max(mx, my);
-      tw = th = std::max(16, side / 16 * 16);
+      side = std::max(16, side / 16 * 16);
+      // As many tiles across and down as squares of that side need, of equal size (in
+      // steps of 16 pixels): no thin tiles at the right and bottom edges.
+      auto even = [side](int extent) {
+        int count = (extent + side - 1) / side;
+        return std::min(side, ((extent + count - 1) / count + 15) / 16 * 16);
+      };
+      tw = even(crop.w);
+      th = even(crop.h);
     }
   }
   std::vector<PixelRect> tiles;

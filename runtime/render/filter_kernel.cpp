@@ -1,5 +1,6 @@
 #include "render/filter_kernel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -10,11 +11,6 @@
 namespace slvk {
 
 namespace {
-
-// Above this many strata in a row of samples the kernel keeps its column loop (wide
-// filters at many samples per pixel): listed, its code would grow past what is worth
-// compiling.
-constexpr int kMaxListedColumns = 64;
 
 // A float as a GLSL literal that reads back as the same float.
 std::string glslFloat(float f) {
@@ -33,22 +29,25 @@ bool reaches(int d, int a, int s, float h, int i) {
 
 int reachOf(float width) { return std::max(1, static_cast<int>(std::ceil(width * 0.5f))); }
 
-// The column loop of filter.comp's visitAll() as calls with constant column arguments;
-// empty when there are more than kMaxListedColumns.
-std::string listedColumns(const FilterVariant& v) {
+// filter.comp's columns of a row of samples: for each stratum a, a loop over the pixel
+// offsets d whose stratum can reach the block, with constant bounds. Listing every
+// (d, a) as a call folded "can it reach" per pixel but took Mesa's front end 0.13 s to
+// compile at 4x4 samples (this takes 0.035 s) and ran no faster.
+std::string columnLoops(const FilterVariant& v) {
   const int B = kFilterBlock;
   float hx = v.width[0] * 0.5f;
   int rx = reachOf(v.width[0]);
-  std::string list;
-  int count = 0;
-  for (int d = -rx; d < B + rx; ++d)
-    for (int a = 0; a < v.samplesX; ++a)
+  std::string loops;
+  for (int a = 0; a < v.samplesX; ++a) {
+    int lo = B, hi = -1;
+    for (int d = -rx; d < B + rx; ++d)
       if ((d >= 0 && d < B) || reaches(d, a, v.samplesX, hx, 0) ||
-          reaches(d, a, v.samplesX, hx, B - 1)) {
-        if (++count > kMaxListedColumns) return "";
-        list += " visit(e, b, " + std::to_string(d) + ", " + std::to_string(a) + ", c);";
-      }
-  return list;
+          reaches(d, a, v.samplesX, hx, B - 1))
+        lo = std::min(lo, d), hi = std::max(hi, d);
+    loops += " for (int d = " + std::to_string(lo) + "; d <= " + std::to_string(hi) +
+             "; ++d) visit(e, b, d, " + std::to_string(a) + ", c);";
+  }
+  return loops;
 }
 
 }  // namespace
@@ -77,14 +76,9 @@ std::string filterKernelSource(const FilterVariant& v) {
   defines += std::string("#define SLVK_FILTER_KEY_COLOUR ") + (v.packed ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_DIRECT ") + (v.direct ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_AOVS ") + (v.aovs ? "1" : "0") + "\n";
-  std::string columns = listedColumns(v);
-  if (!columns.empty()) defines += "#define SLVK_FILTER_COLUMNS" + columns + "\n";
+  defines += "#define SLVK_FILTER_COLUMNS" + columnLoops(v) + "\n";
   std::string glsl = slc::prelude::filterKernel();
   glsl.insert(glsl.find('\n') + 1, defines);
-  if (FILE* f = std::fopen("/tmp/filter_dump.comp", "w")) {
-    std::fputs(glsl.c_str(), f);
-    std::fclose(f);
-  }
   return glsl;
 }
 

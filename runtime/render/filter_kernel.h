@@ -1,7 +1,8 @@
 #pragma once
 // The pixel filter's kernels: one per variant of a frame's settings (filter, widths,
 // samples per pixel, how colour is stored), so that glsl_prelude/filter.comp sees them
-// as constants, and the strata of a row of samples listed when they are few enough.
+// as constants, and the columns of a row of samples that reach a block as loops with
+// constant bounds.
 #include <compare>
 #include <cstdint>
 #include <string>

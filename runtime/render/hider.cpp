@@ -87,7 +87,8 @@ int Hider::marginY(const HiderSettings& s) {
   return static_cast<int>(std::ceil(s.filterWidth[1] * 0.5f));
 }
 size_t Hider::bytesPerSample(const HiderSettings& s) {
-  return 8 + 4 + 4 * (4 + s.aovPlanes.size());
+  // Keys; list heads when transparency is expected; full-float colour; output variables.
+  return 8 + (s.expectTransparency ? 4 : 0) + (s.fullFloat ? 16 : 0) + 4 * s.aovPlanes.size();
 }
 
 Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
@@ -100,7 +101,6 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       static_cast<size_t>(maxRegionW) * maxRegionH * settings.samplesX * settings.samplesY;
   samples = std::max<size_t>(samples, 1);
   keys_ = std::make_unique<vk::Buffer>(ctx, samples * 8);
-  heads_ = std::make_unique<vk::Buffer>(ctx, samples * 4);
   maxSamples_ = samples;
   // Packed samples need the colour buffer only to resolve transparency: made on demand.
   colors_ = std::make_unique<vk::Buffer>(ctx, settings.fullFloat ? samples * 16 : 16);
@@ -114,8 +114,12 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   tileDepth_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
   uint32_t* list = tileList_->as<uint32_t>();
   list[0] = 0, list[1] = 1, list[2] = 1;  // VkDispatchIndirectCommand: x tiles, 1, 1
-  uint64_t first = settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity)
-                                               : kFirstPoolCapacity;
+  // Without transparency in sight, no pool and no list heads (a third of the memory per
+  // sample): the first transparent hit overflows the empty pool, which then grows with
+  // them, and its bucket is rendered again.
+  heads_ = std::make_unique<vk::Buffer>(ctx, settings.expectTransparency ? samples * 4 : 4);
+  uint64_t first =
+      settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity) : 0;
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
@@ -240,7 +244,7 @@ void Hider::clearSamples(bool everySample) {
   auto t0 = std::chrono::steady_clock::now();
   if (everySample) {
     std::memset(keys_->data(), 0xff, keys_->size());
-    std::memset(heads_->data(), 0xff, heads_->size());
+    if (hasLists()) std::memset(heads_->data(), 0xff, heads_->size());
   } else {
     clearTouchedTiles();
   }
@@ -252,7 +256,7 @@ void Hider::clearTouchedTiles() {
   const size_t spp = static_cast<size_t>(settings_.samplesX) * settings_.samplesY;
   const int tile = 1 << abi::kCoverageTileShift, tilesY = tilesAcross(region_.h);
   auto* keys = keys_->as<uint64_t>();
-  auto* heads = heads_->as<uint32_t>();
+  auto* heads = hasLists() ? heads_->as<uint32_t>() : nullptr;
   for (int ty = 0; ty < tilesY; ++ty)
     for (int tx = 0; tx < tilesX_;) {
       if (!touched[ty * tilesX_ + tx]) {
@@ -267,7 +271,7 @@ void Hider::clearTouchedTiles() {
         size_t first = (static_cast<size_t>(py) * region_.w + x0) * spp;
         size_t count = (x1 - x0) * spp;
         std::memset(keys + first, 0xff, count * sizeof *keys);
-        std::memset(heads + first, 0xff, count * sizeof *heads);
+        if (heads) std::memset(heads + first, 0xff, count * sizeof *heads);
       }
       tx = end;
     }
@@ -286,8 +290,11 @@ bool Hider::poolHeld() {
     dropped_ += appended - poolCapacity_;
     return true;
   }
-  uint64_t want = std::max<uint64_t>(static_cast<uint64_t>(appended) * 5 / 4, poolCapacity_ * 2ull);
+  uint64_t want = std::max<uint64_t>(
+      {static_cast<uint64_t>(appended) * 5 / 4, poolCapacity_ * 2ull, kFirstPoolCapacity});
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(want, kMaxPoolCapacity)));
+  // begin() clears them with the keys (the bucket is not clean).
+  if (!hasLists()) heads_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 4);
   return false;
 }
 

@@ -7,7 +7,8 @@
 //
 // Device memory is bounded by the largest region: per sample 8 bytes of key, 4 of list
 // head and 4 per channel (rgba and the output variables), plus the fragment pool,
-// which starts small and grows when a bucket overflows it (the bucket is then redone).
+// which starts empty (and the heads absent) unless the scene's Opacity is below one,
+// and grows when a bucket overflows it (the bucket is then redone).
 #include <future>
 #include <glm/glm.hpp>
 #include <map>
@@ -122,6 +123,8 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
+  // The list heads are there: a pool was expected, or has grown.
+  bool hasLists() const { return heads_->size() >= maxSamples_ * 4; }
   // Clears the samples on the host, every one or those of the coverage tiles the bucket
   // marked, timed as the clear stage.
   void clearSamples(bool everySample);
