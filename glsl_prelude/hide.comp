@@ -10,10 +10,16 @@
 // The resolve kernel then composites each sample's fragments front to back.
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
-// Two kernels: SLVK_HIDE_LENS 1 for depth of field, 0 for a pinhole (the host defines
-// it; a kernel holding both took twice as long for Mesa to compile on a fresh machine).
+// Three kernels (the host defines these; each rasteriser is code for Mesa to compile on
+// every start): SLVK_HIDE_LENS 1 for depth of field, else a pinhole; SLVK_HIDE_OPAQUE 1
+// for the depth pass of packed samples, opaque micropolygons only: it counts any other
+// as a fragment that overflowed the pool (whose capacity is then 0), and the host
+// renders the bucket again with the general kernel.
 #ifndef SLVK_HIDE_LENS
 #define SLVK_HIDE_LENS 0
+#endif
+#ifndef SLVK_HIDE_OPAQUE
+#define SLVK_HIDE_OPAQUE 0
 #endif
 #include_abi
 layout(local_size_x = 256) in;  // SLVK_GRID_MAX_POINTS
@@ -137,7 +143,7 @@ bool owns(float e, vec2 v0, vec2 v1) {
   return e > 0.0 || (e == 0.0 && (v1.y > v0.y || (v1.y == v0.y && v1.x < v0.x)));
 }
 
-#if !SLVK_HIDE_LENS
+#if !SLVK_HIDE_LENS && !SLVK_HIDE_OPAQUE
 // The samples of the region inside triangle (a, b, c), each passed to HIT. One loop per
 // kind of hit: lavapipe runs both sides of a divergent branch, so a branch inside the
 // loop would cost every sample the atomics of the transparent path. Triangles are
@@ -178,6 +184,9 @@ bool owns(float e, vec2 v0, vec2 v1) {
 RASTER(rasterOpaque, opaqueHit)
 RASTER(rasterTransparent, transparentHit)
 RASTER(rasterWrite, writeHit)
+#endif  // !SLVK_HIDE_LENS && !SLVK_HIDE_OPAQUE
+
+#if !SLVK_HIDE_LENS
 
 // The opaque path of a micropolygon, both of its triangles in one walk over the
 // strata their bound touches: each sample's position is hashed once, tested against
@@ -356,6 +365,7 @@ RASTER_LENS(lensTransparent, transparentHit)
 RASTER_LENS(lensWrite, writeHit)
 #endif  // SLVK_HIDE_LENS
 
+#if !SLVK_HIDE_OPAQUE
 void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
 #if SLVK_HIDE_LENS
   if ((pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u)
@@ -373,6 +383,7 @@ void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
     rasterTransparent(a, b, c, hitId);
 #endif
 }
+#endif  // !SLVK_HIDE_OPAQUE
 
 void main() {
   uint t = gl_GlobalInvocationID.x;
@@ -441,6 +452,12 @@ void main() {
       all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),
                                min(load3(SLVK_PLANE_OI, k01), load3(SLVK_PLANE_OI, k11))),
                            vec3(1.0)));
+#if SLVK_HIDE_OPAQUE
+  if (opaqueGrid)
+    rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, k00, k10, k01, k11, hitId);
+  else
+    atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
+#else
 #if !SLVK_HIDE_LENS
   if (opaqueGrid && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
     rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, k00, k10, k01, k11, hitId);
@@ -454,4 +471,5 @@ void main() {
     loadCorners(k00, b ? k11 : k10, b ? k01 : k11);
     rasterTriangle(r[0], b ? r[3] : r[1], b ? r[2] : r[3], hitId | tri);
   }
+#endif  // SLVK_HIDE_OPAQUE
 }

@@ -44,7 +44,7 @@ void HiderKernels::build(vk::Context& ctx) {
     tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
                               sizeof(abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
   });
-  hide(ctx, false);
+  hide(ctx, Hide::Opaque);
   culling.get();
 }
 
@@ -55,19 +55,24 @@ vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
   return *resolve;
 }
 
-vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, bool lens) {
-  auto& h = hides[lens ? 1 : 0];
-  if (!h) {
+vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which) {
+  Lazy& h = hides_[static_cast<int>(which)];
+  std::call_once(h.built, [&] {
+    bool lens = which == Hide::Lens, opaque = which == Hide::Opaque;
     std::string glsl = slc::prelude::hideKernel();
-    glsl.insert(glsl.find('\n') + 1,
-                std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") + "\n");
-    h = buildPipeline(
-        ctx, glsl, lens ? "the depth-of-field hider kernel" : "the hider kernel", 10,
-        sizeof(HidePush), 0,
+    glsl.insert(glsl.find('\n') + 1, std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") +
+                                         "\n#define SLVK_HIDE_OPAQUE " + (opaque ? "1" : "0") +
+                                         "\n");
+    h.pipeline = buildPipeline(
+        ctx, glsl,
+        lens     ? "the depth-of-field hider kernel"
+        : opaque ? "the opaque hider kernel"
+                 : "the hider kernel",
+        10, sizeof(HidePush), 0,
         {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
          VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT});
-  }
-  return *h;
+  });
+  return *h.pipeline;
 }
 
 vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, const FilterVariant& v) {
@@ -123,10 +128,20 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
+  transparency_ = settings.expectTransparency;
+  if (hideKernel() != HiderKernels::Hide::Opaque)
+    hideReady_ = std::async(std::launch::async, [this] { kernels_.hide(ctx_, hideKernel()); });
+}
+
+HiderKernels::Hide Hider::hideKernel() const {
+  if (settings_.lensRadius > 0) return HiderKernels::Hide::Lens;
+  return settings_.fullFloat || transparency_ ? HiderKernels::Hide::General
+                                              : HiderKernels::Hide::Opaque;
 }
 
 Hider::~Hider() {
   if (filterReady_.valid()) filterReady_.wait();
+  if (hideReady_.valid()) hideReady_.wait();
 }
 
 void Hider::allocatePool(uint32_t capacity) {
@@ -223,8 +238,8 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
     hp.passTag = (pass ? abi::kHidePassWrite : 0u) | (settings_.fullFloat ? 0u : abi::kHidePacked) |
                  (batchTag << abi::kHideBatchShift);
-    kernels_.hide(ctx_, settings_.lensRadius > 0)
-        .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
+    if (hideReady_.valid()) hideReady_.get();  // rethrows what failed there
+    kernels_.hide(ctx_, hideKernel()).dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
   if (!settings_.occlusion) return;
@@ -278,7 +293,7 @@ void Hider::clearTouchedTiles() {
 }
 
 void Hider::resetDescriptors() {
-  kernels_.hide(ctx_, settings_.lensRadius > 0).resetDescriptors();
+  kernels_.hide(ctx_, hideKernel()).resetDescriptors();
   kernels_.cull->resetDescriptors();
   kernels_.tileDepth->resetDescriptors();
 }
@@ -286,6 +301,7 @@ void Hider::resetDescriptors() {
 bool Hider::poolHeld() {
   uint32_t appended = pool_->as<uint32_t>()[0];
   if (appended <= poolCapacity_) return true;
+  transparency_ = true;  // the opaque kernel counted what it left out
   if (!poolCanGrow()) {
     dropped_ += appended - poolCapacity_;
     return true;

@@ -60,14 +60,22 @@ struct HiderKernels {
   // The resolve kernel, built when a bucket first has transparent fragments (on the
   // renderer's thread).
   vk::ComputePipeline& resolveKernel(vk::Context& ctx);
-  // The hider for a pinhole camera and for depth of field, built when first used.
-  std::unique_ptr<vk::ComputePipeline> hides[2];
-  vk::ComputePipeline& hide(vk::Context& ctx, bool lens);
+  // The hider kernels (hide.comp), each built when first used, from any thread: the
+  // depth pass of opaque micropolygons into packed samples, the general one (fragments,
+  // the write pass of full-float samples), and the general one for depth of field.
+  enum class Hide { Opaque, General, Lens };
+  vk::ComputePipeline& hide(vk::Context& ctx, Hide which);
+  // The kernels every frame needs (on two threads).
   void build(vk::Context& ctx);
   // The filter kernel of a variant, built when a frame first uses it (from any thread).
   vk::ComputePipeline& filter(vk::Context& ctx, const FilterVariant& v);
 
  private:
+  struct Lazy {
+    std::once_flag built;
+    std::unique_ptr<vk::ComputePipeline> pipeline;
+  };
+  Lazy hides_[3];
   std::unique_ptr<vk::ComputePipeline> resolve;
   std::mutex filterLock_;
   std::map<FilterVariant, std::unique_ptr<vk::ComputePipeline>> filters_;
@@ -116,6 +124,8 @@ class Hider {
   // the pool has then grown (if it could) and the bucket must be rendered again.
   bool poolHeld();
   bool poolCanGrow() const;
+  // The hider kernel the buckets use now.
+  HiderKernels::Hide hideKernel() const;
   // Resolves and filters the bucket; per tile pixel: rgba, z, the output variables.
   void finish(std::vector<float>& tilePixels);
   size_t deviceBytes() const;
@@ -148,9 +158,13 @@ class Hider {
   // region behind its filter, so begin() need not.
   bool clean_ = false;
   uint32_t dropped_ = 0;
+  // A transparent hit was seen, or was expected: the general kernel from now on.
+  bool transparency_ = false;
   // The frame's filter kernel without a resolve pass, built while the first bucket is
   // diced and shaded.
   std::future<void> filterReady_;
+  // The general hider kernel when the settings need it from the start.
+  std::future<void> hideReady_;
 };
 
 }  // namespace slvk

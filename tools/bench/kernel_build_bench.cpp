@@ -29,18 +29,14 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   slvk::vk::Context ctx;
+  // Each creation from a fresh set of kernels: they are built once per set.
+  auto hide = [&](slvk::HiderKernels::Hide which) {
+    slvk::HiderKernels kernels;
+    kernels.hide(ctx, which);
+  };
   struct Kernel {
     const char* name;
     std::function<void()> build;
-  };
-  auto hide = [&](bool lens) {
-    std::string glsl = slc::prelude::hideKernel();
-    glsl.insert(glsl.find('\n') + 1,
-                std::string("#define SLVK_HIDE_LENS ") + (lens ? "1" : "0") + "\n");
-    slvk::buildPipeline(
-        ctx, glsl, "hide", 10, sizeof(slvk::abi::HidePush), 0,
-        {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
-         VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT});
   };
   auto filter = [&](bool packed) {
     slvk::FilterVariant v;
@@ -52,8 +48,9 @@ int main(int argc, char** argv) {
                          VK_FORMAT_R32_SFLOAT});
   };
   std::vector<Kernel> kernels = {
-      {"hide", [&] { hide(false); }},
-      {"hide_lens", [&] { hide(true); }},
+      {"hide_opaque", [&] { hide(slvk::HiderKernels::Hide::Opaque); }},
+      {"hide_general", [&] { hide(slvk::HiderKernels::Hide::General); }},
+      {"hide_lens", [&] { hide(slvk::HiderKernels::Hide::Lens); }},
       {"filter_gaussian_4x4_packed", [&] { filter(true); }},
       {"filter_gaussian_4x4_float", [&] { filter(false); }},
       {"cull",
