@@ -16,7 +16,7 @@
 #define SLVK_ABI_CONSTANTS(X)                                                                \
   /* Dispatch geometry. */                                                                   \
   X(GridMaxPoints, 256)      /* points per grid and workgroup size */                        \
-  X(PushLights, 24)          /* light bases that fit a shading dispatch's push constants */  \
+  X(PushLights, 25)          /* light bases that fit a shading dispatch's push constants */  \
   /* Coverage tiles: 8x8 pixels of a region, marked by the hider where a micropolygon's  */  \
   /* bound reaches; the filter and the clear pass skip the tiles nothing reached.        */  \
   X(CoverageTileShift, 3)                                                                    \
@@ -144,10 +144,9 @@
   F(u32, gridCount)    /* grids in this dispatch */                                          \
   F(u32, firstGrid)    /* record index of workgroup 0 */                                     \
   F(u32, surfaceBase)  /* instance record of the shaded instance */                          \
-  F(u32, objectBase)   /* object record of the primitive */                                  \
   F(u32, lightCount)                                                                         \
   F(u32, kernelId)     /* tags printf records (several kernels share a batch) */             \
-  A(u32, lightBase, 24) /* instance records of the bound lights (kPushLights) */
+  A(u32, lightBase, 25) /* instance records of the bound lights (kPushLights) */
 
 // The hider's rasterisation pass (hide.comp).
 #define SLVK_ABI_HIDE_PUSH(F, A)                                                             \

@@ -15,7 +15,7 @@ std::string Emitter::printfCall(const Expr& e) {
   h << "void " << name << "(";
   for (size_t i = 1; i < e.kids.size(); ++i)
     h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
-  h << ") {\n  if (gl_LocalInvocationID.x >= slvk_npts) return;\n"
+  h << ") {\n  if (slvk_spare) return;\n"
     << "  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
     << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
     << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"

@@ -6,12 +6,13 @@
 
 shared float slvk_xch[3u * SLVK_GRID_MAX_POINTS];
 
-uint slvk_gi() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x % slvk_grids[slvk_rec + SLVK_GRID_NU]; }
-uint slvk_gj() { return gl_LocalInvocationID.x >= slvk_npts ? 0u : gl_LocalInvocationID.x / slvk_grids[slvk_rec + SLVK_GRID_NU]; }
+uint slvk_gi() { return slvk_lp >= slvk_npts ? 0u : slvk_lp % slvk_grids[slvk_rec + SLVK_GRID_NU]; }
+uint slvk_gj() { return slvk_lp >= slvk_npts ? 0u : slvk_lp / slvk_grids[slvk_rec + SLVK_GRID_NU]; }
 
-// d/dk of component c at point k of a line of n points with stride s (in lattice steps).
+// d/dk of component c at point k of a line of n points with stride s (in lattice steps),
+// in this grid's slot of the exchange.
 float slvk_diff(uint c, uint k, uint i, uint n, uint s) {
-  uint o = c * SLVK_GRID_MAX_POINTS;
+  uint o = c * SLVK_GRID_MAX_POINTS + slvk_xbase;
   if (n < 2u) return 0.0;
   if (n == 2u) return slvk_xch[o + k + (i == 0u ? s : 0u)] - slvk_xch[o + k - (i == 0u ? 0u : s)];
   if (i == 0u) return (-3.0 * slvk_xch[o + k] + 4.0 * slvk_xch[o + k + s] - slvk_xch[o + k + 2u * s]) * 0.5;

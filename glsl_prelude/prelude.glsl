@@ -48,25 +48,43 @@ layout(std430, set = 0, binding = 3) buffer SlvkPrint {
 uint slvk_print_seq = 0u;
 #endif
 
+// Lanes per grid (specialisation constant 1, a power of two; 0: the whole workgroup):
+// the runtime packs grids of a few points several to a workgroup, since on lavapipe
+// each workgroup costs more than shading a small grid.
+layout(constant_id = 1) const uint SLVK_GRID_SLOT = 0u;
 uint slvk_rec;    // this grid's record
 uint slvk_pt;     // this point's slot
 uint slvk_npts;   // points in this grid
+uint slvk_lp;     // this point's index in its grid: its lane in the grid's slot
+uint slvk_xbase;  // the slot's first lane (derivatives.glsl's exchange)
+// The lane repeats a point that another lane shades: past its grid's points, or in a
+// slot past the batch's grids. It stores the same values, but prints nothing.
+bool slvk_spare;
 uint slvk_sbase;  // the shaded instance's record
 uint slvk_obase;  // the primitive's object record
 uint slvk_lbase;  // the light instance being evaluated
 vec3 slvk_solar_axis = vec3(0.0);  // where light of solar() without a cone arrives from
 
 // Sets up this invocation's grid and point; false for a grid that occlusion culling
-// flagged (the whole workgroup returns).
+// flagged when it has the workgroup to itself (the whole workgroup returns). Packed
+// grids that were culled are shaded with the others, since every lane must reach the
+// barriers; nothing reads what they store.
 bool slvk_begin() {
-  uint g = min(gl_WorkGroupID.x, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
+  const uint slot = SLVK_GRID_SLOT == 0u ? gl_WorkGroupSize.x : SLVK_GRID_SLOT;
+  const uint slots = gl_WorkGroupSize.x / slot;
+  uint gi = gl_WorkGroupID.x * slots + gl_LocalInvocationID.x / slot;
+  slvk_lp = gl_LocalInvocationID.x % slot;
+  slvk_xbase = gl_LocalInvocationID.x - slvk_lp;
+  uint g = min(gi, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
   slvk_rec = g * slvk_pc.gridWords;
-  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u) return false;
+  if (slots == 1u && (slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u)
+    return false;
   slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
+  slvk_spare = gi >= slvk_pc.gridCount || slvk_lp >= slvk_npts;
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
-  slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(gl_LocalInvocationID.x, slvk_npts - 1u);
+  slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(slvk_lp, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
-  slvk_obase = slvk_pc.objectBase;
+  slvk_obase = slvk_grids[slvk_rec + SLVK_GRID_OBJECT_BASE];  // grids of any object share a dispatch
   slvk_lbase = 0u;
   return true;
 }

@@ -187,3 +187,26 @@ TEST(PrimVars, HomogeneousAndHeightPositions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PackedGrids, DerivativesStayInsideEachGridOfAWorkgroup) {
+  // Grids of at most 16 points (Option "limits" "gridsize"): sixteen of them share a
+  // workgroup, each in its own slot of the derivative exchange. Du(x*x) = 2x Du(x)
+  // exactly, so red equals green (x) at every pixel; a slot reading another's points
+  // would not. Grids of 256 points, one to a workgroup, give the same image.
+  const std::string square = std::string("Surface \"dudu\"\n") + kPatch + "\n";
+  for (int gridsize : {16, 256}) {
+    Frame f = render(square, "Option \"limits\" \"gridsize\" [" + std::to_string(gridsize) + "]\n");
+    ASSERT_EQ(f.frames, 1);
+    for (size_t p = 0; p < f.image.rgba.size() / 4; ++p) {
+      ASSERT_EQ(f.image.rgba[p * 4 + 3], 1.f) << "pixel " << p;        // the square covers it
+      ASSERT_NEAR(f.image.rgba[p * 4], f.image.rgba[p * 4 + 1], 1e-2)  // RGB9E5 samples
+          << "gridsize " << gridsize << ", pixel " << p;
+    }
+    // Green is x = xcomp(P) + 2: 1 + 1/32 at the centres of the left column.
+    EXPECT_NEAR(f.image.rgba[1], 1 + 1 / 32.f, 1e-3);
+  }
+}
+
+}  // namespace

@@ -22,7 +22,7 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
       prints_(prints),
       maps_(maps),
       gridWords_(gridRecordWords(plan.maxLights)),
-      stride_(kGrids * abi::kGridMaxPoints) {
+      stride_(kPoints) {
   for (auto& s : slots_)
     s = std::make_unique<Slot>(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4,
                                static_cast<VkDeviceSize>(plan.planes) * stride_ * 4);
@@ -36,7 +36,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
   abi::ShadePush push =
-      shadePush(stride_, gridWords_, 0, 0, j.surfaceBase, j.objectBase, j.lightBases, j.kernelId);
+      shadePush(stride_, gridWords_, 0, 0, j.surfaceBase, j.lightBases, j.kernelId);
   // The run of the grid's kernels and every push constant after the grid range.
   auto sameRun = [&](const Range& r) {
     return r.pipeline == j.pipeline && !(r.displace != displace) && !(r.atmos != atmos) &&
@@ -66,7 +66,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   da.userPlanes = &j.userPlanes;
   da.zeroPlanes = &j.zeroPlanes;
   const geom::GridSpec& g = ref.spec;
-  uint32_t first = sl.used * abi::kGridMaxPoints;
+  uint32_t first = sl.points;
   geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
              geom::PlaneWriter{sl.var.as<float>(), stride_, first});
   Added& ad = sl.added.emplace_back();
@@ -87,6 +87,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   if (!placed) ad.cull[0] = ad.cull[1] = 0;
   ad.cull[2] = placed ? Hider::cullDepth(ref.bound.nearZ) : 0u;
   sl.micropolygons += ad.micropolygons;
+  sl.points += rec.pointCount;
   ++sl.used;
   stats.diceSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

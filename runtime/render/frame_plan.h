@@ -49,7 +49,7 @@ struct Job {
   std::vector<int> zeroPlanes;  // output variables this primitive's shader does not have
   // Set when the kernels are bound (null: the job's kernels could not be built).
   vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
-  KernelCache::Kernel* kernel = nullptr;  // the surface kernel, for its narrow pipelines
+  KernelCache::Kernel* kernel = nullptr;  // the surface kernel, for its packed pipelines
   uint32_t kernelId = 0;
 };
 

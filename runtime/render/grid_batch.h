@@ -23,7 +23,12 @@ namespace slvk {
 
 class GridBatch {
  public:
-  static constexpr uint32_t kGrids = 512;
+  // A batch holds up to kGrids grids and kPoints points, packed one after another:
+  // small grids (a primitive of a few pixels is a grid of a few points) share a batch
+  // by the thousand, since each batch costs submits, barriers and waits.
+  static constexpr uint32_t kGrids = 4096;
+  static constexpr uint32_t kPoints = 512 * abi::kGridMaxPoints;
+  static_assert(kGrids <= 4096, "hide.comp's hit ids hold 12 bits of grid index");
   // A bucket's first batch: small, so that the depths of the nearest grids (they come
   // first) are there to cull behind before most of the bucket is diced. Each batch
   // after it holds twice as many, up to kGrids.
@@ -31,7 +36,9 @@ class GridBatch {
 
   GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
             const MapStore& maps);
-  bool full() const { return slot().used == limit_; }
+  bool full() const {
+    return slot().used == limit_ || slot().points + abi::kGridMaxPoints > kPoints;
+  }
   // A new bucket (or the same again): batches start small.
   void beginBucket() { limit_ = kFirstGrids; }
   // Dices the grid into the next place of the batch (dice.cpp).
@@ -59,11 +66,12 @@ class GridBatch {
     vk::ComputePipeline* pipeline;  // the kernel's full-width pipeline
     abi::ShadePush push;
     Stage displace, atmos;
-    KernelCache::Kernel* kernel = nullptr;  // for its narrow pipelines
+    KernelCache::Kernel* kernel = nullptr;  // for its packed pipelines
     int maxPoints = 0;                      // the largest grid of the range
     std::vector<uint32_t> members;          // the slot's grids (Slot::added), in order
-    // What the range dispatches: a narrow workgroup when every grid is small (chosen
-    // per range, so that grids of mixed sizes do not split dispatches).
+    // What the range dispatches: small grids packed several to a workgroup, by the
+    // largest of the range (chosen per range, so that grids of mixed sizes do not split
+    // dispatches).
     vk::ComputePipeline& shading(vk::Context& ctx) const {
       return kernel ? kernel->forPoints(ctx, maxPoints) : *pipeline;
     }
@@ -82,9 +90,9 @@ class GridBatch {
     vk::Buffer mpStart;  // the first micropolygon of each grid, for the hider
     vk::Buffer cull;     // abi::kCullEntryWords per grid
     std::vector<Range> ranges;
-    std::vector<Added> added;     // in the order diced (points at index * kGridMaxPoints)
+    std::vector<Added> added;     // in the order diced (their points in that order)
     std::vector<uint32_t> order;  // `added` in record order, while in flight
-    uint32_t used = 0, micropolygons = 0;
+    uint32_t used = 0, points = 0, micropolygons = 0;
     vk::Context::Submission inFlight;
     vk::DeviceTimer timer;
     FrameStats* stats = nullptr;  // where its device times go

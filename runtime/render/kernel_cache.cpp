@@ -39,17 +39,21 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   return *(kernels_[key] = std::move(k));
 }
 
+uint32_t KernelCache::Kernel::gridsPerWorkgroup(int points) {
+  uint32_t slot = 4;
+  while (slot < abi::kGridMaxPoints && static_cast<int>(slot) < points) slot *= 2;
+  return abi::kGridMaxPoints / slot;
+}
+
 vk::ComputePipeline& KernelCache::Kernel::forPoints(vk::Context& ctx, int points) {
-  // Only small grids: a grid of more than 64 points fills most of a 256-lane
-  // workgroup's time anyway, and alternating widths would split dispatches.
-  for (int c = 0; c < 2; ++c) {
-    uint32_t lanes = 32u << c;
-    if (points > static_cast<int>(lanes)) continue;
-    if (!narrow_[c])  // the SPIR-V is in the disk cache by now: only the pipeline is new
-      narrow_[c] = buildPipeline(ctx, glsl_, what_, kShadeBuffers, sizeof(abi::ShadePush), lanes);
-    return *narrow_[c];
-  }
-  return *pipeline;
+  uint32_t grids = gridsPerWorkgroup(points);
+  if (grids == 1) return *pipeline;
+  int c = 0;
+  while ((abi::kGridMaxPoints / 4) >> c != grids) ++c;
+  if (!packed_[c])  // the SPIR-V is in the disk cache by now: only the pipeline is new
+    packed_[c] = buildPipeline(ctx, glsl_, what_, kShadeBuffers, sizeof(abi::ShadePush), 0, {},
+                               abi::kGridMaxPoints / grids);
+  return *packed_[c];
 }
 
 std::vector<const std::vector<slc::PrintSite>*> KernelCache::printSites() const {

@@ -26,14 +26,17 @@ class KernelCache {
     std::unique_ptr<vk::ComputePipeline> pipeline;  // workgroups of kGridMaxPoints
     std::vector<slc::PrintSite> prints;
     uint32_t id = 0;  // tags its printf records
-    // The pipeline whose workgroup (32, 64 or 256 lanes) holds a grid of `points`
-    // with the fewest idle lanes; the narrow ones are built when first asked for.
+    // Grids of at most `points` points share a workgroup of kGridMaxPoints lanes in
+    // slots of a power of two lanes, from 4 up: this many to a workgroup (on lavapipe a
+    // workgroup costs ~30 us of dispatch, as much as shading 256 points of plastic).
+    static uint32_t gridsPerWorkgroup(int points);
+    // The pipeline for that packing; the packed ones are built when first asked for.
     vk::ComputePipeline& forPoints(vk::Context& ctx, int points);
 
    private:
     friend class KernelCache;
     std::string glsl_, what_;
-    std::unique_ptr<vk::ComputePipeline> narrow_[2];  // 32 and 64 lanes
+    std::unique_ptr<vk::ComputePipeline> packed_[6];  // slots of 4, 8, ..., 128 lanes
   };
   KernelCache(vk::Context& ctx, slc::StringTable& strings) : ctx_(ctx), strings_(strings) {}
   // Throws when the combination cannot be built (a limitation the message names).

@@ -1,6 +1,7 @@
 #include "shade/kernel_pipeline.h"
 
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -22,7 +23,8 @@ double since(std::chrono::steady_clock::time_point t) {
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
                                                    uint32_t pushBytes, uint32_t localSizeX,
-                                                   const std::vector<VkFormat>& texelFormats) {
+                                                   const std::vector<VkFormat>& texelFormats,
+                                                   uint32_t gridSlot) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> spv;
   if (auto cached = spirv_cache::load(glsl)) {
@@ -35,9 +37,10 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   }
   double glslang = since(t0);
   t0 = std::chrono::steady_clock::now();
-  auto p =
-      std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, localSizeX, texelFormats);
+  auto p = std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, localSizeX,
+                                                 texelFormats, gridSlot);
   double create = since(t0);
+  fprintf(stderr, "PIPE %s %.4f s spv %zu words\n", what.c_str(), create, spv.size());
   std::lock_guard<std::mutex> lock(statsMutex);
   ++totals.pipelines;
   totals.glslangSeconds += glslang;

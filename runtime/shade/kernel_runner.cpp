@@ -99,8 +99,8 @@ void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
 }
 
 double KernelRunner::run(int reps) {
-  abi::ShadePush push = shadePush(points(), gridRecordWords(lights_.size()), 0, grids_,
-                                  surfaceBase_, objectBase_, lightBases_, 0);
+  abi::ShadePush push =
+      shadePush(points(), gridRecordWords(lights_.size()), 0, grids_, surfaceBase_, lightBases_, 0);
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
     for (int r = 0; r < reps; ++r) {

@@ -45,7 +45,14 @@ void ParamRecords::putMatrix(uint32_t at, const glm::mat4& m) {
 
 uint32_t ParamRecords::addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs,
                                  const glm::vec3& Os) {
-  uint32_t base = static_cast<uint32_t>(words_.size());
+  // Primitives of one transform and colour (the polygons of a mesh) share a record.
+  std::array<float, 22> key{};
+  std::memcpy(key.data(), &objectToCurrent[0][0], 64);
+  std::memcpy(key.data() + 16, &Cs[0], 12);
+  std::memcpy(key.data() + 19, &Os[0], 12);
+  auto [it, added] = objects_.try_emplace(key, static_cast<uint32_t>(words_.size()));
+  if (!added) return it->second;
+  uint32_t base = it->second;
   words_.resize(base + abi::kObjectRecordWords, 0u);
   putMatrix(base + abi::kObjectToCurrent, objectToCurrent);
   putMatrix(base + abi::kObjectFromCurrent, glm::inverse(objectToCurrent));
@@ -92,7 +99,7 @@ void writeGridRecord(uint32_t* rec, const GridRecord& g) {
 }
 
 abi::ShadePush shadePush(uint32_t stride, uint32_t gridWords, uint32_t firstGrid,
-                         uint32_t gridCount, uint32_t surfaceBase, uint32_t objectBase,
+                         uint32_t gridCount, uint32_t surfaceBase,
                          const std::vector<uint32_t>& lightBases, uint32_t kernelId) {
   abi::ShadePush p{};
   p.stride = stride;
@@ -100,7 +107,6 @@ abi::ShadePush shadePush(uint32_t stride, uint32_t gridWords, uint32_t firstGrid
   p.firstGrid = firstGrid;
   p.gridCount = gridCount;
   p.surfaceBase = surfaceBase;
-  p.objectBase = objectBase;
   p.lightCount = static_cast<uint32_t>(lightBases.size());
   p.kernelId = kernelId;
   for (size_t l = 0; l < lightBases.size() && l < abi::kPushLights; ++l)

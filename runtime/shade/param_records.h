@@ -3,6 +3,7 @@
 // abi/slvk_abi.h's): the parameter buffer's frame record at word 0, then object and
 // instance records; grid records; the push constants of a shading dispatch. The
 // renderer and the kernel harness both write through it.
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <map>
@@ -54,6 +55,7 @@ class ParamRecords {
   void putMatrix(uint32_t at, const glm::mat4& m);
   std::vector<uint32_t> words_;
   std::map<const void*, uint32_t> instances_;
+  std::map<std::array<float, 22>, uint32_t> objects_;  // by transform, Cs and Os
 };
 
 // Words per grid record for grids with up to `lights` lights.
@@ -71,7 +73,7 @@ void writeGridRecord(uint32_t* rec, const GridRecord& g);
 // The push constants of a dispatch shading `gridCount` grids from record `firstGrid`
 // (the light bases past abi::kPushLights are read from the grid records).
 abi::ShadePush shadePush(uint32_t stride, uint32_t gridWords, uint32_t firstGrid,
-                         uint32_t gridCount, uint32_t surfaceBase, uint32_t objectBase,
+                         uint32_t gridCount, uint32_t surfaceBase,
                          const std::vector<uint32_t>& lightBases, uint32_t kernelId);
 
 }  // namespace slvk
