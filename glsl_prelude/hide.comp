@@ -446,7 +446,8 @@ void main() {
               min(int(floor(hi.x)), rx0 + rw - 1), min(int(floor(hi.y)), ry0 + rh - 1));
   }
   // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
-  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 19) | (g << 9) | (m << 1);
+  // (grids below 4096, GridBatch::kGrids; micropolygons below 256, SLVK_GRID_MAX_POINTS).
+  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 21) | (g << 9) | (m << 1);
   bool opaqueGrid =
       (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
       all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),

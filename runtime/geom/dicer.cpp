@@ -58,9 +58,13 @@ namespace {
 // Segments with an end in front of the near plane are skipped.
 glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const View& view,
                        const GridSpec& g, bool& offscreen, bool& crossesEye) {
-  constexpr int kSamples = 9;
-  glm::vec3 r[kSamples][kSamples];
-  bool ok[kSamples][kSamples];
+  // Bilinear surfaces have straight u and v lines, which stay straight on the screen:
+  // three samples along each measure them (a polygon of a mesh is bounded with 9
+  // evaluations, not 81).
+  constexpr int kMaxSamples = 9;
+  const int kSamples = s.straightIsolines() ? 3 : kMaxSamples;
+  glm::vec3 r[kMaxSamples][kMaxSamples];
+  bool ok[kMaxSamples][kMaxSamples];
   for (int j = 0; j < kSamples; ++j)
     for (int i = 0; i < kSamples; ++i) {
       float u = g.u0 + (g.u1 - g.u0) * static_cast<float>(i) / (kSamples - 1);

@@ -62,6 +62,8 @@ class Surface {
   virtual glm::vec2 st(float u, float v) const { return {u, v}; }
   // A constant normal overrides dPdu x dPdv (planar polygons).
   virtual bool constantNormal(glm::vec3&) const { return false; }
+  // Whether every u and every v line is a straight segment (bilinear surfaces).
+  virtual bool straightIsolines() const { return false; }
 };
 
 // RenderMan quadric: a sphere with zmin, zmax and thetamax sweeps (degrees).
@@ -83,6 +85,7 @@ class BilinearPatch : public Surface {
   explicit BilinearPatch(const std::array<glm::vec3, 4>& p) : p_(p) {}
   SurfacePoint evaluate(float u, float v) const override;
   Bound bound() const override;
+  bool straightIsolines() const override { return true; }
 
  private:
   std::array<glm::vec3, 4> p_;
@@ -129,6 +132,7 @@ class PolygonTriangle : public Surface {
     n = n_;
     return true;
   }
+  bool straightIsolines() const override { return true; }
 
  private:
   glm::vec3 a_, b_, c_, n_;

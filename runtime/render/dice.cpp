@@ -32,7 +32,8 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   Slot& sl = slot();
   await(sl, stats);  // the slot's last batch may still be on the device
   auto t0 = std::chrono::steady_clock::now();
-  const Job& j = *ref.job;
+  const Shading& j = *ref.job->shading;
+  const Primitive& prim = *ref.job->prim;
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
   abi::ShadePush push =
@@ -52,7 +53,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   range.members.push_back(sl.used);
   range.maxPoints = std::max(range.maxPoints, ref.spec.nu * ref.spec.nv);
 
-  const Attributes& a = *j.prim->attrs;
+  const Attributes& a = *prim.attrs;
   geom::DiceAttributes da;
   da.Cs = a.color;
   if (a.textureCoordinatesSet) da.textureCoordinates = a.textureCoordinates;
@@ -62,12 +63,12 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   // the primitive's variables say otherwise.
   da.colorPlanes = !j.variant.uniformColors;
   da.ngPlane = !j.variant.ngIsN;
-  da.vars = j.prim->vars.get();
+  da.vars = prim.vars.get();
   da.userPlanes = &j.userPlanes;
   da.zeroPlanes = &j.zeroPlanes;
   const geom::GridSpec& g = ref.spec;
   uint32_t first = sl.points;
-  geom::dice(*j.prim->surface, g, j.prim->objectToCamera, da,
+  geom::dice(*prim.surface, g, prim.objectToCamera, da,
              geom::PlaneWriter{sl.var.as<float>(), stride_, first});
   Added& ad = sl.added.emplace_back();
   GridRecord& rec = ad.record;
@@ -76,7 +77,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   rec.nu = static_cast<uint32_t>(g.nu);
   rec.nv = static_cast<uint32_t>(g.nv);
   rec.surfaceBase = j.surfaceBase;
-  rec.objectBase = j.objectBase;
+  rec.objectBase = ref.job->objectBase;
   rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u);
   rec.lightBases = &j.lightBases;
   ad.ref = &ref;

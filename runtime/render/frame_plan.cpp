@@ -84,7 +84,17 @@ namespace {
 // their name. Varying parameters read them per point from a plane of their own; a
 // uniform float or color parameter of the surface takes a value that is the same at
 // every corner through a copy of the instance record made for the primitive.
-void bindPrimVars(const geom::PrimVars& vars, Job& j, std::map<std::string, int>& userPlaneOf,
+// Whether two primitives' variables have the same names and sizes, in order (then
+// bindPrimVars binds them alike, unless they give values).
+bool sameVariableNames(const geom::PrimVars* a, const geom::PrimVars* b) {
+  size_t na = a ? a->size() : 0, nb = b ? b->size() : 0;
+  if (na != nb) return false;
+  for (size_t i = 0; i < na; ++i)
+    if ((*a)[i].name != (*b)[i].name || (*a)[i].comps != (*b)[i].comps) return false;
+  return true;
+}
+
+void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, int>& userPlaneOf,
                   int& planes, std::list<Instance>& overridden) {
   Instance* copy = nullptr;
   for (const geom::PrimVar& var : vars) {
@@ -111,6 +121,7 @@ void bindPrimVars(const geom::PrimVars& vars, Job& j, std::map<std::string, int>
         perPoint = true;
         continue;
       }
+      j.ownValues = true;
       bool same = true;
       for (int k = 1; k < 4; ++k)
         for (int c = 0; c < comps; ++c)
@@ -206,9 +217,19 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
   std::map<std::string, int> userPlaneOf;
   ParamRecords& rec = *plan.records;
   auto place = [&](const Instance* inst) { return rec.placeInstance(inst, inst->record); };
+  // The last primitive's shading and group, which the next one shares when its
+  // attributes and variables' names are the same (the polygons of a mesh).
+  const Primitive* last = nullptr;
+  std::vector<Job>* lastGroup = nullptr;
   for (const auto& p : scene.primitives()) {
-    Job j;
-    j.prim = &p;
+    if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
+        sameVariableNames(p.vars.get(), last->vars.get())) {
+      lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
+                            lastGroup->back().shading});
+      last = &p;
+      continue;
+    }
+    Shading& j = plan.shadings.emplace_back();
     j.surface = p.attrs->surface ? p.attrs->surface.get() : plan.defaultSurface.get();
     j.displacement = p.attrs->displacement.get();
     j.atmosphere = p.attrs->atmosphere.get();
@@ -238,13 +259,15 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
       }
     }
     plan.maxLights = std::max(plan.maxLights, j.lights.size());
-    j.objectBase = rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity);
     j.surfaceBase = place(j.surface);
     if (j.displacement) j.displacementBase = place(j.displacement);
     if (j.atmosphere) j.atmosphereBase = place(j.atmosphere);
     for (auto* l : j.lights) j.lightBases.push_back(place(l));
     j.flags = gridFlags(*p.attrs);
-    plan.groups[key].push_back(std::move(j));
+    lastGroup = &plan.groups[key];
+    lastGroup->push_back(
+        {&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity), &j});
+    last = &p;
   }
   return plan;
 }

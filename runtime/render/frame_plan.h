@@ -2,6 +2,7 @@
 // Stage 1 of a frame, the plan: the camera's spaces, the parameter records (frame,
 // objects, instances), the output variables' planes, and the primitives grouped by the
 // kernels that shade them (jobs). Nothing here touches the device.
+#include <deque>
 #include <list>
 #include <map>
 #include <memory>
@@ -32,14 +33,13 @@ struct OutputVar {
   int comps = 0, plane = -1;
 };
 
-// A primitive with what shades it.
-struct Job {
-  const Primitive* prim = nullptr;
+// What shades primitives of the same attributes (and variables of the same names): the
+// polygons of a mesh share one.
+struct Shading {
   const Instance* surface = nullptr;
   const Instance* displacement = nullptr;  // may be null
   const Instance* atmosphere = nullptr;    // may be null
   std::vector<const Instance*> lights;
-  uint32_t objectBase = 0;
   uint32_t surfaceBase = 0, displacementBase = 0, atmosphereBase = 0;
   std::vector<uint32_t> lightBases;
   uint32_t flags = 0;  // abi::kGridFlag*
@@ -51,6 +51,16 @@ struct Job {
   vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
   KernelCache::Kernel* kernel = nullptr;  // the surface kernel, for its packed pipelines
   uint32_t kernelId = 0;
+  // Its primitives' variables give it values (a uniform one overrides a parameter),
+  // so another primitive cannot share it.
+  bool ownValues = false;
+};
+
+// A primitive with what shades it.
+struct Job {
+  const Primitive* prim = nullptr;
+  uint32_t objectBase = 0;
+  Shading* shading = nullptr;  // owned by the plan
 };
 
 struct FramePlan {
@@ -58,6 +68,7 @@ struct FramePlan {
   std::unique_ptr<ParamRecords> records;
   // Jobs by kernel: (surface shader, variant, displacement, atmosphere, light shaders).
   std::map<std::string, std::vector<Job>> groups;
+  std::deque<Shading> shadings;
   std::vector<OutputVar> outputVars;
   int planes = 0;  // varying planes per point: the globals', user variables', outputs'
   size_t maxLights = 0;

@@ -55,7 +55,7 @@ float cameraDisplacement(const Attributes& a, const glm::mat4& objectToCamera,
 
 void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>& messages) {
   for (auto& [key, jobs] : plan.groups) {
-    const Job& first = jobs.front();
+    const Shading& first = *jobs.front().shading;
     const slc::ShaderInterface& surf = *first.surface->shader;
     std::vector<const slc::ShaderInterface*> lightShaders;
     for (auto* l : first.lights) lightShaders.push_back(l->shader.get());
@@ -72,7 +72,8 @@ void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>
       messages.push_back("'" + surf.name + "' with its lights is not rendered: " + e.what());
       continue;
     }
-    for (Job& j : jobs) {
+    for (Job& job : jobs) {
+      Shading& j = *job.shading;  // shared by the jobs of a mesh: set again, the same
       j.pipeline = kern->pipeline.get();
       j.kernel = kern;
       j.kernelId = kern->id;
@@ -89,7 +90,7 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
   std::vector<geom::GridSpec> specs;
   for (const auto& [key, jobs] : plan.groups) {
     for (const Job& j : jobs) {
-      if (!j.pipeline) continue;
+      if (!j.shading->pipeline) continue;
       const Attributes& a = *j.prim->attrs;
       const geom::Surface& s = *j.prim->surface;
       if (geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0])) continue;
@@ -97,9 +98,9 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
       specs.clear();
       geom::split(s, j.prim->objectToCamera, view, a.shadingRate * scene.options.shadingRateScale,
                   std::min(opt.gridSize, static_cast<int>(abi::kGridMaxPoints)), specs);
-      float reach = j.displacement ? cameraDisplacement(a, j.prim->objectToCamera,
-                                                        plan.camera.spaces.worldToCurrent)
-                                   : 0.f;
+      float reach = j.shading->displacement ? cameraDisplacement(a, j.prim->objectToCamera,
+                                                                 plan.camera.spaces.worldToCurrent)
+                                            : 0.f;
       for (const auto& g : specs)
         refs.push_back({&j, g, geom::rasterBound(s, g, j.prim->objectToCamera, view, reach)});
     }

@@ -543,6 +543,7 @@ void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int
                        "PointsPolygons");
   size_t at = 0;
   int face = 0;
+  if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + nverts.size());  // one growth
   for (int n : nverts) {
     if (n < 3 || at + static_cast<size_t>(n) > verts.size()) {
       warn("PointsPolygons: a face needs at least 3 vertices and nverts must match verts");

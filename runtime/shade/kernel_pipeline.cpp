@@ -1,7 +1,6 @@
 #include "shade/kernel_pipeline.h"
 
 #include <chrono>
-#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -40,7 +39,6 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   auto p = std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, localSizeX,
                                                  texelFormats, gridSlot);
   double create = since(t0);
-  fprintf(stderr, "PIPE %s %.4f s spv %zu words\n", what.c_str(), create, spv.size());
   std::lock_guard<std::mutex> lock(statsMutex);
   ++totals.pipelines;
   totals.glslangSeconds += glslang;

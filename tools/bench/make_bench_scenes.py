@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """Writes the frame benchmark's scenes (tests/scenes/bench/*.rib).
 
+`make_bench_scenes.py --mesh N out.rib` writes instead a wavy sheet of N small
+triangles as one PointsPolygons (N = 1000000: a 33 MB RIB, each triangle about a
+pixel), the many-small-primitives case; too large to keep in the repository.
+
 The teapot's patches are read from the renderer's own copy of Newell's data
 (runtime/scene/teapot_data.cpp), so the RIB and the demo scene share one source.
 Every scene is 1024x768 with PixelSamples 4 4 and a gaussian 2x2 filter.
@@ -79,7 +83,33 @@ def spheres(count=20):
     return "".join(out)
 
 
+def mesh(triangles):
+    cols = max(1, int(math.sqrt(triangles)))
+    rows = max(1, triangles // (2 * cols))
+    out = [HEADER.format(name="mesh", fov=40)]
+    out.append("Translate 0 0 6\nWorldBegin\n")
+    out.append('LightSource "distantlight" 1 "from" [0 0 -1] "to" [0 0 0]\nSurface "plastic"\n')
+    out.append("PointsPolygons [" + " ".join(["3"] * (2 * cols * rows)) + "]\n[")
+    faces = []
+    for j in range(rows):
+        for i in range(cols):
+            a = j * (cols + 1) + i
+            b, c = a + 1, a + cols + 1
+            faces.append(f"{a} {b} {c + 1} {a} {c + 1} {c}")
+    out.append(" ".join(faces) + ']\n"P" [')
+    points = []
+    for j in range(rows + 1):
+        for i in range(cols + 1):
+            x, y = -3 + 6 * i / cols, -1.5 + 3 * j / rows
+            points.append(f"{x:.5f} {y:.5f} {0.2 * math.sin(3 * x) * math.cos(2 * y):.5f}")
+    out.append(" ".join(points) + "]\nWorldEnd\n")
+    return "".join(out)
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--mesh":
+        pathlib.Path(sys.argv[3]).write_text(mesh(int(sys.argv[2])))
+        return
     OUT.mkdir(parents=True, exist_ok=True)
     scenes = {
         "teapot_sr1.rib": teapot(1),
