@@ -135,7 +135,9 @@
   /* HidePush.passTag bits, then the batch tag of the hit ids from bit 2. */                 \
   X(HidePassWrite, 1)        /* the write pass (full-float colour and AOVs) */               \
   X(HidePacked, 2)           /* colour packed into the sample key (RGB9E5) */                \
-  X(HideBatchShift, 2)
+  X(HideBatchShift, 2)                                                                     \
+  /* The hider's micropolygon entries: first point | grid << this (points < 2^17). */      \
+  X(MicropolygonGridShift, 17)
 
 // The push constants of a shading dispatch (and of instance initialisation).
 #define SLVK_ABI_SHADE_PUSH(F, A)                                                            \

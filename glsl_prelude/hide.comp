@@ -33,14 +33,13 @@ layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 // output variables, one plane of samples per channel.
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
-// The batch's micropolygons counted through its grids: grid g's are the invocations
-// mpStart(g) .. mpStart(g + 1) - 1 (gridCount + 1 entries). One invocation per
-// micropolygon, not a workgroup per grid: grids of fewer than 256 points would leave
-// lanes idle (a third of them on the teapot).
-layout(set = 0, binding = 7) uniform usamplerBuffer mpStartTexels;
+// The batch's micropolygons, one invocation each (not a workgroup per grid: grids of
+// fewer than 256 points would leave lanes idle): its first point | its grid << 17, laid
+// out by the host (GridBatch::layOut), and ~0u past the last. A search over the grids'
+// first micropolygons took a chain of a dozen reads, and a division, per invocation.
+layout(set = 0, binding = 7) uniform usamplerBuffer micropolygonTexels;
 uint grids(uint i) { return texelFetch(gridTexels, int(i)).x; }
 float var(uint i) { return texelFetch(varTexels, int(i)).x; }
-uint mpStart(uint i) { return texelFetch(mpStartTexels, int(i)).x; }
 // Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 0 where no bound reached,
 // else the tag of the last batch that reached it. The tiles a batch reaches first are
 // appended to the tile list (SLVK_TILE_LIST_HEADER_WORDS, then tile indices), over
@@ -386,29 +385,17 @@ void rasterTriangle(vec3 a, vec3 b, vec3 c, uint hitId) {
 #endif  // !SLVK_HIDE_OPAQUE
 
 void main() {
-  uint t = gl_GlobalInvocationID.x;
-  if (t >= mpStart(pc.gridCount)) return;
-  // The last grid that starts at or before t (grids without micropolygons start where
-  // the next one does, and are passed over).
-  uint below = 0u, above = pc.gridCount - 1u;
-  while (below < above) {
-    uint mid = (below + above + 1u) >> 1;
-    if (mpStart(mid) <= t)
-      below = mid;
-    else
-      above = mid - 1u;
-  }
-  uint g = below;
+  uint entry = texelFetch(micropolygonTexels, int(gl_GlobalInvocationID.x)).x;
+  if (entry == ~0u) return;
+  uint g = entry >> SLVK_MICROPOLYGON_GRID_SHIFT;
+  uint k00 = entry & ((1u << SLVK_MICROPOLYGON_GRID_SHIFT) - 1u);
   uint rec = g * pc.gridWords;
   gFlags = grids(rec + SLVK_GRID_FLAGS);
   if ((gFlags & SLVK_GRID_FLAG_CULLED) != 0u) return;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
-  uint first = grids(rec + SLVK_GRID_FIRST_POINT), nu = grids(rec + SLVK_GRID_NU),
-       nv = grids(rec + SLVK_GRID_NV);
-  uint m = t - mpStart(g);
-  uint i = m % (nu - 1u), j = m / (nu - 1u);
-  uint k00 = first + j * nu + i, k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
+  uint nu = grids(rec + SLVK_GRID_NU);
+  uint k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
   vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);
   vec3 P01 = load3(SLVK_PLANE_P, k01), P11 = load3(SLVK_PLANE_P, k11);
   // No eye splitting yet: micropolygons reaching in front of the near plane are dropped.
@@ -445,9 +432,10 @@ void main() {
     markTiles(max(int(floor(lo.x)), rx0), max(int(floor(lo.y)), ry0),
               min(int(floor(hi.x)), rx0 + rw - 1), min(int(floor(hi.y)), ry0 + rh - 1));
   }
-  // Hit ids: the batch tag, the grid, the micropolygon and the triangle.
-  // (grids below 4096, GridBatch::kGrids; micropolygons below 256, SLVK_GRID_MAX_POINTS).
-  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << 21) | (g << 9) | (m << 1);
+  // Hit ids: the batch tag, the micropolygon's first point (unique in its batch) and the
+  // triangle.
+  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
+               (k00 << 1);
   bool opaqueGrid =
       (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
       all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),

@@ -11,7 +11,7 @@ namespace slvk {
 GridBatch::Slot::Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes)
     : grids(ctx, gridBytes),
       var(ctx, varBytes),
-      mpStart(ctx, (kGrids + 1) * 4),
+      mpEntries(ctx, (kPoints + 256) * 4),
       cull(ctx, kGrids * abi::kCullEntryWords * 4),
       timer(ctx) {}
 
@@ -95,7 +95,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
 
 void GridBatch::layOut(Slot& s) {
   uint32_t* grids = s.grids.as<uint32_t>();
-  uint32_t* mpStart = s.mpStart.as<uint32_t>();
+  uint32_t* mps = s.mpEntries.as<uint32_t>();
   uint32_t* cull = s.cull.as<uint32_t>();
   uint32_t next = 0, micropolygons = 0;
   s.order.clear();
@@ -107,13 +107,16 @@ void GridBatch::layOut(Slot& s) {
       writeGridRecord(grids + static_cast<size_t>(next) * gridWords_, ad.record);
       std::memcpy(cull + static_cast<size_t>(next) * abi::kCullEntryWords, ad.cull,
                   sizeof(ad.cull));
-      mpStart[next] = micropolygons;
-      micropolygons += ad.micropolygons;
+      const GridRecord& g = ad.record;
+      for (uint32_t j = 0; j + 1 < g.nv; ++j)
+        for (uint32_t i = 0; i + 1 < g.nu; ++i)
+          mps[micropolygons++] = (g.firstPoint + j * g.nu + i) | next
+                                                                     << abi::kMicropolygonGridShift;
       s.order.push_back(m);
       ++next;
     }
   }
-  mpStart[next] = micropolygons;
+  while (micropolygons % 256) mps[micropolygons++] = ~0u;
 }
 
 void GridBatch::account(Slot& s, FrameStats& stats) {

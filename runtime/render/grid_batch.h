@@ -28,7 +28,9 @@ class GridBatch {
   // by the thousand, since each batch costs submits, barriers and waits.
   static constexpr uint32_t kGrids = 4096;
   static constexpr uint32_t kPoints = 512 * abi::kGridMaxPoints;
-  static_assert(kGrids <= 4096, "hide.comp's hit ids hold 12 bits of grid index");
+  static_assert(kPoints <= (1u << abi::kMicropolygonGridShift) &&
+                    kGrids <= (1u << (32 - abi::kMicropolygonGridShift)),
+                "hide.comp's micropolygon entries: first point | grid << 17");
   // A bucket's first batch: small, so that the depths of the nearest grids (they come
   // first) are there to cull behind before most of the bucket is diced. Each batch
   // after it holds twice as many, up to kGrids.
@@ -87,8 +89,10 @@ class GridBatch {
   struct Slot {
     Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes);
     vk::Buffer grids, var;
-    vk::Buffer mpStart;  // the first micropolygon of each grid, for the hider
-    vk::Buffer cull;     // abi::kCullEntryWords per grid
+    // The hider's micropolygons (hide.comp): first point | grid << 17, to whole
+    // workgroups of 256 with ~0u.
+    vk::Buffer mpEntries;
+    vk::Buffer cull;  // abi::kCullEntryWords per grid
     std::vector<Range> ranges;
     std::vector<Added> added;     // in the order diced (their points in that order)
     std::vector<uint32_t> order;  // `added` in record order, while in flight

@@ -212,7 +212,7 @@ void Hider::recordCull(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::B
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
-                   const vk::Buffer& mpStart, uint32_t micropolygons, uint32_t stride,
+                   const vk::Buffer& mpEntries, uint32_t micropolygons, uint32_t stride,
                    uint32_t gridWords, uint32_t gridCount, uint32_t batchTag) {
   HidePush hp{};
   std::memcpy(hp.toRaster.m, &settings_.toRaster[0][0], 64);
@@ -228,7 +228,7 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
   std::vector<const vk::Buffer*> bufs{&grids,         &var,           keys_.get(), colors_.get(),
-                                      pool_.get(),    heads_.get(),   aovs_.get(), &mpStart,
+                                      pool_.get(),    heads_.get(),   aovs_.get(), &mpEntries,
                                       touched_.get(), tileList_.get()};
   // The batch's list of newly reached tiles starts empty.
   vkCmdFillBuffer(cmd, tileList_->handle(), 0, 4, 0);

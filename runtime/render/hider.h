@@ -98,9 +98,9 @@ class Hider {
   // Starts a bucket: clears the fragment pool, and the samples unless finish() did.
   void begin(const PixelRect& region, const PixelRect& tile);
   // Records both passes over a shaded batch of grids (their records and varying planes,
-  // and the first micropolygon of each grid, gridCount + 1 entries).
+  // and the micropolygon entries of hide.comp).
   void record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
-              const vk::Buffer& mpStart, uint32_t micropolygons, uint32_t stride,
+              const vk::Buffer& mpEntries, uint32_t micropolygons, uint32_t stride,
               uint32_t gridWords, uint32_t gridCount, uint32_t batchTag);
   void resetDescriptors();
 

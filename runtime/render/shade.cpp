@@ -57,7 +57,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
-  hider.record(cmd, s.grids, s.var, s.mpStart, s.micropolygons, stride_, gridWords_, s.used,
+  hider.record(cmd, s.grids, s.var, s.mpEntries, s.micropolygons, stride_, gridWords_, s.used,
                batchTag_++);
   s.timer.stamp(cmd, &stats.device.hide);
   s.inFlight = ctx_.submit(cmd);
