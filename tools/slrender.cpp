@@ -86,12 +86,14 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       st.device.shade, st.device.hide, st.device.clear, st.device.resolve, st.device.filter);
   std::printf(
       "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
-      "\"kernels\": %d, \"buckets\": %d, \"bucket_retries\": %d, \"grids_reshaded\": %lld, "
+      "\"kernels\": %d, \"buckets\": %d, \"bucket_size\": [%d, %d], \"bucket_retries\": %d, "
+      "\"grids_reshaded\": %lld, "
       "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
       "\"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
-      st.bucketRetries, st.gridsReshaded, st.gridsCulled, st.gridsCulledOnDevice,
-      static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(), st.totalSeconds);
+      st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.gridsCulled,
+      st.gridsCulledOnDevice, static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(),
+      st.totalSeconds);
   std::fflush(stdout);
 }
 

@@ -16,6 +16,7 @@ struct FrameStats {
   long long grids = 0, points = 0, micropolygons = 0;
   // Buckets, and grids shaded again because they reach into more than one bucket.
   int buckets = 0, bucketRetries = 0;
+  int bucketWidth = 0, bucketHeight = 0;  // the largest tile, as the renderer chose it
   int displaysNotWritten = 0;  // displays whose file could not be written (the messages say why)
   long long gridsReshaded = 0;
   // Occlusion culling: grids behind what the bucket had drawn, found by the host before

@@ -144,6 +144,10 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   if (hiderKernelsReady_.valid()) hiderKernelsReady_.get();  // rethrows what failed there
   Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH, timer_, stats_.device);
   stats_.buckets = static_cast<int>(tiles.size());
+  for (const PixelRect& t : tiles) {
+    stats_.bucketWidth = std::max(stats_.bucketWidth, t.w);
+    stats_.bucketHeight = std::max(stats_.bucketHeight, t.h);
+  }
 
   size_t pixels = static_cast<size_t>(crop.w) * crop.h;
   img.width = crop.w;

@@ -106,12 +106,13 @@ int main(int argc, char** argv) {
         "\"device_clear_s\": %.4f, \"device_resolve_s\": %.4f, \"device_filter_s\": %.4f, "
         "\"points\": %lld, \"micropolygons\": %lld, \"grids\": %lld, \"grids_reshaded\": %lld, "
         "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
-        "\"buckets\": %d, \"shade_points_per_s\": %.0f, \"hide_mp_per_s\": %.0f, "
+        "\"buckets\": %d, \"bucket_size\": [%d, %d], \"shade_points_per_s\": %.0f, "
+        "\"hide_mp_per_s\": %.0f, "
         "\"dice_points_per_s\": %.0f, \"peak_rss_mb\": %.1f}\n",
         std::filesystem::path(path).stem().c_str(), runs, cold, median(r.frame), median(r.dice),
         median(r.shadeHost), median(r.shade), median(r.hide), median(r.clear), median(r.resolve),
         median(r.filter), s.points, s.micropolygons, s.grids, s.gridsReshaded, s.gridsCulled,
-        s.gridsCulledOnDevice, s.buckets, shadeRate, hideRate,
+        s.gridsCulledOnDevice, s.buckets, s.bucketWidth, s.bucketHeight, shadeRate, hideRate,
         static_cast<double>(s.points) / std::max(median(r.dice), 1e-9), peakRssMb());
     std::fflush(stdout);
   }
