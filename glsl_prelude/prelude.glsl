@@ -57,8 +57,9 @@ uint slvk_pt;     // this point's slot
 uint slvk_npts;   // points in this grid
 uint slvk_lp;     // this point's index in its grid: its lane in the grid's slot
 uint slvk_xbase;  // the slot's first lane (derivatives.glsl's exchange)
-// The lane repeats a point that another lane shades: past its grid's points, or in a
-// slot past the batch's grids. It stores the same values, but prints nothing.
+// The lane prints nothing: it repeats a point that another lane shades (past its grid's
+// points, or in a slot past the batch's grids: it stores the same values), or its grid
+// was culled (packed grids are shaded all the same; nothing reads their results).
 bool slvk_spare;
 uint slvk_sbase;  // the shaded instance's record
 uint slvk_obase;  // the primitive's object record
@@ -77,10 +78,10 @@ bool slvk_begin() {
   slvk_xbase = gl_LocalInvocationID.x - slvk_lp;
   uint g = min(gi, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
   slvk_rec = g * slvk_pc.gridWords;
-  if (slots == 1u && (slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u)
-    return false;
+  bool culled = (slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u;
+  if (slots == 1u && culled) return false;
   slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
-  slvk_spare = gi >= slvk_pc.gridCount || slvk_lp >= slvk_npts;
+  slvk_spare = gi >= slvk_pc.gridCount || slvk_lp >= slvk_npts || culled;
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
   slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(slvk_lp, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
