@@ -48,6 +48,32 @@ TEST(PrimVars, VaryingColoursInterpolateOverAPatch) {
     }
 }
 
+TEST(PrimVars, AMeshsFacesKeepTheirOwnVariables) {
+  // A PointsPolygons of two quads, left and right of x = 0. Its faces share what shades
+  // them unless a variable gives a face a value of its own: a uniform Ka per face
+  // (matte under an ambient light of 1: Ci = Ka Cs) makes the left half 0.25 and the
+  // right 1; vertex colours, red on the left edge and blue on the right, run across both.
+  const std::string mesh =
+      "PointsPolygons [4 4] [0 1 4 3  1 2 5 4] \"P\" [-2 2 2  0 2 2  2 2 2  -2 -2 2  0 -2 2  2 "
+      "-2 2] ";
+  Frame ka = render("LightSource \"ambientlight\" 1 \"intensity\" [1]\nSurface \"matte\"\n" + mesh +
+                    "\"uniform float Ka\" [0.25 1]\n");
+  ASSERT_TRUE(ka.messages.empty()) << ka.messages[0];
+  EXPECT_NEAR(ka.image.rgba[(16 * 32 + 4) * 4], 0.25f, 1e-3f);
+  EXPECT_NEAR(ka.image.rgba[(16 * 32 + 27) * 4], 1.f, 1e-3f);
+  Frame cs = render("Surface \"constant\"\n" + mesh +
+                    "\"Cs\" [1 0 0  0.5 0 0.5  0 0 1  1 0 0  0.5 0 0.5  0 0 1]\n");
+  ASSERT_TRUE(cs.messages.empty()) << cs.messages[0];
+  for (int px = 0; px < 32; ++px) {
+    // Screen x of the pixel centre (the square spans the screen, x from -1 to 1): red
+    // falls from 1 at x = -2 to 0 at x = 2.
+    double x = 2.0 * (px + 0.5) / 32 - 1, red = (2 - x) / 4;
+    const float* c = &cs.image.rgba[(16 * 32 + static_cast<size_t>(px)) * 4];
+    ASSERT_NEAR(c[0], red, kTol) << px;
+    ASSERT_NEAR(c[2], 1 - red, kTol) << px;
+  }
+}
+
 TEST(PrimVars, PolygonVertexColoursAndOpacity) {
   // A quad polygon (vertices in order around it) and a triangle fan of a pentagon:
   // with the same colour at every vertex the result is that colour; Os per vertex

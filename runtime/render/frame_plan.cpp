@@ -79,11 +79,6 @@ Camera cameraOf(const Scene& scene) {
 
 namespace {
 
-// Binds a primitive's variables: Cs and Os make the colours per point, N replaces the
-// diced normal (Ng stays geometric), and the others feed the shaders' parameters of
-// their name. Varying parameters read them per point from a plane of their own; a
-// uniform float or color parameter of the surface takes a value that is the same at
-// every corner through a copy of the instance record made for the primitive.
 // Whether two primitives' variables have the same names and sizes, in order (then
 // bindPrimVars binds them alike, unless they give values).
 bool sameVariableNames(const geom::PrimVars* a, const geom::PrimVars* b) {
@@ -94,6 +89,11 @@ bool sameVariableNames(const geom::PrimVars* a, const geom::PrimVars* b) {
   return true;
 }
 
+// Binds a primitive's variables: Cs and Os make the colours per point, N replaces the
+// diced normal (Ng stays geometric), and the others feed the shaders' parameters of
+// their name. Varying parameters read them per point from a plane of their own; a
+// uniform float or color parameter of the surface takes a value that is the same at
+// every corner through a copy of the instance record made for the primitive.
 void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, int>& userPlaneOf,
                   int& planes, std::list<Instance>& overridden) {
   Instance* copy = nullptr;
