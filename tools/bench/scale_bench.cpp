@@ -2,6 +2,7 @@
 // micropolygon count asked for, rendered at 1024x768 with 4x4 samples. Prints JSON:
 // micropolygons, grids, buckets, frame seconds, the hider's device memory and the
 // process's peak resident memory (on lavapipe device memory is host memory too).
+// Occlusion culling is off.
 //   slvk_scale_bench [micropolygons] [--bucket N]
 #include <sys/resource.h>
 
@@ -30,6 +31,9 @@ void buildScene(slvk::Scene& s, long long target, int bucket) {
   s.pixelSamples(4, 4);
   if (bucket > 0)
     s.option("limits", {slvk::ParamValue{"bucketsize", "", {float(bucket), float(bucket)}, {}}});
+  // The layers hide one another: without culling every micropolygon is shaded and
+  // hidden, so the count scales with the target (the pipeline's cost, not the cull's).
+  s.option("hider", {slvk::ParamValue{"occlusion", "", {0.f}, {}}});
   s.worldBegin();
   s.lightSource("distantlight", {slvk::ParamValue{"from", "", {-1, 1, -1}, {}},
                                  slvk::ParamValue{"to", "", {0, 0, 0}, {}}});
