@@ -122,13 +122,40 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
   // Without transparency in sight, no pool and no list heads (a third of the memory per
   // sample): the first transparent hit overflows the empty pool, which then grows with
   // them, and its bucket is rendered again.
-  heads_ = std::make_unique<vk::Buffer>(ctx, settings.expectTransparency ? samples * 4 : 4);
-  uint64_t first =
-      settings.expectTransparency ? std::max<uint64_t>(samples / 4, kFirstPoolCapacity) : 0;
-  allocatePool(static_cast<uint32_t>(std::min<uint64_t>(first, kMaxPoolCapacity)));
+  heads_ = std::make_unique<vk::Buffer>(ctx, 4);
+  allocatePool(0);
+  maxRegionW_ = maxRegionW;
+  maxRegionH_ = maxRegionH;
+  startFrame();
+}
+
+bool Hider::fits(const HiderSettings& s, int maxRegionW, int maxRegionH) const {
+  return s.samplesX == settings_.samplesX && s.samplesY == settings_.samplesY &&
+         s.fullFloat == settings_.fullFloat && s.aovPlanes.size() == settings_.aovPlanes.size() &&
+         maxRegionW <= maxRegionW_ && maxRegionH <= maxRegionH_;
+}
+
+void Hider::newFrame(const HiderSettings& s) {
+  if (filterReady_.valid()) filterReady_.wait();
+  if (hideReady_.valid()) hideReady_.wait();
+  settings_ = s;
+  clean_ = false;  // whatever the last frame left (it may have stopped in a bucket)
+  dropped_ = 0;
+  startFrame();
+}
+
+void Hider::startFrame() {
+  // Transparency expected: the list heads and a pool of a fragment per four samples.
+  if (settings_.expectTransparency) {
+    if (!hasLists()) heads_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 4);
+    uint64_t want = std::max<uint64_t>(maxSamples_ / 4, kFirstPoolCapacity);
+    if (poolCapacity_ < want)
+      allocatePool(static_cast<uint32_t>(std::min<uint64_t>(want, kMaxPoolCapacity)));
+  }
+  // A frame before this one may have met transparency (its pool grew): it stays general.
+  transparency_ = settings_.expectTransparency || poolCapacity_ > 0;
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
-  transparency_ = settings.expectTransparency;
   if (hideKernel() != HiderKernels::Hide::Opaque)
     hideReady_ = std::async(std::launch::async, [this] { kernels_.hide(ctx_, hideKernel()); });
 }

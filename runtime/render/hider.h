@@ -88,6 +88,11 @@ class Hider {
   Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
         int maxRegionH, vk::DeviceTimer& timer, FrameStats::Device& device);
   ~Hider();
+  // Whether this hider's buffers serve a frame of these settings and largest region;
+  // then newFrame() starts it on them (their memory is touched already: fresh memory
+  // is slow, see buckets.cpp).
+  bool fits(const HiderSettings& s, int maxRegionW, int maxRegionH) const;
+  void newFrame(const HiderSettings& s);
 
   // Pixel margins of a tile's region (the filter's reach).
   static int marginX(const HiderSettings& s);
@@ -133,6 +138,8 @@ class Hider {
 
  private:
   void allocatePool(uint32_t capacity);
+  // The frame's pool, list heads and kernels for settings_.
+  void startFrame();
   // The list heads are there: a pool was expected, or has grown.
   bool hasLists() const { return heads_->size() >= maxSamples_ * 4; }
   // Clears the samples on the host, every one or those of the coverage tiles the bucket
@@ -153,6 +160,7 @@ class Hider {
   std::unique_ptr<vk::Buffer> tileList_, tileDepth_;
   int tilesX_ = 0;  // in the current region
   size_t maxSamples_ = 0;
+  int maxRegionW_ = 0, maxRegionH_ = 0;
   uint32_t poolCapacity_ = 0;
   // Every key and list head of the buffers is clear: finish() clears the bucket's
   // region behind its filter, so begin() need not.

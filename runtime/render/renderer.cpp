@@ -142,7 +142,15 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
     maxRegionH = std::max(maxRegionH, r.h);
   }
   if (hiderKernelsReady_.valid()) hiderKernelsReady_.get();  // rethrows what failed there
-  Hider hider(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH, timer_, stats_.device);
+  // The last frame's hider when its buffers fit (their memory is touched already).
+  if (hider_ && hider_->fits(hs, maxRegionW, maxRegionH)) {
+    hider_->newFrame(hs);
+  } else {
+    hider_.reset();  // its memory goes before the new one's comes
+    hider_ = std::make_unique<Hider>(ctx_, hiderKernels_, hs, maxRegionW, maxRegionH, timer_,
+                                     stats_.device);
+  }
+  Hider& hider = *hider_;
   stats_.buckets = static_cast<int>(tiles.size());
   for (const PixelRect& t : tiles) {
     stats_.bucketWidth = std::max(stats_.bucketWidth, t.w);

@@ -73,6 +73,8 @@ class Renderer {
   PrintBuffer prints_;
   vk::DeviceTimer timer_;
   FrameStats stats_;
+  // The last frame's hider, whose buffers the next frame reuses when they fit.
+  std::unique_ptr<Hider> hider_;
 };
 
 }  // namespace slvk
