@@ -137,9 +137,9 @@ KernelSource emitKernel(const ShaderInterface& iface,
     o << " with lights";
     for (auto* l : lights) o << " " << l->name;
   }
-  // A workgroup per grid; specialisation constant 0 narrows it for small grids (the
-  // runtime's pipelines for grids of up to 32 and 64 points), so their idle lanes cost nothing.
-  o << "\nlayout(local_size_x = " << abi::kGridMaxPoints << ", local_size_x_id = 0) in;\n";
+  // A workgroup per grid, or several small grids to one (prelude.glsl's SLVK_GRID_SLOT,
+  // which the runtime specialises).
+  o << "\nlayout(local_size_x = " << abi::kGridMaxPoints << ") in;\n";
   if (lights.size() > static_cast<size_t>(abi::kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
   o << prelude::glsl() << "\n";
   std::map<std::string, std::string> helpers;

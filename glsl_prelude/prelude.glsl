@@ -48,10 +48,10 @@ layout(std430, set = 0, binding = 3) buffer SlvkPrint {
 uint slvk_print_seq = 0u;
 #endif
 
-// Lanes per grid (specialisation constant 1, a power of two; 0: the whole workgroup):
+// Lanes per grid (specialisation constant 0, a power of two; 0: the whole workgroup):
 // the runtime packs grids of a few points several to a workgroup, since on lavapipe
 // each workgroup costs more than shading a small grid.
-layout(constant_id = 1) const uint SLVK_GRID_SLOT = 0u;
+layout(constant_id = 0) const uint SLVK_GRID_SLOT = 0u;
 uint slvk_rec;    // this grid's record
 uint slvk_pt;     // this point's slot
 uint slvk_npts;   // points in this grid

@@ -108,10 +108,10 @@ void GridBatch::layOut(Slot& s) {
       std::memcpy(cull + static_cast<size_t>(next) * abi::kCullEntryWords, ad.cull,
                   sizeof(ad.cull));
       const GridRecord& g = ad.record;
+      const uint32_t grid = next << abi::kMicropolygonGridShift;
       for (uint32_t j = 0; j + 1 < g.nv; ++j)
         for (uint32_t i = 0; i + 1 < g.nu; ++i)
-          mps[micropolygons++] = (g.firstPoint + j * g.nu + i) | next
-                                                                     << abi::kMicropolygonGridShift;
+          mps[micropolygons++] = (g.firstPoint + j * g.nu + i) | grid;
       s.order.push_back(m);
       ++next;
     }

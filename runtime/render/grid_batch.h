@@ -77,6 +77,12 @@ class GridBatch {
     vk::ComputePipeline& shading(vk::Context& ctx) const {
       return kernel ? kernel->forPoints(ctx, maxPoints) : *pipeline;
     }
+    // Its workgroups in that dispatch.
+    uint32_t workgroups() const {
+      uint32_t perGroup =
+          kernel ? abi::kGridMaxPoints / KernelCache::Kernel::slotLanes(maxPoints) : 1;
+      return (push.gridCount + perGroup - 1) / perGroup;
+    }
   };
   // A grid diced into a slot: its record, and what counts it once the batch ran.
   struct Added {

@@ -1,5 +1,6 @@
 #include "render/kernel_cache.h"
 
+#include <bit>
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -39,21 +40,19 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   return *(kernels_[key] = std::move(k));
 }
 
-uint32_t KernelCache::Kernel::gridsPerWorkgroup(int points) {
+uint32_t KernelCache::Kernel::slotLanes(int points) {
   uint32_t slot = 4;
   while (slot < abi::kGridMaxPoints && static_cast<int>(slot) < points) slot *= 2;
-  return abi::kGridMaxPoints / slot;
+  return slot;
 }
 
 vk::ComputePipeline& KernelCache::Kernel::forPoints(vk::Context& ctx, int points) {
-  uint32_t grids = gridsPerWorkgroup(points);
-  if (grids == 1) return *pipeline;
-  int c = 0;
-  while ((abi::kGridMaxPoints / 4) >> c != grids) ++c;
-  if (!packed_[c])  // the SPIR-V is in the disk cache by now: only the pipeline is new
-    packed_[c] = buildPipeline(ctx, glsl_, what_, kShadeBuffers, sizeof(abi::ShadePush), 0, {},
-                               abi::kGridMaxPoints / grids);
-  return *packed_[c];
+  uint32_t slot = slotLanes(points);
+  if (slot == abi::kGridMaxPoints) return *pipeline;
+  auto& p = packed_[std::countr_zero(slot) - 2];  // 4 lanes first
+  if (!p)  // the SPIR-V is in the disk cache by now: only the pipeline is new
+    p = buildPipeline(ctx, glsl_, what_, kShadeBuffers, sizeof(abi::ShadePush), slot);
+  return *p;
 }
 
 std::vector<const std::vector<slc::PrintSite>*> KernelCache::printSites() const {

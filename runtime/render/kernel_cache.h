@@ -27,9 +27,9 @@ class KernelCache {
     std::vector<slc::PrintSite> prints;
     uint32_t id = 0;  // tags its printf records
     // Grids of at most `points` points share a workgroup of kGridMaxPoints lanes in
-    // slots of a power of two lanes, from 4 up: this many to a workgroup (on lavapipe a
-    // workgroup costs ~30 us of dispatch, as much as shading 256 points of plastic).
-    static uint32_t gridsPerWorkgroup(int points);
+    // slots of this many lanes, a power of two from 4 up (on lavapipe a workgroup costs
+    // ~30 us of dispatch, as much as shading 256 points of plastic).
+    static uint32_t slotLanes(int points);
     // The pipeline for that packing; the packed ones are built when first asked for.
     vk::ComputePipeline& forPoints(vk::Context& ctx, int points);
 

@@ -50,10 +50,8 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
   // hider); a barrier after each stage that ran.
   dispatchStage(cmd, s, &Range::displace);
-  for (const Range& r : s.ranges) {
-    uint32_t per = r.kernel ? KernelCache::Kernel::gridsPerWorkgroup(r.maxPoints) : 1;
-    r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, (r.push.gridCount + per - 1) / per);
-  }
+  for (const Range& r : s.ranges)
+    r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);

@@ -21,9 +21,8 @@ double since(std::chrono::steady_clock::time_point t) {
 
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
-                                                   uint32_t pushBytes, uint32_t localSizeX,
-                                                   const std::vector<VkFormat>& texelFormats,
-                                                   uint32_t gridSlot) {
+                                                   uint32_t pushBytes, uint32_t gridSlot,
+                                                   const std::vector<VkFormat>& texelFormats) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> spv;
   if (auto cached = spirv_cache::load(glsl)) {
@@ -36,8 +35,8 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   }
   double glslang = since(t0);
   t0 = std::chrono::steady_clock::now();
-  auto p = std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, localSizeX,
-                                                 texelFormats, gridSlot);
+  auto p =
+      std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, gridSlot, texelFormats);
   double create = since(t0);
   std::lock_guard<std::mutex> lock(statsMutex);
   ++totals.pipelines;

@@ -10,14 +10,12 @@
 
 namespace slvk {
 
-// `localSizeX`, when not 0, specialises the kernel's workgroup width (constant 0), and
-// `gridSlot` a shading kernel's lanes per grid (constant 1); `texelFormats` makes
-// bindings uniform texel buffers (vk::ComputePipeline).
+// `gridSlot`, when not 0, specialises a shading kernel's lanes per grid (constant 0);
+// `texelFormats` makes bindings uniform texel buffers (vk::ComputePipeline).
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
-                                                   uint32_t pushBytes, uint32_t localSizeX = 0,
-                                                   const std::vector<VkFormat>& texelFormats = {},
-                                                   uint32_t gridSlot = 0);
+                                                   uint32_t pushBytes, uint32_t gridSlot = 0,
+                                                   const std::vector<VkFormat>& texelFormats = {});
 
 // The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V
 // (glslang), and pipeline creation (SPIR-V to NIR to LLVM on lavapipe, or a hit in

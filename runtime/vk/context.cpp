@@ -346,8 +346,8 @@ VkDescriptorType descriptorType(VkFormat texelFormat) {
 }  // namespace
 
 ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
-                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t localSizeX,
-                                 const std::vector<VkFormat>& texelFormats, uint32_t gridSlot)
+                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t gridSlot,
+                                 const std::vector<VkFormat>& texelFormats)
     : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes), texelFormats_(texelFormats) {
   if (bufferCount > kMaxBindings) throw std::runtime_error("internal: too many kernel bindings");
   texelFormats_.resize(bufferCount, VK_FORMAT_UNDEFINED);
@@ -386,17 +386,9 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   cpci.stage.module = module;
   cpci.stage.pName = "main";
-  std::vector<VkSpecializationMapEntry> entries;
-  std::vector<uint32_t> values;
-  for (uint32_t id : {0u, 1u}) {
-    uint32_t v = id == 0 ? localSizeX : gridSlot;
-    if (!v) continue;
-    entries.push_back({id, static_cast<uint32_t>(values.size() * 4), sizeof(uint32_t)});
-    values.push_back(v);
-  }
-  VkSpecializationInfo spec{static_cast<uint32_t>(entries.size()), entries.data(),
-                            values.size() * 4, values.data()};
-  if (!entries.empty()) cpci.stage.pSpecializationInfo = &spec;
+  VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
+  VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &gridSlot};
+  if (gridSlot) cpci.stage.pSpecializationInfo = &spec;
   cpci.layout = layout_;
   VkResult r = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_);
   vkDestroyShaderModule(dev, module, nullptr);

@@ -57,11 +57,11 @@ class Buffer {
 // branch per lane from a storage buffer, and a vector gather from a texel buffer.
 class ComputePipeline {
  public:
-  // `localSizeX`, when not 0, specialises constant 0 (a kernel's local_size_x_id), and
-  // `gridSlot` constant 1 (a shading kernel's lanes per grid: prelude.glsl).
+  // `gridSlot`, when not 0, specialises constant 0 (a shading kernel's lanes per grid:
+  // prelude.glsl's SLVK_GRID_SLOT).
   ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
-                  uint32_t pushBytes, uint32_t localSizeX = 0,
-                  const std::vector<VkFormat>& texelFormats = {}, uint32_t gridSlot = 0);
+                  uint32_t pushBytes, uint32_t gridSlot = 0,
+                  const std::vector<VkFormat>& texelFormats = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
