@@ -152,8 +152,6 @@ void Hider::startFrame() {
     if (poolCapacity_ < want)
       allocatePool(static_cast<uint32_t>(std::min<uint64_t>(want, kMaxPoolCapacity)));
   }
-  // A frame before this one may have met transparency (its pool grew): it stays general.
-  transparency_ = settings_.expectTransparency || poolCapacity_ > 0;
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
   if (hideKernel() != HiderKernels::Hide::Opaque)
@@ -162,8 +160,10 @@ void Hider::startFrame() {
 
 HiderKernels::Hide Hider::hideKernel() const {
   if (settings_.lensRadius > 0) return HiderKernels::Hide::Lens;
-  return settings_.fullFloat || transparency_ ? HiderKernels::Hide::General
-                                              : HiderKernels::Hide::Opaque;
+  // A pool means transparency was expected, or met (by this frame or one before, on
+  // these buffers): the opaque kernel counts fragments into it and is not enough.
+  return settings_.fullFloat || poolCapacity_ > 0 ? HiderKernels::Hide::General
+                                                  : HiderKernels::Hide::Opaque;
 }
 
 Hider::~Hider() {
@@ -328,7 +328,6 @@ void Hider::resetDescriptors() {
 bool Hider::poolHeld() {
   uint32_t appended = pool_->as<uint32_t>()[0];
   if (appended <= poolCapacity_) return true;
-  transparency_ = true;  // the opaque kernel counted what it left out
   if (!poolCanGrow()) {
     dropped_ += appended - poolCapacity_;
     return true;

@@ -1,14 +1,16 @@
 #pragma once
-// The hider of one frame, bucket by bucket: a bucket's tile of pixels is filtered from
-// the samples of its region (the tile with a margin of the filter's half width). Per
-// sample it keeps the nearest opaque hit (64-bit atomicMin on depth and hit id, then
-// the winner writes its float colour and output variables) and a list of transparent
-// fragments, which the resolve pass sorts and composites front to back.
+// The hider of a frame (and of the next, when its buffers fit), bucket by bucket: a
+// bucket's tile of pixels is filtered from the samples of its region (the tile with a
+// margin of the filter's half width). Per sample it keeps the nearest opaque hit
+// (64-bit atomicMin on depth and hit id, then the winner writes its float colour and
+// output variables) and a list of transparent fragments, which the resolve pass sorts
+// and composites front to back.
 //
 // Device memory is bounded by the largest region: per sample 8 bytes of key, 4 of list
-// head and 4 per channel (rgba and the output variables), plus the fragment pool,
-// which starts empty (and the heads absent) unless the scene's Opacity is below one,
-// and grows when a bucket overflows it (the bucket is then redone).
+// head, 16 of rgba in full float (or packed into the key) and 4 per output variable
+// channel, plus the fragment pool, which starts empty (and the heads absent) unless the
+// scene's Opacity is below one, and grows when a bucket overflows it (the bucket is
+// then redone).
 #include <future>
 #include <glm/glm.hpp>
 #include <map>
@@ -161,13 +163,11 @@ class Hider {
   int tilesX_ = 0;  // in the current region
   size_t maxSamples_ = 0;
   int maxRegionW_ = 0, maxRegionH_ = 0;
-  uint32_t poolCapacity_ = 0;
+  uint32_t poolCapacity_ = 0;  // 0 until transparency is expected or met
   // Every key and list head of the buffers is clear: finish() clears the bucket's
   // region behind its filter, so begin() need not.
   bool clean_ = false;
   uint32_t dropped_ = 0;
-  // A transparent hit was seen, or was expected: the general kernel from now on.
-  bool transparency_ = false;
   // The frame's filter kernel without a resolve pass, built while the first bucket is
   // diced and shaded.
   std::future<void> filterReady_;
