@@ -80,11 +80,10 @@ TEST(Hider, TransparencyFromAShaderAloneIsComposited) {
   // No Opacity attribute below one: the hider starts with no fragment pool (and no list
   // heads), the veil's fragments overflow it, and the bucket is redone with one. Red at
   // opacity 0.5 over opaque white: 0.5 red + 0.5 white.
-  std::string rib = std::string(kOrtho) + "Option \"searchpath\" \"shader\" [\"" +
-                    SLVK_SOURCE_DIR + "/tests/shaders:&\"]\nWorldBegin\n" +
-                    "AttributeBegin\nSurface \"veil\"\n" + square(2, "1 0 0", 1.f) +
-                    "AttributeEnd\nSurface \"constant\"\n" + square(3, "1 1 1", 1.f) +
-                    "WorldEnd\n";
+  std::string rib = std::string(kOrtho) + "Option \"searchpath\" \"shader\" [\"" + SLVK_SOURCE_DIR +
+                    "/tests/shaders:&\"]\nWorldBegin\n" + "AttributeBegin\nSurface \"veil\"\n" +
+                    square(2, "1 0 0", 1.f) + "AttributeEnd\nSurface \"constant\"\n" +
+                    square(3, "1 1 1", 1.f) + "WorldEnd\n";
   Frame f = render(rib);
   ASSERT_EQ(f.frames, 1);
   EXPECT_GE(f.stats.bucketRetries, 1);
