@@ -34,9 +34,11 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
       o << "  " << name << " = 0.0;\n";
     } else if (G == Global::L || G == Global::Cl || G == Global::Ol || G == Global::Ps) {
       o << "  " << name << " = vec3(0.0);\n";
-    } else if (!read && (G == Global::Ci)) {
+    } else if ((!read || cs.cls == ShaderClass::Surface) && G == Global::Ci) {
+      // A surface's Ci starts black and its Oi opaque (nothing is diced into them: what
+      // the planes held is another grid's); an atmosphere reads the surface's.
       o << "  " << name << " = vec3(0.0);\n";
-    } else if (!read && (G == Global::Oi)) {
+    } else if ((!read || cs.cls == ShaderClass::Surface) && G == Global::Oi) {
       o << "  " << name << " = vec3(1.0);\n";
     } else if (variant.uniformColors && (G == Global::Cs || G == Global::Os)) {
       o << "  " << name << " = slvk_pv(slvk_obase + "

@@ -47,7 +47,7 @@ slvk_layer(texture SOURCES texture/map_store.cpp DEPS slvk_image slvk_vk)
 # A frame: its stages, from planning to the displays.
 slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kernel_cache.cpp
   render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp render/filter_kernel.cpp
-  render/imager.cpp render/frame_maps.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
+  render/imager.cpp render/frame_maps.cpp render/kept_frame.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
 # The front ends: RIB and the C binding.
 slvk_layer(ri SOURCES ri/requests.cpp ri/rib_reader.cpp ri/ri_api.cpp DEPS slvk_render ZLIB::ZLIB)
 

@@ -13,7 +13,7 @@ add_executable(slvk_tests
   abi_test.cpp derivative_test.cpp kernel_test.cpp language_test.cpp noise_test.cpp
   render_test.cpp hider_test.cpp geometry_test.cpp primvar_test.cpp rib_requests_test.cpp
   ri_api_test.cpp ri_vforms_test.cpp front_end_test.cpp image_regression_test.cpp map_test.cpp shadow_test.cpp occlusion_test.cpp curves_test.cpp
-  filter_test.cpp tiff_file_test.cpp hostile_rib_test.cpp
+  filter_test.cpp tiff_file_test.cpp hostile_rib_test.cpp kept_grids_test.cpp
   test_util.cpp compile_util.cpp)
 # The tests read images with OpenImageIO themselves (the renderer writes them through
 # its plugin).

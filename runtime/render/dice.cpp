@@ -16,16 +16,48 @@ GridBatch::Slot::Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize var
       timer(ctx) {}
 
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
-                     PrintBuffer& prints, const MapStore& maps)
+                     PrintBuffer& prints, const MapStore& maps, bool keepGrids, SpareSlots* spares)
     : ctx_(ctx),
       params_(params),
       prints_(prints),
       maps_(maps),
       gridWords_(gridRecordWords(plan.maxLights)),
-      stride_(kPoints) {
-  for (auto& s : slots_)
-    s = std::make_unique<Slot>(ctx, static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4,
-                               static_cast<VkDeviceSize>(plan.planes) * stride_ * 4);
+      stride_(kPoints),
+      varBytes_(static_cast<VkDeviceSize>(plan.planes) * kPoints * 4),
+      keep_(keepGrids),
+      spares_(spares) {
+  for (auto& s : slots_) s = makeSlot();
+}
+
+GridBatch::~GridBatch() {
+  if (!spares_) return;
+  // At most a frame's worth of spares (the first batches of a bucket are small).
+  constexpr size_t kMostSpares = 16;
+  auto give = [&](std::unique_ptr<Slot>& s) {
+    if (!s || spares_->size() >= kMostSpares) return;
+    ctx_.wait(s->inFlight);
+    s->ranges.clear();
+    s->added.clear();
+    s->order.clear();
+    s->used = s->points = s->micropolygons = 0;
+    s->holdsBatch = false;
+    spares_->push_back(std::move(s));
+  };
+  for (auto& bucket : kept_)
+    for (auto& s : bucket) give(s);
+  for (auto& s : slots_) give(s);
+}
+
+std::unique_ptr<GridBatch::Slot> GridBatch::makeSlot() const {
+  VkDeviceSize gridBytes = static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4;
+  if (spares_)
+    for (auto it = spares_->begin(); it != spares_->end(); ++it)
+      if ((*it)->grids.size() == gridBytes && (*it)->var.size() == varBytes_) {
+        auto s = std::move(*it);
+        spares_->erase(it);
+        return s;
+      }
+  return std::make_unique<Slot>(ctx_, gridBytes, varBytes_);
 }
 
 void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {

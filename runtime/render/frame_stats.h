@@ -28,6 +28,9 @@ struct FrameStats {
   // The paper's elaborated instances: records completed on the device per frame.
   int instancesElaborated = 0;
   double elaborateSeconds = 0;
+  // The frame was shaded, hidden and filtered again over the grids kept from an earlier
+  // one (Renderer::keepGrids): the counts are that frame's, the times this one's.
+  bool replayed = false;
   // The texture cache (maps on the device): the paper's "texture on demand".
   struct Maps {
     int maps = 0, read = 0, levels = 0, levelsDropped = 0, probes = 0;

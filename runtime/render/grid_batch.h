@@ -4,7 +4,9 @@
 // a dispatch with; a flush (shade.cpp) runs every run's displacement, then surface
 // (its lights compiled in), then atmosphere kernels, and records the hider's passes
 // over the shaded batch, all in one submit. Two batches take turns: one is diced on
-// the host while the other runs on the device.
+// the host while the other runs on the device. A batch that keeps its grids (for the
+// previewer) holds every batch's buffers after it ran, bucket by bucket, so that the
+// frame can be shaded, hidden and filtered again over them (replayBucket).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,6 +24,8 @@
 namespace slvk {
 
 class GridBatch {
+  struct Slot;  // one batch's device buffers, and its submission while it runs
+
  public:
   // A batch holds up to kGrids grids and kPoints points, packed one after another:
   // small grids (a primitive of a few pixels is a grid of a few points) share a batch
@@ -36,13 +40,22 @@ class GridBatch {
   // after it holds twice as many, up to kGrids.
   static constexpr uint32_t kFirstGrids = 32;
 
+  // Slots of batches no longer kept, for later batches to reuse: their memory is
+  // touched already (fresh memory is slow, see buckets.cpp).
+  using SpareSlots = std::vector<std::unique_ptr<Slot>>;
   GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
-            const MapStore& maps);
+            const MapStore& maps, bool keepGrids = false, SpareSlots* spares = nullptr);
+  // Every slot goes to the spares (when given).
+  ~GridBatch();
   bool full() const {
     return slot().used == limit_ || slot().points + abi::kGridMaxPoints > kPoints;
   }
-  // A new bucket (or the same again): batches start small.
-  void beginBucket() { limit_ = kFirstGrids; }
+  // A new bucket (or the same again: then the grids kept are not of one bucket each,
+  // and cannot be replayed): batches start small.
+  void beginBucket() {
+    limit_ = kFirstGrids;
+    if (keep_) kept_.emplace_back();
+  }
   // Dices the grid into the next place of the batch (dice.cpp).
   void add(GridRef& ref, FrameStats& stats, const Hider& hider);
   // Records the batch's shading and the hider's passes over it and submits them
@@ -53,6 +66,13 @@ class GridBatch {
                     FrameStats& stats);
   // Waits for the batches in flight (before the hider's results are read).
   std::string drain(const KernelCache& kernels, slc::StringTable& strings);
+  // With keepGrids: the batches of the bucket begun `bucket`-th, shaded again with the
+  // instance records as the parameter buffer holds them now, then hidden, in the order
+  // they first ran. Displacement does not run again (its results are in the planes),
+  // nor does the cull pass (the grids it culled are marked in their records).
+  std::string replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
+                           slc::StringTable& strings, FrameStats& stats);
+  size_t keptBuckets() const { return kept_.size(); }
 
  private:
   // A shader run over a range's grids with an instance record of its own.
@@ -91,7 +111,6 @@ class GridBatch {
     uint32_t cull[abi::kCullEntryWords];  // tiles and depth for the cull pass
     uint32_t micropolygons;
   };
-  // One batch's device buffers, and its submission while it runs.
   struct Slot {
     Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes);
     vk::Buffer grids, var;
@@ -106,6 +125,11 @@ class GridBatch {
     vk::Context::Submission inFlight;
     vk::DeviceTimer timer;
     FrameStats* stats = nullptr;  // where its device times go
+    // What a kept batch ran (with keepGrids): its grids, micropolygons, the hider's tag
+    // and the bucket; `ranges` stay too.
+    bool holdsBatch = false;
+    uint32_t keptGrids = 0, keptMicropolygons = 0, tag = 0;
+    size_t bucket = 0;
   };
   Slot& slot() { return *slots_[current_]; }
   const Slot& slot() const { return *slots_[current_]; }
@@ -120,13 +144,21 @@ class GridBatch {
   void await(Slot& s, FrameStats& stats);
   // await(), then frees what the batch held; returns its printf output.
   std::string complete(Slot& s, const KernelCache& kernels, slc::StringTable& strings);
+  std::unique_ptr<Slot> makeSlot() const;
+  // With keepGrids: slot i, once complete, goes to its bucket's kept batches and a
+  // fresh slot takes its place.
+  std::string keepSlot(int i, const KernelCache& kernels, slc::StringTable& strings);
 
   vk::Context& ctx_;
   vk::Buffer& params_;
   PrintBuffer& prints_;
   const MapStore& maps_;
   uint32_t gridWords_, stride_;
+  VkDeviceSize varBytes_;
   std::unique_ptr<Slot> slots_[2];
+  bool keep_;
+  std::vector<std::vector<std::unique_ptr<Slot>>> kept_;  // per bucket begun
+  SpareSlots* spares_;
   int current_ = 0;
   uint32_t batchTag_ = 0;
   uint32_t limit_ = kFirstGrids;  // grids in the batch being diced

@@ -131,6 +131,9 @@ class Hider {
   // the pool has then grown (if it could) and the bucket must be rendered again.
   bool poolHeld();
   bool poolCanGrow() const;
+  // No fragment pool: every micropolygon hidden so far was opaque (a transparent one
+  // overflows the empty pool, and poolHeld() then says so).
+  bool opaqueOnly() const { return poolCapacity_ == 0; }
   // The hider kernel the buckets use now.
   HiderKernels::Hide hideKernel() const;
   // Resolves and filters the bucket; per tile pixel: rgba, z, the output variables.

@@ -10,6 +10,7 @@
 #include "render/frame_maps.h"
 #include "render/grid_batch.h"
 #include "render/imager.h"
+#include "render/kept_frame.h"
 #include "shade/shader_library.h"
 
 namespace slvk {
@@ -62,24 +63,26 @@ void Renderer::print(const std::string& text) {
   if (!text.empty()) printOutput(text);
 }
 
+void Renderer::prepareMaps(const FramePlan& plan, const Scene& scene) {
+  MapSettings ms;
+  ms.budgetBytes = scene.options.textureMemoryKB * 1024;
+  ms.searchPath = scene.options.textureSearchPath;
+  ms.shadowBias = scene.options.shadowBias;
+  auto names = frameMapNames(plan, scene, shaders_.strings());
+  maps_.prepare(names, shaders_.strings(), ms, messages);
+  const MapStats& m = maps_.stats();
+  stats_.maps = {
+      m.maps,  m.read,        m.levels,     m.levelsDropped, static_cast<int>(names.size()),
+      m.bytes, m.budgetBytes, m.readSeconds};
+}
+
 std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
   auto f = std::make_unique<PreparedFrame>();
   f->scene = &scene;
   f->plan = planFrame(scene, shaders_, messages);
   f->params = f->plan.records->upload(ctx_);
   // The maps the instances name, on the device before any kernel runs.
-  {
-    MapSettings ms;
-    ms.budgetBytes = scene.options.textureMemoryKB * 1024;
-    ms.searchPath = scene.options.textureSearchPath;
-    ms.shadowBias = scene.options.shadowBias;
-    auto names = frameMapNames(f->plan, scene, shaders_.strings());
-    maps_.prepare(names, shaders_.strings(), ms, messages);
-    const MapStats& m = maps_.stats();
-    stats_.maps = {
-        m.maps,  m.read,        m.levels,     m.levelsDropped, static_cast<int>(names.size()),
-        m.bytes, m.budgetBytes, m.readSeconds};
-  }
+  prepareMaps(f->plan, scene);
   // Elaborate the instances: defaults that were not given, once per instance.
   auto t0 = Clock::now();
   std::vector<std::pair<const slc::ShaderInterface*, uint32_t>> todo;
@@ -128,13 +131,11 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
   }
 }
 
-RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& outputPath) {
-  const Scene& scene = *frame.scene;
+bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const HiderSettings& hs,
+                             const std::vector<PixelRect>& tiles, RenderedImage& img,
+                             const std::string& outputPath, const BucketFn& bucket) {
   const Options& opt = scene.options;
-  RenderedImage img;
-  HiderSettings hs = hiderSettings(scene, frame.plan, img);
   PixelRect crop = cropRect(opt);
-  std::vector<PixelRect> tiles = planTiles(crop, opt, hs);
   int maxRegionW = 0, maxRegionH = 0;
   for (const auto& t : tiles) {
     PixelRect r = regionOf(t, opt, hs);
@@ -161,7 +162,7 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   img.width = crop.w;
   {
     // Depth files keep the camera: current space is camera space here.
-    const FrameSpaces& sp = frame.plan.camera.spaces;
+    const FrameSpaces& sp = plan.camera.spaces;
     glm::mat4 toScreen = sp.currentToScreen * sp.worldToCurrent;
     std::memcpy(img.worldToCamera, &sp.worldToCurrent[0][0], 64);
     std::memcpy(img.worldToScreen, &toScreen[0][0], 64);
@@ -172,11 +173,9 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   img.rgba.assign(pixels * 4, 0.f);
   img.z.assign(pixels, 0.f);
   for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
-  GridBatch batch(ctx_, frame.plan, *frame.params, prints_, maps_);
   std::vector<float> tilePixels;
   for (size_t t = 0; t < tiles.size(); ++t) {
-    renderBucket(frame, batch, hider, regionOf(tiles[t], opt, hs), tiles[t], static_cast<double>(t),
-                 static_cast<double>(tiles.size()));
+    if (!bucket(t, hider, regionOf(tiles[t], opt, hs), tiles[t])) return false;
     auto tf = Clock::now();
     hider.finish(tilePixels);
     copyTile(tilePixels, tiles[t], crop, img);
@@ -193,7 +192,95 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
     print(applyImager(ctx_, shaders_.strings(), *opt.imager, img, opt.xres, opt.yres, maps_,
                       messages));
   if (writeFiles) stats_.displaysNotWritten = writeDisplays(img, opt, outputPath, messages);
+  return true;
+}
+
+RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& outputPath) {
+  const Scene& scene = *frame.scene;
+  RenderedImage img;
+  HiderSettings hs = hiderSettings(scene, frame.plan, img);
+  std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
+  auto batch = std::make_unique<GridBatch>(ctx_, frame.plan, *frame.params, prints_, maps_,
+                                           keepGrids, keepGrids ? &spareSlots_ : nullptr);
+  renderBuckets(scene, frame.plan, hs, tiles, img, outputPath,
+                [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
+                  renderBucket(frame, *batch, hider, region, tile, static_cast<double>(t),
+                               static_cast<double>(tiles.size()));
+                  return true;
+                });
+  // Kept when shading the grids again gives the same (no transparency: culling then
+  // hides nothing a later edit could uncover, and a replay meeting transparency knows).
+  if (keepGrids && stats_.bucketRetries == 0 && hider_->opaqueOnly() &&
+      batch->keptBuckets() == tiles.size() && reshadeable(frame.plan)) {
+    auto k = std::make_unique<KeptFrame>();
+    k->params = frame.params;
+    k->batches = std::move(batch);
+    k->tiles = tiles;
+    k->hider = hs;
+    describePlan(frame.plan, scene, *k);
+    kept_.insert(kept_.begin(), std::move(k));
+    if (kept_.size() > 2) kept_.pop_back();
+    keptThisFrame_ = true;
+  }
   return img;
+}
+
+bool Renderer::replay(const Scene& scene, const std::string& outputPath, RenderedImage& img) {
+  if (kept_.empty()) return false;
+  std::vector<std::string> planMessages;
+  FramePlan plan = planFrame(scene, shaders_, planMessages);
+  RenderedImage out;
+  HiderSettings hs = hiderSettings(scene, plan, out);
+  std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
+  std::vector<KeptFrame::Span> edited;
+  auto it = std::find_if(kept_.begin(), kept_.end(), [&](const std::unique_ptr<KeptFrame>& k) {
+    return editedInstances(*k, plan, scene, hs, tiles, edited);
+  });
+  if (it == kept_.end()) return false;
+  KeptFrame& k = **it;
+  for (auto& m : planMessages) messages.push_back(m);
+  prepareMaps(plan, scene);
+  // The edited records into the kept parameters, elaborated again.
+  auto t0 = Clock::now();
+  std::vector<std::pair<const slc::ShaderInterface*, uint32_t>> todo;
+  for (const KeptFrame::Span& s : edited) {
+    std::memcpy(k.params->as<uint32_t>() + s.base, plan.records->words().data() + s.base,
+                static_cast<size_t>(s.size) * 4);
+    todo.emplace_back(s.shader, s.base);
+  }
+  instances_.run(*k.params, todo);
+  stats_.elaborateSeconds = since(t0);
+  stats_.instancesElaborated = static_cast<int>(todo.size());
+  bool whole = renderBuckets(
+      scene, plan, hs, tiles, out, outputPath,
+      [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
+        hider.begin(region, tile);
+        auto ts = Clock::now();
+        print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(), stats_));
+        stats_.shadeSeconds += since(ts);
+        return hider.poolHeld();  // false: an edit made something transparent
+      });
+  if (!whole) {
+    kept_.erase(it);
+    return false;
+  }
+  k.words = plan.records->words();
+  // The counts of the frame the grids were kept from; this frame's times.
+  FrameStats timed = stats_;
+  stats_ = k.stats;
+  stats_.replayed = true;
+  stats_.device = timed.device;
+  stats_.shadeSeconds = timed.shadeSeconds;
+  stats_.filterSeconds = timed.filterSeconds;
+  stats_.elaborateSeconds = timed.elaborateSeconds;
+  stats_.instancesElaborated = timed.instancesElaborated;
+  stats_.maps = timed.maps;
+  stats_.hiderBytes = timed.hiderBytes;
+  stats_.displaysNotWritten = timed.displaysNotWritten;
+  stats_.diceSeconds = 0;
+  std::rotate(kept_.begin(), it, it + 1);  // the latest first
+  img = std::move(out);
+  return true;
 }
 
 RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath) {
@@ -202,12 +289,19 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   messages.clear();
   int probes = kernels_.probes, built = kernels_.built;
   double compile = kernels_.compileSeconds;
-  auto frame = prepare(scene);
-  RenderedImage img = renderPrepared(*frame, outputPath);
+  RenderedImage img;
+  keptThisFrame_ = false;
+  if (!keepGrids || !replay(scene, outputPath, img)) {
+    stats_ = {};
+    auto frame = prepare(scene);
+    img = renderPrepared(*frame, outputPath);
+  }
   stats_.kernelProbes = kernels_.probes - probes;
   stats_.kernelsBuilt = kernels_.built - built;
   stats_.compileSeconds = kernels_.compileSeconds - compile;
   stats_.totalSeconds = since(tStart);
+  // A frame kept just now keeps what it counted, for the frames replayed over it.
+  if (keptThisFrame_) kept_.front()->stats = stats_;
   return img;
 }
 

@@ -2,8 +2,9 @@
 // Renders a Scene on a Vulkan context as a sequence of stages, each a unit of its own:
 // plan (frame_plan), split and bound (split), buckets (buckets), then per bucket dice
 // (dice.cpp), shade (shade.cpp), hide, resolve and filter (hider), and last the imager
-// (imager) and the displays (image/write_image). A prepared frame keeps its plan,
-// records and grids, so the stages from dicing on can run again over them.
+// (imager) and the displays (image/write_image). With keepGrids, the renderer keeps
+// the last frames' diced batches on the device (kept_frame.h), and a frame that differs
+// only in parameter values is shaded, hidden and filtered again over them.
 #include <functional>
 #include <future>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "image/image.h"
 #include "render/frame_plan.h"
 #include "render/frame_stats.h"
+#include "render/grid_batch.h"
 #include "render/hider.h"
 #include "render/kernel_cache.h"
 #include "render/split.h"
@@ -28,11 +30,12 @@ namespace slvk {
 struct PreparedFrame {
   const Scene* scene = nullptr;
   FramePlan plan;
-  std::unique_ptr<vk::Buffer> params;  // the parameter records, elaborated
+  std::shared_ptr<vk::Buffer> params;  // the parameter records, elaborated
   std::vector<GridRef> grids;
 };
 
 class GridBatch;
+struct KeptFrame;
 
 class Renderer {
  public:
@@ -51,6 +54,12 @@ class Renderer {
   std::function<void(const std::string&)> printOutput;
   // Whether render() writes the displays' files (tests and benchmarks turn it off).
   bool writeFiles = true;
+  // The previewer's re-shading: keep the diced grids of the last two frames (a preview
+  // and a final one) on the device, and render a frame that differs from one of them
+  // only in parameter values of surface, atmosphere, light or imager instances by
+  // shading, hiding and filtering those grids again: no planning of grids, splitting
+  // or dicing (FrameStats::replayed). Anything else renders in full.
+  bool keepGrids = false;
   // Messages (warnings) from the last frame.
   std::vector<std::string> messages;
 
@@ -60,6 +69,17 @@ class Renderer {
   void renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider, const PixelRect& region,
                     const PixelRect& tile, double done, double of);
   void print(const std::string& text);
+  // The maps the plan's instances name, on the device.
+  void prepareMaps(const FramePlan& plan, const Scene& scene);
+  // The frame's image through its hider, bucket by bucket (`bucket` hides a bucket's
+  // grids; false: give up the frame), then the imager and the displays.
+  using BucketFn = std::function<bool(size_t index, Hider& hider, const PixelRect& region,
+                                      const PixelRect& tile)>;
+  bool renderBuckets(const Scene& scene, const FramePlan& plan, const HiderSettings& hs,
+                     const std::vector<PixelRect>& tiles, RenderedImage& img,
+                     const std::string& outputPath, const BucketFn& bucket);
+  // A frame over kept grids; false when none serves the scene (or it met transparency).
+  bool replay(const Scene& scene, const std::string& outputPath, RenderedImage& img);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;
@@ -75,6 +95,11 @@ class Renderer {
   FrameStats stats_;
   // The last frame's hider, whose buffers the next frame reuses when they fit.
   std::unique_ptr<Hider> hider_;
+  // With keepGrids: the slots of batches no longer kept, then the frames kept, the
+  // latest first (whose slots go to the spares when they go).
+  GridBatch::SpareSlots spareSlots_;
+  std::vector<std::unique_ptr<KeptFrame>> kept_;
+  bool keptThisFrame_ = false;
 };
 
 }  // namespace slvk

@@ -55,6 +55,13 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
+  if (keep_) {
+    s.holdsBatch = true;
+    s.keptGrids = s.used;
+    s.keptMicropolygons = s.micropolygons;
+    s.tag = batchTag_;
+    s.bucket = kept_.size() - 1;
+  }
   hider.record(cmd, s.grids, s.var, s.mpEntries, s.micropolygons, stride_, gridWords_, s.used,
                batchTag_++);
   s.timer.stamp(cmd, &stats.device.hide);
@@ -74,9 +81,49 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
     out = complete(s, kernels, strings);
     hider.resetDescriptors();
   }
-  s.ranges.clear();
+  if (!keep_) s.ranges.clear();
   current_ ^= 1;
+  // The batch before this one, complete, is kept; the next is diced into a fresh slot.
+  if (keep_) out += keepSlot(current_, kernels, strings);
   limit_ = std::min(limit_ * 2, kGrids);
+  return out;
+}
+
+std::string GridBatch::keepSlot(int i, const KernelCache& kernels, slc::StringTable& strings) {
+  Slot& s = *slots_[i];
+  if (!s.holdsBatch) return "";
+  std::string out = complete(s, kernels, strings);
+  kept_[s.bucket].push_back(std::move(slots_[i]));
+  slots_[i] = makeSlot();
+  return out;
+}
+
+std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
+                                    slc::StringTable& strings, FrameStats& stats) {
+  bool printing = false;
+  for (const auto* sites : kernels.printSites()) printing |= !sites->empty();
+  std::string out;
+  for (auto& kept : kept_.at(bucket)) {
+    Slot& s = *kept;
+    VkCommandBuffer cmd = ctx_.begin();
+    vk::Context::computeBarrier(cmd);
+    s.timer.start(cmd);
+    for (const Range& r : s.ranges)
+      r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
+    vk::Context::computeBarrier(cmd);
+    dispatchStage(cmd, s, &Range::atmos);
+    s.timer.stamp(cmd, &stats.device.shade);
+    hider.record(cmd, s.grids, s.var, s.mpEntries, s.keptMicropolygons, stride_, gridWords_,
+                 s.keptGrids, s.tag);
+    s.timer.stamp(cmd, &stats.device.hide);
+    s.inFlight = ctx_.submit(cmd);
+    s.stats = &stats;
+    if (printing || !ctx_.pushDescriptorSet()) {
+      out += complete(s, kernels, strings);
+      hider.resetDescriptors();
+    }
+  }
+  for (auto& kept : kept_[bucket]) out += complete(*kept, kernels, strings);
   return out;
 }
 
@@ -94,6 +141,10 @@ std::string GridBatch::drain(const KernelCache& kernels, slc::StringTable& strin
   // The older batch first (printf order).
   std::string out = complete(*slots_[current_], kernels, strings);
   out += complete(*slots_[current_ ^ 1], kernels, strings);
+  if (keep_) {
+    out += keepSlot(current_, kernels, strings);
+    out += keepSlot(current_ ^ 1, kernels, strings);
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -234,6 +235,7 @@ void Scene::worldBegin() {
   worldToCamera_ = ctm_;
   coordSys_["world"] = worldToCamera_;
   prims_.clear();
+  primitivesChanged();
 }
 
 void Scene::worldEnd() {
@@ -244,6 +246,7 @@ void Scene::worldEnd() {
   inWorld_ = false;
   if (render_ && !aborted_) render_(*this);
   prims_.clear();
+  primitivesChanged();
   lights_.clear();
   attrStack_.resize(1);
   xformStack_.clear();
@@ -478,6 +481,7 @@ void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s,
     return;
   }
   prims_.push_back({std::move(s), ctm_, attrStack_.back(), std::move(vars)});
+  primitivesChanged();
 }
 
 void Scene::sphere(float radius, float zmin, float zmax, float thetamax) {
@@ -664,6 +668,12 @@ void Scene::objectInstance(int id) {
   glm::mat4 rel = ctm_ * glm::inverse(it->second.base);
   for (const Primitive& p : it->second.prims)
     prims_.push_back({p.surface, rel * p.objectToCamera, p.attrs, p.vars});
+  primitivesChanged();
+}
+
+void Scene::primitivesChanged() {
+  static std::atomic<uint64_t> versions{0};
+  primitivesVersion_ = ++versions;
 }
 
 void Scene::polygonPoints(const std::vector<glm::vec3>& P, const std::vector<VarInput>& vars,

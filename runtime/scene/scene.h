@@ -220,6 +220,10 @@ class Scene {
   // What WorldEnd renders; the renderer is set by the host (slrender, tests).
   void setRenderer(std::function<void(const Scene&)> r) { render_ = std::move(r); }
   const std::vector<Primitive>& primitives() const { return prims_; }
+  // Changes whenever a primitive is added or the list cleared, to a number no other
+  // list of primitives had in this process (a copy of the scene keeps it): two scenes
+  // of the same version hold the same geometry (the previewer's kept grids).
+  uint64_t primitivesVersion() const { return primitivesVersion_; }
   const std::vector<Light>& lights() const { return lights_; }
   const glm::mat4& worldToCamera() const { return worldToCamera_; }
   const std::map<std::string, glm::mat4>& coordinateSystems() const { return coordSys_; }
@@ -281,6 +285,8 @@ class Scene {
   glm::mat4 worldToCamera_{1.f};
   bool inWorld_ = false;
   std::vector<Primitive> prims_;
+  uint64_t primitivesVersion_ = 0;
+  void primitivesChanged();
   std::vector<Light> lights_;
   std::map<std::string, glm::mat4> coordSys_;  // system -> camera
   std::function<void(const Scene&)> render_;

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -176,6 +177,7 @@ int main(int argc, char** argv) {
       slvk::vk::Context ctx(co);
       slvk::Renderer renderer(ctx, shaders);
       renderer.writeFiles = false;
+      renderer.keepGrids = true;  // a parameter edit re-shades the grids of the last frame
       slview::View view(renderer, std::move(kept));
       slview::PanelState state;
       for (const auto& e : edits)
@@ -255,30 +257,40 @@ int main(int argc, char** argv) {
             view.scene().lights().empty() ? "" : std::to_string(view.scene().lights().back().id);
         finished(false);
         Figure surfaceEdit, lightEdit, lightToggle, orbit;
+        // A run of edits of each kind (a look developer drags one slider, then another).
         const int runs = 7;
-        for (int r = 0; r < runs; ++r) {
-          if (!sparam.empty()) {
+        auto timed = [&](Figure& f, const std::function<void(int)>& edit, bool preview) {
+          for (int r = 0; r < runs; ++r) {
             auto t0 = Clock::now();
-            view.apply({"surface", sname, sparam, r % 2 ? "0.3" : "0.6"});
-            finished(false);
-            surfaceEdit.ms.push_back(since(t0) * 1e3);
+            edit(r);
+            finished(preview);
+            f.ms.push_back(since(t0) * 1e3);
+            presenter.frame([&] { slview::drawPanel(view, state); });
           }
-          if (!light.empty()) {
-            auto t0 = Clock::now();
-            view.apply({"light", light, "intensity", r % 2 ? "0.8" : "1.2"});
-            finished(false);
-            lightEdit.ms.push_back(since(t0) * 1e3);
-            t0 = Clock::now();
-            view.apply({"light", light, "on", r % 2 ? "1" : "0"});
-            finished(false);
-            lightToggle.ms.push_back(since(t0) * 1e3);
-          }
-          auto t0 = Clock::now();
-          view.orbit(0.05f, 0.f);
-          finished(true);
-          orbit.ms.push_back(since(t0) * 1e3);
-          presenter.frame([&] { slview::drawPanel(view, state); });
+        };
+        if (!sparam.empty())
+          timed(
+              surfaceEdit,
+              [&](int r) {
+                view.apply({"surface", sname, sparam, r % 2 ? "0.3" : "0.6"});
+              },
+              false);
+        if (!light.empty()) {
+          timed(
+              lightEdit,
+              [&](int r) {
+                view.apply({"light", light, "intensity", r % 2 ? "0.8" : "1.2"});
+              },
+              false);
+          timed(
+              lightToggle,
+              [&](int r) {
+                view.apply({"light", light, "on", r % 2 ? "1" : "0"});
+              },
+              false);
         }
+        timed(
+            orbit, [&](int) { view.orbit(0.05f, 0.f); }, true);
         std::vector<double> o = orbit.ms;
         std::sort(o.begin(), o.end());
         double device =

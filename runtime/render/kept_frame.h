@@ -1,0 +1,57 @@
+#pragma once
+// A frame kept for the previewer (Renderer::keepGrids): its diced and shaded batches on
+// the device, its parameter records, and what decides whether a later frame may be
+// shaded, hidden and filtered again over them instead of being planned, split and
+// diced. It may when the scene holds the same primitives and the new plan lays out the
+// same records with the same words, except inside instance records of surface,
+// atmosphere and light shaders: a parameter edit. A camera move, a light switched, a
+// shader reloaded or a displacement edit changes other words, kernels or grids.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/frame_plan.h"
+#include "render/frame_stats.h"
+#include "render/grid_batch.h"
+#include "render/hider.h"
+
+namespace slvk {
+
+struct KeptFrame {
+  std::shared_ptr<vk::Buffer> params;  // elaborated: replays rewrite the edited records
+  std::unique_ptr<GridBatch> batches;  // per bucket, in the order of `tiles`
+  std::vector<PixelRect> tiles;
+  HiderSettings hider;
+  FrameStats stats;  // what the frame counted when it was rendered in full
+  // The plan's identity: records as planned (before elaboration), the instance records
+  // in them, the kernels' groups, and the options the split read.
+  struct Span {
+    uint32_t base = 0, size = 0;
+    const slc::ShaderInterface* shader = nullptr;
+  };
+  std::vector<uint32_t> words;
+  std::vector<Span> instances;  // by base
+  std::vector<std::pair<std::string, size_t>> groups;
+  uint64_t primitivesVersion = 0;
+  float shadingRateScale = 1, relativeDetail = 1, filterWidth[2] = {0, 0};
+  int gridSize = 0;
+};
+
+// The plan's identity, as KeptFrame keeps it.
+void describePlan(const FramePlan& plan, const Scene& scene, KeptFrame& into);
+
+// Whether shading a plan's grids again gives what shading them once gave: the surfaces
+// and atmospheres write no global variable but Ci and Oi (which a surface starts as
+// black and opaque), so what they read is as dicing and displacement left it.
+bool reshadeable(const FramePlan& plan);
+
+// The instance records of `plan` whose words differ from the kept frame's, when the
+// kept grids serve the plan (else false): the same primitives, options, groups and
+// records, but for words inside instance records of shaders other than displacement.
+bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& scene,
+                     const HiderSettings& hider, const std::vector<PixelRect>& tiles,
+                     std::vector<KeptFrame::Span>& edited);
+
+}  // namespace slvk
