@@ -8,11 +8,14 @@
 
 namespace slvk {
 
-GridBatch::Slot::Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes)
-    : grids(ctx, gridBytes),
-      var(ctx, varBytes),
-      mpEntries(ctx, (kPoints + 256) * 4),
-      cull(ctx, kGrids * abi::kCullEntryWords * 4),
+GridBatch::Slot::Slot(vk::Context& ctx, uint32_t gridCount, uint32_t points, uint32_t gridWords,
+                      uint32_t planes)
+    : gridCapacity(gridCount),
+      pointCapacity(points),
+      grids(ctx, static_cast<VkDeviceSize>(gridCount) * gridWords * 4),
+      var(ctx, static_cast<VkDeviceSize>(planes) * points * 4),
+      mpEntries(ctx, (static_cast<VkDeviceSize>(points) + 256) * 4),
+      cull(ctx, static_cast<VkDeviceSize>(gridCount) * abi::kCullEntryWords * 4),
       timer(ctx) {}
 
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
@@ -22,19 +25,24 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
       prints_(prints),
       maps_(maps),
       gridWords_(gridRecordWords(plan.maxLights)),
-      stride_(kPoints),
-      varBytes_(static_cast<VkDeviceSize>(plan.planes) * kPoints * 4),
+      planes_(static_cast<uint32_t>(plan.planes)),
       keep_(keepGrids),
       spares_(spares) {
-  for (auto& s : slots_) s = makeSlot();
+  // Two slots of the largest batch take turns; kept batches get slots of their size.
+  if (!keep_)
+    for (auto& s : slots_) s = makeSlot(kGrids);
 }
 
 GridBatch::~GridBatch() {
   if (!spares_) return;
-  // At most a frame's worth of spares (the first batches of a bucket are small).
-  constexpr size_t kMostSpares = 16;
+  // Spares up to a bound, the latest kept first (the next frame is most likely alike).
+  constexpr size_t kMostSpareBytes = size_t(128) << 20;
+  size_t held = slotBytes(*spares_);
   auto give = [&](std::unique_ptr<Slot>& s) {
-    if (!s || spares_->size() >= kMostSpares) return;
+    if (!s) return;
+    size_t bytes = s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+    if (held + bytes > kMostSpareBytes) return;
+    held += bytes;
     ctx_.wait(s->inFlight);
     s->ranges.clear();
     s->added.clear();
@@ -48,19 +56,45 @@ GridBatch::~GridBatch() {
   for (auto& s : slots_) give(s);
 }
 
-std::unique_ptr<GridBatch::Slot> GridBatch::makeSlot() const {
-  VkDeviceSize gridBytes = static_cast<VkDeviceSize>(kGrids) * gridWords_ * 4;
-  if (spares_)
-    for (auto it = spares_->begin(); it != spares_->end(); ++it)
-      if ((*it)->grids.size() == gridBytes && (*it)->var.size() == varBytes_) {
-        auto s = std::move(*it);
-        spares_->erase(it);
-        return s;
-      }
-  return std::make_unique<Slot>(ctx_, gridBytes, varBytes_);
+size_t GridBatch::slotBytes(const SpareSlots& slots) {
+  size_t bytes = 0;
+  for (const auto& s : slots)
+    if (s) bytes += s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+  return bytes;
+}
+
+size_t GridBatch::deviceBytes() const {
+  size_t bytes = 0;
+  for (const auto& bucket : kept_) bytes += slotBytes(bucket);
+  for (const auto& s : slots_)
+    if (s) bytes += s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+  return bytes;
+}
+
+std::unique_ptr<GridBatch::Slot> GridBatch::makeSlot(uint32_t grids) const {
+  uint32_t points = std::min(kPoints, grids * abi::kGridMaxPoints);
+  if (spares_) {
+    // The smallest spare that holds the batch, of the frame's record and plane sizes.
+    auto best = spares_->end();
+    for (auto it = spares_->begin(); it != spares_->end(); ++it) {
+      const Slot& s = **it;
+      if (s.gridCapacity >= grids && s.pointCapacity >= points &&
+          s.grids.size() == static_cast<VkDeviceSize>(s.gridCapacity) * gridWords_ * 4 &&
+          s.var.size() == static_cast<VkDeviceSize>(s.pointCapacity) * planes_ * 4 &&
+          (best == spares_->end() || s.pointCapacity < (*best)->pointCapacity))
+        best = it;
+    }
+    if (best != spares_->end()) {
+      auto s = std::move(*best);
+      spares_->erase(best);
+      return s;
+    }
+  }
+  return std::make_unique<Slot>(ctx_, grids, points, gridWords_, planes_);
 }
 
 void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
+  if (!slots_[current_]) slots_[current_] = makeSlot(limit_);
   Slot& sl = slot();
   await(sl, stats);  // the slot's last batch may still be on the device
   auto t0 = std::chrono::steady_clock::now();
@@ -69,7 +103,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   Stage displace{j.displacePipe, j.displacementBase};
   Stage atmos{j.atmosPipe, j.atmosphereBase};
   abi::ShadePush push =
-      shadePush(stride_, gridWords_, 0, 0, j.surfaceBase, j.lightBases, j.kernelId);
+      shadePush(sl.pointCapacity, gridWords_, 0, 0, j.surfaceBase, j.lightBases, j.kernelId);
   // The run of the grid's kernels and every push constant after the grid range.
   auto sameRun = [&](const Range& r) {
     return r.pipeline == j.pipeline && !(r.displace != displace) && !(r.atmos != atmos) &&
@@ -101,7 +135,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   const geom::GridSpec& g = ref.spec;
   uint32_t first = sl.points;
   geom::dice(*prim.surface, g, prim.objectToCamera, da,
-             geom::PlaneWriter{sl.var.as<float>(), stride_, first});
+             geom::PlaneWriter{sl.var.as<float>(), sl.pointCapacity, first});
   Added& ad = sl.added.emplace_back();
   GridRecord& rec = ad.record;
   rec.firstPoint = first;

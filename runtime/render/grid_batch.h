@@ -48,7 +48,8 @@ class GridBatch {
   // Every slot goes to the spares (when given).
   ~GridBatch();
   bool full() const {
-    return slot().used == limit_ || slot().points + abi::kGridMaxPoints > kPoints;
+    const Slot* s = slots_[current_].get();
+    return s && (s->used == limit_ || s->points + abi::kGridMaxPoints > s->pointCapacity);
   }
   // A new bucket (or the same again: then the grids kept are not of one bucket each,
   // and cannot be replayed): batches start small.
@@ -73,6 +74,9 @@ class GridBatch {
   std::string replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
                            slc::StringTable& strings, FrameStats& stats);
   size_t keptBuckets() const { return kept_.size(); }
+  // Device memory of the slots, kept and current (and of a list of spares).
+  size_t deviceBytes() const;
+  static size_t slotBytes(const SpareSlots& slots);
 
  private:
   // A shader run over a range's grids with an instance record of its own.
@@ -112,7 +116,9 @@ class GridBatch {
     uint32_t micropolygons;
   };
   struct Slot {
-    Slot(vk::Context& ctx, VkDeviceSize gridBytes, VkDeviceSize varBytes);
+    // Room for `grids` grids and `points` points (the planes' stride).
+    Slot(vk::Context& ctx, uint32_t grids, uint32_t points, uint32_t gridWords, uint32_t planes);
+    uint32_t gridCapacity, pointCapacity;
     vk::Buffer grids, var;
     // The hider's micropolygons (hide.comp): first point | grid << 17, to whole
     // workgroups of 256 with ~0u.
@@ -132,7 +138,6 @@ class GridBatch {
     size_t bucket = 0;
   };
   Slot& slot() { return *slots_[current_]; }
-  const Slot& slot() const { return *slots_[current_]; }
   void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
   // Writes the records run by run (and the hider's micropolygon starts and the cull
   // entries in the same order).
@@ -144,17 +149,17 @@ class GridBatch {
   void await(Slot& s, FrameStats& stats);
   // await(), then frees what the batch held; returns its printf output.
   std::string complete(Slot& s, const KernelCache& kernels, slc::StringTable& strings);
-  std::unique_ptr<Slot> makeSlot() const;
-  // With keepGrids: slot i, once complete, goes to its bucket's kept batches and a
-  // fresh slot takes its place.
+  // A slot for a batch of up to `grids` grids (a spare one when it fits).
+  std::unique_ptr<Slot> makeSlot(uint32_t grids) const;
+  // With keepGrids: slot i, once complete, goes to its bucket's kept batches, and the
+  // next batch there gets a fresh slot of its size (add()).
   std::string keepSlot(int i, const KernelCache& kernels, slc::StringTable& strings);
 
   vk::Context& ctx_;
   vk::Buffer& params_;
   PrintBuffer& prints_;
   const MapStore& maps_;
-  uint32_t gridWords_, stride_;
-  VkDeviceSize varBytes_;
+  uint32_t gridWords_, planes_;
   std::unique_ptr<Slot> slots_[2];
   bool keep_;
   std::vector<std::vector<std::unique_ptr<Slot>>> kept_;  // per bucket begun

@@ -225,6 +225,12 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   return img;
 }
 
+size_t Renderer::keptBytes() const {
+  size_t bytes = GridBatch::slotBytes(spareSlots_);
+  for (const auto& k : kept_) bytes += k->batches->deviceBytes();
+  return bytes;
+}
+
 bool Renderer::replay(const Scene& scene, const std::string& outputPath, RenderedImage& img) {
   if (kept_.empty()) return false;
   std::vector<std::string> planMessages;
@@ -255,9 +261,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
       scene, plan, hs, tiles, out, outputPath,
       [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
         hider.begin(region, tile);
-        auto ts = Clock::now();
         print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(), stats_));
-        stats_.shadeSeconds += since(ts);
         return hider.poolHeld();  // false: an edit made something transparent
       });
   if (!whole) {

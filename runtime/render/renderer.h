@@ -48,6 +48,8 @@ class Renderer {
   std::unique_ptr<PreparedFrame> prepare(const Scene& scene);
   RenderedImage renderPrepared(PreparedFrame& frame, const std::string& outputPath);
   const FrameStats& stats() const { return stats_; }
+  // Device memory of the kept grids and their spare slots (keepGrids).
+  size_t keptBytes() const;
   // Called with the fraction of primitives done, after each batch (for progress bars).
   std::function<void(double)> progress;
   // Where printf output goes (stdout unless replaced).

@@ -38,8 +38,8 @@ std::string GridBatch::complete(Slot& s, const KernelCache& kernels, slc::String
 
 std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::StringTable& strings,
                              FrameStats& stats) {
+  if (!slots_[current_] || slot().used == 0) return "";
   Slot& s = slot();
-  if (s.used == 0) return "";
   auto t0 = std::chrono::steady_clock::now();
   layOut(s);
   VkCommandBuffer cmd = ctx_.begin();
@@ -62,8 +62,8 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
     s.tag = batchTag_;
     s.bucket = kept_.size() - 1;
   }
-  hider.record(cmd, s.grids, s.var, s.mpEntries, s.micropolygons, stride_, gridWords_, s.used,
-               batchTag_++);
+  hider.record(cmd, s.grids, s.var, s.mpEntries, s.micropolygons, s.pointCapacity, gridWords_,
+               s.used, batchTag_++);
   s.timer.stamp(cmd, &stats.device.hide);
   s.inFlight = ctx_.submit(cmd);
   s.stats = &stats;
@@ -83,18 +83,16 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   }
   if (!keep_) s.ranges.clear();
   current_ ^= 1;
+  limit_ = std::min(limit_ * 2, kGrids);
   // The batch before this one, complete, is kept; the next is diced into a fresh slot.
   if (keep_) out += keepSlot(current_, kernels, strings);
-  limit_ = std::min(limit_ * 2, kGrids);
   return out;
 }
 
 std::string GridBatch::keepSlot(int i, const KernelCache& kernels, slc::StringTable& strings) {
-  Slot& s = *slots_[i];
-  if (!s.holdsBatch) return "";
-  std::string out = complete(s, kernels, strings);
-  kept_[s.bucket].push_back(std::move(slots_[i]));
-  slots_[i] = makeSlot();
+  if (!slots_[i] || !slots_[i]->holdsBatch) return "";
+  std::string out = complete(*slots_[i], kernels, strings);
+  kept_[slots_[i]->bucket].push_back(std::move(slots_[i]));  // add() makes the next
   return out;
 }
 
@@ -113,7 +111,7 @@ std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCac
     vk::Context::computeBarrier(cmd);
     dispatchStage(cmd, s, &Range::atmos);
     s.timer.stamp(cmd, &stats.device.shade);
-    hider.record(cmd, s.grids, s.var, s.mpEntries, s.keptMicropolygons, stride_, gridWords_,
+    hider.record(cmd, s.grids, s.var, s.mpEntries, s.keptMicropolygons, s.pointCapacity, gridWords_,
                  s.keptGrids, s.tag);
     s.timer.stamp(cmd, &stats.device.hide);
     s.inFlight = ctx_.submit(cmd);
@@ -139,8 +137,9 @@ void GridBatch::await(Slot& s, FrameStats& stats) {
 
 std::string GridBatch::drain(const KernelCache& kernels, slc::StringTable& strings) {
   // The older batch first (printf order).
-  std::string out = complete(*slots_[current_], kernels, strings);
-  out += complete(*slots_[current_ ^ 1], kernels, strings);
+  std::string out;
+  for (int i : {current_, current_ ^ 1})
+    if (slots_[i]) out += complete(*slots_[i], kernels, strings);
   if (keep_) {
     out += keepSlot(current_, kernels, strings);
     out += keepSlot(current_ ^ 1, kernels, strings);
