@@ -101,6 +101,7 @@
   /* printf records: slot, kernel << 16 | site, sequence, then argument words. */            \
   X(PrintRecordWords, 16)                                                                    \
   X(PrintHeaderWords, 3)                                                                     \
+  X(PrintContinuation, 0xffffffffu)                                                          \
   /* The hider's transparent fragment pool: [0] appended, [1] capacity, then fragments of */ \
   /* depth, next, Ci rgb, Oi rgb. */                                                         \
   X(PoolHeaderWords, 2)                                                                      \

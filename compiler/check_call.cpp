@@ -68,6 +68,11 @@ bool Checker::checkFallback(Expr& e) {
       {"rayinfo", false, "0 (no information)", "ray tracing"},
       {"raylevel", false, "0", "ray tracing"},
       {"isshadowray", false, "0", "ray tracing"},
+      {"visibility", false, "1 (visible)", "ray tracing"},
+      {"bake", false, "0 (nothing written)", "baking"},
+      {"bake3d", false, "0 (nothing written)", "point clouds"},
+      {"texture3d", false, "0 (nothing read: its output arguments keep their values)",
+       "point clouds"},
   };
   const Fallback* f = nullptr;
   for (const auto& x : table)
@@ -186,7 +191,8 @@ bool Checker::checkPrintf(Expr& e) {
       return error(*e.kids[i], "printf cannot print a " + typeName(t)), true;
     words += componentCount(t.base == Base::Bool ? Base::Float : t.base);
   }
-  if (words > 13) error(e, "printf arguments take more than 13 words; split the call");
+  // They run on through as many print records as they need (PrintBuffer).
+  if (words > 256) error(e, "printf arguments take more than 256 words; split the call");
   return true;
 }
 

@@ -41,6 +41,9 @@ void Checker::markGlobal(const Symbol* s, bool write, SourceLoc loc) {
     } else if (cls_ == ShaderClass::Light && g == Global::I) {
       // BMRT and PRMan lights read I: the view's direction to the lit point.
       extension(loc, "'I' in a light shader");
+    } else if (cls_ == ShaderClass::Light && g == Global::Ns) {
+      // PRMan and BMRT lights read Ns: the normal of the surface being lit.
+      extension(loc, "'Ns' in a light shader");
     } else if (!classReads(cls_, g)) {
       d_.error(loc, std::string("'") + s->name + "' is not available in " + className(cls_) +
                         " shaders");

@@ -11,25 +11,42 @@ std::string Emitter::printfCall(const Expr& e) {
   uint32_t id = static_cast<uint32_t>(prints_->size());
   prints_->push_back(site);
   std::string name = "slvk_printf_" + std::to_string(id);
+  // The arguments' words run on through as many records as they need: each record
+  // after the first is a continuation (site word kPrintContinuation) of the same slot
+  // and sequence, allocated with it (runtime/shade/print_buffer.cpp).
+  const uint32_t perRecord = abi::kPrintRecordWords - abi::kPrintHeaderWords;
+  uint32_t words = printWords(site);
+  uint32_t records = std::max(1u, (words + perRecord - 1) / perRecord);
   std::ostringstream h;
   h << "void " << name << "(";
   for (size_t i = 1; i < e.kids.size(); ++i)
     h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
   h << ") {\n  if (slvk_spare) return;\n"
     << "  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
-    << "  uint r = atomicAdd(slvk_print_count, 1u);\n"
+    << "  uint r = atomicAdd(slvk_print_count, " << records << "u);\n"
     << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"
-    << "  if (w + SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) return;\n"
-    << "  slvk_print_words[w] = slvk_pt;\n"
-    << "  slvk_print_words[w + 1u] = (slvk_pc.kernelId << 16) | " << id << "u;\n"
-    << "  slvk_print_words[w + 2u] = slvk_print_seq++;\n";
-  uint32_t word = abi::kPrintHeaderWords;
+    << "  if (w + " << records
+    << "u * SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) return;\n"
+    << "  uint seq = slvk_print_seq++;\n";
+  for (uint32_t k = 0; k < records; ++k) {
+    std::string at = "w + " + std::to_string(k * abi::kPrintRecordWords) + "u";
+    h << "  slvk_print_words[" << at << "] = slvk_pt;\n"
+      << "  slvk_print_words[" << at << " + 1u] = "
+      << (k == 0 ? "(slvk_pc.kernelId << 16) | " + std::to_string(id) + "u"
+                 : std::to_string(abi::kPrintContinuation) + "u")
+      << ";\n"
+      << "  slvk_print_words[" << at << " + 2u] = seq;\n";
+  }
+  uint32_t word = 0;  // of the arguments
+  auto put = [&](const std::string& v) {
+    uint32_t at =
+        word / perRecord * abi::kPrintRecordWords + abi::kPrintHeaderWords + word % perRecord;
+    h << "  slvk_print_words[w + " << at << "u] = " << v << ";\n";
+    ++word;
+  };
   for (size_t i = 1; i < e.kids.size(); ++i) {
     const Type& t = e.kids[i]->type;
     std::string a = "a" + std::to_string(i);
-    auto put = [&](const std::string& v) {
-      h << "  slvk_print_words[w + " << word++ << "u] = " << v << ";\n";
-    };
     switch (t.base) {
       case Base::Float:
         put("floatBitsToUint(" + a + ")");
@@ -41,7 +58,7 @@ std::string Emitter::printfCall(const Expr& e) {
         put(a);
         break;
       case Base::Matrix:
-        for (int k = 0; k < 16 && word < abi::kPrintRecordWords; ++k)
+        for (int k = 0; k < 16; ++k)
           put("floatBitsToUint(" + a + "[" + std::to_string(k / 4) + "][" + std::to_string(k % 4) +
               "])");
         break;
@@ -190,10 +207,12 @@ std::string Emitter::call(const Expr& e) {
   if (e.name == "printf") return printfCall(e);
   if (e.name.rfind("instancestring:", 0) == 0)  // a string made per instance (StringRecipe)
     return "slvk_ps(" + ibase_ + " + " + e.name.substr(15) + "u)";
+  if (e.name.rfind("instancefloat:", 0) == 0)  // match() per instance (StringRecipe)
+    return "slvk_pf(" + ibase_ + " + " + e.name.substr(14) + "u)";
   if (e.name.rfind("fallback:", 0) == 0) {
     // See checkFallback: a value without the subsystem behind it.
-    bool one = e.name == "fallback:transmission";
-    if (e.type.base == Base::Float) return "0.0";
+    bool one = e.name == "fallback:transmission" || e.name == "fallback:visibility";
+    if (e.type.base == Base::Float) return one ? "1.0" : "0.0";
     return one ? "vec3(1.0)" : "vec3(0.0)";
   }
   if (e.func) {

@@ -34,6 +34,7 @@ const GlobalInfo kGlobals[kGlobalCount] = {
     {"dtime", Base::Float, false, -1},
     {"dPdtime", Base::Vector, true, kPlaneDPdtime},
     {"alpha", Base::Float, true, kPlaneAlpha},
+    {"Ns", Base::Normal, true, -1},
 };
 constexpr int kPlaneCount = kGlobalPlanes;
 

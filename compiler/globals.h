@@ -36,6 +36,7 @@ enum class Global : int {
   dtime,
   dPdtime,
   alpha,
+  Ns,  // a light's view of the lit surface's normal (an extension of PRMan and BMRT)
   Count
 };
 constexpr int kGlobalCount = static_cast<int>(Global::Count);

@@ -192,6 +192,8 @@ KernelSource emitKernel(const ShaderInterface& iface,
         o << "slvk_xpt(slvk_pm(base), vec3(0.0));\n";  // the light's origin
       else if (G == Global::I)  // the eye's direction to the lit point (an extension)
         o << "slvk_params[SLVK_FRAME_PERSPECTIVE] != 0u ? Ps : vec3(0.0, 0.0, Ps.z);\n";
+      else if (G == Global::Ns)  // the lit point's normal, as diced or displaced
+        o << "slvk_load3(" << globalInfo(Global::N).plane << "u);\n";
       else
         o << (gt == Base::Float ? "0.0" : "vec3(0.0)") << ";\n";
     }

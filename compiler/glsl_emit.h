@@ -18,6 +18,15 @@ struct PrintSite {
   std::string format;
   std::vector<Type> args;
 };
+// The words of a site's arguments in its print records (a matrix 16, a triple 3).
+inline uint32_t printWords(const PrintSite& site) {
+  uint32_t words = 0;
+  for (const Type& t : site.args)
+    words += t.base == Base::Matrix                                                    ? 16u
+             : t.base == Base::Float || t.base == Base::Bool || t.base == Base::String ? 1u
+                                                                                       : 3u;
+  return words;
+}
 
 struct KernelSource {
   std::string glsl;

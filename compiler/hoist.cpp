@@ -53,7 +53,7 @@ void Checker::foldStrings() {
     bool ok = true, perInstance = false;
     for (auto& a : e.kids) {
       const Expr* c = constantOf(*a);
-      if (!c && e.name != "match" && instanceValue(*a, cs_.params)) {
+      if (!c && instanceValue(*a, cs_.params)) {
         perInstance = true;
         vals.push_back(a.get());
         continue;
@@ -87,15 +87,16 @@ void Checker::foldStrings() {
           arg.number = num(*v), arg.isNumber = true;
         r.args.push_back(arg);
       }
-      if (e.name == "concat")
+      if (e.name == "concat" || e.name == "match")
         for (const auto& arg : r.args)
           if (arg.isNumber ||
               (arg.param >= 0 &&
                cs_.params[static_cast<size_t>(arg.param)].type.base != Base::String))
-            error(e, "concat takes strings");
+            error(e, e.name + " takes strings");
       r.word = cs_.recordWords++;
       r.namesMap = namesMap;
-      e.name = "instancestring:" + std::to_string(r.word);
+      // match() gives a float (1 where the pattern is found), the others a string.
+      e.name = (e.name == "match" ? "instancefloat:" : "instancestring:") + std::to_string(r.word);
       e.kids.clear();
       e.builtin = nullptr;
       cs_.stringRecipes.push_back(std::move(r));

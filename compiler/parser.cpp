@@ -389,6 +389,7 @@ class Parser {
       expect(";");
       return s;
     }
+    if (t.isIdent("gather") && at(1).is("(") && statementAfterParens()) return gather();
     if (t.isIdent("illuminance") || t.isIdent("illuminate") || t.isIdent("solar")) {
       s->kind = t.text == "illuminance"  ? StmtKind::Illuminance
                 : t.text == "illuminate" ? StmtKind::Illuminate
@@ -420,6 +421,108 @@ class Parser {
     s->kind = StmtKind::Expr;
     s->exprs.push_back(expression());
     expect(";");
+    return s;
+  }
+
+  // Whether the parenthesised list at the next token is followed by a statement (a
+  // gather loop's), not by ';' (a call of a function of that name).
+  bool statementAfterParens() const {
+    int depth = 0;
+    for (size_t k = 1; i_ + k < t_.size(); ++k) {
+      const Token& x = at(k);
+      if (x.kind == Tok::Eof) return false;
+      if (x.is("(")) ++depth;
+      if (x.is(")") && --depth == 0) return !at(k + 1).is(";");
+    }
+    return false;
+  }
+
+  static ExprPtr makeExpr(ExprKind kind, const SourceLoc& loc, const std::string& name) {
+    auto e = std::make_unique<Expr>();
+    e->kind = kind;
+    e->loc = loc;
+    e->name = name;
+    return e;
+  }
+
+  // gather(category, P, dir, angle, samples, ...) stmt [else stmt]. Without ray tracing
+  // no ray hits anything: the statement is checked but never runs, and the else
+  // statement runs once per ray, as it would for rays that all miss:
+  //   { if (0) { args; stmt } float __slvk_ray = 0;
+  //     for (; __slvk_ray < samples; __slvk_ray += 1) else-stmt }
+  StmtPtr gather() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = StmtKind::Block;
+    s->loc = cur().loc;
+    SourceLoc loc = cur().loc;
+    ++i_;
+    expect("(");
+    std::vector<ExprPtr> args;
+    if (!is(")")) {
+      do args.push_back(expression());
+      while (accept(","));
+    }
+    expect(")");
+    if (args.size() < 5)
+      d_.error(loc, "gather takes (category, P, direction, angle, samples, ...) and a statement");
+    if (!warnedGather_) {
+      d_.warning(loc,
+                 "'gather' needs ray tracing, which slvk does not have yet: no ray hits, so its "
+                 "statement never runs and its else statement runs once per ray (warned once "
+                 "per shader)");
+      warnedGather_ = true;
+    }
+    auto never = std::make_unique<Stmt>();
+    never->kind = StmtKind::If;
+    never->loc = loc;
+    never->exprs.push_back(makeExpr(ExprKind::Number, loc, ""));
+    auto checked = std::make_unique<Stmt>();
+    checked->kind = StmtKind::Block;
+    checked->loc = loc;
+    ExprPtr samples;
+    for (size_t k = 0; k < args.size(); ++k) {
+      if (k == 4) {
+        samples = std::move(args[k]);
+        continue;
+      }
+      auto use = std::make_unique<Stmt>();
+      use->kind = StmtKind::Expr;
+      use->loc = args[k]->loc;
+      use->exprs.push_back(std::move(args[k]));
+      checked->body.push_back(std::move(use));
+    }
+    checked->body.push_back(statement());
+    never->body.push_back(std::move(checked));
+    s->body.push_back(std::move(never));
+    if (!cur().isIdent("else") || !samples) return s;
+    ++i_;
+    std::string ray = "__slvk_ray" + std::to_string(gathers_++);
+    auto decl = std::make_unique<Stmt>();
+    decl->kind = StmtKind::Decl;
+    decl->loc = loc;
+    VarDecl v;
+    v.name = ray;
+    v.loc = loc;
+    v.type = Type{Base::Float, 0};
+    v.init = makeExpr(ExprKind::Number, loc, "");
+    decl->decls.push_back(std::move(v));
+    s->body.push_back(std::move(decl));
+    auto loop = std::make_unique<Stmt>();
+    loop->kind = StmtKind::For;
+    loop->loc = loc;
+    loop->exprs.push_back(nullptr);
+    auto cond = makeExpr(ExprKind::Binary, loc, "<");
+    cond->kids.push_back(makeExpr(ExprKind::Ident, loc, ray));
+    cond->kids.push_back(std::move(samples));
+    loop->exprs.push_back(std::move(cond));
+    auto step = makeExpr(ExprKind::Assign, loc, "+=");
+    step->kids.push_back(makeExpr(ExprKind::Ident, loc, ray));
+    auto one = makeExpr(ExprKind::Number, loc, "");
+    one->number = 1;
+    step->kids.push_back(std::move(one));
+    loop->exprs.push_back(std::move(step));
+    loop->body.push_back(statement());
+    s->body.push_back(std::move(loop));
     return s;
   }
 
@@ -676,6 +779,8 @@ class Parser {
   bool lib_;
   size_t i_ = 0;
   int nesting_ = 0;
+  bool warnedGather_ = false;
+  int gathers_ = 0;  // names the ray counters of gather loops
 };
 
 }  // namespace

@@ -40,7 +40,9 @@ struct StringRecipe {
     double number = 0;
     bool isNumber = false;
   };
-  std::string op;  // "concat" or "format" (args[0] the format)
+  // "concat", "format" (args[0] the format) or "match" (args[0] the pattern; the word
+  // is then a float, 1 where the pattern is found in args[1]).
+  std::string op;
   std::vector<Arg> args;
   uint32_t word = 0;
   bool namesMap = false;  // the name of a map lookup

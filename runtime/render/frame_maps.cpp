@@ -49,7 +49,7 @@ void namesOf(const Instance& inst, slc::StringTable& strings,
       for (uint32_t id : paramValues(info)) candidates.push_back(id);
     for (const std::string& c : s.strings) candidates.push_back(strings.intern(c));
     for (const slc::StringRecipe& r : s.stringRecipes)
-      if (r.word < inst.record.size()) candidates.push_back(inst.record[r.word]);
+      if (r.op != "match" && r.word < inst.record.size()) candidates.push_back(inst.record[r.word]);
     for (uint32_t id : candidates) {
       std::error_code ec;
       std::string path = strings.lookup(id);

@@ -1,6 +1,7 @@
 #include "shade/instance_record.h"
 
 #include <cstring>
+#include <regex>
 
 #include "slvk_abi.h"
 
@@ -78,6 +79,16 @@ std::vector<uint32_t> buildInstanceRecord(const slc::ShaderInterface& shader,
         }
       }
       v.push_back(x);
+    }
+    if (r.op == "match") {
+      float found = 0;
+      try {
+        found = v.size() == 2 && std::regex_search(v[1].text, std::regex(v[0].text)) ? 1.f : 0.f;
+      } catch (const std::regex_error&) {
+        if (warn) warn(shader.name + ": match() of a bad regular expression '" + v[0].text + "'");
+      }
+      if (r.word < rec.size()) std::memcpy(&rec[r.word], &found, 4);
+      continue;
     }
     std::string out;
     if (r.op == "concat") {

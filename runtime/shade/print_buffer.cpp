@@ -6,10 +6,17 @@
 
 namespace slvk {
 
+namespace {
+// The site word of a record no kernel wrote since the last flush.
+constexpr uint32_t kUnwritten = 0xfffffffeu;
+}  // namespace
+
 PrintBuffer::PrintBuffer(vk::Context& ctx, uint32_t records)
     : buffer_(ctx, 4 + static_cast<VkDeviceSize>(records) * abi::kPrintRecordWords * 4),
       capacity_(records) {
   std::memset(buffer_.data(), 0, 4);
+  for (uint32_t i = 0; i < records; ++i)
+    buffer_.as<uint32_t>()[1 + static_cast<size_t>(i) * abi::kPrintRecordWords + 1] = kUnwritten;
 }
 
 std::string formatPrint(const slc::PrintSite& site, const uint32_t* words,
@@ -73,17 +80,34 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
   if (count == 0) return {};
   uint32_t n = std::min(count, capacity_);
   dropped_ += count - n;
-  std::vector<const uint32_t*> recs(n);
-  for (uint32_t i = 0; i < n; ++i) recs[i] = p + 1 + i * abi::kPrintRecordWords;
-  std::sort(recs.begin(), recs.end(), [](const uint32_t* a, const uint32_t* b) {
-    return a[0] != b[0] ? a[0] < b[0] : a[2] < b[2];
+  // First records only; their continuations follow them (allocated together).
+  const uint32_t perRecord = abi::kPrintRecordWords - abi::kPrintHeaderWords;
+  auto at = [&](uint32_t i) { return p + 1 + static_cast<size_t>(i) * abi::kPrintRecordWords; };
+  std::vector<uint32_t> heads;
+  for (uint32_t i = 0; i < n; ++i)
+    if (at(i)[1] != abi::kPrintContinuation && at(i)[1] != kUnwritten) heads.push_back(i);
+  std::sort(heads.begin(), heads.end(), [&](uint32_t a, uint32_t b) {
+    return at(a)[0] != at(b)[0] ? at(a)[0] < at(b)[0] : at(a)[2] < at(b)[2];
   });
   std::string out;
-  for (const uint32_t* r : recs) {
+  std::vector<uint32_t> words;
+  for (uint32_t i : heads) {
+    const uint32_t* r = at(i);
     uint32_t kernel = r[1] >> 16, site = r[1] & 0xffffu;
     if (kernel >= kernels.size() || !kernels[kernel] || site >= kernels[kernel]->size()) continue;
-    out += formatPrint((*kernels[kernel])[site], r + 3, strings);
+    const slc::PrintSite& ps = (*kernels[kernel])[site];
+    uint32_t need = slc::printWords(ps);
+    uint32_t records = std::max(1u, (need + perRecord - 1) / perRecord);
+    if (i + records > n) continue;  // its continuations did not fit
+    words.clear();
+    for (uint32_t k = 0; k < records; ++k)
+      words.insert(words.end(), at(i + k) + abi::kPrintHeaderWords,
+                   at(i + k) + abi::kPrintRecordWords);
+    out += formatPrint(ps, words.data(), strings);
   }
+  // Records allocated past the buffer are not written: mark these as such, so that a
+  // later flush does not read what they held before.
+  for (uint32_t i = 0; i < n; ++i) at(i)[1] = kUnwritten;
   if (count > n)
     out += "slvk: " + std::to_string(count - n) + " printf records did not fit and were dropped\n";
   p[0] = 0;
