@@ -182,6 +182,60 @@ TEST(Hider, FloatAndSixteenBitFilesKeepTheirRange) {
   EXPECT_EQ(v[2], 65535);
 }
 
+TEST(Hider, DisplaysAsClassicScenesWriteThem) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "slvk_display_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string main = (dir / "main.tif").string(), sixteen = (dir / "own16.tif").string();
+  std::string missing = (dir / "nosuch.tif").string();
+  // A sphere of radius 1.4 before an orthographic camera: N is as long as dPdu x dPdv
+  // when diced; Cs is the Color; the second display quantises on its own to 16 bits; an
+  // inline declaration names the output variable; a mode no shader gives writes nothing.
+  Frame f = render(std::string(kOrtho) + "Display \"" + main + "\" \"file\" \"rgb\"\nDisplay \"+" +
+                       sixteen +
+                       "\" \"file\" \"rgb\" \"quantize\" [0 65535 0 65535] \"dither\" [0]\n"
+                       "Display \"+cs.tif\" \"file\" \"Cs\"\nDisplay \"+n.tif\" \"file\" \"N\"\n"
+                       "Display \"+" +
+                       missing +
+                       "\" \"file\" \"float nosuchvar\"\n"
+                       "Display \"+v.tif\" \"file\" \"varying float s\"\n"
+                       "WorldBegin\nSurface \"constant\"\nColor [0.5 0.25 1]\n"
+                       "Sphere 1.4 -1.4 1.4 360\nWorldEnd\n",
+                   true);
+  ASSERT_EQ(f.frames, 1);
+  const auto* cs = f.image.aov("Cs");
+  const auto* n = f.image.aov("N");
+  ASSERT_TRUE(cs && n);
+  EXPECT_TRUE(f.image.aov("s")) << "\"varying float s\" is the output variable s";
+  size_t centre = static_cast<size_t>(16) * 32 + 16;
+  EXPECT_NEAR(cs->data[centre * 3], 0.5f, 1e-6f);
+  EXPECT_NEAR(cs->data[centre * 3 + 1], 0.25f, 1e-6f);
+  EXPECT_NEAR(cs->data[centre * 3 + 2], 1.f, 1e-6f);
+  for (size_t i = 0; i < 32 * 32; ++i) {
+    const float* N = &n->data[i * 3];
+    float len = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+    if (f.image.rgba[i * 4 + 3] > 0.99f) {
+      EXPECT_NEAR(len, 1.f, 1e-4f) << "pixel " << i;
+    }
+  }
+  EXPECT_FALSE(fs::exists(missing));
+  EXPECT_NE(f.allMessages().find("'nosuchvar' is neither a global variable"), std::string::npos)
+      << f.allMessages();
+  auto in16 = OIIO::ImageInput::open(sixteen);
+  ASSERT_TRUE(in16) << OIIO::geterror();
+  EXPECT_EQ(in16->spec().format, OIIO::TypeDesc::UINT16);
+  std::vector<uint16_t> v(32 * 32 * 3);
+  ASSERT_TRUE(in16->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, v.data()));
+  in16->close();
+  EXPECT_EQ(v[centre * 3], 32768);
+  EXPECT_EQ(v[centre * 3 + 1], 16384);
+  auto in8 = OIIO::ImageInput::open(main);
+  ASSERT_TRUE(in8);
+  EXPECT_EQ(in8->spec().format, OIIO::TypeDesc::UINT8) << "Quantize \"rgba\" stays 8-bit";
+  in8->close();
+}
+
 const char* kLitSphere =
     "Format 48 48 1\nProjection \"perspective\" \"fov\" [40]\nPixelSamples 2 2\n"
     "Translate 0 0 4\nWorldBegin\nLightSource \"distantlight\" 1 \"from\" [-1 1 -1] "

@@ -98,7 +98,8 @@ TEST(PrimVars, PolygonVertexColoursAndOpacity) {
 }
 
 TEST(PrimVars, TextureCoordinatesAndNormals) {
-  // st given per corner; N given per corner, tilted, and reported in camera space.
+  // st given per corner; N given per corner, tilted, and reported in camera space
+  // (unit length).
   Frame f = render(std::string("Surface \"constant\"\n") + kPatch +
                        " \"st\" [2 10  4 10  2 20  4 20] \"N\" [0 0 -1  0 0 -1  1 0 -1  1 0 -1]\n",
                    "Display \"+s.tif\" \"file\" \"s\"\nDisplay \"+t.tif\" \"file\" \"t\"\n"
@@ -112,8 +113,10 @@ TEST(PrimVars, TextureCoordinatesAndNormals) {
       size_t i = static_cast<size_t>(py) * 32 + px;
       ASSERT_NEAR(s->data[i], bilinear(px, py, sc), 2 * kTol) << px << "," << py;
       ASSERT_NEAR(t->data[i], bilinear(px, py, tc), 10 * kTol) << px << "," << py;
-      ASSERT_NEAR(n->data[i * 3], bilinear(px, py, nx), kTol) << px << "," << py;
-      ASSERT_NEAR(n->data[i * 3 + 2], -1.f, 1e-4f);
+      // The N output variable is unit length: (x, 0, -1) normalised.
+      double x = bilinear(px, py, nx), len = std::sqrt(x * x + 1);
+      ASSERT_NEAR(n->data[i * 3], x / len, kTol) << px << "," << py;
+      ASSERT_NEAR(n->data[i * 3 + 2], -1 / len, kTol) << px << "," << py;
     }
 }
 

@@ -9,6 +9,7 @@
 
 #include "image/image_io.h"
 #include "image/tiff_file.h"
+#include "scene/aov.h"
 
 namespace slvk {
 
@@ -55,11 +56,17 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
   DepthFile depth = depthFileOf(d);
   auto channels = channelsOf(img, d.mode, depth != DepthFile::None);
   const RenderedImage::Channel* aov = img.aov(d.mode);
-  // Colour and alpha follow Quantize; depth and output variables stay float.
+  // Colour and alpha follow the display's quantisation, else Quantize's; depth and
+  // output variables stay float.
+  const float qZero = d.ownQuantize ? d.quantZero : 0.f;
+  const float qOne = d.ownQuantize ? d.quantOne : opt.quantOne;
+  const float qMin = d.ownQuantize ? d.quantMin : opt.quantMin;
+  const float qMax = d.ownQuantize ? d.quantMax : opt.quantMax;
+  const float dither = d.dither >= 0 ? d.dither : opt.dither;
   bool quantized =
-      opt.quantOne > 0 && !aov &&
+      qOne > 0 && !aov &&
       std::none_of(channels.begin(), channels.end(), [](const auto& c) { return c.first == 'z'; });
-  bool eight = quantized && opt.quantMax <= 255;
+  bool eight = quantized && qMax <= 255;
   const size_t nc = channels.size(), width = static_cast<size_t>(img.width);
   // Each channel's values: where its first pixel's is, and the step between pixels.
   struct Source {
@@ -100,9 +107,10 @@ std::string writeImage(const RenderedImage& img, const Options& opt, const Optio
         float v = src.first[(first + x) * src.step];
         if (src.colour) v = exposed(v);
         if (quantized) {
-          // RI spec: value = round(one * v + dither * random(-1, 1)), clamped to [min, max].
-          float q = std::round(opt.quantOne * v + opt.dither * (2.f * random() - 1.f));
-          v = std::clamp(q, opt.quantMin, opt.quantMax) * scale;
+          // RI spec: value = round(one * v + dither * random(-1, 1)), clamped to [min, max]
+          // (with a display's own "quantize", zero + (one - zero) * v).
+          float q = std::round(qZero + (qOne - qZero) * v + dither * (2.f * random() - 1.f));
+          v = std::clamp(q, qMin, qMax) * scale;
         }
         row[x * nc + c] = v;
       }
@@ -166,6 +174,10 @@ int writeDisplays(const RenderedImage& img, const Options& opt, const std::strin
   for (size_t d = 0; d < opt.displays.size(); ++d) {
     std::string path = displayPath(opt, d, outputPath);
     if (path.empty()) continue;
+    // An output variable no shader of the frame gave (the plan said so) has no file.
+    const Options::Display& disp = opt.displays[d];
+    if (depthFileOf(disp) == DepthFile::None && !isColorMode(disp.mode) && !img.aov(disp.mode))
+      continue;
     std::string e = writeImage(img, opt, opt.displays[d], path);
     if (!e.empty()) messages.push_back(e), ++failed;
   }

@@ -51,8 +51,10 @@ HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedI
     const glm::vec3& os = p.attrs->opacity;
     if (os.r < 1 || os.g < 1 || os.b < 1) hs.expectTransparency = true;
   }
-  for (const auto& d : opt.displays)
+  for (const auto& d : opt.displays) {
     if (d.mode.find('z') != std::string::npos) hs.fullFloat = true;  // a float file
+    if (d.ownQuantize && (d.quantOne <= 0 || d.quantMax > 255)) hs.fullFloat = true;
+  }
   return hs;
 }
 

@@ -215,6 +215,8 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
   }
 
   std::map<std::string, int> userPlaneOf;
+  bool coloursDisplayed = false;
+  for (const auto& d : opt.displays) coloursDisplayed |= d.mode == "Cs" || d.mode == "Os";
   ParamRecords& rec = *plan.records;
   auto place = [&](const Instance* inst) { return rec.placeInstance(inst, inst->record); };
   // The last primitive's shading and group, which the next one shares when its
@@ -233,7 +235,8 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     j.surface = p.attrs->surface ? p.attrs->surface.get() : plan.defaultSurface.get();
     j.displacement = p.attrs->displacement.get();
     j.atmosphere = p.attrs->atmosphere.get();
-    j.variant.uniformColors = true;
+    // Cs and Os come from the object record, unless a display samples their planes.
+    j.variant.uniformColors = !coloursDisplayed;
     j.variant.ngIsN = true;
     if (p.vars) bindPrimVars(*p.vars, j, userPlaneOf, plan.planes, plan.overridden);
     const slc::ShaderInterface& surf = *j.surface->shader;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -182,6 +183,15 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
     stats_.filterSeconds += since(tf);
     if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
   }
+  // Normals as output variables are unit length per pixel (the diced N is as long as
+  // dPdu x dPdv, and the filter sums what the samples saw).
+  for (auto& c : img.aovs)
+    if ((c.name == "N" || c.name == "Ng") && c.comps == 3)
+      for (size_t p = 0; p + 2 < c.data.size(); p += 3) {
+        float* n = &c.data[p];
+        float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (len > 0) n[0] /= len, n[1] /= len, n[2] /= len;
+      }
   stats_.hiderBytes = hider.deviceBytes();  // the colour buffer may have been added
   stats_.fragmentsDropped = hider.fragmentsDropped();
   if (stats_.fragmentsDropped > 0)

@@ -69,7 +69,7 @@ const Request kRequests[] = {
     {"Exposure", "ff", [](Scene& s, A r) { s.exposure(r.f[0], r.f[1]); }},
     {"Quantize", "sffff",
      [](Scene& s, A r) { s.quantize(r.s[0], r.f[0], r.f[1], r.f[2], r.f[3]); }},
-    {"Display", "sssp", [](Scene& s, A r) { s.display(r.s[0], r.s[1], r.s[2]); }},
+    {"Display", "sssp", [](Scene& s, A r) { s.display(r.s[0], r.s[1], r.s[2], r.params); }},
     {"Hider", "sp",
      [](Scene& s, A r) {
        if (r.s[0] != "hidden")

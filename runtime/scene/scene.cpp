@@ -149,15 +149,37 @@ void Scene::pixelFilter(const std::string& name, float xw, float yw) {
   options.filterWidth[1] = std::max(yw, 0.01f);
 }
 
-void Scene::display(const std::string& name, const std::string& type, const std::string& mode) {
+void Scene::display(const std::string& name, const std::string& type, const std::string& mode,
+                    const ParamList& params) {
   Options::Display d;
   bool add = !name.empty() && name[0] == '+';
   d.name = add ? name.substr(1) : name;
   d.type = type;
   d.mode = mode;
-  if (!displayModeKnown(mode)) {
+  // An output variable may be declared inline, as DisplayChannel names it: "float
+  // myval", "varying color diffuse"; the name is the mode.
+  if (size_t space = mode.find_last_of(' '); space != std::string::npos) {
+    ParamValue decl = makeParam(mode);
+    if (decl.name.empty() || decl.decl.empty())
+      warn("display mode '" + mode + "' is not a declaration such as \"float myval\"");
+    else
+      d.mode = decl.name;
+  }
+  if (!displayModeKnown(d.mode)) {
     warn("display mode '" + mode + "' is not supported, using rgba");
     d.mode = "rgba";
+  }
+  for (const ParamValue& p : params) {
+    if (p.name == "quantize" && p.floats.size() == 4) {
+      d.ownQuantize = true;
+      d.quantZero = p.floats[0], d.quantOne = p.floats[1];
+      d.quantMin = p.floats[2], d.quantMax = p.floats[3];
+    } else if (p.name == "dither" && p.floats.size() == 1) {
+      d.dither = std::max(p.floats[0], 0.f);
+    } else if (p.name == "quantize" || p.name == "dither") {
+      warn("Display \"" + d.name + "\": \"" + p.name + "\" takes " +
+           (p.name == "quantize" ? "[zero one min max]" : "one amplitude") + "; ignored");
+    }
   }
   if (!add) options.displays.clear();
   options.displays.push_back(d);

@@ -43,6 +43,11 @@ struct Options {
   // Display: the first is the main image; "+name" adds more (other modes, AOVs).
   struct Display {
     std::string name = "slvk.tif", type = "file", mode = "rgba";
+    // Its own quantisation (parameters "quantize" [zero one min max] and "dither"
+    // [amplitude], as PRMan's displays take them), else Quantize "rgba"'s.
+    bool ownQuantize = false;
+    float quantZero = 0, quantOne = 0, quantMin = 0, quantMax = 0;
+    float dither = -1;  // < 0: Quantize's
   };
   std::vector<Display> displays{Display{}};
   float crop[4] = {0, 1, 0, 1};   // CropWindow xmin xmax ymin ymax (NDC)
@@ -124,7 +129,8 @@ class Scene {
   void pixelSamples(float x, float y);
   void pixelFilter(const std::string& name, float xw, float yw);
   void shadingRate(float r) { attr().shadingRate = r; }
-  void display(const std::string& name, const std::string& type, const std::string& mode);
+  void display(const std::string& name, const std::string& type, const std::string& mode,
+               const ParamList& params = {});
   void exposure(float gain, float gamma);
   void quantize(const std::string& type, float one, float mn, float mx, float dither);
   void cropWindow(float xmin, float xmax, float ymin, float ymax);
