@@ -113,3 +113,41 @@ TEST(Curves, BadCountsAreWarnedAbout) {
 }
 
 }  // namespace
+
+namespace {
+
+// Points are discs of their width facing the eye: a point of diameter d covers pi d^2 / 4.
+TEST(Points, EachPointIsADiscOfItsWidth) {
+  const double pi = 3.14159265358979;
+  expectArea("Points \"P\" [0 0 0] \"constantwidth\" [1]\n", pi / 4, 0.01);
+  // Per-point widths, one call; default width 1 for a point without any.
+  expectArea("Points \"P\" [-0.5 0.5 0  0.5 0.5 0  0 -0.4 0] \"width\" [0.3 0.4 0.5]\n",
+             pi / 4 * (0.09 + 0.16 + 0.25), 0.02);
+  expectArea("Points \"P\" [0 0 0]\n", pi / 4, 0.01);
+  // A point a few pixels across is diced no coarser than an octagon (90% of the disc).
+  expectArea("Points \"P\" [0 0 0] \"constantwidth\" [0.15]\n", pi / 4 * 0.0225, 0.11);
+}
+
+TEST(Points, ADiscFacesTheEyeFromAnyTransform) {
+  // Seen edge-on the plane of its points is a line, but each disc still faces the eye.
+  expectArea("Rotate 89 0 1 0\nPoints \"P\" [0 0 0  0 0.5 0] \"constantwidth\" [0.5]\n",
+             2 * 3.14159265358979 / 4 * 0.25, 0.02);
+}
+
+TEST(Points, VariablesArePerPoint) {
+  Frame f = render(
+      "Points \"P\" [-0.5 0 0  0.5 0 0] \"constantwidth\" [0.4] "
+      "\"Cs\" [1 0 0  0 0 1]\n");
+  ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+  // Pixel centres at x = -0.5 and 0.5 (columns 16 and 48), row 32.
+  const float* left = &f.image.rgba[(32 * 64 + 16) * 4];
+  const float* right = &f.image.rgba[(32 * 64 + 48) * 4];
+  EXPECT_NEAR(left[0], 1.f, 1e-4f);
+  EXPECT_NEAR(left[2], 0.f, 1e-4f);
+  EXPECT_NEAR(right[0], 0.f, 1e-4f);
+  EXPECT_NEAR(right[2], 1.f, 1e-4f);
+  Frame bad = render("Points \"P\" [0 0 0  1 1 1] \"width\" [0.1]\n");
+  EXPECT_NE(bad.allMessages().find("Points"), std::string::npos) << bad.allMessages();
+}
+
+}  // namespace

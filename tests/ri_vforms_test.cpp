@@ -156,6 +156,21 @@ TEST(RiVForms, Curves) {
   EXPECT_NEAR(coverage / 100.0, 1.2, 0.04);
 }
 
+TEST(RiVForms, Points) {
+  // Four discs of their own widths and colours.
+  RtPoint P[4] = {{-1, 1, 0}, {1, 1, 0}, {-1, -1, 0}, {1, -1, 0}};
+  RtFloat widths[4] = {0.8f, 1.f, 1.2f, 1.4f};
+  std::vector<float> rib =
+      ribImage("Points \"P\" [-1 1 0  1 1 0  -1 -1 0  1 -1 0] \"width\" [0.8 1 1.2 1.4] " +
+               std::string(kCs4Rib));
+  expectSame(rib, cImage([&] {
+               RiPoints(4, tok("P"), P, tok("width"), widths, tok("Cs"), kCs4, RI_NULL);
+             }));
+  double coverage = 0;
+  for (size_t i = 3; i < rib.size(); i += 4) coverage += rib[i];
+  EXPECT_NEAR(coverage / 100.0, 3.14159265 / 4 * (0.64 + 1 + 1.44 + 1.96), 0.05);
+}
+
 TEST(RiVForms, PatchesReadVaryingAndVertexCountsApart) {
   // A bilinear patch's corners in patch order, and a bicubic one's 16 control points
   // with varying colours on its 4 corners only.

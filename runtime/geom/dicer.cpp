@@ -129,8 +129,9 @@ void splitRect(const Surface& s, const glm::mat4& objToCamera, const View& view,
   bool offscreen = false, crossesEye = false;
   glm::vec2 len = rasterExtent(s, objToCamera, view, rect, offscreen, crossesEye);
   if (offscreen) return;
-  int nu = std::clamp(static_cast<int>(std::ceil(len.x / side)), 1, kMaxLattice);
-  int nv = std::clamp(static_cast<int>(std::ceil(len.y / side)), 1, kMaxLattice);
+  const int least = s.minimumSegments();
+  int nu = std::clamp(static_cast<int>(std::ceil(len.x / side)), least, kMaxLattice);
+  int nv = std::clamp(static_cast<int>(std::ceil(len.y / side)), least, kMaxLattice);
   bool large = nu > kMaxPart || nv > kMaxPart;
   if (large && crossesEye && depth >= kMaxEyeSplits) return;
   if (large && depth < (crossesEye ? kMaxEyeSplits : kMaxSplits)) {

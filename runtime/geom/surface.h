@@ -64,6 +64,8 @@ class Surface {
   virtual bool constantNormal(glm::vec3&) const { return false; }
   // Whether every u and every v line is a straight segment (bilinear surfaces).
   virtual bool straightIsolines() const { return false; }
+  // The fewest segments a grid of it has along u and along v (a disc needs two).
+  virtual int minimumSegments() const { return 1; }
 };
 
 // RenderMan quadric: a sphere with zmin, zmax and thetamax sweeps (degrees).

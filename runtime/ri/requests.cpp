@@ -163,6 +163,7 @@ const Request kRequests[] = {
      }},
     {"Patch", "sp", [](Scene& s, A r) { s.patch(r.s[0], r.params); }},
     {"Curves", "sasp", [](Scene& s, A r) { s.curves(r.s[0], ints(r.a[0]), r.s[1], r.params); }},
+    {"Points", "p", [](Scene& s, A r) { s.particles(r.params); }},
     {"PatchMesh", "sfsfsp",
      [](Scene& s, A r) {
        s.patchMesh(r.s[0], toInt(r.f[0]), r.s[1], toInt(r.f[1]), r.s[2], r.params);

@@ -158,6 +158,8 @@ RtVoid RiTorus(RtFloat majorrad, RtFloat minorrad, RtFloat phimin, RtFloat phima
                ...);
 RtVoid RiTorusV(RtFloat majorrad, RtFloat minorrad, RtFloat phimin, RtFloat phimax,
                 RtFloat thetamax, RtInt n, RtToken tokens[], RtPointer values[]);
+RtVoid RiPoints(RtInt npoints, ...);
+RtVoid RiPointsV(RtInt npoints, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiPolygon(RtInt nvertices, ...);
 RtVoid RiPolygonV(RtInt nvertices, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiGeneralPolygon(RtInt nloops, RtInt nverts[], ...);

@@ -505,6 +505,13 @@ RtVoid RiPolygonV(RtInt nv, RtInt n, RtToken t[], RtPointer v[]) {
   size_t k = static_cast<size_t>(std::max(nv, 0));
   geometry("Polygon", {}, {}, {1, k, k, k}, n, t, v);
 }
+RtVoid RiPoints(RtInt npoints, ...) {
+  SLVK_VARARGS(npoints, RiPointsV(npoints, n, toks.data(), vals.data()));
+}
+RtVoid RiPointsV(RtInt npoints, RtInt n, RtToken t[], RtPointer v[]) {
+  size_t k = static_cast<size_t>(std::max(npoints, 0));
+  geometry("Points", {}, {}, {1, k, k, k}, n, t, v);
+}
 RtVoid RiGeneralPolygon(RtInt nloops, RtInt nverts[], ...) {
   SLVK_VARARGS(nverts, RiGeneralPolygonV(nloops, nverts, n, toks.data(), vals.data()));
 }

@@ -950,6 +950,36 @@ void Scene::curves(const std::string& type, const std::vector<int>& nvertices,
   }
 }
 
+void Scene::particles(const ParamList& params) {
+  auto P = points(params);
+  if (P.empty()) {
+    warn("Points needs \"P\"");
+    return;
+  }
+  size_t n = P.size();
+  auto vars = primVars(params, VarCounts{1, n, n, n}, "Points");
+  const VarInput* width = nullptr;
+  for (const VarInput& v : vars)
+    if (v.name == "width" && v.comps == 1 && v.data.size() >= n) width = &v;
+  float constantWidth = 1;
+  if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
+    constantWidth = cw->floats[0];
+  geom::Facing facing;
+  glm::mat4 toObject = glm::inverse(ctm_);
+  facing.perspective = options.perspective;
+  facing.eye = options.perspective ? glm::vec3(toObject * glm::vec4(0, 0, 0, 1))
+                                   : glm::vec3(toObject * glm::vec4(0, 0, -1, 0));
+  if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + n);  // one growth
+  for (size_t i = 0; i < n; ++i) {
+    float w = width ? width->data[i] : constantWidth;
+    if (!(w > 0) || !std::isfinite(w)) continue;  // a point of no size draws nothing
+    Corners corners;
+    int k = static_cast<int>(i);
+    corners.varying = corners.vertex = corners.faceVarying = {k, k, k, k};
+    addPrimitive(std::make_shared<geom::PointDisc>(P[i], w, facing), pickCorners(vars, corners));
+  }
+}
+
 VarCounts Scene::patchMeshCounts(const std::string& type, int nu, bool uper, int nv,
                                  bool vper) const {
   size_t points = static_cast<size_t>(std::max(nu, 0)) * static_cast<size_t>(std::max(nv, 0));

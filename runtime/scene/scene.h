@@ -219,6 +219,9 @@ class Scene {
               const ParamList& params);
   VarCounts curvesCounts(const std::string& type, const std::vector<int>& nvertices,
                          bool periodic) const;
+  // RenderMan's Points: a disc per point of "P", of diameter "width" (varying) or
+  // "constantwidth" (1 by default), facing the eye (geom::PointDisc).
+  void particles(const ParamList& params);
   // How many values of each class a patch mesh takes under the current basis steps.
   VarCounts patchMeshCounts(const std::string& type, int nu, bool uperiodic, int nv,
                             bool vperiodic) const;

@@ -4,6 +4,8 @@
 `make_bench_scenes.py --mesh N out.rib` writes instead a wavy sheet of N small
 triangles as one PointsPolygons (N = 1000000: a 33 MB RIB, each triangle about a
 pixel), the many-small-primitives case; too large to keep in the repository.
+`make_bench_scenes.py --points N out.rib` writes N particles (one Points call) in a
+slab before the camera, each a couple of pixels across, lit and of random colours.
 
 The teapot's patches are read from the renderer's own copy of Newell's data
 (runtime/scene/teapot_data.cpp), so the RIB and the demo scene share one source.
@@ -106,9 +108,30 @@ def mesh(triangles):
     return "".join(out)
 
 
+def particles(count):
+    import random
+
+    rng = random.Random(7)
+    out = [HEADER.format(name="points", fov=40)]
+    out.append("Translate 0 0 6\nWorldBegin\n")
+    out.append('LightSource "distantlight" 1 "from" [1 1 -1] "to" [0 0 0]\n')
+    out.append('LightSource "ambientlight" 2 "intensity" [0.2]\nSurface "matte"\n')
+    pts, cs = [], []
+    for _ in range(count):
+        x, y, z = rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(-1, 1)
+        pts.append(f"{x:.4f} {y:.4f} {z:.4f}")
+        cs.append(f"{rng.random():.3f} {rng.random():.3f} {rng.random():.3f}")
+    out.append('Points "P" [' + " ".join(pts) + '] "constantwidth" [0.012]\n')
+    out.append('"Cs" [' + " ".join(cs) + "]\nWorldEnd\n")
+    return "".join(out)
+
+
 def main():
     if len(sys.argv) == 4 and sys.argv[1] == "--mesh":
         pathlib.Path(sys.argv[3]).write_text(mesh(int(sys.argv[2])))
+        return
+    if len(sys.argv) == 4 and sys.argv[1] == "--points":
+        pathlib.Path(sys.argv[3]).write_text(particles(int(sys.argv[2])))
         return
     OUT.mkdir(parents=True, exist_ok=True)
     scenes = {
