@@ -16,6 +16,15 @@ if(SLVK_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+# libFuzzer targets (tests/fuzz, run by tools/fuzz.sh): every library is built with
+# the fuzzer's coverage and the sanitizers; needs clang.
+option(SLVK_FUZZ "Build the libFuzzer targets (clang) with ASan and UBSan" OFF)
+if(SLVK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 find_program(CCACHE ccache)
 if(CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
@@ -36,6 +45,10 @@ add_subdirectory(abi)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(tools)
+
+if(SLVK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

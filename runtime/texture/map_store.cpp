@@ -9,8 +9,6 @@
 
 namespace slvk {
 
-namespace abi = slvk::abi;
-
 MapStore::MapStore(vk::Context& ctx) : ctx_(ctx) {
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
