@@ -37,6 +37,7 @@
   X(FrameNear, 128)                                                                          \
   X(FrameFar, 129)                                                                           \
   X(FramePerspective, 130)   /* 1: perspective camera (I = P - E), 0: orthographic */        \
+  X(FrameLoopBudget, 131)    /* iterations a shader loop may run per point (0: default) */ \
   X(FrameFormat, 132)        /* option(): xres, yres, pixel aspect */                      \
   X(FrameAspectRatio, 135)                                                                 \
   X(FrameCropWindow, 136)    /* 4 floats */                                                \
@@ -67,6 +68,9 @@
   X(GridFlagConstant, 8)        /* ShadingInterpolation "constant" */                        \
   X(GridFlagQuiet, 16)          /* shaded again (not its first bucket): printf is silent */  \
   X(GridFlagCulled, 32)         /* behind the bucket's opaque samples: not shaded or hidden */ \
+  /* A loop of the grid's shaders ran out of its budget (Option "limits" "shaderloops"). */  \
+  X(GridFlagLoopStopped, 64)                                                                 \
+  X(DefaultLoopBudget, 50000)   /* below lavapipe's own 65535 iterations */                  \
   /* An object record: object->current, current->object, the uniform Cs and Os. */          \
   X(ObjectToCurrent, 0)                                                                      \
   X(ObjectFromCurrent, 16)                                                                   \

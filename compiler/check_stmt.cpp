@@ -68,6 +68,8 @@ void Checker::checkStmt(Stmt& s) {
     }
     case StmtKind::While:
     case StmtKind::For: {
+      if (s.loc.file >= 0)
+        cs_.loopSites.push_back(d_.sources().name(s.loc.file) + ":" + std::to_string(s.loc.line));
       if (s.kind == StmtKind::For && s.exprs[0]) checkExpr(*s.exprs[0]);
       Expr* cond = s.kind == StmtKind::While ? s.exprs[0].get() : s.exprs[1].get();
       bool vary = cond ? conditionVarying(*cond) : false;

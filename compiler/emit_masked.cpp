@@ -189,20 +189,27 @@ void Emitter::maskedStmt(const Stmt& s) {
       if (s.kind == StmtKind::For && s.exprs[0]) maskedExprStmt(*s.exprs[0]);
       // A uniform loop without exits stays a loop; its body is predicated.
       if ((!c || !mayVary(*c)) && !hasLoopExit(*s.body[0])) {
+        std::string guard = tmp("it");
+        line("uint " + guard + " = 0u;");
         line("while (" + (c ? cond(*c) : std::string("true")) + ") {");
         ++indent_;
+        loopGuard(guard);
         maskedStmt(*s.body[0]);
         if (s.kind == StmtKind::For && s.exprs[2]) maskedExprStmt(*s.exprs[2]);
         --indent_;
         line("}");
         break;
       }
-      std::string run = tmp("run"), iter = tmp("iter"), outer = mask_;
+      std::string run = tmp("run"), iter = tmp("iter"), outer = mask_, guard = tmp("it");
       line("bool " + run + " = " + activeMask() + ";");
+      line("uint " + guard + " = 0u;");
       line("while (true) {");
       ++indent_;
       if (c) line(run + " = " + run + " && " + cond(*c) + ";");
       line("if (!slvk_any(" + run + ")) break;");
+      // The points still running all leave together (every one reaches the barriers).
+      line("if (++" + guard + " > slvk_loop_budget()) { if (" + run +
+           ") slvk_loop_stopped(); break; }");
       line("bool " + iter + " = " + run + ";");
       mloops_.push_back({run, iter, false});
       mask_ = "true";

@@ -58,17 +58,23 @@ void Emitter::stmt(const Stmt& s) {
     case StmtKind::While:
     case StmtKind::For: {
       LoopFrame f{tmp("brk"), tmp("cont"), false, {}};
+      std::string guard = tmp("it");
       line("bool " + f.brk + " = false, " + f.cont + " = false;");
+      line("uint " + guard + " = 0u;");
       if (s.kind == StmtKind::While) {
-        line("while (" + cond(*s.exprs[0]) + ")");
+        line("while (" + cond(*s.exprs[0]) + ") {");
       } else {
         std::string init = s.exprs[0] ? expr(*s.exprs[0]) : "";
         std::string c = s.exprs[1] ? cond(*s.exprs[1]) : "true";
         std::string inc = s.exprs[2] ? expr(*s.exprs[2]) : "";
-        line("for (" + init + "; " + c + "; " + inc + ")");
+        line("for (" + init + "; " + c + "; " + inc + ") {");
       }
+      ++indent_;
+      loopGuard(guard);
       loops_.push_back(f);
       branch(*s.body[0]);
+      --indent_;
+      line("}");
       endLoop();
       break;
     }
@@ -93,6 +99,13 @@ void Emitter::stmt(const Stmt& s) {
     case StmtKind::Empty:
       break;
   }
+}
+
+// Every loop runs at most the frame's budget of iterations per point (a runaway loop
+// must not hang the device, nor end silently at the driver's limit): past it the loop
+// is left, and the grid is marked for the renderer's warning.
+void Emitter::loopGuard(const std::string& counter) {
+  line("if (++" + counter + " > slvk_loop_budget()) { slvk_loop_stopped(); break; }");
 }
 
 void Emitter::branch(const Stmt& s) {

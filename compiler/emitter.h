@@ -168,6 +168,7 @@ class Emitter {
   void afterLoop(const LoopFrame& f);
 
   void branch(const Stmt& s);
+  void loopGuard(const std::string& counter);
 
   // illuminance: the body runs once per non-ambient light, unrolled in light order.
   // The arguments of an illuminance: ([category,] position [, axis, angle]).

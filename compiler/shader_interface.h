@@ -78,6 +78,9 @@ struct ShaderInterface {
   // Maps: the constants and the string parameters that name them; when a name is made
   // from other values, any string of the shader may name one.
   bool usesMaps = false;
+  // Where its loops are ("file:line"), for the renderer's message when one runs past
+  // its iteration budget (Option "limits" "shaderloops").
+  std::vector<std::string> loopSites;
   std::vector<std::string> mapNames, mapParams;
   bool mapNamesComputed = false;
   std::vector<StringRecipe> stringRecipes;

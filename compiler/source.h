@@ -44,6 +44,7 @@ class Diagnostics {
   // "file:line:col: error: message", the source line and a caret under the column.
   std::string format(const Diagnostic& d) const;
   std::string formatAll() const;
+  const SourceManager& sources() const { return sources_; }
 
  private:
   const SourceManager& sources_;

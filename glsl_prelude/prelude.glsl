@@ -15,7 +15,7 @@
 
 const float SLVK_PI = 3.14159265358979323846;
 
-layout(std430, set = 0, binding = 0) readonly buffer SlvkGrids { uint slvk_grids[]; };
+layout(std430, set = 0, binding = 0) buffer SlvkGrids { uint slvk_grids[]; };
 #ifdef SLVK_PARAMS_WRITABLE
 // Only the instance-initialisation kernels write parameters (their defaults).
 layout(std430, set = 0, binding = 1) buffer SlvkParams { uint slvk_params[]; };
@@ -61,6 +61,7 @@ uint slvk_xbase;  // the slot's first lane (derivatives.glsl's exchange)
 // points, or in a slot past the batch's grids: it stores the same values), or its grid
 // was culled (packed grids are shaded all the same; nothing reads their results).
 bool slvk_spare;
+bool slvk_in_grid = false;  // slvk_begin() found this invocation's grid
 uint slvk_sbase;  // the shaded instance's record
 uint slvk_obase;  // the primitive's object record
 uint slvk_lbase;  // the light instance being evaluated
@@ -87,7 +88,21 @@ bool slvk_begin() {
   slvk_sbase = slvk_pc.surfaceBase;
   slvk_obase = slvk_grids[slvk_rec + SLVK_GRID_OBJECT_BASE];  // grids of any object share a dispatch
   slvk_lbase = 0u;
+  slvk_in_grid = true;
   return true;
+}
+
+// Loop guards (the compiler's, on every loop): the iterations a loop may run per point
+// (Option "limits" "shaderloops"), and the mark a loop that ran out of them leaves in
+// its grid's record, which the host reports once per shader. Kernels without grids
+// (instance initialisation) stop such a loop silently.
+uint slvk_loop_budget() {
+  uint b = slvk_params[SLVK_FRAME_LOOP_BUDGET];
+  return b == 0u ? SLVK_DEFAULT_LOOP_BUDGET : b;
+}
+void slvk_loop_stopped() {
+  if (slvk_in_grid && !slvk_spare)
+    atomicOr(slvk_grids[slvk_rec + SLVK_GRID_FLAGS], SLVK_GRID_FLAG_LOOP_STOPPED);
 }
 
 float slvk_load1(uint plane) { return slvk_var[plane * slvk_pc.stride + slvk_pt]; }

@@ -64,3 +64,47 @@ TEST(HostileRib, ArchivesThatReadThemselvesAreSkipped) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string runawayRib(const std::string& options, const std::string& world) {
+  return "Option \"searchpath\" \"shader\" [\"" + std::string(SLVK_SOURCE_DIR) +
+         "/tests/shaders/runaway:&\"]\n" + options +
+         "Format 32 32 1\nProjection \"perspective\"\nTranslate 0 0 4\nWorldBegin\n" + world +
+         "WorldEnd\n";
+}
+
+TEST(HostileRib, ANeverEndingLoopInEveryShaderClassIsStoppedAndNamed) {
+  auto f = slvk::test::renderRib(
+      runawayRib("Imager \"spin_imager\"\n",
+                 "LightSource \"spin_light\" 1\nAtmosphere \"spin_volume\"\n"
+                 "Displacement \"spin_displace\"\nSurface \"spin_surface\"\nColor [0.5 0.5 0.5]\n"
+                 "Sphere 1 -1 1 360\n"));
+  ASSERT_EQ(f.frames, 1);
+  std::string all = f.allMessages();
+  for (const char* name : {"spin_surface", "spin_light", "spin_displace", "spin_volume"}) {
+    size_t at = all.find("shader '" + std::string(name) + "': a loop");
+    EXPECT_NE(at, std::string::npos) << name << " in:\n" << all;
+    EXPECT_EQ(all.find("shader '" + std::string(name) + "': a loop", at + 1), std::string::npos)
+        << "once per shader";
+  }
+  EXPECT_NE(all.find("spin_surface.sl:4"), std::string::npos) << all;
+  EXPECT_NE(all.find("imager 'spin_imager': a loop"), std::string::npos) << all;
+  // The rest of the frame renders: the sphere's colour is there.
+  EXPECT_GT(f.coverage(), 30.0);
+}
+
+TEST(HostileRib, TheLoopBudgetIsAnOption) {
+  // 20 iterations under the default budget; 10 under a budget of 10 (then a message).
+  auto whole = slvk::test::renderRib(runawayRib("", "Surface \"count_to\"\nSphere 1 -1 1 360\n"));
+  auto cut = slvk::test::renderRib(runawayRib("Option \"limits\" \"shaderloops\" [10]\n",
+                                              "Surface \"count_to\"\nSphere 1 -1 1 360\n"));
+  const size_t centre = (16 * 32 + 16) * 4;
+  EXPECT_NEAR(whole.image.rgba[centre], 0.2f, 1e-3f);  // 8-bit output: packed samples
+  EXPECT_EQ(whole.allMessages().find("a loop"), std::string::npos) << whole.allMessages();
+  EXPECT_NEAR(cut.image.rgba[centre], 0.1f, 1e-3f);
+  EXPECT_NE(cut.allMessages().find("ran past 10 iterations"), std::string::npos)
+      << cut.allMessages();
+}
+
+}  // namespace

@@ -190,7 +190,15 @@ void GridBatch::account(Slot& s, FrameStats& stats) {
   for (size_t i = 0; i < s.order.size(); ++i) {
     const Added& ad = s.added[s.order[i]];
     GridRef& ref = *ad.ref;
-    if (grids[i * gridWords_ + abi::kGridFlags] & abi::kGridFlagCulled) {
+    uint32_t flags = grids[i * gridWords_ + abi::kGridFlags];
+    if (flags & abi::kGridFlagLoopStopped) {
+      const Shading& j = *ref.job->shading;
+      for (const Instance* inst : {j.surface, j.displacement, j.atmosphere})
+        if (inst && !inst->shader->loopSites.empty()) loopsStopped_.insert(inst->shader.get());
+      for (const Instance* l : j.lights)
+        if (!l->shader->loopSites.empty()) loopsStopped_.insert(l->shader.get());
+    }
+    if (flags & abi::kGridFlagCulled) {
       ++stats.gridsCulledOnDevice;
       stats.micropolygonsCulled += ad.micropolygons;
     } else if (ref.shaded) {

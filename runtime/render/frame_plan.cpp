@@ -64,6 +64,7 @@ Camera cameraOf(const Scene& scene) {
   std::copy(o.shutter, o.shutter + 2, c.spaces.shutter);
   c.spaces.pixelSamples[0] = float(o.samplesX), c.spaces.pixelSamples[1] = float(o.samplesY);
   c.spaces.exposure[0] = o.gain, c.spaces.exposure[1] = o.gamma;
+  c.spaces.loopBudget = static_cast<uint32_t>(o.shaderLoops);
   for (const auto& sys : scene.coordinateSystems()) c.spaces.coordinateSystems.push_back(sys);
   c.view.toRaster = c.spaces.currentToRaster;
   c.view.near = o.near;

@@ -9,6 +9,7 @@
 // frame can be shaded, hidden and filtered again over them (replayBucket).
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,8 @@ class GridBatch {
   std::string replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
                            slc::StringTable& strings, FrameStats& stats);
   size_t keptBuckets() const { return kept_.size(); }
+  // Shaders of grids where a loop ran out of its iteration budget (the guard's mark).
+  const std::set<const slc::ShaderInterface*>& loopsStopped() const { return loopsStopped_; }
   // Device memory of the slots, kept and current (and of a list of spares).
   size_t deviceBytes() const;
   static size_t slotBytes(const SpareSlots& slots);
@@ -164,6 +167,7 @@ class GridBatch {
   bool keep_;
   std::vector<std::vector<std::unique_ptr<Slot>>> kept_;  // per bucket begun
   SpareSlots* spares_;
+  std::set<const slc::ShaderInterface*> loopsStopped_;
   int current_ = 0;
   uint32_t batchTag_ = 0;
   uint32_t limit_ = kFirstGrids;  // grids in the batch being diced

@@ -31,6 +31,10 @@ std::string applyImager(vk::Context& ctx, slc::StringTable& strings, const Insta
     k.plane(abi::kPlaneAlpha)[i] = px[3];
   }
   k.run();
+  if (k.loopStopped())
+    messages.push_back("imager '" + imager.shader->name +
+                       "': a loop ran past its iteration budget at some pixels and was stopped "
+                       "there (Option \"limits\" \"shaderloops\" sets it)");
   bool writesAlpha = imager.shader->globalsWritten & slc::globalBit(slc::Global::alpha);
   for (uint32_t i = 0; i < n; ++i) {
     float* px = &img.rgba[static_cast<size_t>(i) * 4];

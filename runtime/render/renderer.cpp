@@ -218,6 +218,16 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
                                static_cast<double>(tiles.size()));
                   return true;
                 });
+  for (const slc::ShaderInterface* sh : batch->loopsStopped()) {
+    std::string sites;
+    for (const std::string& site : sh->loopSites) sites += (sites.empty() ? "" : ", ") + site;
+    int budget = scene.options.shaderLoops > 0 ? scene.options.shaderLoops
+                                               : static_cast<int>(abi::kDefaultLoopBudget);
+    messages.push_back("shader '" + sh->name + "': a loop (of those at " + sites + ") ran past " +
+                       std::to_string(budget) +
+                       " iterations at some points and was stopped there; they keep the values "
+                       "it had (Option \"limits\" \"shaderloops\" sets the budget)");
+  }
   // Kept when shading the grids again gives the same (no transparency: culling then
   // hides nothing a later edit could uncover, and a replay meeting transparency knows).
   if (keepGrids && stats_.bucketRetries == 0 && hider_->opaqueOnly() &&

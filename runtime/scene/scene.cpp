@@ -203,6 +203,8 @@ void Scene::option(const std::string& name, const ParamList& params) {
       options.bucketSize[1] = std::clamp(saturatingInt(p.floats[1]), 0, kMaxResolution);
     } else if (key == "hider:occlusion" && !p.floats.empty()) {
       options.occlusionCulling = p.floats[0] != 0;
+    } else if (key == "limits:shaderloops" && !p.floats.empty()) {
+      options.shaderLoops = std::clamp(saturatingInt(p.floats[0]), 1, 1 << 30);
     } else if (key == "limits:gridsize" && !p.floats.empty()) {
       options.gridSize = std::clamp(saturatingInt(p.floats[0]), 4, 256);
     } else if (key == "limits:texturememory" && !p.floats.empty()) {

@@ -50,10 +50,11 @@ struct Options {
     float dither = -1;  // < 0: Quantize's
   };
   std::vector<Display> displays{Display{}};
-  float crop[4] = {0, 1, 0, 1};   // CropWindow xmin xmax ymin ymax (NDC)
-  bool occlusionCulling = true;   // Option "hider" "occlusion"
-  int bucketSize[2] = {0, 0};     // Option "limits" "bucketsize"; 0: as large as memory allows
-  int gridSize = 256;             // Option "limits" "gridsize": points per grid (at most 256)
+  float crop[4] = {0, 1, 0, 1};  // CropWindow xmin xmax ymin ymax (NDC)
+  bool occlusionCulling = true;  // Option "hider" "occlusion"
+  int bucketSize[2] = {0, 0};    // Option "limits" "bucketsize"; 0: as large as memory allows
+  int gridSize = 256;            // Option "limits" "gridsize": points per grid (at most 256)
+  int shaderLoops = 0;  // Option "limits" "shaderloops": iterations per loop and point (0: 50000)
   size_t textureMemoryKB = 0;     // Option "limits" "texturememory"; 0: the device's limit
   std::string textureSearchPath;  // Option "searchpath" "texture": folders for relative map names
   float shadowBias = 0;           // Option "shadow" "bias": added to every shadow() bias

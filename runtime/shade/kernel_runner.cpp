@@ -92,6 +92,15 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
   }
 }
 
+bool KernelRunner::loopStopped() const {
+  const uint32_t* g = grid_->as<uint32_t>();
+  uint32_t words = gridRecordWords(lights_.size());
+  for (uint32_t i = 0; i < grids_; ++i)
+    if (g[static_cast<size_t>(i) * words + abi::kGridFlags] & abi::kGridFlagLoopStopped)
+      return true;
+  return false;
+}
+
 void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
   Cs_ = Cs;
   Os_ = Os;

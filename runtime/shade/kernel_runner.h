@@ -29,6 +29,8 @@ class KernelRunner {
                bool perspective = true, const slc::KernelVariant& variant = {});
   ~KernelRunner();
   uint32_t points() const { return grids_ * abi::kGridMaxPoints; }
+  // After run(): whether a loop ran out of its iteration budget at some point.
+  bool loopStopped() const;
   float* plane(int p);  // points() floats
   // Instances: the shader's, then one per light (in the order given above).
   // A parameter the shader lacks goes to `warn` (by default it throws).

@@ -18,6 +18,7 @@ ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
   std::memcpy(&words_[abi::kFrameNear], &f.near, 4);
   std::memcpy(&words_[abi::kFrameFar], &f.far, 4);
   words_[abi::kFramePerspective] = f.perspective ? 1u : 0u;
+  words_[abi::kFrameLoopBudget] = f.loopBudget;
   auto put = [&](uint32_t at, const float* v, int n) { std::memcpy(&words_[at], v, 4 * n); };
   put(abi::kFrameFormat, f.format, 3);
   put(abi::kFrameAspectRatio, &f.aspectRatio, 1);

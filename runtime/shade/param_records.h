@@ -31,6 +31,7 @@ struct FrameSpaces {
   float format[3] = {640, 480, 1}, aspectRatio = 4.f / 3.f, cropWindow[4] = {0, 1, 0, 1};
   float depthOfField[3] = {1e30f, 0, 0}, shutter[2] = {0, 0}, pixelSamples[2] = {2, 2};
   float exposure[2] = {1, 1};
+  uint32_t loopBudget = 0;  // Option "limits" "shaderloops" (0: abi::kDefaultLoopBudget)
   // Named coordinate systems: name -> system to current.
   std::vector<std::pair<std::string, glm::mat4>> coordinateSystems;
 };
