@@ -31,11 +31,7 @@ glm::vec3 ci(slvk::KernelRunner& k, int point) {
           k.plane(plane(Global::Ci) + 2)[point]};
 }
 
-slvk::ParamValue str(const std::string& n, const std::string& v) {
-  slvk::ParamValue p = slvk::makeParam(n);
-  p.strings = {v};
-  return p;
-}
+using slvk::test::stringParam;
 
 TEST(ClassicIdioms, GatherRunsItsElseStatementOncePerRayThatMisses) {
   slc::StringTable st;
@@ -88,10 +84,10 @@ TEST(ClassicIdioms, MatchOfAnInstancesStringParameters) {
   slvk::KernelRunner k(slvk::test::context(), st, *c.shader, {}, 1);
   k.run();
   EXPECT_EQ(ci(k, 0), glm::vec3(1, 0, 1));
-  k.setInstances({str("base", "stone_wall")}, {});
+  k.setInstances({stringParam("base", "stone_wall")}, {});
   k.run();
   EXPECT_EQ(ci(k, 0), glm::vec3(0, 1, 0));
-  k.setInstances({str("base", "oak"), str("pattern", "a?k$")}, {});
+  k.setInstances({stringParam("base", "oak"), stringParam("pattern", "a?k$")}, {});
   k.run();
   EXPECT_EQ(ci(k, 0), glm::vec3(0, 1, 0));
 }

@@ -231,11 +231,7 @@ TEST(Language, PrintfReachesTheHostInPointOrder) {
 
 namespace {
 
-slvk::ParamValue str(const std::string& n, const std::string& v) {
-  slvk::ParamValue p = slvk::makeParam(n);
-  p.strings = {v};
-  return p;
-}
+using slvk::test::stringParam;
 
 TEST(Language, IlluminanceCategoriesSelectLights) {
   slc::StringTable st;
@@ -257,8 +253,8 @@ TEST(Language, IlluminanceCategoriesSelectLights) {
   ASSERT_TRUE(light && surf);
   slvk::KernelRunner k(slvk::test::context(), st, *surf, {light.get(), light.get(), light.get()},
                        1);
-  k.setInstances({}, {{num("intensity", {1}), str("__category", "key")},
-                      {num("intensity", {10}), str("__category", "fill, rim")},
+  k.setInstances({}, {{num("intensity", {1}), stringParam("__category", "key")},
+                      {num("intensity", {10}), stringParam("__category", "fill, rim")},
                       {num("intensity", {100})}});
   k.run();
   EXPECT_EQ(k.plane(plane(Global::Ci))[0], 1.f);

@@ -24,6 +24,12 @@ std::string RibFrame::allMessages() const {
   return s;
 }
 
+ParamValue stringParam(const std::string& name, const std::string& value) {
+  ParamValue p = makeParam(name);
+  p.strings = {value};
+  return p;
+}
+
 RibFrame renderRib(const std::string& rib, bool writeFiles) {
   RibFrame f;
   ShaderLibrary shaders;

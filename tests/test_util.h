@@ -24,4 +24,6 @@ struct RibFrame {
 };
 // Renders RIB text (named "test.rib" in messages); files are written only if asked.
 RibFrame renderRib(const std::string& rib, bool writeFiles = false);
+// A string parameter value, as a RIB parameter list gives it.
+ParamValue stringParam(const std::string& name, const std::string& value);
 }  // namespace slvk::test
