@@ -8,7 +8,8 @@
 float slvk_pow2(int e) { return intBitsToFloat((e + 127) << 23); }
 
 uint slvk_rgb9e5(vec3 c) {
-  c = clamp(c, vec3(0.0), vec3(65408.0));
+  // NaN (which clamp leaves undefined) packs as 0, infinity as the largest value.
+  c = mix(vec3(0.0), min(c, vec3(65408.0)), greaterThan(c, vec3(0.0)));
   float m = max(c.r, max(c.g, c.b));
   int e = max(-16, ((floatBitsToInt(max(m, 1e-30)) >> 23) & 255) - 127) + 16;  // biased
   float scale = slvk_pow2(e - 24);

@@ -3,6 +3,7 @@
 // converting with undefined behaviour (the UBSan build checks that).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -105,6 +106,37 @@ TEST(HostileRib, TheLoopBudgetIsAnOption) {
   EXPECT_NEAR(cut.image.rgba[centre], 0.1f, 1e-3f);
   EXPECT_NE(cut.allMessages().find("ran past 10 iterations"), std::string::npos)
       << cut.allMessages();
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HostileRib, NonFiniteShaderResultsAreCountedAndWrittenAsZero) {
+  for (bool floatFile : {true, false}) {
+    auto f = slvk::test::renderRib(
+        "Option \"searchpath\" \"shader\" [\"" + std::string(SLVK_SOURCE_DIR) +
+        "/tests/shaders:&\"]\n" + (floatFile ? "Quantize \"rgba\" 0 0 0 0\n" : "") +
+        "Format 32 32 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+        "PixelFilter \"box\" 1 1\nWorldBegin\nSurface \"nonfinite\"\n"
+        "Polygon \"P\" [-2 -2 2  2 -2 2  2 2 2  -2 2 2]\nWorldEnd\n");
+    ASSERT_EQ(f.frames, 1);
+    for (size_t i = 0; i < f.image.rgba.size(); ++i)
+      ASSERT_TRUE(std::isfinite(f.image.rgba[i])) << "channel " << i;
+    const float* px = &f.image.rgba[(16 * 32 + 16) * 4];
+    EXPECT_EQ(px[1], 0.f) << "NaN (or what lavapipe's fast math makes of inf - inf) is 0";
+    if (floatFile) {
+      EXPECT_EQ(px[0], 0.f) << "infinity is written as 0";
+      EXPECT_NEAR(px[2], 0.5f, 1e-6f);
+      EXPECT_NE(f.allMessages().find("pixel channels were NaN or infinite"), std::string::npos)
+          << f.allMessages();
+      EXPECT_GE(f.stats.nonFiniteValues, 32 * 32);
+    } else {
+      // Packed 8-bit samples: infinity is the largest packed colour (a shared exponent,
+      // so the blue beside it rounds away); the 8-bit file saturates it.
+      EXPECT_EQ(px[0], 65408.f);
+    }
+  }
 }
 
 }  // namespace

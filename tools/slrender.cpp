@@ -89,11 +89,11 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       "\"kernels\": %d, \"buckets\": %d, \"bucket_size\": [%d, %d], \"bucket_retries\": %d, "
       "\"grids_reshaded\": %lld, "
       "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
-      "\"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",
+      "\"non_finite\": %lld, \"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
       st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.gridsCulled,
-      st.gridsCulledOnDevice, static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(),
-      st.totalSeconds);
+      st.gridsCulledOnDevice, st.nonFiniteValues, static_cast<double>(st.hiderBytes) / (1 << 20),
+      peakRssMb(), st.totalSeconds);
   std::fflush(stdout);
 }
 

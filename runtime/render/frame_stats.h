@@ -24,6 +24,9 @@ struct FrameStats {
   long long gridsCulled = 0, gridsCulledOnDevice = 0, micropolygonsCulled = 0;
   size_t hiderBytes = 0;  // device memory of the sample buffers
   uint32_t fragmentsDropped = 0;
+  // Pixel channels that came out NaN or infinite (a shader's result, a degenerate
+  // transform): written as 0, and said once per frame.
+  long long nonFiniteValues = 0;
   int kernelsBuilt = 0, kernelProbes = 0;
   // The paper's elaborated instances: records completed on the device per frame.
   int instancesElaborated = 0;

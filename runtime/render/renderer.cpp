@@ -183,6 +183,17 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
     stats_.filterSeconds += since(tf);
     if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
   }
+  // Nothing non-finite reaches a file: such channels are counted, said and made 0.
+  auto finite = [&](std::vector<float>& values) {
+    for (float& v : values)
+      if (!std::isfinite(v)) v = 0, ++stats_.nonFiniteValues;
+  };
+  finite(img.rgba);
+  for (auto& c : img.aovs) finite(c.data);
+  if (stats_.nonFiniteValues > 0)
+    messages.push_back(std::to_string(stats_.nonFiniteValues) +
+                       " pixel channels were NaN or infinite (a shader's result or the scene's "
+                       "numbers) and are written as 0");
   // Normals as output variables are unit length per pixel (the diced N is as long as
   // dPdu x dPdv, and the filter sums what the samples saw).
   for (auto& c : img.aovs)
