@@ -71,4 +71,8 @@ check "slrender --stats reports the texture cache" 'grep -q "^Texture cache" "$t
 "$bin/slrender" "$tmp/s.rib" -o "$tmp/pic.tif" 2>/dev/null
 check "sltex makes a texture" '"$bin/sltex" -mode periodic -filter box "$tmp/pic.tif" "$tmp/pic.tx" && [ -s "$tmp/pic.tx" ]'
 check "sltex refuses an unknown wrap mode" '! "$bin/sltex" -smode sideways "$tmp/pic.tif" "$tmp/bad.tx" 2>/dev/null'
+# SIGINT stops a long frame between grids: exit 130, a message, no picture.
+timeout --preserve-status -s INT 3 "$bin/slrender" --demo --res 4096x3072 -o "$tmp/long.tif" 2> "$tmp/int.txt"
+rc=$?
+check "slrender stops on SIGINT with 130, says so and writes nothing" '[ $rc -eq 130 ] && grep -q "stopped by a signal" "$tmp/int.txt" && [ ! -e "$tmp/long.tif" ] && ! ls "$tmp"/long.tif.partial-* 2>/dev/null'
 exit $fail

@@ -2,6 +2,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +20,14 @@
 #include "vk/context.h"
 
 namespace {
+
+// SIGINT and SIGTERM stop the frame between grids (Renderer::stop); a second one ends
+// the process at once.
+std::atomic<bool> stopRequested{false};
+extern "C" void onStopSignal(int sig) {
+  stopRequested.store(true);
+  std::signal(sig, SIG_DFL);
+}
 
 // The paper's Tables 1 and 2 for the frame: time per life-cycle stage, and the caches.
 // Peak resident memory of the process (host and, on lavapipe, device memory).
@@ -106,6 +116,9 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First of all: a signal during start-up stops the first frame as well.
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   std::string rib, output;
   bool demo = false, stats = false, progress = isatty(2) != 0;
   int resX = 0, resY = 0;
@@ -153,6 +166,7 @@ int main(int argc, char** argv) {
     slvk::vk::Context ctx;
     slvk::ShaderLibrary shaders(shaderDirs);
     slvk::Renderer renderer(ctx, shaders);
+    renderer.stop = &stopRequested;
     // The image process (OpenImageIO) starts when a frame will need it: for maps, and
     // pictures other than the TIFFs the renderer writes itself (image/tiff_file.h). Named
     // on the command line, it starts now, to load while the scene is read and rendered.
@@ -215,6 +229,10 @@ int main(int argc, char** argv) {
       std::cerr << "slrender: " << ctx.validationErrors() << " Vulkan validation error(s)\n";
       return 3;
     }
+  } catch (const slvk::RenderStopped&) {
+    std::cerr << "slrender: stopped by a signal: the frame was given up, no picture of it "
+                 "written\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "slrender: error: " << e.what() << "\n";
     return 1;

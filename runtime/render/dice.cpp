@@ -34,6 +34,9 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
 }
 
 GridBatch::~GridBatch() {
+  // Nothing on the device may use a slot that goes (a frame given up mid-batch).
+  for (auto& s : slots_)
+    if (s) ctx_.wait(s->inFlight);
   if (!spares_) return;
   // Spares up to a bound, the latest kept first (the next frame is most likely alike).
   constexpr size_t kMostSpareBytes = size_t(128) << 20;

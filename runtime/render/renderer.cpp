@@ -112,6 +112,7 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
     batch.beginBucket();
     size_t n = 0;
     for (GridRef& ref : frame.grids) {
+      if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
       ++n;
       const geom::RasterBound& b = ref.bound;
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;
@@ -176,6 +177,7 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
   for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
   std::vector<float> tilePixels;
   for (size_t t = 0; t < tiles.size(); ++t) {
+    if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
     if (!bucket(t, hider, regionOf(tiles[t], opt, hs), tiles[t])) return false;
     auto tf = Clock::now();
     hider.finish(tilePixels);

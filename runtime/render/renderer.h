@@ -5,9 +5,11 @@
 // (imager) and the displays (image/write_image). With keepGrids, the renderer keeps
 // the last frames' diced batches on the device (kept_frame.h), and a frame that differs
 // only in parameter values is shaded, hidden and filtered again over them.
+#include <atomic>
 #include <functional>
 #include <future>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,12 @@ struct PreparedFrame {
 class GridBatch;
 struct KeptFrame;
 
+// Thrown by Renderer::render when its stop flag was set (between grids or buckets):
+// the frame is given up, and no display of it written.
+struct RenderStopped : std::runtime_error {
+  RenderStopped() : std::runtime_error("the render was stopped") {}
+};
+
 class Renderer {
  public:
   Renderer(vk::Context& ctx, ShaderLibrary& shaders);
@@ -62,6 +70,9 @@ class Renderer {
   // shading, hiding and filtering those grids again: no planning of grids, splitting
   // or dicing (FrameStats::replayed). Anything else renders in full.
   bool keepGrids = false;
+  // Read between grids and buckets (set from a signal handler, say): when true, the
+  // frame stops with RenderStopped.
+  const std::atomic<bool>* stop = nullptr;
   // Messages (warnings) from the last frame.
   std::vector<std::string> messages;
 
