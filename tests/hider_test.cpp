@@ -192,17 +192,17 @@ TEST(Hider, DisplaysAsClassicScenesWriteThem) {
   // A sphere of radius 1.4 before an orthographic camera: N is as long as dPdu x dPdv
   // when diced; Cs is the Color; the second display quantises on its own to 16 bits; an
   // inline declaration names the output variable; a mode no shader gives writes nothing.
-  Frame f = render(std::string(kOrtho) + "Display \"" + main + "\" \"file\" \"rgb\"\nDisplay \"+" +
-                       sixteen +
-                       "\" \"file\" \"rgb\" \"quantize\" [0 65535 0 65535] \"dither\" [0]\n"
-                       "Display \"+cs.tif\" \"file\" \"Cs\"\nDisplay \"+n.tif\" \"file\" \"N\"\n"
-                       "Display \"+" +
-                       missing +
-                       "\" \"file\" \"float nosuchvar\"\n"
-                       "Display \"+v.tif\" \"file\" \"varying float s\"\n"
-                       "WorldBegin\nSurface \"constant\"\nColor [0.5 0.25 1]\n"
-                       "Sphere 1.4 -1.4 1.4 360\nWorldEnd\n",
-                   true);
+  Frame f = render(
+      std::string(kOrtho) + "Display \"" + main + "\" \"file\" \"rgb\"\nDisplay \"+" + sixteen +
+          "\" \"file\" \"rgb\" \"quantize\" [0 65535 0 65535] \"dither\" [0]\n"
+          "Display \"+" +
+          (dir / "cs.tif").string() + "\" \"file\" \"Cs\"\n" + "Display \"+" +
+          (dir / "n.tif").string() + "\" \"file\" \"N\"\n" + "Display \"+" + missing +
+          "\" \"file\" \"float nosuchvar\"\n" + "Display \"+" + (dir / "v.tif").string() +
+          "\" \"file\" \"varying float s\"\n"
+          "WorldBegin\nSurface \"constant\"\nColor [0.5 0.25 1]\n"
+          "Sphere 1.4 -1.4 1.4 360\nWorldEnd\n",
+      true);
   ASSERT_EQ(f.frames, 1);
   const auto* cs = f.image.aov("Cs");
   const auto* n = f.image.aov("N");
