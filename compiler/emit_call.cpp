@@ -15,8 +15,7 @@ std::string Emitter::printfCall(const Expr& e) {
   // after the first is a continuation (site word kPrintContinuation) of the same slot
   // and sequence, allocated with it (runtime/shade/print_buffer.cpp).
   const uint32_t perRecord = abi::kPrintRecordWords - abi::kPrintHeaderWords;
-  uint32_t words = printWords(site);
-  uint32_t records = std::max(1u, (words + perRecord - 1) / perRecord);
+  const uint32_t records = printRecords(site);
   std::ostringstream h;
   h << "void " << name << "(";
   for (size_t i = 1; i < e.kids.size(); ++i)

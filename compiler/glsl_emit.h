@@ -1,6 +1,7 @@
 #pragma once
 // GLSL compute kernels from checked shaders. One workgroup shades one grid; the
 // lights bound to a surface are compiled into its kernel, the light loop unrolled.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <tuple>
@@ -26,6 +27,11 @@ inline uint32_t printWords(const PrintSite& site) {
              : t.base == Base::Float || t.base == Base::Bool || t.base == Base::String ? 1u
                                                                                        : 3u;
   return words;
+}
+// The print records a site's call takes: its words run on through continuations.
+inline uint32_t printRecords(const PrintSite& site) {
+  const uint32_t perRecord = abi::kPrintRecordWords - abi::kPrintHeaderWords;
+  return std::max(1u, (printWords(site) + perRecord - 1) / perRecord);
 }
 
 struct KernelSource {

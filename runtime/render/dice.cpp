@@ -43,7 +43,7 @@ GridBatch::~GridBatch() {
   size_t held = slotBytes(*spares_);
   auto give = [&](std::unique_ptr<Slot>& s) {
     if (!s) return;
-    size_t bytes = s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+    size_t bytes = s->bytes();
     if (held + bytes > kMostSpareBytes) return;
     held += bytes;
     ctx_.wait(s->inFlight);
@@ -62,7 +62,7 @@ GridBatch::~GridBatch() {
 size_t GridBatch::slotBytes(const SpareSlots& slots) {
   size_t bytes = 0;
   for (const auto& s : slots)
-    if (s) bytes += s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+    if (s) bytes += s->bytes();
   return bytes;
 }
 
@@ -70,7 +70,7 @@ size_t GridBatch::deviceBytes() const {
   size_t bytes = 0;
   for (const auto& bucket : kept_) bytes += slotBytes(bucket);
   for (const auto& s : slots_)
-    if (s) bytes += s->grids.size() + s->var.size() + s->mpEntries.size() + s->cull.size();
+    if (s) bytes += s->bytes();
   return bytes;
 }
 

@@ -122,6 +122,7 @@ class GridBatch {
     // Room for `grids` grids and `points` points (the planes' stride).
     Slot(vk::Context& ctx, uint32_t grids, uint32_t points, uint32_t gridWords, uint32_t planes);
     uint32_t gridCapacity, pointCapacity;
+    size_t bytes() const { return grids.size() + var.size() + mpEntries.size() + cull.size(); }
     vk::Buffer grids, var;
     // The hider's micropolygons (hide.comp): first point | grid << 17, to whole
     // workgroups of 256 with ~0u.
@@ -134,14 +135,20 @@ class GridBatch {
     vk::Context::Submission inFlight;
     vk::DeviceTimer timer;
     FrameStats* stats = nullptr;  // where its device times go
-    // What a kept batch ran (with keepGrids): its grids, micropolygons, the hider's tag
-    // and the bucket; `ranges` stay too.
+    // What a kept batch ran (with keepGrids): its grids, micropolygons and the hider's
+    // tag; `ranges` stay too. It belongs to the bucket begun last (drain() keeps both
+    // slots before the next begins).
     bool holdsBatch = false;
     uint32_t keptGrids = 0, keptMicropolygons = 0, tag = 0;
-    size_t bucket = 0;
   };
   Slot& slot() { return *slots_[current_]; }
   void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
+  // Every run's surface kernel (lights compiled in), then atmospheres (Ci, Oi before the
+  // hider), then the hider's passes over the batch's grids, each timed.
+  void recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider, uint32_t grids,
+                          uint32_t micropolygons, uint32_t tag, FrameStats& stats);
+  // Whether each batch completes before the next is recorded (printf, pooled sets).
+  bool oneAtATime(const KernelCache& kernels) const;
   // Writes the records run by run (and the hider's micropolygon starts and the cull
   // entries in the same order).
   void layOut(Slot& s);

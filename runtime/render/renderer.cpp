@@ -329,7 +329,9 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   RenderedImage img;
   keptThisFrame_ = false;
   if (!keepGrids || !replay(scene, outputPath, img)) {
+    // A replay that gave up said what the full render will say again.
     stats_ = {};
+    messages.clear();
     auto frame = prepare(scene);
     img = renderPrepared(*frame, outputPath);
   }

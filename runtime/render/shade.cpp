@@ -47,24 +47,16 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   vk::Context::computeBarrier(cmd);
   s.timer.start(cmd);
   if (hider.occlusion()) hider.recordCull(cmd, s.grids, s.cull, s.used, gridWords_);
-  // Every run's displacement, then surfaces, then atmospheres (Ci, Oi before the
-  // hider); a barrier after each stage that ran.
+  // Every run's displacement, then surfaces and atmospheres (recordShadeAndHide); a
+  // barrier after each stage that ran.
   dispatchStage(cmd, s, &Range::displace);
-  for (const Range& r : s.ranges)
-    r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
-  vk::Context::computeBarrier(cmd);
-  dispatchStage(cmd, s, &Range::atmos);
-  s.timer.stamp(cmd, &stats.device.shade);
   if (keep_) {
     s.holdsBatch = true;
     s.keptGrids = s.used;
     s.keptMicropolygons = s.micropolygons;
     s.tag = batchTag_;
-    s.bucket = kept_.size() - 1;
   }
-  hider.record(cmd, s.grids, s.var, s.mpEntries, s.micropolygons, s.pointCapacity, gridWords_,
-               s.used, batchTag_++);
-  s.timer.stamp(cmd, &stats.device.hide);
+  recordShadeAndHide(cmd, s, hider, s.used, s.micropolygons, batchTag_++, stats);
   s.inFlight = ctx_.submit(cmd);
   s.stats = &stats;
   s.used = 0;
@@ -72,12 +64,8 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   s.micropolygons = 0;
   stats.shadeSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // printf output must come out batch by batch, and pooled descriptor sets (without
-  // push descriptors) are shared: then each batch completes before the next.
-  bool printing = false;
-  for (const auto* sites : kernels.printSites()) printing |= !sites->empty();
   std::string out;
-  if (printing || !ctx_.pushDescriptorSet()) {
+  if (oneAtATime(kernels)) {
     out = complete(s, kernels, strings);
     hider.resetDescriptors();
   }
@@ -89,34 +77,46 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   return out;
 }
 
+bool GridBatch::oneAtATime(const KernelCache& kernels) const {
+  // printf output must come out batch by batch, and pooled descriptor sets (without
+  // push descriptors) are shared: then each batch completes before the next.
+  bool printing = false;
+  for (const auto* sites : kernels.printSites()) printing |= !sites->empty();
+  return printing || !ctx_.pushDescriptorSet();
+}
+
+void GridBatch::recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider, uint32_t grids,
+                                   uint32_t micropolygons, uint32_t tag, FrameStats& stats) {
+  for (const Range& r : s.ranges)
+    r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
+  vk::Context::computeBarrier(cmd);
+  dispatchStage(cmd, s, &Range::atmos);
+  s.timer.stamp(cmd, &stats.device.shade);
+  hider.record(cmd, s.grids, s.var, s.mpEntries, micropolygons, s.pointCapacity, gridWords_, grids,
+               tag);
+  s.timer.stamp(cmd, &stats.device.hide);
+}
+
 std::string GridBatch::keepSlot(int i, const KernelCache& kernels, slc::StringTable& strings) {
   if (!slots_[i] || !slots_[i]->holdsBatch) return "";
   std::string out = complete(*slots_[i], kernels, strings);
-  kept_[slots_[i]->bucket].push_back(std::move(slots_[i]));  // add() makes the next
+  kept_.back().push_back(std::move(slots_[i]));  // add() makes the next
   return out;
 }
 
 std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
                                     slc::StringTable& strings, FrameStats& stats) {
-  bool printing = false;
-  for (const auto* sites : kernels.printSites()) printing |= !sites->empty();
+  bool inOrder = oneAtATime(kernels);
   std::string out;
   for (auto& kept : kept_.at(bucket)) {
     Slot& s = *kept;
     VkCommandBuffer cmd = ctx_.begin();
     vk::Context::computeBarrier(cmd);
     s.timer.start(cmd);
-    for (const Range& r : s.ranges)
-      r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
-    vk::Context::computeBarrier(cmd);
-    dispatchStage(cmd, s, &Range::atmos);
-    s.timer.stamp(cmd, &stats.device.shade);
-    hider.record(cmd, s.grids, s.var, s.mpEntries, s.keptMicropolygons, s.pointCapacity, gridWords_,
-                 s.keptGrids, s.tag);
-    s.timer.stamp(cmd, &stats.device.hide);
+    recordShadeAndHide(cmd, s, hider, s.keptGrids, s.keptMicropolygons, s.tag, stats);
     s.inFlight = ctx_.submit(cmd);
     s.stats = &stats;
-    if (printing || !ctx_.pushDescriptorSet()) {
+    if (inOrder) {
       out += complete(s, kernels, strings);
       hider.resetDescriptors();
     }

@@ -158,7 +158,7 @@ void Scene::display(const std::string& name, const std::string& type, const std:
   d.mode = mode;
   // An output variable may be declared inline, as DisplayChannel names it: "float
   // myval", "varying color diffuse"; the name is the mode.
-  if (size_t space = mode.find_last_of(' '); space != std::string::npos) {
+  if (mode.find(' ') != std::string::npos) {
     ParamValue decl = makeParam(mode);
     if (decl.name.empty() || decl.decl.empty())
       warn("display mode '" + mode + "' is not a declaration such as \"float myval\"");
@@ -835,6 +835,19 @@ int curveSegments(bool cubic, int n, bool periodic, int vstep) {
 
 }  // namespace
 
+namespace {
+// What camera-facing primitives (curves, points) face: the eye in object space, or the
+// direction to it (orthographic).
+geom::Facing eyeFacing(const glm::mat4& objectToCamera, bool perspective) {
+  geom::Facing facing;
+  glm::mat4 toObject = glm::inverse(objectToCamera);
+  facing.perspective = perspective;
+  facing.eye = perspective ? glm::vec3(toObject * glm::vec4(0, 0, 0, 1))
+                           : glm::vec3(toObject * glm::vec4(0, 0, -1, 0));
+  return facing;
+}
+}  // namespace
+
 VarCounts Scene::curvesCounts(const std::string& type, const std::vector<int>& nvertices,
                               bool periodic) const {
   bool cubic = type == "cubic";
@@ -898,11 +911,7 @@ void Scene::curves(const std::string& type, const std::vector<int>& nvertices,
             var->data[i * static_cast<size_t>(var->comps) + static_cast<size_t>(c)]);
     return cv;
   };
-  geom::Facing facing;
-  glm::mat4 toObject = glm::inverse(ctm_);
-  facing.perspective = options.perspective;
-  facing.eye = options.perspective ? glm::vec3(toObject * glm::vec4(0, 0, 0, 1))
-                                   : glm::vec3(toObject * glm::vec4(0, 0, -1, 0));
+  geom::Facing facing = eyeFacing(ctm_, options.perspective);
   const geom::BasisMatrix* basis = cubic ? &a.vbasis : nullptr;
   size_t vertexBase = 0, varyingBase = 0;
   for (size_t c = 0; c < nvertices.size(); ++c) {
@@ -966,11 +975,7 @@ void Scene::particles(const ParamList& params) {
   float constantWidth = 1;
   if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
     constantWidth = cw->floats[0];
-  geom::Facing facing;
-  glm::mat4 toObject = glm::inverse(ctm_);
-  facing.perspective = options.perspective;
-  facing.eye = options.perspective ? glm::vec3(toObject * glm::vec4(0, 0, 0, 1))
-                                   : glm::vec3(toObject * glm::vec4(0, 0, -1, 0));
+  geom::Facing facing = eyeFacing(ctm_, options.perspective);
   if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + n);  // one growth
   for (size_t i = 0; i < n; ++i) {
     float w = width ? width->data[i] : constantWidth;

@@ -81,7 +81,6 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
   uint32_t n = std::min(count, capacity_);
   dropped_ += count - n;
   // First records only; their continuations follow them (allocated together).
-  const uint32_t perRecord = abi::kPrintRecordWords - abi::kPrintHeaderWords;
   auto at = [&](uint32_t i) { return p + 1 + static_cast<size_t>(i) * abi::kPrintRecordWords; };
   std::vector<uint32_t> heads;
   for (uint32_t i = 0; i < n; ++i)
@@ -96,8 +95,7 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
     uint32_t kernel = r[1] >> 16, site = r[1] & 0xffffu;
     if (kernel >= kernels.size() || !kernels[kernel] || site >= kernels[kernel]->size()) continue;
     const slc::PrintSite& ps = (*kernels[kernel])[site];
-    uint32_t need = slc::printWords(ps);
-    uint32_t records = std::max(1u, (need + perRecord - 1) / perRecord);
+    uint32_t records = slc::printRecords(ps);
     if (i + records > n) continue;  // its continuations did not fit
     words.clear();
     for (uint32_t k = 0; k < records; ++k)
