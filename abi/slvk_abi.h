@@ -63,8 +63,10 @@
   /* Motion blur: the part of the shutter a moving grid is seen in (float bits). */         \
   X(GridTimeFrom, 9)                                                                         \
   X(GridTimeTo, 10)                                                                          \
-  X(GridLightBases, 11)                                                                      \
-  X(GridHeaderWords, 11)                                                                     \
+  /* Solid modelling: the grid's solid word (SolidTreeShift below), 0 outside solids. */    \
+  X(GridSolid, 11)                                                                           \
+  X(GridLightBases, 12)                                                                      \
+  X(GridHeaderWords, 12)                                                                     \
   /* Grid flag bits. */                                                                      \
   X(GridFlagOneSided, 1)        /* Sides 1 */                                                \
   X(GridFlagFlipped, 2)         /* orientation reversed */                                   \
@@ -114,10 +116,21 @@
   X(PrintRecordWords, 16)                                                                    \
   X(PrintHeaderWords, 3)                                                                     \
   X(PrintContinuation, 0xffffffffu)                                                          \
-  /* The hider's transparent fragment pool: [0] appended, [1] capacity, then fragments of */ \
-  /* depth, next, Ci rgb, Oi rgb. */                                                         \
+  /* The hider's fragment pool: [0] appended, [1] capacity, then fragments of depth, next, */ \
+  /* Ci rgb, Oi rgb, solid (0, or the grid's GridSolid | entering: a front face). */          \
   X(PoolHeaderWords, 2)                                                                      \
-  X(FragmentWords, 8)                                                                        \
+  X(FragmentWords, 9)                                                                        \
+  /* Solids (scene/solids.h): a grid's solid word is 0, or (1 + its tree's first word in */ \
+  /* the frame's solid programs) << SolidTreeShift | its leaf << SolidLeafShift. A tree is */ \
+  /* its op count, then ops of a kind | argument << SolidOpShift, in postfix order.      */ \
+  X(SolidLeafShift, 1)                                                                       \
+  X(SolidTreeShift, 6)                                                                       \
+  X(SolidMaxLeaves, 32)                                                                      \
+  X(SolidOpShift, 2)                                                                         \
+  X(SolidOpLeaf, 0)          /* argument: the leaf */                                        \
+  X(SolidOpUnion, 1)         /* argument: the child count */                                 \
+  X(SolidOpIntersection, 2)                                                                  \
+  X(SolidOpDifference, 3)    /* the first child minus the others */                          \
   X(AovMaxChannels, 16)      /* output variable channels (8-bit plane numbers, 4 a word) */  \
   /* The map table (binding 5): string ids to map slots, then a header per map; the */     \
   /* texels (binding 4) are floats, each level rows first, channels interleaved.    */     \
@@ -253,6 +266,7 @@ static_assert(kFrameCoordSysCount > kFramePerspective);
 static_assert(kObjectOs + 3 == kObjectRecordWords);
 static_assert(kPlaneAlpha + 1 == kGlobalPlanes);
 static_assert(kGridLightBases == kGridHeaderWords);
+static_assert(kSolidMaxLeaves << kSolidLeafShift <= (1u << kSolidTreeShift));
 
 }  // namespace slvk::abi
 

@@ -57,7 +57,7 @@ layout(std430, set = 0, binding = 9) buffer TileList { uint tileList[]; };
 // Trim records of the batch's trimmed grids (SLVK_TRIM_HEADER_FLOATS, then segments).
 layout(set = 0, binding = 10) uniform samplerBuffer trimTexels;
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
-// [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb.
+// [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb, solid.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
 layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
@@ -71,7 +71,11 @@ bool gPacked;  // the colour is packed into the key (sample_keys.glsl): no write
 // arrays: lavapipe keeps private arrays in memory).
 uint gK0, gK1, gK2;
 vec3 gCi0, gCi1, gCi2, gOi0, gOi1, gOi2;
-bool gOpaque;  // every corner has Oi >= 1 (or the grid is matte)
+bool gOpaque;  // every corner has Oi >= 1 (or the grid is matte), and it bounds no solid
+// A solid's surface (SolidBegin): the grid's GridSolid word | 1 where the micropolygon
+// faces the eye (the ray enters the solid there), 0 for plain surfaces. Every hit of a
+// solid's surface is a fragment: the resolve pass decides which bound the result.
+uint gSolid;
 
 vec3 load3(uint plane, uint i) {
   return vec3(var(plane * pc.stride + i), var((plane + 1u) * pc.stride + i),
@@ -119,8 +123,8 @@ void loadCorners(uint k0, uint k1, uint k2) {
   gK0 = k0, gK1 = k1, gK2 = k2;
   gCi0 = load3(SLVK_PLANE_CI, k0), gCi1 = load3(SLVK_PLANE_CI, k1), gCi2 = load3(SLVK_PLANE_CI, k2);
   gOi0 = load3(SLVK_PLANE_OI, k0), gOi1 = load3(SLVK_PLANE_OI, k1), gOi2 = load3(SLVK_PLANE_OI, k2);
-  gOpaque = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
-            all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0)));
+  gOpaque = gSolid == 0u && ((gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
+                             all(greaterThanEqual(min(gOi0, min(gOi1, gOi2)), vec3(1.0))));
 #if SLVK_HIDE_TRIM
   if (gTrim != 0u) gUV0 = loadUV(k0), gUV1 = loadUV(k1), gUV2 = loadUV(k2);
 #endif
@@ -142,7 +146,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
   if (trimmedAway(w)) return;
   uint zbits = floatBitsToUint(max(z, 0.0));
   vec3 Oi = w.x * gOi0 + w.y * gOi1 + w.z * gOi2;
-  if (all(greaterThanEqual(Oi, vec3(1.0)))) {
+  if (gSolid == 0u && all(greaterThanEqual(Oi, vec3(1.0)))) {
     atomicMin(keys[s], opaqueKey(zbits, w, hitId));
   } else if (zbits < slvk_key_depth(keys[s], gPacked)) {  // else behind an opaque hit
     uint n = atomicAdd(pool[0], 1u);
@@ -156,6 +160,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
       pool[f + 5u] = floatBitsToUint(Oi.r);
       pool[f + 6u] = floatBitsToUint(Oi.g);
       pool[f + 7u] = floatBitsToUint(Oi.b);
+      pool[f + 8u] = gSolid;
       pool[f + 1u] = atomicExchange(heads[s], n);
     }
   }
@@ -554,13 +559,20 @@ void main() {
   }
   // Sides 1: drop micropolygons that face away. Front faces wind positively in raster
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
+  // A solid's surfaces are all kept, whichever way they face (the ray's crossings of
+  // them say where it is inside), and leave the write pass alone (they are fragments).
   gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
-  if ((gFlags & SLVK_GRID_FLAG_ONE_SIDED) != 0u) {
-    vec2 e1 = r[1].xy - r[0].xy, e2 = r[2].xy - r[0].xy;
-    float w = e1.x * e2.y - e1.y * e2.x;
-    bool front = (gFlags & SLVK_GRID_FLAG_FLIPPED) != 0u ? w < 0.0 : w > 0.0;
-    if (!front && abs(w) > 1e-12) return;
-  }
+  gSolid = grids(rec + SLVK_GRID_SOLID);
+  if (gSolid != 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u) return;
+  // Which way it faces: the cross product of its diagonals, twice its signed area (an
+  // edge's would be zero where one collapses, as at a sphere's pole).
+  vec2 d1 = r[3].xy - r[0].xy, d2 = r[2].xy - r[1].xy;
+  float facing = d1.x * d2.y - d1.y * d2.x;
+  bool front = (gFlags & SLVK_GRID_FLAG_FLIPPED) != 0u ? facing < 0.0 : facing > 0.0;
+  if (gSolid != 0u)
+    gSolid |= front ? 1u : 0u;
+  else if ((gFlags & SLVK_GRID_FLAG_ONE_SIDED) != 0u && !front && abs(facing) > 1e-12)
+    return;
   // The micropolygon's raster bound (with depth of field, as far as the lens moves its
   // corners; with motion, over its whole path), and in the depth pass the coverage tiles
   // it reaches.
@@ -607,10 +619,11 @@ void main() {
   uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
                (k00 << 1);
   bool opaqueGrid =
-      (gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
-      all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),
-                               min(load3(SLVK_PLANE_OI, k01), load3(SLVK_PLANE_OI, k11))),
-                           vec3(1.0)));
+      gSolid == 0u &&
+      ((gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
+       all(greaterThanEqual(min(min(load3(SLVK_PLANE_OI, k00), load3(SLVK_PLANE_OI, k10)),
+                                min(load3(SLVK_PLANE_OI, k01), load3(SLVK_PLANE_OI, k11))),
+                            vec3(1.0))));
 #if SLVK_HIDE_OPAQUE
   // (A trimmed grid takes the general kernel, like transparency: the host picks it for
   // frames with trim curves.)

@@ -29,7 +29,7 @@ slvk_layer(shade SOURCES shade/shader_library.cpp shade/instance_record.cpp
 target_compile_definitions(slvk_shade PRIVATE SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 # The scene: options, attributes, lights, primitives; the built-in demo.
 slvk_layer(scene SOURCES scene/scene.cpp scene/scene_edit.cpp scene/scene_subdivision.cpp scene/scene_blobby.cpp
-  scene/scene_nurbs.cpp scene/scene_motion.cpp scene/demo_scene.cpp scene/teapot_data.cpp
+  scene/scene_nurbs.cpp scene/scene_motion.cpp scene/solids.cpp scene/demo_scene.cpp scene/teapot_data.cpp
   DEPS slvk_geom slvk_shade)
 # Rendered images and their files.
 # OpenImageIO only in the image process, which the layer starts at run time, and in

@@ -43,6 +43,8 @@ HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedI
       break;
     }
   hs.occlusion = opt.occlusionCulling;
+  hs.solids = plan.solidPrograms;
+  if (!hs.solids.empty()) hs.expectTransparency = true;  // every solid's surface is a fragment
   for (const auto& d : opt.displays) {
     auto [first, comps] = aovPlanes(d.mode);
     for (const OutputVar& ov : plan.outputVars)

@@ -160,6 +160,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   rec.flags =
       j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u) | (moving ? abi::kGridFlagMoving : 0u);
   if (moving) rec.timeFrom = prim.motion->timeWindow[0], rec.timeTo = prim.motion->timeWindow[1];
+  rec.solid = ref.job->solid;
   if (ref.trim) {
     rec.trim = static_cast<uint32_t>(sl.trimData.size()) + 1;
     const GridTrim& t = *ref.trim;

@@ -209,11 +209,24 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
   // attributes and variables' names are the same (the polygons of a mesh).
   const Primitive* last = nullptr;
   std::vector<Job>* lastGroup = nullptr;
+  std::map<const SolidTree*, uint32_t> solidTrees;  // where each tree's program starts
+  auto solidWord = [&](const Primitive& p) -> uint32_t {
+    if (!p.solid || p.solid->tree->program.empty()) return 0;
+    auto [at, added] = solidTrees.try_emplace(p.solid->tree.get(),
+                                              static_cast<uint32_t>(plan.solidPrograms.size()));
+    if (added) {
+      const std::vector<uint32_t>& ops = p.solid->tree->program;
+      plan.solidPrograms.push_back(static_cast<uint32_t>(ops.size()));
+      plan.solidPrograms.insert(plan.solidPrograms.end(), ops.begin(), ops.end());
+    }
+    return (at->second + 1) << abi::kSolidTreeShift | static_cast<uint32_t>(p.solid->leaf)
+                                                          << abi::kSolidLeafShift;
+  };
   for (const auto& p : scene.primitives()) {
     if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
         sameVariableNames(p.vars.get(), last->vars.get())) {
       lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
-                            lastGroup->back().shading});
+                            lastGroup->back().shading, solidWord(p)});
       last = &p;
       continue;
     }
@@ -259,7 +272,7 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     j.flags = gridFlags(*p.attrs);
     lastGroup = &plan.groups[key];
     lastGroup->push_back(
-        {&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity), &j});
+        {&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity), &j, solidWord(p)});
     last = &p;
   }
   return plan;

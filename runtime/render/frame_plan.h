@@ -62,6 +62,7 @@ struct Job {
   const Primitive* prim = nullptr;
   uint32_t objectBase = 0;
   Shading* shading = nullptr;  // owned by the plan
+  uint32_t solid = 0;          // abi::kGridSolid of its grids
 };
 
 struct FramePlan {
@@ -72,6 +73,8 @@ struct FramePlan {
   std::deque<Shading> shadings;
   std::vector<OutputVar> outputVars;
   int planes = 0;  // varying planes per point: the globals', user variables', outputs'
+  // The programs of the frame's solids (abi::kSolidTreeShift), for the resolve pass.
+  std::vector<uint32_t> solidPrograms;
   size_t maxLights = 0;
   // Instances the plan made: the default surface, and copies for primitives whose
   // uniform variables override parameters.

@@ -21,6 +21,9 @@ using abi::HidePush;
 using abi::ResolvePush;
 
 constexpr uint32_t kFirstPoolCapacity = 1u << 16;
+// Fragments per sample of a bucket's region that frames with solids make room for (a ray
+// through a solid crosses at least two of its surfaces; through a cut one, more).
+constexpr uint32_t kSolidFragmentsPerSample = 4;
 // A storage buffer binding holds at most 128 MiB on lavapipe.
 constexpr uint32_t kMaxPoolCapacity = (128u << 20) / (abi::kFragmentWords * 4) - 1;
 
@@ -50,7 +53,7 @@ void HiderKernels::build(vk::Context& ctx) {
 
 vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
   if (!resolve)
-    resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 5,
+    resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 6,
                             sizeof(ResolvePush));
   return *resolve;
 }
@@ -98,7 +101,9 @@ int Hider::marginY(const HiderSettings& s) {
 }
 size_t Hider::bytesPerSample(const HiderSettings& s) {
   // Keys; list heads when transparency is expected; full-float colour; output variables.
-  return 8 + (s.expectTransparency ? 4 : 0) + (s.fullFloat ? 16 : 0) + 4 * s.aovPlanes.size();
+  // With solids, their fragments too: rays through them cross several surfaces each.
+  return 8 + (s.expectTransparency ? 4 : 0) + (s.fullFloat ? 16 : 0) + 4 * s.aovPlanes.size() +
+         (s.solids.empty() ? 0 : kSolidFragmentsPerSample * abi::kFragmentWords * 4);
 }
 
 Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& settings, int maxRegionW,
@@ -150,13 +155,22 @@ void Hider::newFrame(const HiderSettings& s) {
 }
 
 void Hider::startFrame() {
-  // Transparency expected: the list heads and a pool of a fragment per four samples.
+  // Transparency expected: the list heads and a pool of a fragment per four samples
+  // (more with solids, which the buckets' size allowed for).
   if (settings_.expectTransparency) {
     if (!hasLists()) heads_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 4);
-    uint64_t want = std::max<uint64_t>(maxSamples_ / 4, kFirstPoolCapacity);
+    uint64_t want = std::max<uint64_t>(
+        settings_.solids.empty() ? maxSamples_ / 4 : maxSamples_ * kSolidFragmentsPerSample,
+        kFirstPoolCapacity);
     if (poolCapacity_ < want)
       allocatePool(static_cast<uint32_t>(std::min<uint64_t>(want, kMaxPoolCapacity)));
   }
+  // The solids' programs (one word at least: a binding is never empty).
+  size_t solidBytes = std::max<size_t>(settings_.solids.size(), 1) * 4;
+  if (!solids_ || solids_->size() < solidBytes)
+    solids_ = std::make_unique<vk::Buffer>(ctx_, solidBytes);
+  if (!settings_.solids.empty())
+    std::memcpy(solids_->data(), settings_.solids.data(), settings_.solids.size() * 4);
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
   if (hideKernel() != HiderKernels::Hide::Opaque)
@@ -169,8 +183,9 @@ HiderKernels::Hide Hider::hideKernel() const {
   if (settings_.lensRadius > 0) return HiderKernels::Hide::Sampled;
   // A pool means transparency was expected, or met (by this frame or one before, on
   // these buffers): the opaque kernel counts fragments into it and is not enough.
-  return settings_.fullFloat || poolCapacity_ > 0 || settings_.trimmed ? HiderKernels::Hide::General
-                                                                       : HiderKernels::Hide::Opaque;
+  bool general =
+      settings_.fullFloat || poolCapacity_ > 0 || settings_.trimmed || !settings_.solids.empty();
+  return general ? HiderKernels::Hide::General : HiderKernels::Hide::Opaque;
 }
 
 Hider::~Hider() {
@@ -186,7 +201,8 @@ void Hider::allocatePool(uint32_t capacity) {
 
 size_t Hider::deviceBytes() const {
   return keys_->size() + heads_->size() + colors_->size() + aovs_->size() + pixels_->size() +
-         pool_->size() + touched_->size() + tileList_->size() + tileDepth_->size();
+         pool_->size() + touched_->size() + tileList_->size() + tileDepth_->size() +
+         (solids_ ? solids_->size() : 0);
 }
 
 void Hider::begin(const PixelRect& region, const PixelRect& tile) {
@@ -379,8 +395,8 @@ void Hider::finish(std::vector<float>& tilePixels) {
     timer_.start(cmd);
     if (resolve) {
       kernels_.resolveKernel(ctx_).dispatch(
-          cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get()}, &rp,
-          (rp.samples + 255) / 256);
+          cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get(), solids_.get()},
+          &rp, (rp.samples + 255) / 256);
       vk::Context::computeBarrier(cmd);
       timer_.stamp(cmd, &device_.resolve);
     }

@@ -55,6 +55,9 @@ struct HiderSettings {
   float shutterLength = 0;
   // Some NuPatch is trimmed: its grids' hits test the trim (the general kernel).
   bool trimmed = false;
+  // The frame's solids (FramePlan::solidPrograms): their surfaces are fragments, which the
+  // resolve pass keeps where they bound the solids' results (the general kernel).
+  std::vector<uint32_t> solids;
   uint32_t seed = 0x5eed;
   // Occlusion culling: grids behind the farthest opaque sample of every coverage tile
   // they reach are not shaded or hidden (Option "hider" "occlusion").
@@ -171,7 +174,8 @@ class Hider {
   // Occlusion: the tiles a batch reached first (abi::kTileListHeaderWords, indices),
   // and each tile's farthest opaque depth bits (host-visible: the host culls by them).
   std::unique_ptr<vk::Buffer> tileList_, tileDepth_;
-  int tilesX_ = 0;  // in the current region
+  std::unique_ptr<vk::Buffer> solids_;  // settings_.solids, for the resolve pass
+  int tilesX_ = 0;                      // in the current region
   size_t maxSamples_ = 0;
   int maxRegionW_ = 0, maxRegionH_ = 0;
   uint32_t poolCapacity_ = 0;  // 0 until transparency is expected or met

@@ -16,7 +16,7 @@ bool sameHider(const HiderSettings& a, const HiderSettings& b) {
          a.aovPlanes == b.aovPlanes && a.fullFloat == b.fullFloat &&
          a.expectTransparency == b.expectTransparency && a.lensRadius == b.lensRadius &&
          a.shutterLength == b.shutterLength && a.trimmed == b.trimmed && a.invFocus == b.invFocus &&
-         a.seed == b.seed && a.occlusion == b.occlusion;
+         a.solids == b.solids && a.seed == b.seed && a.occlusion == b.occlusion;
 }
 
 bool sameTiles(const std::vector<PixelRect>& a, const std::vector<PixelRect>& b) {

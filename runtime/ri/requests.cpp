@@ -122,6 +122,8 @@ const Request kRequests[] = {
     {"ObjectBegin", "f", [](Scene& s, A r) { s.objectBegin(toInt(r.f[0])); }},
     {"ObjectEnd", "", [](Scene& s, A) { s.objectEnd(); }},
     {"ObjectInstance", "f", [](Scene& s, A r) { s.objectInstance(toInt(r.f[0])); }},
+    {"SolidBegin", "s", [](Scene& s, A r) { s.solidBegin(r.s[0]); }},
+    {"SolidEnd", "", [](Scene& s, A) { s.solidEnd(); }},
     // Attributes.
     {"Attribute", "sp", [](Scene& s, A r) { s.attribute(r.s[0], r.params); }},
     {"Color", "v", [](Scene& s, A r) { s.color(vec3(r.a[0])); }},

@@ -181,6 +181,10 @@ RtVoid RiPointsGeneralPolygonsV(RtInt npolys, RtInt nloops[], RtInt nverts[], Rt
 RtObjectHandle RiObjectBegin(void);
 RtVoid RiObjectEnd(void);
 RtVoid RiObjectInstance(RtObjectHandle handle);
+// Solid modelling: "primitive" (surfaces that bound a solid), "union", "intersection",
+// "difference" (the first solid minus the others).
+RtVoid RiSolidBegin(RtToken operation);
+RtVoid RiSolidEnd(void);
 RtVoid RiPatch(RtToken type, ...);
 RtVoid RiPatchV(RtToken type, RtInt n, RtToken tokens[], RtPointer values[]);
 RtVoid RiPatchMesh(RtToken type, RtInt nu, RtToken uwrap, RtInt nv, RtToken vwrap, ...);

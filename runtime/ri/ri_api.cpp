@@ -353,6 +353,10 @@ RtObjectHandle RiObjectBegin(void) {
   return h;
 }
 RtVoid RiObjectEnd(void) { request("ObjectEnd", {}); }
+RtVoid RiSolidBegin(RtToken operation) {
+  request("SolidBegin", {{}, {str(operation, "primitive")}});
+}
+RtVoid RiSolidEnd(void) { request("SolidEnd", {}); }
 RtVoid RiObjectInstance(RtObjectHandle h) {
   auto* s = scene();
   if (!s) return;

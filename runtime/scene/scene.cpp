@@ -358,6 +358,10 @@ void Scene::worldEnd() {
     return;
   }
   inWorld_ = false;
+  if (solids_.open()) {
+    warn("SolidBegin without SolidEnd at WorldEnd; the solid is closed");
+    while (solids_.open()) solids_.end();
+  }
   if (render_ && !aborted_) render_(*this);
   prims_.clear();
   primitivesChanged();
@@ -627,11 +631,14 @@ void Scene::placePrimitive(Primitive p, const ShapeAt& shapeAt,
     warn("geometry outside WorldBegin/WorldEnd ignored");
     return;
   }
+  std::shared_ptr<const SolidLeaf> solid = defining_ >= 0 ? nullptr : currentSolid();
   auto store = [&](Primitive&& q) {
-    if (defining_ >= 0)
+    if (defining_ >= 0) {
       objects_[defining_].prims.push_back(std::move(q));
-    else
+    } else {
+      q.solid = solid;
       prims_.push_back(std::move(q));
+    }
   };
   if (ctmInner_.empty() && shapeTimes.empty()) {
     // Most primitives: one stretch, the whole shutter (no copies: a mesh makes many).
@@ -818,6 +825,23 @@ void Scene::objectEnd() {
   defining_ = -1;
 }
 
+void Scene::solidBegin(const std::string& operation) {
+  std::string e = solids_.begin(operation);
+  if (!e.empty()) warn(e);
+}
+
+void Scene::solidEnd() {
+  std::string e = solids_.end();
+  if (!e.empty()) warn(e);
+}
+
+std::shared_ptr<const SolidLeaf> Scene::currentSolid() {
+  std::string e;
+  auto leaf = solids_.leafFor(requestSerial, e);
+  if (!e.empty()) warn(e);
+  return leaf;
+}
+
 void Scene::objectInstance(int id) {
   auto it = objects_.find(id);
   if (it == objects_.end()) {
@@ -826,8 +850,10 @@ void Scene::objectInstance(int id) {
   }
   glm::mat4 toBase = glm::inverse(it->second.base);
   glm::mat4 rel = ctm_ * toBase, relClose = ctmClose_ * toBase;
+  std::shared_ptr<const SolidLeaf> solid = currentSolid();
   for (const Primitive& p : it->second.prims) {
     Primitive q = p;
+    q.solid = solid;
     q.objectToCamera = rel * p.objectToCamera;
     if (p.moving() || relClose != rel) {
       Primitive::Motion m = p.moving() ? *p.motion : Primitive::Motion{p.surface, p.objectToCamera};

@@ -15,6 +15,7 @@
 #include "geom/primvars.h"
 #include "geom/surface.h"
 #include "geom/trim.h"
+#include "scene/solids.h"
 #include "shader_interface.h"
 #include "string_table.h"
 
@@ -138,6 +139,8 @@ struct Primitive {
   const geom::TrimCurves* trimCurves(float knotRange[4]) const {
     return attrs->trim && surface->parameterRange(knotRange) ? attrs->trim.get() : nullptr;
   }
+  // The primitive solid it bounds (SolidBegin "primitive"); null for plain surfaces.
+  std::shared_ptr<const SolidLeaf> solid = nullptr;
 };
 
 struct Light {
@@ -221,6 +224,10 @@ class Scene {
   void motionBegin(const std::vector<float>& times);
   void motionEnd();
   bool inMotionBlock() const { return motion_.has_value(); }
+  // Solid modelling (scene/solids.h): the primitives inside SolidBegin "primitive" bound
+  // one solid; "union", "intersection" and "difference" combine the solids inside them.
+  void solidBegin(const std::string& operation);
+  void solidEnd();
   // Attributes.
   void color(const glm::vec3& c) { attr().color = c; }
   void opacity(const glm::vec3& c) { attr().opacity = c; }
@@ -414,6 +421,9 @@ class Scene {
     std::vector<std::vector<Primitive>> prims;         // per time: the request's primitives
   };
   std::optional<MotionBlock> motion_;
+  SolidBuilder solids_;
+  // The solid a primitive placed now bounds (placePrimitive, objectInstance).
+  std::shared_ptr<const SolidLeaf> currentSolid();
   // Inside a motion block: the time the current request gives (placements or prims
   // .back()), the next one when the request is new.
   void motionTime(bool transform);

@@ -99,6 +99,7 @@ void writeGridRecord(uint32_t* rec, const GridRecord& g) {
   rec[abi::kGridTrim] = g.trim;
   std::memcpy(&rec[abi::kGridTimeFrom], &g.timeFrom, 4);
   std::memcpy(&rec[abi::kGridTimeTo], &g.timeTo, 4);
+  rec[abi::kGridSolid] = g.solid;
   for (size_t l = 0; l < lights; ++l) rec[abi::kGridLightBases + l] = (*g.lightBases)[l];
 }
 

@@ -69,6 +69,7 @@ struct GridRecord {
   uint32_t flags = 0;              // abi::kGridFlag*
   uint32_t trim = 0;               // abi::kGridTrim
   float timeFrom = 0, timeTo = 1;  // abi::kGridTimeFrom, kGridTimeTo
+  uint32_t solid = 0;              // abi::kGridSolid
   const std::vector<uint32_t>* lightBases = nullptr;
 };
 void writeGridRecord(uint32_t* rec, const GridRecord& g);
