@@ -142,6 +142,22 @@ void opaqueHit(uint s, float z, vec3 w, uint hitId) {
   atomicMin(keys[s], opaqueKey(floatBitsToUint(max(z, 0.0)), w, hitId));
 }
 
+void appendFragment(uint s, uint zbits, vec3 Ci, vec3 Oi) {
+  uint n = atomicAdd(pool[0], 1u);
+  if (n < pool[1]) {
+    uint f = SLVK_POOL_HEADER_WORDS + n * SLVK_FRAGMENT_WORDS;
+    pool[f] = zbits;
+    pool[f + 2u] = floatBitsToUint(Ci.r);
+    pool[f + 3u] = floatBitsToUint(Ci.g);
+    pool[f + 4u] = floatBitsToUint(Ci.b);
+    pool[f + 5u] = floatBitsToUint(Oi.r);
+    pool[f + 6u] = floatBitsToUint(Oi.g);
+    pool[f + 7u] = floatBitsToUint(Oi.b);
+    pool[f + 8u] = gSolid;
+    pool[f + 1u] = atomicExchange(heads[s], n);
+  }
+}
+
 void transparentHit(uint s, float z, vec3 w, uint hitId) {
   if (trimmedAway(w)) return;
   uint zbits = floatBitsToUint(max(z, 0.0));
@@ -149,20 +165,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
   if (gSolid == 0u && all(greaterThanEqual(Oi, vec3(1.0)))) {
     atomicMin(keys[s], opaqueKey(zbits, w, hitId));
   } else if (zbits < slvk_key_depth(keys[s], gPacked)) {  // else behind an opaque hit
-    uint n = atomicAdd(pool[0], 1u);
-    if (n < pool[1]) {
-      uint f = SLVK_POOL_HEADER_WORDS + n * SLVK_FRAGMENT_WORDS;
-      vec3 Ci = w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
-      pool[f] = zbits;
-      pool[f + 2u] = floatBitsToUint(Ci.r);
-      pool[f + 3u] = floatBitsToUint(Ci.g);
-      pool[f + 4u] = floatBitsToUint(Ci.b);
-      pool[f + 5u] = floatBitsToUint(Oi.r);
-      pool[f + 6u] = floatBitsToUint(Oi.g);
-      pool[f + 7u] = floatBitsToUint(Oi.b);
-      pool[f + 8u] = gSolid;
-      pool[f + 1u] = atomicExchange(heads[s], n);
-    }
+    appendFragment(s, zbits, w.x * gCi0 + w.y * gCi1 + w.z * gCi2, Oi);
   }
 }
 
@@ -291,67 +294,92 @@ vec2 triSpan(Tri t, float y0, float y1) {
   return t.inv == 0.0 ? vec2(1e30, -1e30) : s;
 }
 
-void rasterQuadOpaque(vec3 r0, vec3 r1, vec3 r2, vec3 r3, vec2 lo, vec2 hi, uint k00, uint k10,
-                      uint k01, uint k11, uint hitId) {
-  Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);
-  // Corner colours of both triangles (constant interpolation: the first corner's).
+// The quad's corner values, loaded once (ShadingInterpolation "constant": the first
+// corner's everywhere): triangle A takes 00, 10, 11 and B 00, 11, 01.
+vec3 gQCi00, gQCi10, gQCi11, gQCi01, gQOi00, gQOi10, gQOi11, gQOi01;
+void loadQuad(uint k00, uint k10, uint k01, uint k11, bool opacities) {
   bool constant = (gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u;
-  bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
-  vec3 c00 = load3(SLVK_PLANE_CI, k00);
-  vec3 cA1 = constant ? c00 : load3(SLVK_PLANE_CI, k10);
-  vec3 c11 = constant ? c00 : load3(SLVK_PLANE_CI, k11);
-  vec3 cB2 = constant ? c00 : load3(SLVK_PLANE_CI, k01);
-  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-  uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;
-  // The strata (sample cells) that the bound (lo, hi) touches, in the region: a sample lies
-  // in its cell, so no other can be inside.
-  ivec2 s0 = max(ivec2(floor(lo * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));
-  ivec2 s1 = min(ivec2(floor(hi * vec2(sx, sy))),
-                 ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));
-  // Pixel and stratum of the first cell by one division each; the loops step them
-  // (a vector integer division is a scalar one per lane on lavapipe).
-  int py = s0.y / int(sy);
-  uint sb = uint(s0.y - py * int(sy));
-  for (int Y = s0.y; Y <= s1.y; ++Y) {
-    // Only the strata of this row that the triangles' extent in its band reaches
-    // (with a margin for rounding; the edge tests below decide).
-    float y0 = float(Y) / float(sy), y1 = float(Y + 1) / float(sy);
-    vec2 spanA = triSpan(A, y0, y1), spanB = triSpan(B, y0, y1);
-    float xlo = min(spanA.x, spanB.x) - 1e-3, xhi = max(spanA.y, spanB.y) + 1e-3;
-    int xs = max(s0.x, int(floor(max(xlo, -1e9) * float(sx))));
-    int xe = min(s1.x, int(floor(min(xhi, 1e9) * float(sx))));
-    int px = int(floor((float(xs) + 0.5) / float(sx)));
-    uint sa = uint(xs - px * int(sx));
-    for (int X = xs; X <= xe; ++X) {
-      uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);
-      vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);
-      vec4 wa = triWeights(A, p), wb = triWeights(B, p);
-      bool inA = wa.x >= 0.0;
-      if (inA || wb.x >= 0.0) {
-        vec3 w = inA ? wa.xyz : wb.xyz;
-        float z = inA ? wa.w : wb.w;
-        uint zbits = floatBitsToUint(max(z, 0.0));
-        uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;
-        uint64_t key;
-        if (gPacked) {
-          vec3 Ci = w.x * c00 + w.y * (inA ? cA1 : c11) + w.z * (inA ? c11 : cB2);
-          uint c = matte ? 0u : slvk_rgb9e5(Ci);
-          key = (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
-        } else {
-          key = (uint64_t(zbits) << 32) | uint64_t(inA ? hitId : hitId | 1u);
-        }
-        atomicMin(keys[s], key);
-      }
-      bool wrap = ++sa == sx;
-      sa = wrap ? 0u : sa;
-      px += wrap ? 1 : 0;
-    }
-    bool wrap = ++sb == sy;
-    sb = wrap ? 0u : sb;
-    py += wrap ? 1 : 0;
-  }
+  if (constant) k10 = k01 = k11 = k00;
+  gQCi00 = load3(SLVK_PLANE_CI, k00), gQCi10 = load3(SLVK_PLANE_CI, k10);
+  gQCi11 = load3(SLVK_PLANE_CI, k11), gQCi01 = load3(SLVK_PLANE_CI, k01);
+  if (!opacities) return;
+  gQOi00 = load3(SLVK_PLANE_OI, k00), gQOi10 = load3(SLVK_PLANE_OI, k10);
+  gQOi11 = load3(SLVK_PLANE_OI, k11), gQOi01 = load3(SLVK_PLANE_OI, k01);
 }
+vec3 quadCi(bool inA, vec3 w) {
+  return w.x * gQCi00 + w.y * (inA ? gQCi10 : gQCi11) + w.z * (inA ? gQCi11 : gQCi01);
+}
+vec3 quadOi(bool inA, vec3 w) {
+  return w.x * gQOi00 + w.y * (inA ? gQOi10 : gQOi11) + w.z * (inA ? gQOi11 : gQOi01);
+}
+uint64_t quadKey(uint zbits, bool inA, vec3 w, uint hitId) {
+  if (!gPacked) return (uint64_t(zbits) << 32) | uint64_t(inA ? hitId : hitId | 1u);
+  bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
+  uint c = matte ? 0u : slvk_rgb9e5(quadCi(inA, w));
+  return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
+}
+// A hit of an opaque quad: the nearest key per sample.
+void quadOpaqueHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
+  atomicMin(keys[s], quadKey(zbits, inA, w, hitId));
+}
+// A hit of a quad that some opacity below one or a solid makes fragments of.
+void quadFragmentHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
+  vec3 Oi = quadOi(inA, w);
+  if (gSolid == 0u && all(greaterThanEqual(Oi, vec3(1.0))))
+    atomicMin(keys[s], quadKey(zbits, inA, w, hitId));
+  else if (zbits < slvk_key_depth(keys[s], gPacked))  // else behind an opaque hit
+    appendFragment(s, zbits, quadCi(inA, w), Oi);
+}
+
+// Both triangles of a micropolygon in one walk over the strata its bound (lo, hi)
+// touches; HIT(sample, depth bits, in A, weights, hitId) on each sample one of them owns.
+#define RASTER_QUAD(NAME, HIT)                                                                     \
+  void NAME(vec3 r0, vec3 r1, vec3 r2, vec3 r3, vec2 lo, vec2 hi, uint hitId) {                    \
+    Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);                                        \
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                    \
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                          \
+    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                     \
+    /* The strata (sample cells) that the bound touches, in the region: a sample lies in its  */  \
+    /* cell, so no other can be inside.                                                        */  \
+    ivec2 s0 = max(ivec2(floor(lo * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));          \
+    ivec2 s1 = min(ivec2(floor(hi * vec2(sx, sy))),                                                \
+                   ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));                     \
+    /* Pixel and stratum of the first cell by one division each; the loops step them (a     */   \
+    /* vector integer division is a scalar one per lane on lavapipe).                         */   \
+    int py = s0.y / int(sy);                                                                       \
+    uint sb = uint(s0.y - py * int(sy));                                                           \
+    for (int Y = s0.y; Y <= s1.y; ++Y) {                                                           \
+      /* Only the strata of this row that the triangles' extent in its band reaches (with a */   \
+      /* margin for rounding; the edge tests below decide).                                  */   \
+      float y0 = float(Y) / float(sy), y1 = float(Y + 1) / float(sy);                              \
+      vec2 spanA = triSpan(A, y0, y1), spanB = triSpan(B, y0, y1);                                 \
+      float xlo = min(spanA.x, spanB.x) - 1e-3, xhi = max(spanA.y, spanB.y) + 1e-3;                \
+      int xs = max(s0.x, int(floor(max(xlo, -1e9) * float(sx))));                                  \
+      int xe = min(s1.x, int(floor(min(xhi, 1e9) * float(sx))));                                   \
+      int px = int(floor((float(xs) + 0.5) / float(sx)));                                          \
+      uint sa = uint(xs - px * int(sx));                                                           \
+      for (int X = xs; X <= xe; ++X) {                                                             \
+        uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);                        \
+        vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);                \
+        vec4 wa = triWeights(A, p), wb = triWeights(B, p);                                         \
+        bool inA = wa.x >= 0.0;                                                                    \
+        if (inA || wb.x >= 0.0) {                                                                  \
+          uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;                       \
+          HIT(s, floatBitsToUint(max(inA ? wa.w : wb.w, 0.0)), inA, inA ? wa.xyz : wb.xyz, hitId); \
+        }                                                                                          \
+        bool wrap = ++sa == sx;                                                                    \
+        sa = wrap ? 0u : sa;                                                                       \
+        px += wrap ? 1 : 0;                                                                        \
+      }                                                                                            \
+      bool wrap = ++sb == sy;                                                                      \
+      sb = wrap ? 0u : sb;                                                                         \
+      py += wrap ? 1 : 0;                                                                          \
+    }                                                                                              \
+  }
+RASTER_QUAD(rasterQuadOpaque, quadOpaqueHit)
+#if !SLVK_HIDE_OPAQUE
+RASTER_QUAD(rasterQuadFragments, quadFragmentHit)
+#endif
 
 #endif  // !SLVK_HIDE_SAMPLED
 
@@ -627,15 +655,23 @@ void main() {
 #if SLVK_HIDE_OPAQUE
   // (A trimmed grid takes the general kernel, like transparency: the host picks it for
   // frames with trim curves.)
-  if (opaqueGrid && gTrim == 0u)
-    rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, k00, k10, k01, k11, hitId);
-  else
+  if (opaqueGrid && gTrim == 0u) {
+    if (gPacked) loadQuad(k00, k10, k01, k11, false);
+    rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, hitId);
+  } else
     atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
 #else
 #if !SLVK_HIDE_SAMPLED
-  // Trimmed grids go through the triangles, whose hits test the trim.
-  if (opaqueGrid && gTrim == 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
-    rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, k00, k10, k01, k11, hitId);
+  // The depth pass walks both triangles at once; trimmed grids go through the triangles,
+  // whose hits test the trim.
+  if (gTrim == 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
+    if (opaqueGrid) {
+      if (gPacked) loadQuad(k00, k10, k01, k11, false);
+      rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, hitId);
+    } else {
+      loadQuad(k00, k10, k01, k11, true);
+      rasterQuadFragments(r[0], r[1], r[2], r[3], lo, hi, hitId);
+    }
     return;
   }
 #endif
