@@ -133,6 +133,18 @@ TEST(Solid, ATreeOfOperationsNestsAndMoves) {
   EXPECT_EQ(orthoPixel(moving, 0, 0)[3], 0.f);
 }
 
+TEST(Solid, ACameraInsideASolidStartsInsideIt) {
+  // The eye (5 units from the origin) lies inside a sphere of radius 8: its near side is
+  // behind the eye, so each ray's first crossing of it leaves it. Intersected with it, a
+  // small sphere in view stays whole.
+  RibFrame f = renderOrtho64(
+      "Surface \"constant\"\nSolidBegin \"intersection\"\n"
+      "SolidBegin \"primitive\"\nSphere 8 -8 8 360\nSolidEnd\n"
+      "SolidBegin \"primitive\"\nSphere 1 -1 1 360\nSolidEnd\nSolidEnd\n");
+  ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+  EXPECT_NEAR(f.coverage(), disc(1), 0.01 * disc(1));
+}
+
 TEST(Solid, ObjectInstancesBoundSolids) {
   RibFrame f = renderOrtho64(
       "ObjectBegin 1\nDisk 2 0.75 360\nCylinder 0.75 -2 2 360\nDisk -2 0.75 -360\nObjectEnd\n"
