@@ -77,6 +77,8 @@
   /* A loop of the grid's shaders ran out of its budget (Option "limits" "shaderloops"). */  \
   X(GridFlagLoopStopped, 64)                                                                 \
   X(GridFlagMoving, 128)        /* motion blur: dPdtime holds the points' motion */          \
+  /* Particles (Points): each point a disc facing the eye, dPdu across it diameter long. */  \
+  X(GridFlagParticles, 256)                                                                  \
   /* A trim record (GridTrim): segment count, whether the reference point is kept, the    */ \
   /* reference (u, v), then the segments (u0 v0 u1 v1) that reach into the grid.          */ \
   X(TrimHeaderFloats, 4)                                                                     \

@@ -401,6 +401,79 @@ void markTiles(int x0, int y0, int x1, int y1) {
     }
 }
 
+// Particles (Points): a disc about each point, facing the eye, flat at its depth and of
+// its point's colour. Every sample of the strata its square reaches is tested against
+// the circle; HIT as for a triangle whose corners are all the point.
+#define RASTER_DISC(NAME, HIT)                                                                 \
+  void NAME(vec2 c, float r, float z, uint hitId) {                                            \
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                \
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                      \
+    uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                 \
+    ivec2 s0 = max(ivec2(floor((c - r) * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy))); \
+    ivec2 s1 = min(ivec2(floor((c + r) * vec2(sx, sy))),                                       \
+                   ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));                 \
+    float r2 = r * r;                                                                          \
+    int py = s0.y / int(sy);                                                                   \
+    uint sb = uint(s0.y - py * int(sy));                                                       \
+    for (int Y = s0.y; Y <= s1.y; ++Y) {                                                       \
+      int px = s0.x / int(sx);                                                                 \
+      uint sa = uint(s0.x - px * int(sx));                                                     \
+      for (int X = s0.x; X <= s1.x; ++X) {                                                     \
+        uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);                    \
+        vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);            \
+        vec2 d = p - c;                                                                        \
+        if (dot(d, d) <= r2) {                                                                 \
+          uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;                   \
+          HIT(s, z, vec3(1.0, 0.0, 0.0), hitId);                                               \
+        }                                                                                      \
+        bool wrap = ++sa == sx;                                                                \
+        sa = wrap ? 0u : sa;                                                                   \
+        px += wrap ? 1 : 0;                                                                    \
+      }                                                                                        \
+      bool wrap = ++sb == sy;                                                                  \
+      sb = wrap ? 0u : sb;                                                                     \
+      py += wrap ? 1 : 0;                                                                      \
+    }                                                                                          \
+  }
+RASTER_DISC(discOpaque, opaqueHit)
+#if !SLVK_HIDE_OPAQUE
+RASTER_DISC(discTransparent, transparentHit)
+RASTER_DISC(discWrite, writeHit)
+#endif
+
+// The particle of point k: where its disc lies on the screen (its dPdu is across it,
+// diameter long), then the samples it covers.
+void hideParticle(uint k, uint hitId) {
+  vec3 C = load3(SLVK_PLANE_P, k);
+  if (C.z < pc.near) return;
+  vec4 hc = pc.toRaster * vec4(C, 1.0);
+  vec4 he = pc.toRaster * vec4(C + 0.5 * load3(SLVK_PLANE_D_PDU, k), 1.0);
+  vec2 c = hc.xy / hc.w;
+  float r = length(he.xy / he.w - c);
+  gSolid = 0u;
+  loadCorners(k, k, k);
+  bool write = (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u;
+  if (!write) {
+    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+    markTiles(max(int(floor(c.x - r)), rx0), max(int(floor(c.y - r)), ry0),
+              min(int(floor(c.x + r)), rx0 + rw - 1), min(int(floor(c.y + r)), ry0 + rh - 1));
+  }
+#if SLVK_HIDE_OPAQUE
+  if (gOpaque)
+    discOpaque(c, r, C.z, hitId);
+  else
+    atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
+#else
+  if (write)
+    discWrite(c, r, C.z, hitId);
+  else if (gOpaque)
+    discOpaque(c, r, C.z, hitId);
+  else
+    discTransparent(c, r, C.z, hitId);
+#endif
+}
+
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
 // moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
 // projection's scale. Each sample has its own lens point, so every sample moves the
@@ -573,6 +646,13 @@ void main() {
   gTrim = SLVK_HIDE_TRIM != 0 ? grids(rec + SLVK_GRID_TRIM) : 0u;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
+  if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) {
+    // (A frame with depth of field or motion dices discs instead: these follow neither.)
+    gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
+    hideParticle(k00, ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
+                          (k00 << 1));
+    return;
+  }
   uint nu = grids(rec + SLVK_GRID_NU);
   uint k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
   vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);

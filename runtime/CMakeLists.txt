@@ -17,7 +17,7 @@ slvk_layer(core SOURCES core/params.cpp core/declarations.cpp)
 # The Vulkan device, buffers and compute pipelines.
 slvk_layer(vk SOURCES vk/context.cpp vk/device_timer.cpp DEPS Vulkan::Vulkan)
 # Surfaces, splitting, dicing into grid planes, primitive variables.
-slvk_layer(geom SOURCES geom/surface.cpp geom/curves.cpp geom/dicer.cpp geom/triangulate.cpp geom/primvars.cpp
+slvk_layer(geom SOURCES geom/surface.cpp geom/curves.cpp geom/particles.cpp geom/dicer.cpp geom/triangulate.cpp geom/primvars.cpp
   geom/subdivision.cpp geom/blobby.cpp geom/nurbs.cpp geom/motion_blend.cpp geom/trim.cpp
   DEPS slvk_core slvk_abi)
 # Shaders on the device: the library of compiled shaders, instance records and their

@@ -128,6 +128,46 @@ TEST(Points, EachPointIsADiscOfItsWidth) {
   expectArea("Points \"P\" [0 0 0] \"constantwidth\" [0.15]\n", pi / 4 * 0.0225, 0.11);
 }
 
+// A lattice of n x n points of diameter w, 0.09 apart (so none overlap), as RIB.
+std::string pointLattice(int n, float w) {
+  std::string p = "Points \"P\" [";
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      p += " " + std::to_string(0.09 * (i - (n - 1) / 2.0)) + " " +
+           std::to_string(0.09 * (j - (n - 1) / 2.0)) + " 0";
+  return p + "] \"constantwidth\" [" + std::to_string(w) + "]\n";
+}
+
+TEST(Points, EachParticleIsShadedOnceAndDrawnAsADisc) {
+  // 400 points: 400 shaded points (not a diced disc of a dozen each), a few grids of
+  // nearby ones for all of them, and their discs' exact area.
+  const double area = 400 * 3.14159265358979 / 4 * 0.06 * 0.06;
+  Frame f = render(pointLattice(20, 0.06f));
+  ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+  EXPECT_EQ(f.stats.points, 400);
+  EXPECT_EQ(f.stats.byKind["Points"].primitives, 1);
+  EXPECT_LE(f.stats.byKind["Points"].grids, 4);
+  EXPECT_NEAR(f.coverage() / kPixelsPerArea, area, 0.02 * area);
+  // Half transparent (fragments) covers half of it.
+  Frame glass = render("Opacity [0.5 0.5 0.5]\n" + pointLattice(20, 0.06f));
+  EXPECT_NEAR(glass.coverage() / kPixelsPerArea, 0.5 * area, 0.01 * area);
+}
+
+TEST(Points, MovingPointsAreDiscsDicedAtTheirTimes) {
+  // The hider's discs stand still and see through a pinhole: under motion blur (or
+  // depth of field) points are discs diced per point, and keep their area.
+  const double area = 400 * 3.14159265358979 / 4 * 0.06 * 0.06;
+  Frame f = slvk::test::renderRib(
+      "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\nShutter 0 1\n"
+      "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nShadingRate 0.5\nWorldBegin\n"
+      "Translate 0 0 5\nSurface \"constant\"\nMotionBegin [0 1]\nTranslate -0.05 0 0\n"
+      "Translate 0.05 0 0\nMotionEnd\n" +
+      pointLattice(20, 0.06f) + "WorldEnd\n");
+  ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+  EXPECT_GT(f.stats.points, 400 * 8);
+  EXPECT_NEAR(f.coverage() / kPixelsPerArea, area, 0.04 * area);
+}
+
 TEST(Points, ADiscFacesTheEyeFromAnyTransform) {
   // Seen edge-on the plane of its points is a line, but each disc still faces the eye.
   expectArea("Rotate 89 0 1 0\nPoints \"P\" [0 0 0  0 0.5 0] \"constantwidth\" [0.5]\n",

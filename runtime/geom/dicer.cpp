@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/particles.h"
 #include "slvk_abi.h"
 
 namespace slvk::geom {
@@ -24,9 +25,12 @@ glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
 }
 
 // A grid's lattice; dice and rasterBound compute the same (u, v) for each point.
+// A step of (hi - lo) / (n - 1), 0 for a line of one point.
+float latticeStep(float lo, float hi, int n) {
+  return n > 1 ? (hi - lo) / static_cast<float>(n - 1) : 0.f;
+}
 Lattice latticeOf(const GridSpec& g) {
-  return {g.u0, (g.u1 - g.u0) / static_cast<float>(g.nu - 1), g.nu,
-          g.v0, (g.v1 - g.v0) / static_cast<float>(g.nv - 1), g.nv};
+  return {g.u0, latticeStep(g.u0, g.u1, g.nu), g.nu, g.v0, latticeStep(g.v0, g.v1, g.nv), g.nv};
 }
 
 }  // namespace
@@ -263,8 +267,10 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
   glm::mat3 nm = glm::transpose(glm::inverse(m3));
   glm::vec3 fixedN;
   bool hasFixedN = s.constantNormal(fixedN);
-  float du = (g.u1 - g.u0) / static_cast<float>(g.nu - 1);
-  float dv = (g.v1 - g.v0) / static_cast<float>(g.nv - 1);
+  float du = latticeStep(g.u0, g.u1, g.nu), dv = latticeStep(g.v0, g.v1, g.nv);
+  // Particles: each point is a disc of its own, at its centre's (u, v) = (0.5, 0.5), with
+  // no neighbours to take derivatives across (du = dv = 0 makes them zero).
+  const bool particles = dynamic_cast<const ParticleSet*>(&s) != nullptr;
   std::vector<VarTarget> targets;
   if (attrs.vars) targets = varTargets(*attrs.vars, attrs.userPlanes);
   thread_local std::vector<SurfacePoint> points;
@@ -302,11 +308,11 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
       if (attrs.ngPlane) out.set3(abi::kPlaneNg, k, N);
       out.set3(abi::kPlaneDPdu, k, transformVector(m3, sp.dPdu));
       out.set3(abi::kPlaneDPdv, k, transformVector(m3, sp.dPdv));
-      out.set(abi::kPlaneU, k, u);
-      out.set(abi::kPlaneV, k, v);
-      out.set(abi::kPlaneDu, k, du);
-      out.set(abi::kPlaneDv, k, dv);
-      glm::vec2 st = s.st(u, v);
+      out.set(abi::kPlaneU, k, particles ? 0.5f : u);
+      out.set(abi::kPlaneV, k, particles ? 0.5f : v);
+      out.set(abi::kPlaneDu, k, particles ? 0.f : du);
+      out.set(abi::kPlaneDv, k, particles ? 0.f : dv);
+      glm::vec2 st = particles ? glm::vec2(0.5f) : s.st(u, v);
       if (attrs.textureCoordinates) {
         // TextureCoordinates: the corners' s and t, bilinear over the surface's own.
         const float* c = attrs.textureCoordinates;

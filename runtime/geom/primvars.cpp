@@ -56,6 +56,30 @@ void checkCounts(std::vector<VarInput>& vars, const VarCounts& counts, const std
   vars = std::move(kept);
 }
 
+std::shared_ptr<const geom::PrimVars> particleVars(const std::vector<VarInput>& vars,
+                                                   const std::vector<int>& kept,
+                                                   const std::vector<uint32_t>& order) {
+  if (vars.empty()) return nullptr;
+  auto out = std::make_shared<geom::PrimVars>();
+  using C = VarInput::Class;
+  for (const VarInput& v : vars) {
+    geom::PrimVar pv{v.name, v.comps, {}, v.space};
+    size_t n = static_cast<size_t>(v.comps);
+    if (v.cls == C::Constant || v.cls == C::Uniform) {
+      pv.values.assign(v.data.begin(), v.data.begin() + static_cast<long>(n));
+    } else {
+      pv.values.reserve(order.size() * n);
+      for (uint32_t i : order) {
+        size_t at = static_cast<size_t>(kept[i]) * n;
+        pv.values.insert(pv.values.end(), v.data.begin() + static_cast<long>(at),
+                         v.data.begin() + static_cast<long>(at + n));
+      }
+    }
+    out->push_back(std::move(pv));
+  }
+  return out;
+}
+
 std::shared_ptr<const geom::PrimVars> pickCorners(const std::vector<VarInput>& vars,
                                                   const Corners& c) {
   if (vars.empty()) return nullptr;

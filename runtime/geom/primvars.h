@@ -56,5 +56,10 @@ struct Corners {
 };
 std::shared_ptr<const geom::PrimVars> pickCorners(const std::vector<VarInput>& vars,
                                                   const Corners& c);
+// A particle set's variables (geom::ParticleSet::interpolate): a value per particle, in
+// the set's order (`kept[order[i]]` is the given point of particle i), or one for all.
+std::shared_ptr<const geom::PrimVars> particleVars(const std::vector<VarInput>& vars,
+                                                   const std::vector<int>& kept,
+                                                   const std::vector<uint32_t>& order);
 
 }  // namespace slvk

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "geom/particles.h"
 #include "render/grid_batch.h"
 
 namespace slvk {
@@ -157,8 +158,9 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   rec.nv = static_cast<uint32_t>(g.nv);
   rec.surfaceBase = j.surfaceBase;
   rec.objectBase = ref.job->objectBase;
-  rec.flags =
-      j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u) | (moving ? abi::kGridFlagMoving : 0u);
+  const bool particles = dynamic_cast<const geom::ParticleSet*>(prim.surface.get()) != nullptr;
+  rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u) |
+              (moving ? abi::kGridFlagMoving : 0u) | (particles ? abi::kGridFlagParticles : 0u);
   if (moving) rec.timeFrom = prim.motion->timeWindow[0], rec.timeTo = prim.motion->timeWindow[1];
   rec.solid = ref.job->solid;
   if (ref.trim) {
@@ -172,7 +174,10 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
   }
   rec.lightBases = &j.lightBases;
   ad.ref = &ref;
-  ad.micropolygons = static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
+  // (A particle is one disc: the hider's entries are its points.)
+  ad.micropolygons = particles
+                         ? rec.pointCount
+                         : static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
   // A grid the cull pass cannot place (no tile in the region) is never culled: depth 0
   // is behind no tile.
   bool placed = hider.tileSpan(ref.bound, ad.cull[0], ad.cull[1]);
@@ -200,9 +205,13 @@ void GridBatch::layOut(Slot& s) {
                   sizeof(ad.cull));
       const GridRecord& g = ad.record;
       const uint32_t grid = next << abi::kMicropolygonGridShift;
-      for (uint32_t j = 0; j + 1 < g.nv; ++j)
-        for (uint32_t i = 0; i + 1 < g.nu; ++i)
-          mps[micropolygons++] = (g.firstPoint + j * g.nu + i) | grid;
+      if (g.flags & abi::kGridFlagParticles)
+        for (uint32_t i = 0; i < g.pointCount; ++i)
+          mps[micropolygons++] = (g.firstPoint + i) | grid;
+      else
+        for (uint32_t j = 0; j + 1 < g.nv; ++j)
+          for (uint32_t i = 0; i + 1 < g.nu; ++i)
+            mps[micropolygons++] = (g.firstPoint + j * g.nu + i) | grid;
       s.order.push_back(m);
       ++next;
     }

@@ -104,13 +104,15 @@ void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, 
         continue;
       }
       j.ownValues = true;
-      bool same = true;
-      for (int k = 1; k < 4; ++k)
+      // One value for the primitive: four corners alike, or a particle set's one.
+      size_t given = var.values.size() / static_cast<size_t>(comps);
+      bool same = given == 4 || given == 1;
+      for (size_t k = 1; same && k < given; ++k)
         for (int c = 0; c < comps; ++c)
-          same &=
-              var.values[static_cast<size_t>(k * comps + c)] == var.values[static_cast<size_t>(c)];
+          same &= var.values[k * static_cast<size_t>(comps) + static_cast<size_t>(c)] ==
+                  var.values[static_cast<size_t>(c)];
       bool colorOrFloat = pi.type.base == slc::Base::Float || pi.type.base == slc::Base::Color;
-      if (inst != j.surface || !same || !colorOrFloat || var.values.size() != 4u * comps) continue;
+      if (inst != j.surface || !same || !colorOrFloat) continue;
       if (!copy) {
         overridden.push_back(*j.surface);
         copy = &overridden.back();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "geom/particles.h"
+
 namespace slvk {
 
 namespace {
@@ -140,11 +142,23 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
         continue;
       if (a.detailRangeSet && !detailVisible(a, view.toRaster, opt)) continue;
       specs.clear();
-      geom::split(s, j.prim->objectToCamera, view, a.shadingRate * scene.options.shadingRateScale,
-                  std::min(opt.gridSize, static_cast<int>(abi::kGridMaxPoints)), specs);
+      int maxPoints = std::min(opt.gridSize, static_cast<int>(abi::kGridMaxPoints));
+      const auto* particles = dynamic_cast<const geom::ParticleSet*>(&s);
+      if (particles)
+        particles->grids(maxPoints, specs);
+      else
+        geom::split(s, j.prim->objectToCamera, view, a.shadingRate * scene.options.shadingRateScale,
+                    maxPoints, specs);
       float reach = j.shading->displacement ? cameraDisplacement(a, j.prim->objectToCamera,
                                                                  plan.camera.spaces.worldToCurrent)
                                             : 0.f;
+      // A particle's disc reaches its radius (placed: the transform's largest scale) past
+      // its centre, the point the bound is taken of.
+      if (particles)
+        reach +=
+            particles->maxRadius() * std::max({glm::length(glm::vec3(j.prim->objectToCamera[0])),
+                                               glm::length(glm::vec3(j.prim->objectToCamera[1])),
+                                               glm::length(glm::vec3(j.prim->objectToCamera[2]))});
       float knotRange[4];
       const geom::TrimCurves* trim = j.prim->trimCurves(knotRange);
       for (const auto& g : specs) {

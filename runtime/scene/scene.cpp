@@ -11,6 +11,7 @@
 #include "core/filters.h"
 #include "core/numbers.h"
 #include "geom/curves.h"
+#include "geom/particles.h"
 #include "geom/triangulate.h"
 #include "scene/aov.h"
 #include "shade/instance_record.h"
@@ -1146,6 +1147,25 @@ void Scene::particles(const ParamList& params) {
   if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
     constantWidth = cw->floats[0];
   geom::Facing facing = eyeFacing(ctm_, options.perspective);
+  // Particles, shaded once each and drawn as discs by the hider; a disc diced per point
+  // where the hider's discs do not follow a lens or a shutter (depth of field, motion).
+  bool lens = options.perspective && options.fstop < 1e29f && options.fstop > 0;
+  if (!lens && !motion_ && ctmClose_ == ctm_ && ctmInner_.empty()) {
+    std::vector<glm::vec3> centres;
+    std::vector<float> widths;
+    std::vector<int> kept;  // a point of no size draws nothing
+    for (size_t i = 0; i < n; ++i) {
+      float w = width ? width->data[i] : constantWidth;
+      if (!(w > 0) || !std::isfinite(w)) continue;
+      centres.push_back(P[i]);
+      widths.push_back(w);
+      kept.push_back(static_cast<int>(i));
+    }
+    if (centres.empty()) return;
+    auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing);
+    addPrimitive(set, particleVars(vars, kept, set->order()));
+    return;
+  }
   if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + n);  // one growth
   for (size_t i = 0; i < n; ++i) {
     float w = width ? width->data[i] : constantWidth;
