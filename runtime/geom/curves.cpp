@@ -58,20 +58,47 @@ glm::vec3 CurveSegment::center(float v, glm::vec3* tangent) const {
   return c;
 }
 
-glm::vec3 CurveSegment::position(float u, float v) const {
+CurveSegment::Section CurveSegment::section(float v) const {
   glm::vec3 tangent;
-  glm::vec3 c = center(v, &tangent);
+  Section s;
+  s.centre = center(v, &tangent);
   const BasisMatrix* b = basis_ ? &*basis_ : nullptr;
   glm::vec3 t = safeNormalize(tangent, glm::vec3(0, 0, 1));
   // Across the curve: perpendicular to the tangent and to N (a ribbon), or to the
   // direction to the eye (facing it); in this order dPdu x dPdv points along N, or at
   // the eye, as the shaders' faceforward(N, I) expects of Ng.
-  glm::vec3 facing = facing_.perspective ? facing_.eye - c : facing_.eye;
+  glm::vec3 facing = facing_.perspective ? facing_.eye - s.centre : facing_.eye;
   if (normal_) normal_->at(b, v, &facing.x);
-  glm::vec3 across = safeNormalize(glm::cross(t, facing), anyAcross(t));
-  float width;
-  width_.at(b, v, &width);
-  return c + (u - 0.5f) * width * across;
+  s.across = safeNormalize(glm::cross(t, facing), anyAcross(t));
+  width_.at(b, v, &s.width);
+  return s;
+}
+
+glm::vec3 CurveSegment::position(float u, float v) const { return section(v).at(u); }
+
+void CurveSegment::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
+  // dPdv as PositionSurface::evaluate takes it: a central difference over 2e-3 (one-sided
+  // at the ends); dPdu exactly, the ribbon being straight across.
+  constexpr float h = 1e-3f;
+  for (int j = 0; j < l.nv; ++j) {
+    float v = l.v0 + l.dv * static_cast<float>(j);
+    float v0 = std::max(0.f, v - h), v1 = std::min(1.f, v + h);
+    Section s = section(v), s0 = section(v0), s1 = section(v1);
+    for (int i = 0; i < l.nu; ++i) {
+      float u = l.u0 + l.du * static_cast<float>(i);
+      SurfacePoint& p = out[j * l.nu + i];
+      p.P = s.at(u);
+      p.dPdu = s.width * s.across;
+      p.dPdv = (s1.at(u) - s0.at(u)) / (v1 - v0);
+    }
+  }
+}
+
+void CurveSegment::positionGrid(const Lattice& l, glm::vec3* out) const {
+  for (int j = 0; j < l.nv; ++j) {
+    Section s = section(l.v0 + l.dv * static_cast<float>(j));
+    for (int i = 0; i < l.nu; ++i) out[j * l.nu + i] = s.at(l.u0 + l.du * static_cast<float>(i));
+  }
 }
 
 Bound CurveSegment::bound() const {

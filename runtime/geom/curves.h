@@ -32,10 +32,21 @@ class CurveSegment : public PositionSurface {
   CurveSegment(std::vector<glm::vec3> controls, const BasisMatrix* basis, CurveValue width,
                std::optional<CurveValue> normal, Facing facing);
   glm::vec3 position(float u, float v) const override;
+  // A lattice's rows share their cross-section (centre, direction across, width): each
+  // row's is found once (and at v -+ 1e-3 for dPdv), not per point.
+  void evaluateGrid(const Lattice& l, SurfacePoint* out) const override;
+  void positionGrid(const Lattice& l, glm::vec3* out) const override;
   Bound bound() const override;
   void interpolate(const PrimVar& var, float u, float v, float* out) const override;
 
  private:
+  // The ribbon across v: P(u, v) = centre + (u - 0.5) * width * across.
+  struct Section {
+    glm::vec3 centre, across;
+    float width;
+    glm::vec3 at(float u) const { return centre + (u - 0.5f) * width * across; }
+  };
+  Section section(float v) const;
   glm::vec3 center(float v, glm::vec3* tangent) const;
 
   std::vector<glm::vec3> p_;

@@ -69,11 +69,14 @@ glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const Vie
   const int kSamples = s.straightIsolines() ? 3 : kMaxSamples;
   glm::vec3 r[kMaxSamples][kMaxSamples];
   bool ok[kMaxSamples][kMaxSamples];
+  // As one lattice: surfaces share work along its rows and columns (positionGrid).
+  glm::vec3 samples[kMaxSamples * kMaxSamples];
+  s.positionGrid({g.u0, (g.u1 - g.u0) / (kSamples - 1), kSamples, g.v0,
+                  (g.v1 - g.v0) / (kSamples - 1), kSamples},
+                 samples);
   for (int j = 0; j < kSamples; ++j)
     for (int i = 0; i < kSamples; ++i) {
-      float u = g.u0 + (g.u1 - g.u0) * static_cast<float>(i) / (kSamples - 1);
-      float v = g.v0 + (g.v1 - g.v0) * static_cast<float>(j) / (kSamples - 1);
-      glm::vec3 p = transformPoint(objToCamera, s.position(u, v));
+      glm::vec3 p = transformPoint(objToCamera, samples[j * kSamples + i]);
       ok[j][i] = p.z >= view.near;
       r[j][i] = project(view.toRaster, p);
     }
@@ -149,12 +152,24 @@ void splitRect(const Surface& s, const glm::mat4& objToCamera, const View& view,
     splitRect(s, objToCamera, view, side, maxPoints, b, depth + 1, out);
     return;
   }
+  // Grids of at most maxPoints points: squares of `edge` micropolygons, or, where the
+  // lattice is narrower than that one way (a curve, a thin strip), its whole width and
+  // as long as the points allow.
   int edge = static_cast<int>(std::sqrt(static_cast<float>(maxPoints))) - 1;  // 15 for 256
+  int gu = nu, gv = nv;
+  if ((nu + 1) * (nv + 1) > maxPoints) {
+    if (nu < edge)
+      gv = std::max(maxPoints / (nu + 1) - 1, 1);
+    else if (nv < edge)
+      gu = std::max(maxPoints / (nv + 1) - 1, 1);
+    else
+      gu = gv = edge;
+  }
   float du = (rect.u1 - rect.u0) / static_cast<float>(nu);
   float dv = (rect.v1 - rect.v0) / static_cast<float>(nv);
-  for (int j0 = 0; j0 < nv; j0 += edge)
-    for (int i0 = 0; i0 < nu; i0 += edge) {
-      int i1 = std::min(nu, i0 + edge), j1 = std::min(nv, j0 + edge);
+  for (int j0 = 0; j0 < nv; j0 += gv)
+    for (int i0 = 0; i0 < nu; i0 += gu) {
+      int i1 = std::min(nu, i0 + gu), j1 = std::min(nv, j0 + gv);
       GridSpec g;
       g.u0 = rect.u0 + du * static_cast<float>(i0);
       g.u1 = i1 == nu ? rect.u1 : rect.u0 + du * static_cast<float>(i1);
