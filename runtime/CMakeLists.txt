@@ -13,7 +13,7 @@ function(slvk_layer name)
 endfunction()
 
 # Name-value parameter lists and declarations: what every front end and layer shares.
-slvk_layer(core SOURCES core/params.cpp core/declarations.cpp)
+slvk_layer(core SOURCES core/params.cpp core/declarations.cpp core/memory.cpp)
 # The Vulkan device, buffers and compute pipelines.
 slvk_layer(vk SOURCES vk/context.cpp vk/device_timer.cpp DEPS Vulkan::Vulkan)
 # Surfaces, splitting, dicing into grid planes, primitive variables.

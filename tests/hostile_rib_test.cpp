@@ -27,6 +27,23 @@ TEST(HostileRib, FormatPastTheLimitsIsRefusedBeforeAnyAllocation) {
       << f.allMessages();
 }
 
+TEST(HostileRib, ASceneThatOutgrowsTheMemoryLimitStopsWithAnError) {
+  // 20,000 polygons under a limit of 1 MB (the process holds far more already): the
+  // guard stops the scene at its first look, and nothing renders.
+  std::string polygons;
+  for (int i = 0; i < 20000; ++i) polygons += "Polygon \"P\" [0 0 0  1 0 0  1 1 0]\n";
+  auto f = slvk::test::renderRib("Option \"limits\" \"memory\" [1]\nFormat 32 24 1\nWorldBegin\n" +
+                                 polygons + "WorldEnd\n");
+  EXPECT_EQ(f.frames, 0);
+  EXPECT_NE(f.allMessages().find("past Option \"limits\" \"memory\" (1 MB)"), std::string::npos)
+      << f.allMessages();
+  EXPECT_NE(f.allMessages().find("test.rib:"), std::string::npos);
+  // Under the default (80% of the machine's memory) the same scene renders.
+  auto ok = slvk::test::renderRib("Format 32 24 1\nWorldBegin\n" + polygons + "WorldEnd\n");
+  EXPECT_EQ(ok.frames, 1);
+  EXPECT_TRUE(ok.messages.empty()) << ok.allMessages();
+}
+
 TEST(HostileRib, HugeNumbersWhereIntegersAreMeantSaturate) {
   auto f = slvk::test::renderRib(
       "Format 16 16 1\nPixelSamples 1e30 -1e30\nOption \"limits\" \"bucketsize\" [1e30 -1e30]\n"

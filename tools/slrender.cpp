@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
     else
       slvk::readRib(scene, rib);
     if (scene.aborted()) {
-      std::cerr << "slrender: stopped by ErrorHandler \"abort\"\n";
+      std::cerr << "slrender: the scene was stopped by the error above\n";
       return 1;
     }
     if (frames == 0) {

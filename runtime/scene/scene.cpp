@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/filters.h"
+#include "core/memory.h"
 #include "core/numbers.h"
 #include "geom/curves.h"
 #include "geom/particles.h"
@@ -300,6 +301,9 @@ void Scene::option(const std::string& name, const ParamList& params) {
     } else if (key == "limits:texturememory" && !p.floats.empty()) {
       options.textureMemoryKB =
           std::isnan(p.floats[0]) ? 0 : static_cast<size_t>(std::clamp(p.floats[0], 0.f, 1e12f));
+    } else if (key == "limits:memory" && !p.floats.empty()) {
+      options.memoryLimitMB =
+          std::isnan(p.floats[0]) ? 0 : static_cast<size_t>(std::clamp(p.floats[0], 0.f, 1e9f));
     } else if (key == "searchpath:texture" && !p.strings.empty()) {
       options.textureSearchPath = p.strings[0];
     } else if (key == "shadow:bias" && !p.floats.empty()) {
@@ -632,6 +636,7 @@ void Scene::placePrimitive(Primitive p, const ShapeAt& shapeAt,
     warn("geometry outside WorldBegin/WorldEnd ignored");
     return;
   }
+  if (!memoryLeft()) return;
   std::shared_ptr<const SolidLeaf> solid = defining_ >= 0 ? nullptr : currentSolid();
   auto store = [&](Primitive&& q) {
     if (defining_ >= 0) {
@@ -826,6 +831,26 @@ void Scene::objectEnd() {
   defining_ = -1;
 }
 
+bool Scene::memoryLeft() {
+  if (aborted_) return false;
+  // Every few thousand primitives, or a few times a second for big ones (reading /proc
+  // costs microseconds, the clock nanoseconds).
+  constexpr uint32_t kCheckEvery = 4096;
+  auto now = std::chrono::steady_clock::now();
+  if (++primitivesUnchecked_ < kCheckEvery && now - memoryChecked_ < std::chrono::milliseconds(50))
+    return true;
+  primitivesUnchecked_ = 0;
+  memoryChecked_ = now;
+  size_t limit = options.memoryLimitMB ? options.memoryLimitMB << 20 : physicalBytes() / 5 * 4;
+  size_t resident = residentBytes();
+  if (limit == 0 || resident <= limit) return true;
+  error("the scene has reached " + std::to_string(resident >> 20) +
+        " MB, past Option \"limits\" \"memory\" (" + std::to_string(limit >> 20) +
+        " MB): the rest of it is not read, and nothing is rendered");
+  aborted_ = true;
+  return false;
+}
+
 void Scene::solidBegin(const std::string& operation) {
   std::string e = solids_.begin(operation);
   if (!e.empty()) warn(e);
@@ -851,6 +876,9 @@ void Scene::objectInstance(int id) {
   }
   glm::mat4 toBase = glm::inverse(it->second.base);
   glm::mat4 rel = ctm_ * toBase, relClose = ctmClose_ * toBase;
+  primitivesUnchecked_ +=
+      static_cast<uint32_t>(std::min<size_t>(it->second.prims.size(), 1u << 20));
+  if (!memoryLeft()) return;
   std::shared_ptr<const SolidLeaf> solid = currentSolid();
   for (const Primitive& p : it->second.prims) {
     Primitive q = p;

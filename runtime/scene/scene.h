@@ -2,6 +2,7 @@
 // The scene as the Ri calls build it: options, the attribute and transform stacks,
 // shader instances, lights and primitives, rendered at WorldEnd.
 #include <array>
+#include <chrono>
 #include <functional>
 #include <glm/glm.hpp>
 #include <map>
@@ -59,7 +60,11 @@ struct Options {
   int bucketSize[2] = {0, 0};    // Option "limits" "bucketsize"; 0: as large as memory allows
   int gridSize = 256;            // Option "limits" "gridsize": points per grid (at most 256)
   int shaderLoops = 0;  // Option "limits" "shaderloops": iterations per loop and point (0: 50000)
-  size_t textureMemoryKB = 0;     // Option "limits" "texturememory"; 0: the device's limit
+  size_t textureMemoryKB = 0;  // Option "limits" "texturememory"; 0: the device's limit
+  // Option "limits" "memory" (MB): the resident memory the process may reach while the
+  // scene is read, past which the rest is not read or rendered (an error, not the
+  // machine's out-of-memory killer); 0: 80% of the machine's physical memory.
+  size_t memoryLimitMB = 0;
   std::string textureSearchPath;  // Option "searchpath" "texture": folders for relative map names
   float shadowBias = 0;           // Option "shadow" "bias": added to every shadow() bias
   // Shutter: the times of motion blur's samples (shading is at the opening); open ==
@@ -422,6 +427,11 @@ class Scene {
   };
   std::optional<MotionBlock> motion_;
   SolidBuilder solids_;
+  // The memory guard (Options::memoryLimitMB), looked at every few thousand primitives:
+  // false once the scene has passed it (said once; the scene is then aborted).
+  bool memoryLeft();
+  uint32_t primitivesUnchecked_ = 0;
+  std::chrono::steady_clock::time_point memoryChecked_{};
   // The solid a primitive placed now bounds (placePrimitive, objectInstance).
   std::shared_ptr<const SolidLeaf> currentSolid();
   // Inside a motion block: the time the current request gives (placements or prims
