@@ -69,7 +69,10 @@ CurveSegment::Section CurveSegment::section(float v) const {
   // the eye, as the shaders' faceforward(N, I) expects of Ng.
   glm::vec3 facing = facing_.perspective ? facing_.eye - s.centre : facing_.eye;
   if (normal_) normal_->at(b, v, &facing.x);
-  s.across = safeNormalize(glm::cross(t, facing), anyAcross(t));
+  glm::vec3 across = glm::cross(t, facing);
+  float l = glm::length(across);
+  s.across = l > 1e-20f ? across / l : anyAcross(t);  // looked at along the tangent
+  s.tangent = tangent;
   width_.at(b, v, &s.width);
   return s;
 }
@@ -77,19 +80,24 @@ CurveSegment::Section CurveSegment::section(float v) const {
 glm::vec3 CurveSegment::position(float u, float v) const { return section(v).at(u); }
 
 void CurveSegment::evaluateGrid(const Lattice& l, SurfacePoint* out) const {
-  // dPdv as PositionSurface::evaluate takes it: a central difference over 2e-3 (one-sided
-  // at the ends); dPdu exactly, the ribbon being straight across.
+  // dPdu exactly, the ribbon being straight across; dPdv from the curve's tangent and
+  // the width's rate (a central difference over 2e-3, one-sided at the ends), leaving
+  // out how fast the direction across turns (its share is the width over the length).
   constexpr float h = 1e-3f;
+  const BasisMatrix* b = basis_ ? &*basis_ : nullptr;
   for (int j = 0; j < l.nv; ++j) {
     float v = l.v0 + l.dv * static_cast<float>(j);
-    float v0 = std::max(0.f, v - h), v1 = std::min(1.f, v + h);
-    Section s = section(v), s0 = section(v0), s1 = section(v1);
+    float v0 = std::max(0.f, v - h), v1 = std::min(1.f, v + h), w0, w1;
+    width_.at(b, v0, &w0);
+    width_.at(b, v1, &w1);
+    float widthRate = (w1 - w0) / (v1 - v0);
+    Section s = section(v);
     for (int i = 0; i < l.nu; ++i) {
       float u = l.u0 + l.du * static_cast<float>(i);
       SurfacePoint& p = out[j * l.nu + i];
       p.P = s.at(u);
       p.dPdu = s.width * s.across;
-      p.dPdv = (s1.at(u) - s0.at(u)) / (v1 - v0);
+      p.dPdv = s.tangent + (u - 0.5f) * widthRate * s.across;
     }
   }
 }

@@ -42,7 +42,7 @@ class CurveSegment : public PositionSurface {
  private:
   // The ribbon across v: P(u, v) = centre + (u - 0.5) * width * across.
   struct Section {
-    glm::vec3 centre, across;
+    glm::vec3 centre, across, tangent;  // tangent: d centre / dv
     float width;
     glm::vec3 at(float u) const { return centre + (u - 0.5f) * width * across; }
   };
