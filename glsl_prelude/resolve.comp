@@ -5,11 +5,13 @@
 // depend on the order the surfaces were submitted in. Writes premultiplied rgba into
 // its colour; samples without an opaque hit get zero output variables.
 // Fragments of solids (scene/solids.h) are composited only where they bound their
-// solid's result: where crossing the surface changes whether the ray is inside it.
+// solid's result: where crossing the surface changes whether the ray is inside it; the
+// nearest opaque one that does, nearer than the opaque hit, gives the sample its depth
+// (the key the filter takes z from: depth output and shadow maps see solids).
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 layout(local_size_x = 256) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer Keys { uint64_t keys[]; };
+layout(std430, set = 0, binding = 0) buffer Keys { uint64_t keys[]; };
 layout(std430, set = 0, binding = 1) buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 4) buffer Aovs { float aovs[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Pool { uint pool[]; };
@@ -113,11 +115,17 @@ void main() {
   }
 
   vec3 C = vec3(0.0), T = vec3(1.0);
+  bool solidDepth = false;
   for (int i = 0; i < n; ++i) {
     uint w = SLVK_POOL_HEADER_WORDS + order[i] * SLVK_FRAGMENT_WORDS;
-    if (pool[w + 8u] != 0u && !boundsSolid(i)) continue;
+    bool solid = pool[w + 8u] != 0u;
+    if (solid && !boundsSolid(i)) continue;
     vec3 Ci = uintBitsToFloat(uvec3(pool[w + 2u], pool[w + 3u], pool[w + 4u]));
     vec3 Oi = uintBitsToFloat(uvec3(pool[w + 5u], pool[w + 6u], pool[w + 7u]));
+    if (solid && !solidDepth && all(greaterThanEqual(Oi, vec3(1.0)))) {
+      solidDepth = true;  // the nearest: no colour in the key (resolved colours are read)
+      keys[s] = uint64_t(pool[w]) << (packed ? 33 : 32);
+    }
     C += T * Ci;
     T *= clamp(vec3(1.0) - Oi, 0.0, 1.0);
   }

@@ -50,6 +50,21 @@ TEST(Solid, ABoreThroughASphereLeavesAnAnnulus) {
   EXPECT_NEAR(oneSided.coverage(), area, 0.01 * area);
 }
 
+TEST(Solid, ASolidsSurfaceGivesTheDepth) {
+  // Depth output (and so shadow maps) sees the surfaces that bound the result: the
+  // sphere's front at the ring, nothing through the bore.
+  RibFrame f = renderOrtho64(std::string("Surface \"constant\"\n") + kBore,
+                             "Display \"solid.tif\" \"file\" \"rgbaz\"\n");
+  ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+  ASSERT_EQ(f.image.z.size(), 64u * 64u);
+  // The pixel of (1.1, 0.1) spans x 1.0625..1.125, y 0.0625..0.125: the sphere's front
+  // (5 - sqrt(2.25 - x^2 - y^2) from the eye) lies between 3.94 and 4.02 there.
+  float ring = f.image.z[30 * 64 + 49];
+  EXPECT_GT(ring, 3.94f);
+  EXPECT_LT(ring, 4.02f);
+  EXPECT_EQ(f.image.z[32 * 64 + 32], 3.402823466e38f);  // through the bore
+}
+
 TEST(Solid, AnIntersectionIsTheLensOfItsDiscsAndShowsTheDeeperEntry) {
   RibFrame f = renderOrtho64(
       "Surface \"constant\"\nSolidBegin \"intersection\"\n"
