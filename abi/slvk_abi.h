@@ -182,15 +182,15 @@
 #define SLVK_ABI_HIDE_PUSH(F, A)                                                             \
   F(mat4, toRaster)    /* current (camera) space to raster, with perspective */              \
   F(u32, stride)                                                                             \
-  F(u32, gridWords)                                                                          \
+  F(u32, gridWordsAovs) /* words per grid record | output variable channels << 16 */       \
   F(f32, shutterLength) /* close - open: dPdtime times it is a point's motion; 0: none */   \
   F(u32, regionOrigin) /* x | y << 16: the region's first pixel */                           \
   F(u32, regionSize)   /* w | h << 16 */                                                     \
   F(u32, samplesXY)    /* sx | sy << 16 */                                                   \
   F(u32, seed)                                                                               \
   F(f32, near)                                                                               \
+  F(f32, far)          /* Clipping's far plane: hits beyond it are dropped per sample */     \
   F(u32, passTag)      /* HidePassWrite, HidePacked, batch tag << HideBatchShift */          \
-  F(u32, aovCount)     /* output variable channels */                                        \
   A(u32, aovPlanes, 4) /* their varying planes, 8 bits each */                               \
   F(f32, lensRadius)   /* depth of field: focallength / (2 fstop), 0 for a pinhole */        \
   F(f32, invFocus)     /* 1 / focaldistance */

@@ -23,6 +23,9 @@
 #ifndef SLVK_HIDE_TRIM
 #define SLVK_HIDE_TRIM 0  // the trim test in every hit: only in frames with trim curves
 #endif
+#ifndef SLVK_HIDE_PARTICLES
+#define SLVK_HIDE_PARTICLES 0  // the discs of particles: only in frames with Points
+#endif
 #ifndef SLVK_HIDE_MOTION
 #define SLVK_HIDE_MOTION 0  // with SLVK_HIDE_SAMPLED: the moving rasterisers too
 #endif
@@ -66,6 +69,7 @@ layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
 #include_sample_keys
 
 uint gFlags;
+uint gFarBits;  // Clipping's far plane as float bits (positive floats order as their bits)
 bool gPacked;  // the colour is packed into the key (sample_keys.glsl): no write pass
 // The current triangle's corners: varying slots, Ci and Oi (separate variables, not
 // arrays: lavapipe keeps private arrays in memory).
@@ -137,8 +141,9 @@ uint64_t opaqueKey(uint zbits, vec3 w, uint hitId) {
   return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
 }
 
+// Clipping's far plane cuts per sample (the near plane drops whole micropolygons).
 void opaqueHit(uint s, float z, vec3 w, uint hitId) {
-  if (trimmedAway(w)) return;
+  if (trimmedAway(w) || z > pc.far) return;
   atomicMin(keys[s], opaqueKey(floatBitsToUint(max(z, 0.0)), w, hitId));
 }
 
@@ -159,7 +164,7 @@ void appendFragment(uint s, uint zbits, vec3 Ci, vec3 Oi) {
 }
 
 void transparentHit(uint s, float z, vec3 w, uint hitId) {
-  if (trimmedAway(w)) return;
+  if (trimmedAway(w) || z > pc.far) return;
   uint zbits = floatBitsToUint(max(z, 0.0));
   vec3 Oi = w.x * gOi0 + w.y * gOi1 + w.z * gOi2;
   if (gSolid == 0u && all(greaterThanEqual(Oi, vec3(1.0)))) {
@@ -178,7 +183,7 @@ void writeHit(uint s, float z, vec3 w, uint hitId) {
     bool matte = (gFlags & SLVK_GRID_FLAG_MATTE) != 0u;
     vec3 Ci = matte ? vec3(0.0) : w.x * gCi0 + w.y * gCi1 + w.z * gCi2;
     colors[s] = vec4(Ci, matte ? 2.0 : 1.0);  // the resolve kernel reads the kind
-    for (uint c = 0u; c < pc.aovCount; ++c) {
+    for (uint c = 0u; c < (pc.gridWordsAovs >> 16); ++c) {
       uint p = aovPlane(c);
       float v = w.x * load1(p, gK0) + w.y * load1(p, gK1) + w.z * load1(p, gK2);
       aovs[c * gSamples + s] = v;
@@ -320,10 +325,12 @@ uint64_t quadKey(uint zbits, bool inA, vec3 w, uint hitId) {
 }
 // A hit of an opaque quad: the nearest key per sample.
 void quadOpaqueHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
+  if (zbits > gFarBits) return;
   atomicMin(keys[s], quadKey(zbits, inA, w, hitId));
 }
 // A hit of a quad that some opacity below one or a solid makes fragments of.
 void quadFragmentHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
+  if (zbits > gFarBits) return;
   vec3 Oi = quadOi(inA, w);
   if (gSolid == 0u && all(greaterThanEqual(Oi, vec3(1.0))))
     atomicMin(keys[s], quadKey(zbits, inA, w, hitId));
@@ -435,6 +442,7 @@ void markTiles(int x0, int y0, int x1, int y1) {
       py += wrap ? 1 : 0;                                                                      \
     }                                                                                          \
   }
+#if SLVK_HIDE_PARTICLES
 RASTER_DISC(discOpaque, opaqueHit)
 #if !SLVK_HIDE_OPAQUE
 RASTER_DISC(discTransparent, transparentHit)
@@ -473,6 +481,7 @@ void hideParticle(uint k, uint hitId) {
     discTransparent(c, r, C.z, hitId);
 #endif
 }
+#endif  // SLVK_HIDE_PARTICLES
 
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
 // moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
@@ -640,12 +649,14 @@ void main() {
   if (entry == ~0u) return;
   uint g = entry >> SLVK_MICROPOLYGON_GRID_SHIFT;
   uint k00 = entry & ((1u << SLVK_MICROPOLYGON_GRID_SHIFT) - 1u);
-  uint rec = g * pc.gridWords;
+  uint rec = g * (pc.gridWordsAovs & 0xffffu);
   gFlags = grids(rec + SLVK_GRID_FLAGS);
+  gFarBits = floatBitsToUint(pc.far);
   if ((gFlags & SLVK_GRID_FLAG_CULLED) != 0u) return;
   gTrim = SLVK_HIDE_TRIM != 0 ? grids(rec + SLVK_GRID_TRIM) : 0u;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
+#if SLVK_HIDE_PARTICLES
   if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) {
     // (A frame with depth of field or motion dices discs instead: these follow neither.)
     gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
@@ -653,6 +664,9 @@ void main() {
                           (k00 << 1));
     return;
   }
+#else
+  if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) return;  // (the host picks the kernel with discs)
+#endif
   uint nu = grids(rec + SLVK_GRID_NU);
   uint k10 = k00 + 1u, k01 = k00 + nu, k11 = k01 + 1u;
   vec3 P00 = load3(SLVK_PLANE_P, k00), P10 = load3(SLVK_PLANE_P, k10);

@@ -40,6 +40,22 @@ void expectEverywhere(const slvk::RenderedImage& img, float r, float g, float b,
   }
 }
 
+TEST(Hider, TheFarClippingPlaneCutsPerSample) {
+  // A plane whose depth runs from 1 to 9 across the frame under Clipping 0.1 5: what lies
+  // beyond 5 is cut, sample by sample, at the frame's middle column (opaque, and half
+  // transparent through the fragments' path). Orthographic: [-2, 2] over 64 pixels.
+  std::string plane = "Polygon \"P\" [-2 -2 -4  2 -2 4  2 2 4  -2 2 -4]\n";
+  for (const char* opacity : {"", "Opacity [0.5 0.5 0.5]\n"}) {
+    slvk::test::RibFrame f = slvk::test::renderOrtho64(
+        std::string("Surface \"constant\"\n") + opacity + plane, "Clipping 0.1 5\n");
+    ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+    double expected = 32.0 * 64 * (opacity[0] ? 0.5 : 1.0);
+    EXPECT_NEAR(f.coverage(), expected, 0.01 * expected) << opacity;
+    EXPECT_GT(slvk::test::orthoPixel(f, -1.f, 0.f)[3], 0.f);
+    EXPECT_EQ(slvk::test::orthoPixel(f, 1.f, 0.f)[3], 0.f);
+  }
+}
+
 TEST(Hider, HalfTransparentPlanesCompositeInEitherOrder) {
   // Red over blue, both with opacity 0.5 (Ci = Os * Cs): Porter-Duff "over" gives
   // 0.5 red + 0.25 blue with alpha 0.75, whichever plane comes first in the file.

@@ -27,6 +27,7 @@ HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedI
   HiderSettings hs;
   hs.toRaster = plan.camera.view.toRaster;
   hs.near = opt.near;
+  hs.far = opt.far;
   hs.samplesX = opt.samplesX;
   hs.samplesY = opt.samplesY;
   int filter = pixelFilterIndex(opt.filter);
@@ -42,6 +43,7 @@ HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedI
       hs.trimmed = true;
       break;
     }
+  hs.particles = scene.hasParticles();
   hs.occlusion = opt.occlusionCulling;
   hs.solids = plan.solidPrograms;
   if (!hs.solids.empty()) hs.expectTransparency = true;  // every solid's surface is a fragment

@@ -58,8 +58,9 @@ vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
   return *resolve;
 }
 
-vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, bool trims) {
-  Lazy& h = hides_[static_cast<int>(which)][trims ? 1 : 0];
+vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t features) {
+  Lazy& h = hides_[static_cast<int>(which)][features & 3u];
+  bool trims = (features & kTrims) != 0, particles = (features & kParticles) != 0;
   std::call_once(h.built, [&] {
     bool moving = which == Hide::Moving, sampled = moving || which == Hide::Sampled;
     bool opaque = which == Hide::Opaque;
@@ -68,7 +69,8 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, bool trims
                                          (sampled ? "1" : "0") + "\n#define SLVK_HIDE_MOTION " +
                                          (moving ? "1" : "0") + "\n#define SLVK_HIDE_OPAQUE " +
                                          (opaque ? "1" : "0") + "\n#define SLVK_HIDE_TRIM " +
-                                         (trims ? "1" : "0") + "\n");
+                                         (trims ? "1" : "0") + "\n#define SLVK_HIDE_PARTICLES " +
+                                         (particles ? "1" : "0") + "\n");
     h.pipeline = buildPipeline(
         ctx, glsl,
         moving    ? "the motion-blur hider kernel"
@@ -175,7 +177,7 @@ void Hider::startFrame() {
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
   if (hideKernel() != HiderKernels::Hide::Opaque)
     hideReady_ = std::async(std::launch::async,
-                            [this] { kernels_.hide(ctx_, hideKernel(), settings_.trimmed); });
+                            [this] { kernels_.hide(ctx_, hideKernel(), hideFeatures()); });
 }
 
 HiderKernels::Hide Hider::hideKernel() const {
@@ -186,6 +188,11 @@ HiderKernels::Hide Hider::hideKernel() const {
   bool general =
       settings_.fullFloat || poolCapacity_ > 0 || settings_.trimmed || !settings_.solids.empty();
   return general ? HiderKernels::Hide::General : HiderKernels::Hide::Opaque;
+}
+
+uint32_t Hider::hideFeatures() const {
+  return (settings_.trimmed ? HiderKernels::kTrims : 0u) |
+         (settings_.particles ? HiderKernels::kParticles : 0u);
 }
 
 Hider::~Hider() {
@@ -267,14 +274,15 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   HidePush hp{};
   std::memcpy(hp.toRaster.m, &settings_.toRaster[0][0], 64);
   hp.stride = stride;
-  hp.gridWords = gridWords;
+  hp.gridWordsAovs = gridWords | static_cast<uint32_t>(settings_.aovPlanes.size())
+                                     << 16;  // both below 2^16
   hp.shutterLength = settings_.shutterLength;
   hp.regionOrigin = pack16(region_.x0, region_.y0);
   hp.regionSize = pack16(region_.w, region_.h);
   hp.samplesXY = pack16(settings_.samplesX, settings_.samplesY);
   hp.seed = settings_.seed;
   hp.near = settings_.near;
-  hp.aovCount = static_cast<uint32_t>(settings_.aovPlanes.size());
+  hp.far = settings_.far;
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
   std::vector<const vk::Buffer*> bufs{
@@ -289,7 +297,7 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
     hp.passTag = (pass ? abi::kHidePassWrite : 0u) | (settings_.fullFloat ? 0u : abi::kHidePacked) |
                  (batchTag << abi::kHideBatchShift);
     if (hideReady_.valid()) hideReady_.get();  // rethrows what failed there
-    kernels_.hide(ctx_, hideKernel(), settings_.trimmed)
+    kernels_.hide(ctx_, hideKernel(), hideFeatures())
         .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
@@ -344,7 +352,7 @@ void Hider::clearTouchedTiles() {
 }
 
 void Hider::resetDescriptors() {
-  kernels_.hide(ctx_, hideKernel(), settings_.trimmed).resetDescriptors();
+  kernels_.hide(ctx_, hideKernel(), hideFeatures()).resetDescriptors();
   kernels_.cull->resetDescriptors();
   kernels_.tileDepth->resetDescriptors();
 }

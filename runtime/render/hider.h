@@ -37,7 +37,7 @@ struct PixelRect {
 
 struct HiderSettings {
   glm::mat4 toRaster{1.f};
-  float near = 1e-4f;
+  float near = 1e-4f, far = 1e30f;
   int samplesX = 2, samplesY = 2;
   uint32_t filterType = 3;  // the index of core/filters.h
   float filterWidth[2] = {2, 2};
@@ -55,6 +55,8 @@ struct HiderSettings {
   float shutterLength = 0;
   // Some NuPatch is trimmed: its grids' hits test the trim (the general kernel).
   bool trimmed = false;
+  // Some Points are particles (geom::ParticleSet): the kernels draw discs.
+  bool particles = false;
   // The frame's solids (FramePlan::solidPrograms): their surfaces are fragments, which the
   // resolve pass keeps where they bound the solids' results (the general kernel).
   std::vector<uint32_t> solids;
@@ -75,9 +77,11 @@ struct HiderKernels {
   // the write pass of full-float samples), the general one with a lens point per sample
   // (depth of field), and that with a time per sample too (motion blur).
   enum class Hide { Opaque, General, Sampled, Moving };
-  // `trims`: with the trim test in every hit (SLVK_HIDE_TRIM), for frames with trim
-  // curves; the others do not carry it (it slowed every sample's path).
-  vk::ComputePipeline& hide(vk::Context& ctx, Hide which, bool trims = false);
+  // `features`: kTrims, the trim test in every hit (SLVK_HIDE_TRIM), for frames with
+  // trim curves; kParticles, the discs of particles (SLVK_HIDE_PARTICLES). The kernels of
+  // other frames do not carry that code (each slowed every sample's path).
+  static constexpr uint32_t kTrims = 1, kParticles = 2;
+  vk::ComputePipeline& hide(vk::Context& ctx, Hide which, uint32_t features = 0);
   // The kernels every frame needs (on two threads).
   void build(vk::Context& ctx);
   // The filter kernel of a variant, built when a frame first uses it (from any thread).
@@ -88,7 +92,7 @@ struct HiderKernels {
     std::once_flag built;
     std::unique_ptr<vk::ComputePipeline> pipeline;
   };
-  Lazy hides_[4][2];
+  Lazy hides_[4][4];
   std::unique_ptr<vk::ComputePipeline> resolve;
   std::mutex filterLock_;
   std::map<FilterVariant, std::unique_ptr<vk::ComputePipeline>> filters_;
@@ -145,8 +149,9 @@ class Hider {
   // No fragment pool: every micropolygon hidden so far was opaque (a transparent one
   // overflows the empty pool, and poolHeld() then says so).
   bool opaqueOnly() const { return poolCapacity_ == 0; }
-  // The hider kernel the buckets use now.
+  // The hider kernel the buckets use now, and the features it carries.
   HiderKernels::Hide hideKernel() const;
+  uint32_t hideFeatures() const;
   // Resolves and filters the bucket; per tile pixel: rgba, z, the output variables.
   void finish(std::vector<float>& tilePixels);
   size_t deviceBytes() const;

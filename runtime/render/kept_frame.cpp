@@ -10,13 +10,14 @@ namespace slvk {
 namespace {
 
 bool sameHider(const HiderSettings& a, const HiderSettings& b) {
-  return a.toRaster == b.toRaster && a.near == b.near && a.samplesX == b.samplesX &&
-         a.samplesY == b.samplesY && a.filterType == b.filterType &&
+  return a.toRaster == b.toRaster && a.near == b.near && a.far == b.far &&
+         a.samplesX == b.samplesX && a.samplesY == b.samplesY && a.filterType == b.filterType &&
          a.filterWidth[0] == b.filterWidth[0] && a.filterWidth[1] == b.filterWidth[1] &&
          a.aovPlanes == b.aovPlanes && a.fullFloat == b.fullFloat &&
          a.expectTransparency == b.expectTransparency && a.lensRadius == b.lensRadius &&
-         a.shutterLength == b.shutterLength && a.trimmed == b.trimmed && a.invFocus == b.invFocus &&
-         a.solids == b.solids && a.seed == b.seed && a.occlusion == b.occlusion;
+         a.shutterLength == b.shutterLength && a.trimmed == b.trimmed &&
+         a.particles == b.particles && a.invFocus == b.invFocus && a.solids == b.solids &&
+         a.seed == b.seed && a.occlusion == b.occlusion;
 }
 
 bool sameTiles(const std::vector<PixelRect>& a, const std::vector<PixelRect>& b) {

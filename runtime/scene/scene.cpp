@@ -1191,6 +1191,7 @@ void Scene::particles(const ParamList& params) {
     }
     if (centres.empty()) return;
     auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing);
+    particles_ = true;  // (kept past WorldEnd: an object may hold it)
     addPrimitive(set, particleVars(vars, kept, set->order()));
     return;
   }

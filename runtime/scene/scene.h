@@ -329,6 +329,8 @@ class Scene {
   // What WorldEnd renders; the renderer is set by the host (slrender, tests).
   void setRenderer(std::function<void(const Scene&)> r) { render_ = std::move(r); }
   const std::vector<Primitive>& primitives() const { return prims_; }
+  // Some primitive made so far is a particle set (the hider's kernels then draw discs).
+  bool hasParticles() const { return particles_; }
   ShaderLibrary& shaderLibrary() const { return shaders_; }
   // Changes whenever a primitive is added or the list cleared, to a number no other
   // list of primitives had in this process (a copy of the scene keeps it): two scenes
@@ -427,6 +429,7 @@ class Scene {
   };
   std::optional<MotionBlock> motion_;
   SolidBuilder solids_;
+  bool particles_ = false;
   // The memory guard (Options::memoryLimitMB), looked at every few thousand primitives:
   // false once the scene has passed it (said once; the scene is then aborted).
   bool memoryLeft();
