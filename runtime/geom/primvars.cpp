@@ -56,41 +56,49 @@ void checkCounts(std::vector<VarInput>& vars, const VarCounts& counts, const std
   vars = std::move(kept);
 }
 
-std::shared_ptr<const geom::PrimVars> particleVars(const std::vector<VarInput>& vars,
-                                                   const std::vector<int>& kept,
-                                                   const std::vector<uint32_t>& order) {
+namespace {
+
+// Each variable as one surface's PrimVar, its values from fill(variable, values).
+template <class Fill>
+std::shared_ptr<const geom::PrimVars> eachVar(const std::vector<VarInput>& vars, Fill fill) {
   if (vars.empty()) return nullptr;
   auto out = std::make_shared<geom::PrimVars>();
-  using C = VarInput::Class;
   for (const VarInput& v : vars) {
     geom::PrimVar pv{v.name, v.comps, {}, v.space};
-    size_t n = static_cast<size_t>(v.comps);
-    if (v.cls == C::Constant || v.cls == C::Uniform) {
-      pv.values.assign(v.data.begin(), v.data.begin() + static_cast<long>(n));
-    } else {
-      pv.values.reserve(order.size() * n);
-      for (uint32_t i : order) {
-        size_t at = static_cast<size_t>(kept[i]) * n;
-        pv.values.insert(pv.values.end(), v.data.begin() + static_cast<long>(at),
-                         v.data.begin() + static_cast<long>(at + n));
-      }
-    }
+    fill(v, pv.values);
     out->push_back(std::move(pv));
   }
   return out;
 }
 
+}  // namespace
+
+std::shared_ptr<const geom::PrimVars> particleVars(const std::vector<VarInput>& vars,
+                                                   const std::vector<int>& kept,
+                                                   const std::vector<uint32_t>& order) {
+  return eachVar(vars, [&](const VarInput& v, std::vector<float>& values) {
+    using C = VarInput::Class;
+    size_t n = static_cast<size_t>(v.comps);
+    if (v.cls == C::Constant || v.cls == C::Uniform) {
+      values.assign(v.data.begin(), v.data.begin() + static_cast<long>(n));
+      return;
+    }
+    values.reserve(order.size() * n);
+    for (uint32_t i : order) {
+      size_t at = static_cast<size_t>(kept[i]) * n;
+      values.insert(values.end(), v.data.begin() + static_cast<long>(at),
+                    v.data.begin() + static_cast<long>(at + n));
+    }
+  });
+}
+
 std::shared_ptr<const geom::PrimVars> pickCorners(const std::vector<VarInput>& vars,
                                                   const Corners& c) {
-  if (vars.empty()) return nullptr;
-  auto out = std::make_shared<geom::PrimVars>();
-  using C = VarInput::Class;
-  for (const VarInput& v : vars) {
-    geom::PrimVar pv{v.name, v.comps, {}, v.space};
+  return eachVar(vars, [&](const VarInput& v, std::vector<float>& values) {
+    using C = VarInput::Class;
     size_t n = static_cast<size_t>(v.comps);
     auto put = [&](int index) {
-      for (size_t k = 0; k < n; ++k)
-        pv.values.push_back(v.data[static_cast<size_t>(index) * n + k]);
+      for (size_t k = 0; k < n; ++k) values.push_back(v.data[static_cast<size_t>(index) * n + k]);
     };
     if (v.cls == C::Vertex && c.vertex16) {
       for (int i : *c.vertex16) put(i);
@@ -117,9 +125,7 @@ std::shared_ptr<const geom::PrimVars> pickCorners(const std::vector<VarInput>& v
         }
       }
     }
-    out->push_back(std::move(pv));
-  }
-  return out;
+  });
 }
 
 }  // namespace slvk
