@@ -1,10 +1,10 @@
 #version 450
-// The hider: one invocation per micropolygon of a batch of shaded grids,
-// split into two triangles and tested against the stratified, jittered samples of
-// the bucket's region (keys: sample_keys.glsl).
+// The hider: one invocation per micropolygon of a batch of shaded grids (per point of a
+// particle grid: a disc), split into two triangles and tested against the stratified,
+// jittered samples of the bucket's region (keys: sample_keys.glsl).
 //   pass 0 (depth): opaque hits keep the nearest per sample with a 64-bit atomicMin;
-//     transparent hits (Oi < 1) are appended to the sample's fragment list with their
-//     full-float Ci and Oi.
+//     transparent hits (Oi < 1) and every hit of a solid's surface are appended to the
+//     sample's fragment list with their full-float Ci and Oi.
 //   pass 1 (write, full-float mode only): the hit whose key won writes its Ci and the
 //     output variables (AOV planes) into the sample's channels.
 // The resolve kernel then composites each sample's fragments front to back.
