@@ -408,16 +408,26 @@ void markTiles(int x0, int y0, int x1, int y1) {
     }
 }
 
+// Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
+// moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
+// projection's scale. Each sample has its own lens point, so every sample moves the
+// triangle's corners by their own amounts and tests the moved triangle.
+float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
+
 // Particles (Points): a disc about each point, facing the eye, flat at its depth and of
 // its point's colour. Every sample of the strata its square reaches is tested against
-// the circle; HIT as for a triangle whose corners are all the point.
+// the circle; HIT as for a triangle whose corners are all the point. Under depth of
+// field each sample sees the disc moved by its lens point (k: the centre's lensShift).
 #define RASTER_DISC(NAME, HIT)                                                                 \
-  void NAME(vec2 c, float r, float z, uint hitId) {                                            \
+  void NAME(vec2 c, float r, float z, float k, uint hitId) {                                   \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                      \
     uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                 \
-    ivec2 s0 = max(ivec2(floor((c - r) * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy))); \
-    ivec2 s1 = min(ivec2(floor((c + r) * vec2(sx, sy))),                                       \
+    vec2 scale = vec2(pc.toRaster[0][0], pc.toRaster[1][1]);                                   \
+    float reach = r + abs(k) * max(abs(scale.x), abs(scale.y));                                \
+    ivec2 s0 =                                                                                 \
+        max(ivec2(floor((c - reach) * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));    \
+    ivec2 s1 = min(ivec2(floor((c + reach) * vec2(sx, sy))),                                   \
                    ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));                 \
     float r2 = r * r;                                                                          \
     int py = s0.y / int(sy);                                                                   \
@@ -429,6 +439,7 @@ void markTiles(int x0, int y0, int x1, int y1) {
         uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);                    \
         vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);            \
         vec2 d = p - c;                                                                        \
+        if (k != 0.0) d -= k * slvk_lens_pos(uint(px), uint(py), sa, sb, sx, pc.seed) * scale; \
         if (dot(d, d) <= r2) {                                                                 \
           uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;                   \
           HIT(s, z, vec3(1.0, 0.0, 0.0), hitId);                                               \
@@ -458,36 +469,34 @@ void hideParticle(uint k, uint hitId) {
   vec4 he = pc.toRaster * vec4(C + 0.5 * load3(SLVK_PLANE_D_PDU, k), 1.0);
   vec2 c = hc.xy / hc.w;
   float r = length(he.xy / he.w - c);
+  float shift = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(C.z) : 0.0;
   gSolid = 0u;
   loadCorners(k, k, k);
   bool write = (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u;
   if (!write) {
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-    markTiles(max(int(floor(c.x - r)), rx0), max(int(floor(c.y - r)), ry0),
-              min(int(floor(c.x + r)), rx0 + rw - 1), min(int(floor(c.y + r)), ry0 + rh - 1));
+    float reach = r + abs(shift) * max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
+    markTiles(max(int(floor(c.x - reach)), rx0), max(int(floor(c.y - reach)), ry0),
+              min(int(floor(c.x + reach)), rx0 + rw - 1),
+              min(int(floor(c.y + reach)), ry0 + rh - 1));
   }
 #if SLVK_HIDE_OPAQUE
   if (gOpaque)
-    discOpaque(c, r, C.z, hitId);
+    discOpaque(c, r, C.z, shift, hitId);
   else
     atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
 #else
   if (write)
-    discWrite(c, r, C.z, hitId);
+    discWrite(c, r, C.z, shift, hitId);
   else if (gOpaque)
-    discOpaque(c, r, C.z, hitId);
+    discOpaque(c, r, C.z, shift, hitId);
   else
-    discTransparent(c, r, C.z, hitId);
+    discTransparent(c, r, C.z, shift, hitId);
 #endif
 }
 #endif  // SLVK_HIDE_PARTICLES
 
-// Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
-// moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
-// projection's scale. Each sample has its own lens point, so every sample moves the
-// triangle's corners by their own amounts and tests the moved triangle.
-float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 
 #if SLVK_HIDE_SAMPLED
 // Motion blur: over the shutter each corner moves along a line in raster space (x, y
@@ -658,7 +667,7 @@ void main() {
              (pc.samplesXY >> 16);
 #if SLVK_HIDE_PARTICLES
   if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) {
-    // (A frame with depth of field or motion dices discs instead: these follow neither.)
+    // (Moving points are diced discs instead: these do not follow a shutter.)
     gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
     hideParticle(k00, ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
                           (k00 << 1));

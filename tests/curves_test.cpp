@@ -153,6 +153,41 @@ TEST(Points, EachParticleIsShadedOnceAndDrawnAsADisc) {
   EXPECT_NEAR(glass.coverage() / kPixelsPerArea, 0.5 * area, 0.01 * area);
 }
 
+TEST(Points, ParticlesBlurThroughTheLens) {
+  // Under depth of field the particles stay particles (a point shaded each) and each
+  // sample sees its disc where its lens point puts it: out of focus (a circle of
+  // confusion of about a pixel's radius), the discs spread over more pixels and keep
+  // their total coverage. 25 discs of 1.8 pixels, 7 pixels apart.
+  std::string points = "Points \"P\" [";
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 5; ++i)
+      points += " " + std::to_string(0.4 * (i - 2)) + " " + std::to_string(0.4 * (j - 2)) + " 0";
+  points += "] \"constantwidth\" [0.1]\n";
+  auto frame = [&](const std::string& lens) {
+    return slvk::test::renderRib("Format 64 64 1\nProjection \"perspective\" \"fov\" [40]\n" +
+                                 lens +
+                                 "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nWorldBegin\n"
+                                 "Translate 0 0 5\nSurface \"constant\"\n" +
+                                 points + "WorldEnd\n");
+  };
+  Frame sharp = frame(""), blurred = frame("DepthOfField 2.8 0.5 3\n");
+  ASSERT_TRUE(blurred.messages.empty()) << blurred.allMessages();
+  EXPECT_EQ(blurred.stats.points, 25);
+  // 25 discs of radius 0.05 at depth 5, 32 / tan(20 deg) / 5 pixels a unit (sampled
+  // with 16 jittered samples a pixel, so a few percent of noise).
+  double r = 0.05 * 32 / std::tan(20 * 3.14159265358979 / 180) / 5;
+  double area = 25 * 3.14159265358979 * r * r;
+  EXPECT_NEAR(sharp.coverage(), area, 0.04 * area);
+  EXPECT_NEAR(blurred.coverage(), area, 0.04 * area);
+  auto partial = [](const Frame& f) {
+    int n = 0;
+    for (size_t i = 3; i < f.image.rgba.size(); i += 4)
+      n += f.image.rgba[i] > 0.02f && f.image.rgba[i] < 0.98f;
+    return n;
+  };
+  EXPECT_GT(partial(blurred), 2 * partial(sharp));
+}
+
 TEST(Points, MovingPointsAreDiscsDicedAtTheirTimes) {
   // The hider's discs stand still and see through a pinhole: under motion blur (or
   // depth of field) points are discs diced per point, and keep their area.

@@ -1175,10 +1175,9 @@ void Scene::particles(const ParamList& params) {
   if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
     constantWidth = cw->floats[0];
   geom::Facing facing = eyeFacing(ctm_, options.perspective);
-  // Particles, shaded once each and drawn as discs by the hider; a disc diced per point
-  // where the hider's discs do not follow a lens or a shutter (depth of field, motion).
-  bool lens = options.perspective && options.fstop < 1e29f && options.fstop > 0;
-  if (!lens && !motion_ && ctmClose_ == ctm_ && ctmInner_.empty()) {
+  // Particles, shaded once each and drawn as discs by the hider (through the lens too); a
+  // disc diced per point where they move, which the hider's discs do not follow.
+  if (!motion_ && ctmClose_ == ctm_ && ctmInner_.empty()) {
     std::vector<glm::vec3> centres;
     std::vector<float> widths;
     std::vector<int> kept;  // a point of no size draws nothing
