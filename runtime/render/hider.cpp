@@ -175,7 +175,8 @@ void Hider::startFrame() {
     std::memcpy(solids_->data(), settings_.solids.data(), settings_.solids.size() * 4);
   filterReady_ = std::async(std::launch::async,
                             [this] { kernels_.filter(ctx_, filterVariant(settings_, false)); });
-  if (hideKernel() != HiderKernels::Hide::Opaque)
+  // (The plain opaque kernel is built with the renderer; the others on a thread here.)
+  if (hideKernel() != HiderKernels::Hide::Opaque || hideFeatures() != 0)
     hideReady_ = std::async(std::launch::async,
                             [this] { kernels_.hide(ctx_, hideKernel(), hideFeatures()); });
 }
