@@ -418,13 +418,13 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 // its point's colour. Every sample of the strata its square reaches is tested against
 // the circle; HIT as for a triangle whose corners are all the point. Under depth of
 // field each sample sees the disc moved by its lens point (k: the centre's lensShift).
+// `reach`: how far from c the disc reaches through any lens point.
 #define RASTER_DISC(NAME, HIT)                                                                 \
-  void NAME(vec2 c, float r, float z, float k, uint hitId) {                                   \
+  void NAME(vec2 c, float r, float reach, float z, float k, uint hitId) {                      \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                      \
     uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                 \
     vec2 scale = vec2(pc.toRaster[0][0], pc.toRaster[1][1]);                                   \
-    float reach = r + abs(k) * max(abs(scale.x), abs(scale.y));                                \
     ivec2 s0 =                                                                                 \
         max(ivec2(floor((c - reach) * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));    \
     ivec2 s1 = min(ivec2(floor((c + reach) * vec2(sx, sy))),                                   \
@@ -470,33 +470,32 @@ void hideParticle(uint k, uint hitId) {
   vec2 c = hc.xy / hc.w;
   float r = length(he.xy / he.w - c);
   float shift = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(C.z) : 0.0;
+  float reach = r + abs(shift) * max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
   gSolid = 0u;
   loadCorners(k, k, k);
   bool write = (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u;
   if (!write) {
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-    float reach = r + abs(shift) * max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
     markTiles(max(int(floor(c.x - reach)), rx0), max(int(floor(c.y - reach)), ry0),
               min(int(floor(c.x + reach)), rx0 + rw - 1),
               min(int(floor(c.y + reach)), ry0 + rh - 1));
   }
 #if SLVK_HIDE_OPAQUE
   if (gOpaque)
-    discOpaque(c, r, C.z, shift, hitId);
+    discOpaque(c, r, reach, C.z, shift, hitId);
   else
     atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
 #else
   if (write)
-    discWrite(c, r, C.z, shift, hitId);
+    discWrite(c, r, reach, C.z, shift, hitId);
   else if (gOpaque)
-    discOpaque(c, r, C.z, shift, hitId);
+    discOpaque(c, r, reach, C.z, shift, hitId);
   else
-    discTransparent(c, r, C.z, shift, hitId);
+    discTransparent(c, r, reach, C.z, shift, hitId);
 #endif
 }
 #endif  // SLVK_HIDE_PARTICLES
-
 
 #if SLVK_HIDE_SAMPLED
 // Motion blur: over the shutter each corner moves along a line in raster space (x, y
@@ -665,12 +664,14 @@ void main() {
   gTrim = SLVK_HIDE_TRIM != 0 ? grids(rec + SLVK_GRID_TRIM) : 0u;
   gSamples = (pc.regionSize & 0xffffu) * (pc.regionSize >> 16) * (pc.samplesXY & 0xffffu) *
              (pc.samplesXY >> 16);
+  gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
+  // Hit ids: the batch tag, the micropolygon's first point (unique in its batch) and the
+  // triangle (a particle's point is its first).
+  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
+               (k00 << 1);
 #if SLVK_HIDE_PARTICLES
   if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) {
-    // (Moving points are diced discs instead: these do not follow a shutter.)
-    gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
-    hideParticle(k00, ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
-                          (k00 << 1));
+    hideParticle(k00, hitId);  // (moving points are diced discs: these follow no shutter)
     return;
   }
 #else
@@ -692,7 +693,6 @@ void main() {
   // space (y down) when dPdu x dPdv points at the eye; a flipped orientation reverses it.
   // A solid's surfaces are all kept, whichever way they face (the ray's crossings of
   // them say where it is inside), and leave the write pass alone (they are fragments).
-  gPacked = (pc.passTag & SLVK_HIDE_PACKED) != 0u;
   gSolid = grids(rec + SLVK_GRID_SOLID);
   if (gSolid != 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u) return;
   // Which way it faces: the cross product of its diagonals, twice its signed area (an
@@ -745,10 +745,6 @@ void main() {
     markTiles(max(int(floor(lo.x)), rx0), max(int(floor(lo.y)), ry0),
               min(int(floor(hi.x)), rx0 + rw - 1), min(int(floor(hi.y)), ry0 + rh - 1));
   }
-  // Hit ids: the batch tag, the micropolygon's first point (unique in its batch) and the
-  // triangle.
-  uint hitId = ((pc.passTag >> SLVK_HIDE_BATCH_SHIFT) << (SLVK_MICROPOLYGON_GRID_SHIFT + 1)) |
-               (k00 << 1);
   bool opaqueGrid =
       gSolid == 0u &&
       ((gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||

@@ -24,11 +24,11 @@ glm::vec3 project(const glm::mat4& m, const glm::vec3& p) {
   return {h.x / h.w, h.y / h.w, h.w};
 }
 
-// A grid's lattice; dice and rasterBound compute the same (u, v) for each point.
 // A step of (hi - lo) / (n - 1), 0 for a line of one point.
 float latticeStep(float lo, float hi, int n) {
   return n > 1 ? (hi - lo) / static_cast<float>(n - 1) : 0.f;
 }
+// A grid's lattice; dice and rasterBound compute the same (u, v) for each point.
 Lattice latticeOf(const GridSpec& g) {
   return {g.u0, latticeStep(g.u0, g.u1, g.nu), g.nu, g.v0, latticeStep(g.v0, g.v1, g.nv), g.nv};
 }
@@ -71,8 +71,8 @@ glm::vec2 rasterExtent(const Surface& s, const glm::mat4& objToCamera, const Vie
   bool ok[kMaxSamples][kMaxSamples];
   // As one lattice: surfaces share work along its rows and columns (positionGrid).
   glm::vec3 samples[kMaxSamples * kMaxSamples];
-  s.positionGrid({g.u0, (g.u1 - g.u0) / (kSamples - 1), kSamples, g.v0,
-                  (g.v1 - g.v0) / (kSamples - 1), kSamples},
+  s.positionGrid({g.u0, latticeStep(g.u0, g.u1, kSamples), kSamples, g.v0,
+                  latticeStep(g.v0, g.v1, kSamples), kSamples},
                  samples);
   for (int j = 0; j < kSamples; ++j)
     for (int i = 0; i < kSamples; ++i) {

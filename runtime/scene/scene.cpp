@@ -1175,33 +1175,31 @@ void Scene::particles(const ParamList& params) {
   if (const ParamValue* cw = findParam(params, "constantwidth"); cw && !cw->floats.empty())
     constantWidth = cw->floats[0];
   geom::Facing facing = eyeFacing(ctm_, options.perspective);
+  std::vector<glm::vec3> centres;
+  std::vector<float> widths;
+  std::vector<int> kept;  // the given points drawn: a point of no size draws nothing
+  for (size_t i = 0; i < n; ++i) {
+    float w = width ? width->data[i] : constantWidth;
+    if (!(w > 0) || !std::isfinite(w)) continue;
+    centres.push_back(P[i]);
+    widths.push_back(w);
+    kept.push_back(static_cast<int>(i));
+  }
+  if (centres.empty()) return;
   // Particles, shaded once each and drawn as discs by the hider (through the lens too); a
   // disc diced per point where they move, which the hider's discs do not follow.
   if (!motion_ && ctmClose_ == ctm_ && ctmInner_.empty()) {
-    std::vector<glm::vec3> centres;
-    std::vector<float> widths;
-    std::vector<int> kept;  // a point of no size draws nothing
-    for (size_t i = 0; i < n; ++i) {
-      float w = width ? width->data[i] : constantWidth;
-      if (!(w > 0) || !std::isfinite(w)) continue;
-      centres.push_back(P[i]);
-      widths.push_back(w);
-      kept.push_back(static_cast<int>(i));
-    }
-    if (centres.empty()) return;
     auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing);
     particles_ = true;  // (kept past WorldEnd: an object may hold it)
     addPrimitive(set, particleVars(vars, kept, set->order()));
     return;
   }
-  if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + n);  // one growth
-  for (size_t i = 0; i < n; ++i) {
-    float w = width ? width->data[i] : constantWidth;
-    if (!(w > 0) || !std::isfinite(w)) continue;  // a point of no size draws nothing
+  if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + kept.size());  // one growth
+  for (size_t i = 0; i < kept.size(); ++i) {
     Corners corners;
-    int k = static_cast<int>(i);
-    corners.varying = corners.vertex = corners.faceVarying = {k, k, k, k};
-    addPrimitive(std::make_shared<geom::PointDisc>(P[i], w, facing), pickCorners(vars, corners));
+    corners.varying = corners.vertex = corners.faceVarying = {kept[i], kept[i], kept[i], kept[i]};
+    addPrimitive(std::make_shared<geom::PointDisc>(centres[i], widths[i], facing),
+                 pickCorners(vars, corners));
   }
 }
 
