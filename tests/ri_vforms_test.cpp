@@ -2,12 +2,9 @@
 // reaches the scene: each primitive, with colours of its own per vertex, drawn
 // through ri.h gives the image the same primitive gives through RIB (both front ends
 // run the one request table, but read parameter lists their own way).
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,36 +32,12 @@ std::vector<float> ribImage(const std::string& geometry) {
 }
 
 std::vector<float> cImage(const std::function<void()>& geometry) {
-  // A file of this test's own: ctest runs tests in parallel processes.
-  std::string out =
-      (std::filesystem::temp_directory_path() /
-       ("slvk_ri_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-        "_" + std::to_string(::getpid()) + ".tif"))
-          .string();
-  std::filesystem::remove(out);
-  RiBegin(RI_NULL);
-  RiFormat(40, 40, 1);
-  RiProjection((RtToken) "orthographic", RI_NULL);
-  RiScreenWindow(-2, 2, -2, 2);
-  RiPixelSamples(2, 2);
-  RiPixelFilter(RiBoxFilter, 1, 1);
-  RiQuantize((RtToken) "rgba", 0, 0, 0, 0);
-  RiDisplay(out.c_str(), (RtToken) "file", (RtToken) "rgba", RI_NULL);
-  RiTranslate(0, 0, 5);
-  RiWorldBegin();
-  RiSurface((RtToken) "constant", RI_NULL);
-  geometry();
-  RiWorldEnd();
-  RiEnd();
-  std::vector<float> px(40 * 40 * 4, -1.f);
-  auto in = OIIO::ImageInput::open(out);
-  if (!in) {
-    ADD_FAILURE() << "no image at " << out;
-    return px;
-  }
-  EXPECT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
-  in->close();
-  std::filesystem::remove(out);
+  // kCamera's frame through ri.h.
+  std::vector<float> px = slvk::test::riOrthoImage(40, 2, {}, [&] {
+    RiSurface((RtToken) "constant", RI_NULL);
+    geometry();
+  });
+  if (px.empty()) ADD_FAILURE() << "no image through the C binding";
   return px;
 }
 

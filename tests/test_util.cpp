@@ -60,20 +60,20 @@ RibFrame renderOrtho64(const std::string& body, const std::string& head) {
                    body + "\nWorldEnd\n");
 }
 
-std::vector<float> riOrtho64(const std::function<void()>& options,
-                             const std::function<void()>& world) {
+std::vector<float> riOrthoImage(int pixels, int samples, const std::function<void()>& options,
+                                const std::function<void()>& world) {
   // A file of this test's own: ctest runs tests in parallel processes.
   std::string out = (std::filesystem::temp_directory_path() /
-                     ("slvk_ri64_" +
+                     ("slvk_ri" + std::to_string(pixels) + "_" +
                       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
                       "_" + std::to_string(::getpid()) + ".tif"))
                         .string();
   std::filesystem::remove(out);
   RiBegin(RI_NULL);
-  RiFormat(64, 64, 1);
+  RiFormat(pixels, pixels, 1);
   RiProjection((RtToken) "orthographic", RI_NULL);
   RiScreenWindow(-2, 2, -2, 2);
-  RiPixelSamples(4, 4);
+  RiPixelSamples(static_cast<RtFloat>(samples), static_cast<RtFloat>(samples));
   RiPixelFilter(RiBoxFilter, 1, 1);
   RiQuantize((RtToken) "rgba", 0, 0, 0, 0);
   RiDisplay(out.c_str(), (RtToken) "file", (RtToken) "rgba", RI_NULL);
@@ -85,12 +85,17 @@ std::vector<float> riOrtho64(const std::function<void()>& options,
   RiEnd();
   std::vector<float> px;
   if (auto in = OIIO::ImageInput::open(out)) {
-    px.resize(64 * 64 * 4);
+    px.resize(static_cast<size_t>(pixels) * pixels * 4);
     if (!in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data())) px.clear();
     in->close();
   }
   std::filesystem::remove(out);
   return px;
+}
+
+std::vector<float> riOrtho64(const std::function<void()>& options,
+                             const std::function<void()>& world) {
+  return riOrthoImage(64, 4, options, world);
 }
 
 const float* orthoPixel(const RibFrame& f, float x, float y) {

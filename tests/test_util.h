@@ -32,6 +32,9 @@ RibFrame renderOrtho64(const std::string& body, const std::string& head = "");
 // it; the rgba pixels as the file holds them (empty if none was written).
 std::vector<float> riOrtho64(const std::function<void()>& options,
                              const std::function<void()>& world);
+// The same camera over [-2, 2]^2 at `pixels` square and `samples` x `samples` a pixel.
+std::vector<float> riOrthoImage(int pixels, int samples, const std::function<void()>& options,
+                                const std::function<void()>& world);
 // The rgba of the pixel holding (x, y) in such a frame.
 const float* orthoPixel(const RibFrame& f, float x, float y);
 // A string parameter value, as a RIB parameter list gives it.
