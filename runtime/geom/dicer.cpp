@@ -276,74 +276,121 @@ RasterBound rasterBound(const Surface& s, const GridSpec& g, const glm::mat4& ob
   return b;
 }
 
+namespace {
+
+// A vec3 per point into three planes' runs, one plane-triple at a time: the planes are
+// far apart in the batch, and writing twenty of them point by point missed the cache
+// on most stores (the dicer's largest cost).
+template <typename F>
+void writeRuns3(const PlaneWriter& out, int plane, size_t n, F&& value) {
+  float *x = out.run(plane), *y = out.run(plane + 1), *z = out.run(plane + 2);
+  for (size_t k = 0; k < n; ++k) {
+    glm::vec3 v = value(k);
+    x[k] = v.x, y[k] = v.y, z[k] = v.z;
+  }
+}
+
+void fillRun(const PlaneWriter& out, int plane, size_t n, float value) {
+  std::fill_n(out.run(plane), n, value);
+}
+
+void fillRuns3(const PlaneWriter& out, int plane, size_t n, const glm::vec3& value) {
+  for (int c = 0; c < 3; ++c) fillRun(out, plane + c, n, value[c]);
+}
+
+}  // namespace
+
 void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
           const DiceAttributes& attrs, const PlaneWriter& out) {
   glm::mat3 m3(objToCamera);
   glm::mat3 nm = glm::transpose(glm::inverse(m3));
   glm::vec3 fixedN;
   bool hasFixedN = s.constantNormal(fixedN);
-  float du = latticeStep(g.u0, g.u1, g.nu), dv = latticeStep(g.v0, g.v1, g.nv);
+  const float du = latticeStep(g.u0, g.u1, g.nu), dv = latticeStep(g.v0, g.v1, g.nv);
+  const size_t n = static_cast<size_t>(g.nu) * g.nv;
   // Particles: each point is a disc of its own, at its centre's (u, v) = (0.5, 0.5), with
   // no neighbours to take derivatives across (du = dv = 0 makes them zero).
   const bool particles = dynamic_cast<const ParticleSet*>(&s) != nullptr;
-  std::vector<VarTarget> targets;
-  if (attrs.vars) targets = varTargets(*attrs.vars, attrs.userPlanes);
   thread_local std::vector<SurfacePoint> points;
-  points.resize(static_cast<size_t>(g.nu) * g.nv);
+  points.resize(n);
   s.evaluateGrid(latticeOf(g), points.data());
-  thread_local std::vector<glm::vec3> closePoints;
-  if (attrs.closeSurface) {
-    closePoints.resize(points.size());
-    attrs.closeSurface->positionGrid(latticeOf(g), closePoints.data());
-  }
-  const float perTime = 1.f / attrs.shutterLength;
-  for (int j = 0; j < g.nv; ++j)
-    for (int i = 0; i < g.nu; ++i) {
-      uint32_t k = static_cast<uint32_t>(j * g.nu + i);
-      float u = g.u0 + du * i, v = g.v0 + dv * j;
-      const SurfacePoint& sp = points[k];
-      glm::vec3 n = hasFixedN ? fixedN : glm::cross(sp.dPdu, sp.dPdv);
-      if (!hasFixedN && glm::dot(n, n) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) +
+  auto uAt = [&](size_t k) { return g.u0 + du * static_cast<float>(k % g.nu); };
+  auto vAt = [&](size_t k) { return g.v0 + dv * static_cast<float>(k / g.nu); };
+
+  // Camera-space P, then N from the object-space derivatives.
+  writeRuns3(out, abi::kPlaneP, n,
+             [&](size_t k) { return transformPoint(objToCamera, points[k].P); });
+  thread_local std::vector<glm::vec3> normals;
+  normals.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    const SurfacePoint& sp = points[k];
+    glm::vec3 nk = hasFixedN ? fixedN : glm::cross(sp.dPdu, sp.dPdv);
+    if (!hasFixedN && glm::dot(nk, nk) < 1e-20f * (glm::dot(sp.dPdu, sp.dPdu) +
                                                    glm::dot(sp.dPdv, sp.dPdv) + 1e-30f)) {
-        // A collapsed edge (a pole): take the normal from just inside the surface.
-        float eu = u < 0.5f ? 1e-3f : -1e-3f, ev = v < 0.5f ? 1e-3f : -1e-3f;
-        SurfacePoint q = s.evaluate(u + eu, v + ev);
-        n = glm::cross(q.dPdu, q.dPdv);
-      }
-      if (attrs.flipNormals) n = -n;
-      glm::vec3 P = transformPoint(objToCamera, sp.P);
-      glm::vec3 N = transformVector(nm, n);
-      out.set3(abi::kPlaneP, k, P);
-      if (attrs.closeSurface)
-        out.set3(abi::kPlaneDPdtime, k,
-                 (transformPoint(attrs.closeObjectToCamera, closePoints[k]) - P) * perTime);
-      else if (attrs.timePlane)
-        out.set3(abi::kPlaneDPdtime, k, glm::vec3(0.f));
-      out.set3(abi::kPlaneN, k, N);
-      if (attrs.ngPlane) out.set3(abi::kPlaneNg, k, N);
-      out.set3(abi::kPlaneDPdu, k, transformVector(m3, sp.dPdu));
-      out.set3(abi::kPlaneDPdv, k, transformVector(m3, sp.dPdv));
-      out.set(abi::kPlaneU, k, particles ? 0.5f : u);
-      out.set(abi::kPlaneV, k, particles ? 0.5f : v);
-      out.set(abi::kPlaneDu, k, particles ? 0.f : du);
-      out.set(abi::kPlaneDv, k, particles ? 0.f : dv);
-      glm::vec2 st = particles ? glm::vec2(0.5f) : s.st(u, v);
-      if (attrs.textureCoordinates) {
-        // TextureCoordinates: the corners' s and t, bilinear over the surface's own.
-        const float* c = attrs.textureCoordinates;
-        glm::vec2 c00(c[0], c[1]), c10(c[2], c[3]), c01(c[4], c[5]), c11(c[6], c[7]);
-        st = glm::mix(glm::mix(c00, c10, st.x), glm::mix(c01, c11, st.x), st.y);
-      }
-      out.set(abi::kPlaneS, k, st.x);
-      out.set(abi::kPlaneT, k, st.y);
-      if (attrs.colorPlanes) {
-        out.set3(abi::kPlaneCs, k, attrs.Cs);
-        out.set3(abi::kPlaneOs, k, attrs.Os);
-      }
-      if (attrs.zeroPlanes)
-        for (int p : *attrs.zeroPlanes) out.set(p, k, 0.f);
-      if (!targets.empty()) writeVars(s, targets, u, v, objToCamera, nm, k, out);
+      // A collapsed edge (a pole): take the normal from just inside the surface.
+      float u = uAt(k), v = vAt(k);
+      float eu = u < 0.5f ? 1e-3f : -1e-3f, ev = v < 0.5f ? 1e-3f : -1e-3f;
+      SurfacePoint q = s.evaluate(u + eu, v + ev);
+      nk = glm::cross(q.dPdu, q.dPdv);
     }
+    if (attrs.flipNormals) nk = -nk;
+    normals[k] = transformVector(nm, nk);
+  }
+  writeRuns3(out, abi::kPlaneN, n, [&](size_t k) { return normals[k]; });
+  if (attrs.ngPlane) writeRuns3(out, abi::kPlaneNg, n, [&](size_t k) { return normals[k]; });
+  writeRuns3(out, abi::kPlaneDPdu, n,
+             [&](size_t k) { return transformVector(m3, points[k].dPdu); });
+  writeRuns3(out, abi::kPlaneDPdv, n,
+             [&](size_t k) { return transformVector(m3, points[k].dPdv); });
+  if (attrs.closeSurface) {
+    thread_local std::vector<glm::vec3> closePoints;
+    closePoints.resize(n);
+    attrs.closeSurface->positionGrid(latticeOf(g), closePoints.data());
+    const float perTime = 1.f / attrs.shutterLength;
+    writeRuns3(out, abi::kPlaneDPdtime, n, [&](size_t k) {
+      glm::vec3 P = transformPoint(objToCamera, points[k].P);
+      return (transformPoint(attrs.closeObjectToCamera, closePoints[k]) - P) * perTime;
+    });
+  } else if (attrs.timePlane) {
+    fillRuns3(out, abi::kPlaneDPdtime, n, glm::vec3(0.f));
+  }
+
+  // The parameters and texture coordinates.
+  if (particles) {
+    fillRun(out, abi::kPlaneU, n, 0.5f);
+    fillRun(out, abi::kPlaneV, n, 0.5f);
+    fillRun(out, abi::kPlaneDu, n, 0.f);
+    fillRun(out, abi::kPlaneDv, n, 0.f);
+  } else {
+    float *pu = out.run(abi::kPlaneU), *pv = out.run(abi::kPlaneV);
+    for (size_t k = 0; k < n; ++k) pu[k] = uAt(k), pv[k] = vAt(k);
+    fillRun(out, abi::kPlaneDu, n, du);
+    fillRun(out, abi::kPlaneDv, n, dv);
+  }
+  float *ps = out.run(abi::kPlaneS), *pt = out.run(abi::kPlaneT);
+  for (size_t k = 0; k < n; ++k) {
+    glm::vec2 st = particles ? glm::vec2(0.5f) : s.st(uAt(k), vAt(k));
+    if (attrs.textureCoordinates) {
+      // TextureCoordinates: the corners' s and t, bilinear over the surface's own.
+      const float* c = attrs.textureCoordinates;
+      glm::vec2 c00(c[0], c[1]), c10(c[2], c[3]), c01(c[4], c[5]), c11(c[6], c[7]);
+      st = glm::mix(glm::mix(c00, c10, st.x), glm::mix(c01, c11, st.x), st.y);
+    }
+    ps[k] = st.x, pt[k] = st.y;
+  }
+  if (attrs.colorPlanes) {
+    fillRuns3(out, abi::kPlaneCs, n, attrs.Cs);
+    fillRuns3(out, abi::kPlaneOs, n, attrs.Os);
+  }
+  if (attrs.zeroPlanes)
+    for (int p : *attrs.zeroPlanes) fillRun(out, p, n, 0.f);
+  // Primitive variables last: they replace what was written above.
+  if (attrs.vars) {
+    std::vector<VarTarget> targets = varTargets(*attrs.vars, attrs.userPlanes);
+    if (!targets.empty())
+      for (size_t k = 0; k < n; ++k)
+        writeVars(s, targets, uAt(k), vAt(k), objToCamera, nm, static_cast<uint32_t>(k), out);
+  }
 }
 
 }  // namespace slvk::geom

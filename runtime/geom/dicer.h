@@ -58,6 +58,8 @@ struct PlaneWriter {
     set(plane + 1, i, v.y);
     set(plane + 2, i, v.z);
   }
+  // The grid's run of one plane.
+  float* run(int plane) const { return base + static_cast<size_t>(plane) * stride + slot; }
 };
 
 struct DiceAttributes {
