@@ -4,6 +4,9 @@
 // first render is left out of the medians and reported as "cold_s" (it pays for
 // kernel compilation and Mesa's JIT); "peak_rss_mb" is the process's, so the empty
 // scene's is the fixed footprint (Vulkan, lavapipe, LLVM, glslang, the hider).
+// "kernel_pts_per_s" is the scene's first surface with its lights, run by KernelRunner
+// over a flat buffer of 1 M points (the kernel benchmark's set-up) in the same process,
+// and "shade_vs_kernel" the frame's shading rate against it.
 //   slvk_frame_bench [runs] [scene.rib | demo | empty ...]
 #include <sys/resource.h>
 
@@ -12,12 +15,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "globals.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
 #include "scene/demo_scene.h"
+#include "shade/kernel_runner.h"
 #include "shade/shader_library.h"
 #include "vk/context.h"
 
@@ -50,6 +56,47 @@ struct Runs {
   }
 };
 
+// Points per second of the scene's first primitive's surface shader, with the lights on
+// for it and the instances' own parameters, over 4096 grids of random points in front
+// of the eye (as slvk_bench runs plastic); 0 when the scene has no primitive or its
+// surface is the default one.
+double kernelRate(slvk::vk::Context& ctx, slvk::ShaderLibrary& shaders, const slvk::Scene& scene) {
+  if (scene.primitives().empty()) return 0;
+  const slvk::Attributes& a = *scene.primitives().front().attrs;
+  if (!a.surface) return 0;
+  const slc::ShaderInterface& surf = *a.surface->shader;
+  std::vector<const slc::ShaderInterface*> lights;
+  std::vector<slvk::ParamList> lightParams;
+  if (surf.usesIlluminance || surf.usesAmbient)
+    for (int h : a.lightsOn)
+      if (const slvk::Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get()) {
+        lights.push_back(li->shader.get());
+        lightParams.push_back(li->params);
+      }
+  slc::KernelVariant v;
+  v.uniformColors = v.ngIsN = true;  // as the frame plan binds opaque primitives
+  slvk::KernelRunner run(ctx, shaders.strings(), surf, lights, 4096, true, v);
+  run.setInstances(a.surface->params, lightParams, [](const std::string&) {});
+  run.setUniformColors(a.color, a.opacity);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> U(-1, 1);
+  const uint32_t n = run.points();
+  using G = slc::Global;
+  for (G g : {G::P, G::N, G::dPdu, G::dPdv})
+    for (int c = 0; c < 3; ++c) {
+      float* p = run.plane(slc::globalInfo(g).plane + c);
+      for (uint32_t i = 0; i < n; ++i) p[i] = g == G::P && c == 2 ? 3 + U(rng) : U(rng);
+    }
+  for (G g : {G::u, G::v, G::s, G::t}) {
+    float* p = run.plane(slc::globalInfo(g).plane);
+    for (uint32_t i = 0; i < n; ++i) p[i] = 0.5f + 0.5f * U(rng);
+  }
+  run.run(1);
+  double best = 1e9;
+  for (int k = 0; k < 3; ++k) best = std::min(best, run.run(10) / 10);
+  return n / best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,11 +126,15 @@ int main(int argc, char** argv) {
   std::printf("{\"device\": \"%s\", \"startup_s\": %.4f}\n", ctx.deviceName().c_str(), startup);
   for (const std::string& path : scenes) {
     Runs r;
-    double cold = 0;
+    double cold = 0, kernel = 0;
     for (int k = 0; k <= runs; ++k) {
       slvk::Scene scene(shaders,
                         [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
-      scene.setRenderer([&](const slvk::Scene& s) { renderer.render(s, ""); });
+      scene.setRenderer([&](const slvk::Scene& s) {
+        renderer.render(s, "");
+        // (the scene's primitives are gone after WorldEnd)
+        if (k == runs) kernel = kernelRate(ctx, shaders, s);
+      });
       if (path == "demo")
         slvk::buildDemoScene(scene, "");
       else if (path == "empty")
@@ -107,12 +158,13 @@ int main(int argc, char** argv) {
         "\"points\": %lld, \"micropolygons\": %lld, \"grids\": %lld, \"grids_reshaded\": %lld, "
         "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
         "\"buckets\": %d, \"bucket_size\": [%d, %d], \"shade_points_per_s\": %.0f, "
-        "\"hide_mp_per_s\": %.0f, "
+        "\"hide_mp_per_s\": %.0f, \"kernel_pts_per_s\": %.0f, \"shade_vs_kernel\": %.3f, "
         "\"dice_points_per_s\": %.0f, \"peak_rss_mb\": %.1f}\n",
         std::filesystem::path(path).stem().c_str(), runs, cold, median(r.frame), median(r.dice),
         median(r.shadeHost), median(r.shade), median(r.hide), median(r.clear), median(r.resolve),
         median(r.filter), s.points, s.micropolygons, s.grids, s.gridsReshaded, s.gridsCulled,
         s.gridsCulledOnDevice, s.buckets, s.bucketWidth, s.bucketHeight, shadeRate, hideRate,
+        kernel, kernel > 0 ? shadeRate / kernel : 0.0,
         static_cast<double>(s.points) / std::max(median(r.dice), 1e-9), peakRssMb());
     std::fflush(stdout);
   }
