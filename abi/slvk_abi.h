@@ -79,6 +79,9 @@
   X(GridFlagMoving, 128)        /* motion blur: dPdtime holds the points' motion */          \
   /* Particles (Points): each point a disc facing the eye, dPdu across it diameter long. */  \
   X(GridFlagParticles, 256)                                                                  \
+  /* A displacement shader moves its points: they may leave the bound the host marked    */ \
+  /* the grid's coverage tiles from (Hider::reachTiles), and mark the tiles they reach.  */ \
+  X(GridFlagDisplaced, 512)                                                                  \
   /* A trim record (GridTrim): segment count, whether the reference point is kept, the    */ \
   /* reference (u, v), then the segments (u0 v0 u1 v1) that reach into the grid.          */ \
   X(TrimHeaderFloats, 4)                                                                     \

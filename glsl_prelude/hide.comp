@@ -50,15 +50,13 @@ layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // first micropolygons took a chain of a dozen reads, and a division, per invocation.
 layout(set = 0, binding = 7) uniform usamplerBuffer micropolygonTexels;
 uint grids(uint i) { return texelFetch(gridTexels, int(i)).x; }
-float var(uint i) { return texelFetch(varTexels, int(i)).x; }
-// Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT): 0 where no bound reached,
-// else the tag of the last batch that reached it. The tiles a batch reaches first are
-// appended to the tile list (SLVK_TILE_LIST_HEADER_WORDS, then tile indices), over
-// which tile_depth.comp then runs.
+// Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT), non-zero where something may
+// have been hidden: the host marks them from the grids' bounds (Hider::reachTiles), and
+// displaced micropolygons, which may lie outside their grid's bound, mark their own.
 layout(std430, set = 0, binding = 8) buffer Touched { uint touched[]; };
-layout(std430, set = 0, binding = 9) buffer TileList { uint tileList[]; };
+float var(uint i) { return texelFetch(varTexels, int(i)).x; }
 // Trim records of the batch's trimmed grids (SLVK_TRIM_HEADER_FLOATS, then segments).
-layout(set = 0, binding = 10) uniform samplerBuffer trimTexels;
+layout(set = 0, binding = 9) uniform samplerBuffer trimTexels;
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
 // [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb, solid.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
@@ -390,22 +388,17 @@ RASTER_QUAD(rasterQuadFragments, quadFragmentHit)
 
 #endif  // !SLVK_HIDE_SAMPLED
 
-// Marks the coverage tiles of the pixels x0..x1, y0..y1 (region-absolute, clipped to it)
-// with this batch's tag. Most writers find it already set; the one whose exchange
-// changed it lists the tile.
-void markTiles(int x0, int y0, int x1, int y1) {
+// Marks the coverage tiles of the raster bound lo..hi, clipped to the region (a plain
+// store: every writer writes 1).
+void markTiles(vec2 lo, vec2 hi) {
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu);
+  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
   int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
-  uint tag = (pc.passTag >> SLVK_HIDE_BATCH_SHIFT) + 1u;
-  for (int ty = (y0 - ry0) >> SLVK_COVERAGE_TILE_SHIFT;
-       ty <= (y1 - ry0) >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
-    for (int tx = (x0 - rx0) >> SLVK_COVERAGE_TILE_SHIFT;
-         tx <= (x1 - rx0) >> SLVK_COVERAGE_TILE_SHIFT; ++tx) {
-      uint t = uint(ty * tilesX + tx);
-      if (touched[t] != tag && atomicExchange(touched[t], tag) != tag)
-        tileList[SLVK_TILE_LIST_HEADER_WORDS + atomicAdd(tileList[0], 1u)] = t;
-    }
+  int x0 = max(int(floor(lo.x)), rx0) - rx0, y0 = max(int(floor(lo.y)), ry0) - ry0;
+  int x1 = min(int(floor(hi.x)), rx0 + rw - 1) - rx0, y1 = min(int(floor(hi.y)), ry0 + rh - 1) - ry0;
+  for (int ty = y0 >> SLVK_COVERAGE_TILE_SHIFT; ty <= y1 >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
+    for (int tx = x0 >> SLVK_COVERAGE_TILE_SHIFT; tx <= x1 >> SLVK_COVERAGE_TILE_SHIFT; ++tx)
+      touched[ty * tilesX + tx] = 1u;
 }
 
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
@@ -474,13 +467,6 @@ void hideParticle(uint k, uint hitId) {
   gSolid = 0u;
   loadCorners(k, k, k);
   bool write = (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u;
-  if (!write) {
-    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-    markTiles(max(int(floor(c.x - reach)), rx0), max(int(floor(c.y - reach)), ry0),
-              min(int(floor(c.x + reach)), rx0 + rw - 1),
-              min(int(floor(c.y + reach)), ry0 + rh - 1));
-  }
 #if SLVK_HIDE_OPAQUE
   if (gOpaque)
     discOpaque(c, r, reach, C.z, shift, hitId);
@@ -705,8 +691,8 @@ void main() {
   else if ((gFlags & SLVK_GRID_FLAG_ONE_SIDED) != 0u && !front && abs(facing) > 1e-12)
     return;
   // The micropolygon's raster bound (with depth of field, as far as the lens moves its
-  // corners; with motion, over its whole path), and in the depth pass the coverage tiles
-  // it reaches.
+  // corners; with motion, over its whole path). The host marked the coverage tiles of
+  // its grid's bound (Hider::reachTiles); a displaced one marks its own.
   vec2 lo = min(min(r[0].xy, r[1].xy), min(r[2].xy, r[3].xy));
   vec2 hi = max(max(r[0].xy, r[1].xy), max(r[2].xy, r[3].xy));
 #if SLVK_HIDE_SAMPLED
@@ -739,12 +725,8 @@ void main() {
   lo -= k * scale;
   hi += k * scale;
 #endif
-  if ((pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u) {
-    int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-    int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-    markTiles(max(int(floor(lo.x)), rx0), max(int(floor(lo.y)), ry0),
-              min(int(floor(hi.x)), rx0 + rw - 1), min(int(floor(hi.y)), ry0 + rh - 1));
-  }
+  if ((gFlags & SLVK_GRID_FLAG_DISPLACED) != 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u)
+    markTiles(lo, hi);
   bool opaqueGrid =
       gSolid == 0u &&
       ((gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||

@@ -54,6 +54,7 @@ GridBatch::~GridBatch() {
     s->added.clear();
     s->order.clear();
     s->used = s->points = s->micropolygons = 0;
+    s->tileIds.clear();
     s->holdsBatch = false;
     spares_->push_back(std::move(s));
   };
@@ -99,7 +100,7 @@ std::unique_ptr<GridBatch::Slot> GridBatch::makeSlot(uint32_t grids) const {
   return std::make_unique<Slot>(ctx_, grids, points, gridWords_, planes_);
 }
 
-void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
+void GridBatch::add(GridRef& ref, FrameStats& stats, Hider& hider) {
   if (!slots_[current_]) slots_[current_] = makeSlot(limit_);
   Slot& sl = slot();
   await(sl, stats);  // the slot's last batch may still be on the device
@@ -180,8 +181,12 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, const Hider& hider) {
                          : static_cast<uint32_t>(std::max(g.nu - 1, 0) * std::max(g.nv - 1, 0));
   // A grid the cull pass cannot place (no tile in the region) is never culled: depth 0
   // is behind no tile.
+  if (sl.used == 0) sl.tileIds.clear();
   bool placed = hider.tileSpan(ref.bound, ad.cull[0], ad.cull[1]);
-  if (!placed) ad.cull[0] = ad.cull[1] = 0;
+  if (placed)
+    hider.reachTiles(ad.cull[0], ad.cull[1], batchTag_, sl.tileIds);
+  else
+    ad.cull[0] = ad.cull[1] = 0;
   ad.cull[2] = placed ? Hider::cullDepth(ref.bound.nearZ) : 0u;
   sl.micropolygons += ad.micropolygons;
   sl.points += rec.pointCount;
@@ -217,6 +222,7 @@ void GridBatch::layOut(Slot& s) {
     }
   }
   while (micropolygons % 256) mps[micropolygons++] = ~0u;
+  Hider::listTiles(ctx_, s.tileIds, s.tileList);
   if (!s.trimData.empty()) {
     size_t bytes = s.trimData.size() * 4;
     if (s.trims->size() < bytes)

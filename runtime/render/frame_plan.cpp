@@ -271,7 +271,7 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     if (j.displacement) j.displacementBase = place(j.displacement);
     if (j.atmosphere) j.atmosphereBase = place(j.atmosphere);
     for (auto* l : j.lights) j.lightBases.push_back(place(l));
-    j.flags = gridFlags(*p.attrs);
+    j.flags = gridFlags(*p.attrs) | (j.displacement ? abi::kGridFlagDisplaced : 0u);
     lastGroup = &plan.groups[key];
     lastGroup->push_back(
         {&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity), &j, solidWord(p)});

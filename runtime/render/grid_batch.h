@@ -58,8 +58,9 @@ class GridBatch {
     limit_ = kFirstGrids;
     if (keep_) kept_.emplace_back();
   }
-  // Dices the grid into the next place of the batch (dice.cpp).
-  void add(GridRef& ref, FrameStats& stats, const Hider& hider);
+  // Dices the grid into the next place of the batch (dice.cpp), and marks the hider's
+  // coverage tiles its bound reaches.
+  void add(GridRef& ref, FrameStats& stats, Hider& hider);
   // Records the batch's shading and the hider's passes over it and submits them
   // (shade.cpp). It does not wait: the next batch is diced into the other of two
   // slots while this one runs, unless printf output must come out in order.
@@ -123,7 +124,8 @@ class GridBatch {
     Slot(vk::Context& ctx, uint32_t grids, uint32_t points, uint32_t gridWords, uint32_t planes);
     uint32_t gridCapacity, pointCapacity;
     size_t bytes() const {
-      return grids.size() + var.size() + mpEntries.size() + cull.size() + trims->size();
+      return grids.size() + var.size() + mpEntries.size() + cull.size() + trims->size() +
+             (tileList ? tileList->size() : 0);
     }
     vk::Buffer grids, var;
     // The hider's micropolygons (hide.comp): first point | grid << 17, to whole
@@ -134,6 +136,10 @@ class GridBatch {
     // dicing, then copied into `trims` (which grows as needed) for the hider.
     std::vector<float> trimData;
     std::unique_ptr<vk::Buffer> trims;
+    // The coverage tiles its grids' bounds reach (Hider::reachTiles), and as the list
+    // tile_depth.comp runs over (written by layOut).
+    std::vector<uint32_t> tileIds;
+    std::unique_ptr<vk::Buffer> tileList;
     std::vector<Range> ranges;
     std::vector<Added> added;     // in the order diced (their points in that order)
     std::vector<uint32_t> order;  // `added` in record order, while in flight

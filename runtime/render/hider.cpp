@@ -77,10 +77,10 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t f
         : sampled ? "the depth-of-field hider kernel"
         : opaque  ? "the opaque hider kernel"
                   : "the hider kernel",
-        11, sizeof(HidePush), 0,
+        10, sizeof(HidePush), 0,
         {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
          VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT,
-         VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT});
+         VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT});
   });
   return *h.pipeline;
 }
@@ -127,10 +127,8 @@ Hider::Hider(vk::Context& ctx, HiderKernels& kernels, const HiderSettings& setti
       ctx, static_cast<size_t>(maxRegionW) * maxRegionH * 4 * (5 + settings.aovPlanes.size()));
   size_t tileCount = static_cast<size_t>(tilesAcross(maxRegionW)) * tilesAcross(maxRegionH);
   touched_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
-  tileList_ = std::make_unique<vk::Buffer>(ctx, (abi::kTileListHeaderWords + tileCount) * 4);
   tileDepth_ = std::make_unique<vk::Buffer>(ctx, tileCount * 4);
-  uint32_t* list = tileList_->as<uint32_t>();
-  list[0] = 0, list[1] = 1, list[2] = 1;  // VkDispatchIndirectCommand: x tiles, 1, 1
+  listedBy_.assign(tileCount, 0);
   // Without transparency in sight, no pool and no list heads (a third of the memory per
   // sample): the first transparent hit overflows the empty pool, which then grows with
   // them, and its bucket is rendered again.
@@ -209,8 +207,7 @@ void Hider::allocatePool(uint32_t capacity) {
 
 size_t Hider::deviceBytes() const {
   return keys_->size() + heads_->size() + colors_->size() + aovs_->size() + pixels_->size() +
-         pool_->size() + touched_->size() + tileList_->size() + tileDepth_->size() +
-         (solids_ ? solids_->size() : 0);
+         pool_->size() + touched_->size() + tileDepth_->size() + (solids_ ? solids_->size() : 0);
 }
 
 void Hider::begin(const PixelRect& region, const PixelRect& tile) {
@@ -225,7 +222,38 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   // idle here).
   std::memset(touched_->data(), 0, touched_->size());
   std::memset(tileDepth_->data(), 0xff, tileDepth_->size());
+  std::fill(listedBy_.begin(), listedBy_.end(), 0u);
   tilesX_ = tilesAcross(region.w);
+}
+
+void Hider::reachTiles(uint32_t first, uint32_t last, uint32_t batch, std::vector<uint32_t>& list) {
+  // (The device writes it only for displaced grids, the same value.)
+  uint32_t* touched = touched_->as<uint32_t>();
+  for (uint32_t ty = first >> 16; ty <= last >> 16; ++ty)
+    for (uint32_t tx = first & 0xffffu; tx <= (last & 0xffffu); ++tx) {
+      uint32_t t = ty * static_cast<uint32_t>(tilesX_) + tx;
+      touched[t] = 1;
+      if (listedBy_[t] == batch + 1) continue;
+      listedBy_[t] = batch + 1;
+      list.push_back(t);
+    }
+}
+
+void Hider::reachTiles(const std::vector<uint32_t>& list) {
+  uint32_t* touched = touched_->as<uint32_t>();
+  for (uint32_t t : list) touched[t] = 1;
+}
+
+void Hider::listTiles(vk::Context& ctx, const std::vector<uint32_t>& list,
+                      std::unique_ptr<vk::Buffer>& buffer) {
+  size_t bytes = (abi::kTileListHeaderWords + list.size()) * 4;
+  if (!buffer || buffer->size() < bytes)
+    buffer = std::make_unique<vk::Buffer>(
+        ctx, std::max<size_t>(bytes, buffer ? 2 * buffer->size() : 1024));
+  uint32_t* words = buffer->as<uint32_t>();
+  // VkDispatchIndirectCommand: a workgroup per tile, 1, 1.
+  words[0] = static_cast<uint32_t>(list.size()), words[1] = 1, words[2] = 1;
+  std::copy(list.begin(), list.end(), words + abi::kTileListHeaderWords);
 }
 
 bool Hider::tileSpan(const geom::RasterBound& b, uint32_t& first, uint32_t& last) const {
@@ -270,8 +298,8 @@ void Hider::recordCull(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::B
 }
 
 void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
-                   const vk::Buffer& mpEntries, const vk::Buffer& trims, uint32_t micropolygons,
-                   uint32_t stride, uint32_t gridWords, uint32_t batchTag) {
+                   const vk::Buffer& mpEntries, const vk::Buffer& trims, const vk::Buffer& tileList,
+                   uint32_t micropolygons, uint32_t stride, uint32_t gridWords, uint32_t batchTag) {
   HidePush hp{};
   std::memcpy(hp.toRaster.m, &settings_.toRaster[0][0], 64);
   hp.stride = stride;
@@ -286,12 +314,9 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   hp.far = settings_.far;
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
-  std::vector<const vk::Buffer*> bufs{
-      &grids,      &var,       keys_.get(),    colors_.get(),   pool_.get(), heads_.get(),
-      aovs_.get(), &mpEntries, touched_.get(), tileList_.get(), &trims};
-  // The batch's list of newly reached tiles starts empty.
-  vkCmdFillBuffer(cmd, tileList_->handle(), 0, 4, 0);
-  vk::Context::computeBarrier(cmd);
+  std::vector<const vk::Buffer*> bufs{&grids,         &var,         keys_.get(), colors_.get(),
+                                      pool_.get(),    heads_.get(), aovs_.get(), &mpEntries,
+                                      touched_.get(), &trims};
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
@@ -306,8 +331,8 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   abi::TileDepthPush tp{pack16(region_.w, region_.h),
                         pack16(settings_.samplesX, settings_.samplesY),
                         settings_.fullFloat ? 0u : 1u};
-  kernels_.tileDepth->dispatchIndirect(cmd, {keys_.get(), tileList_.get(), tileDepth_.get()}, &tp,
-                                       *tileList_);
+  kernels_.tileDepth->dispatchIndirect(cmd, {keys_.get(), &tileList, tileDepth_.get()}, &tp,
+                                       tileList);
   vk::Context::computeBarrier(cmd);
 }
 

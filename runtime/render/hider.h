@@ -120,15 +120,30 @@ class Hider {
   // Starts a bucket: clears the fragment pool, and the samples unless finish() did.
   void begin(const PixelRect& region, const PixelRect& tile);
   // Records both passes over a shaded batch of grids (their records and varying planes,
-  // the micropolygon entries of hide.comp, the trim records of trimmed grids).
+  // the micropolygon entries of hide.comp, the trim records of trimmed grids), and the
+  // tile-depth pass over the batch's tile list (abi::kTileListHeaderWords, then the
+  // tiles, as listTiles() wrote them).
   void record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& var,
-              const vk::Buffer& mpEntries, const vk::Buffer& trims, uint32_t micropolygons,
-              uint32_t stride, uint32_t gridWords, uint32_t batchTag);
+              const vk::Buffer& mpEntries, const vk::Buffer& trims, const vk::Buffer& tileList,
+              uint32_t micropolygons, uint32_t stride, uint32_t gridWords, uint32_t batchTag);
   void resetDescriptors();
 
   // Occlusion culling. The coverage tiles a raster bound reaches in the region, as
   // first x | y << 16 and last; false when it reaches none.
   bool tileSpan(const geom::RasterBound& b, uint32_t& first, uint32_t& last) const;
+  // Coverage: the tiles of a span (tileSpan's first and last) are reached. Those that no
+  // grid of the batch `batch` reached before are appended to `list`, the batch's tiles.
+  // The host marks them from the grids' raster bounds, which hold every micropolygon
+  // but displaced ones (those mark their own in the hider; marking per micropolygon
+  // there cost 5% of its time); a tile reached by a bound but by no micropolygon costs
+  // the filter and the clear a tile of misses.
+  void reachTiles(uint32_t first, uint32_t last, uint32_t batch, std::vector<uint32_t>& list);
+  // The tiles of a batch hidden again (a replayed bucket) are reached again.
+  void reachTiles(const std::vector<uint32_t>& list);
+  // The batch's tile list as tile_depth.comp's indirect dispatch reads it, into `buffer`
+  // (grown as needed).
+  static void listTiles(vk::Context& ctx, const std::vector<uint32_t>& list,
+                        std::unique_ptr<vk::Buffer>& buffer);
   // The depth bits a grid is culled behind (its nearest depth, a little nearer than
   // rounding in the hider's interpolation can take it).
   static uint32_t cullDepth(float nearZ);
@@ -176,9 +191,10 @@ class Hider {
   FrameStats::Device& device_;
   std::unique_ptr<vk::Buffer> keys_, colors_, aovs_, heads_, pool_, pixels_;
   std::unique_ptr<vk::Buffer> touched_;  // coverage tiles (abi::kCoverageTileShift)
-  // Occlusion: the tiles a batch reached first (abi::kTileListHeaderWords, indices),
-  // and each tile's farthest opaque depth bits (host-visible: the host culls by them).
-  std::unique_ptr<vk::Buffer> tileList_, tileDepth_;
+  // Occlusion: each tile's farthest opaque depth bits (host-visible: the host culls by
+  // them).
+  std::unique_ptr<vk::Buffer> tileDepth_;
+  std::vector<uint32_t> listedBy_;      // per tile: 1 + the last batch that listed it
   std::unique_ptr<vk::Buffer> solids_;  // settings_.solids, for the resolve pass
   int tilesX_ = 0;                      // in the current region
   size_t maxSamples_ = 0;

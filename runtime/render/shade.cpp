@@ -91,8 +91,8 @@ void GridBatch::recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider,
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
-  hider.record(cmd, s.grids, s.var, s.mpEntries, *s.trims, micropolygons, s.pointCapacity,
-               gridWords_, tag);
+  hider.record(cmd, s.grids, s.var, s.mpEntries, *s.trims, *s.tileList, micropolygons,
+               s.pointCapacity, gridWords_, tag);
   s.timer.stamp(cmd, &stats.device.hide);
 }
 
@@ -109,6 +109,7 @@ std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCac
   std::string out;
   for (auto& kept : kept_.at(bucket)) {
     Slot& s = *kept;
+    hider.reachTiles(s.tileIds);
     VkCommandBuffer cmd = ctx_.begin();
     vk::Context::computeBarrier(cmd);
     s.timer.start(cmd);
