@@ -44,6 +44,23 @@ TEST(HostileRib, ASceneThatOutgrowsTheMemoryLimitStopsWithAnError) {
   EXPECT_TRUE(ok.messages.empty()) << ok.allMessages();
 }
 
+TEST(HostileRib, OneHugeArrayStopsAtTheMemoryLimitWhileItIsRead) {
+  // Four million numbers in one Points call under a limit of 1 MB: the guard looks
+  // inside the array (at its first 2^20 values), so the error names the array's line,
+  // and the primitive is never made.
+  std::string numbers;
+  numbers.reserve(8u << 20);
+  for (int i = 0; i < (4 << 20); ++i) numbers += "0 ";
+  auto f = slvk::test::renderRib(
+      "Option \"limits\" \"memory\" [1]\nFormat 32 24 1\nWorldBegin\n"
+      "Translate 0 0 5\nPoints \"P\" [" +
+      numbers + "]\nWorldEnd\n");
+  EXPECT_EQ(f.frames, 0);
+  EXPECT_NE(f.allMessages().find("test.rib:5: error: the scene has reached"), std::string::npos)
+      << f.allMessages();
+  EXPECT_EQ(f.allMessages().find("Points"), std::string::npos) << f.allMessages();
+}
+
 TEST(HostileRib, HugeNumbersWhereIntegersAreMeantSaturate) {
   auto f = slvk::test::renderRib(
       "Format 16 16 1\nPixelSamples 1e30 -1e30\nOption \"limits\" \"bucketsize\" [1e30 -1e30]\n"

@@ -91,7 +91,8 @@ class RibReader {
       }
       args.push_back(std::move(a));
     }
-    if (!request.empty()) execute(request, requestLine, args);
+    // (An aborted scene takes no more requests, not even the one being read.)
+    if (!request.empty() && !scene_.aborted()) execute(request, requestLine, args);
     return errors_;
   }
 
@@ -151,6 +152,17 @@ class RibReader {
     pos_ += static_cast<size_t>(end - s);
     return true;
   }
+  // The memory guard (Option "limits" "memory") inside one array, which can hold a
+  // scene's worth of numbers before any primitive is placed: looked at every 2^20
+  // values; false (the scene aborted, with the error at the array's line) past it.
+  bool roomForArray(const Arg& a) {
+    size_t n = a.nums.size() + a.strs.size();
+    if (n & ((size_t(1) << 20) - 1)) return true;
+    scene_.where = name_ + ":" + std::to_string(a.line);
+    if (scene_.memoryLeft()) return true;
+    ++errors_;
+    return false;
+  }
   bool readArg(Arg& a) {
     char c = text_[pos_];
     if (c == '"') {
@@ -188,6 +200,7 @@ class RibReader {
           a.nums.push_back(v);
         }
         any = true;
+        if (!roomForArray(a)) return false;
       }
     }
     float v;

@@ -191,6 +191,10 @@ class Scene {
   void errorHandler(const std::string& policy);
   void error(const std::string& msg);
   bool aborted() const { return aborted_; }
+  // The memory guard (Options::memoryLimitMB), looked at every few thousand primitives
+  // (and by the RIB reader inside long arrays): false once the scene has passed it (said
+  // once, at `where`; the scene is then aborted).
+  bool memoryLeft();
   int errorCount() const { return errors_; }
   void option(const std::string& name, const ParamList& params);
   void attribute(const std::string& name, const ParamList& params);
@@ -430,9 +434,6 @@ class Scene {
   std::optional<MotionBlock> motion_;
   SolidBuilder solids_;
   bool particles_ = false;
-  // The memory guard (Options::memoryLimitMB), looked at every few thousand primitives:
-  // false once the scene has passed it (said once; the scene is then aborted).
-  bool memoryLeft();
   uint32_t primitivesUnchecked_ = 0;
   std::chrono::steady_clock::time_point memoryChecked_{};
   // The solid a primitive placed now bounds (placePrimitive, objectInstance).
