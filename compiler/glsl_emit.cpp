@@ -139,8 +139,8 @@ KernelSource emitKernel(const ShaderInterface& iface,
     o << " with lights";
     for (auto* l : lights) o << " " << l->name;
   }
-  // A workgroup per grid, or several small grids to one (prelude.glsl's SLVK_GRID_SLOT,
-  // which the runtime specialises).
+  // A workgroup per grid, or grids packed into workgroups by a lane table (prelude.glsl's
+  // SLVK_GRID_PACKED, which the runtime specialises).
   o << "\nlayout(local_size_x = " << abi::kGridMaxPoints << ") in;\n";
   if (lights.size() > static_cast<size_t>(abi::kPushLights)) o << "#define SLVK_LIGHTS_IN_GRID 1\n";
   o << prelude::glsl() << "\n";

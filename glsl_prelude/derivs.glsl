@@ -10,7 +10,7 @@ uint slvk_gi() { return slvk_lp >= slvk_npts ? 0u : slvk_lp % slvk_grids[slvk_re
 uint slvk_gj() { return slvk_lp >= slvk_npts ? 0u : slvk_lp / slvk_grids[slvk_rec + SLVK_GRID_NU]; }
 
 // d/dk of component c at point k of a line of n points with stride s (in lattice steps),
-// in this grid's slot of the exchange.
+// in this grid's part of the exchange.
 float slvk_diff(uint c, uint k, uint i, uint n, uint s) {
   uint o = c * SLVK_GRID_MAX_POINTS + slvk_xbase;
   if (n < 2u) return 0.0;

@@ -48,19 +48,23 @@ layout(std430, set = 0, binding = 3) buffer SlvkPrint {
 uint slvk_print_seq = 0u;
 #endif
 
-// Lanes per grid (specialisation constant 0, a power of two; 0: the whole workgroup):
-// the runtime packs grids of a few points several to a workgroup, since on lavapipe
-// each workgroup costs more than shading a small grid.
-layout(constant_id = 0) const uint SLVK_GRID_SLOT = 0u;
+// How lanes find their grids (specialisation constant 0). 0: a grid per workgroup, the
+// push constant's firstGrid on (the kernel runner's, and instance initialisation). 1:
+// from the batch's lane table, which the renderer packs grids of any sizes into
+// (GridBatch::layOut): a word per lane, from word firstGrid of the grid buffer on,
+// gridCount workgroups of them; each holds the lane's grid | its index in the grid << 16
+// | 1 << 24 where the grid has the workgroup to itself. A grid's points are lanes in a
+// row; lanes after a workgroup's last grid carry it with indices past its points.
+layout(constant_id = 0) const uint SLVK_GRID_PACKED = 0u;
 uint slvk_rec;    // this grid's record
 uint slvk_pt;     // this point's slot
 uint slvk_npts;   // points in this grid
-uint slvk_lp;     // this point's index in its grid: its lane in the grid's slot
-uint slvk_xbase;  // the slot's first lane (derivatives.glsl's exchange)
+uint slvk_lp;     // this point's index in its grid: its lane past the grid's first
+uint slvk_xbase;  // the grid's first lane (derivatives.glsl's exchange)
 // The lane prints nothing: it repeats a point that another lane shades (past its grid's
-// points, or in a slot past the batch's grids: it stores the same values), or its grid
-// was culled (packed grids are shaded all the same; nothing reads their results).
-bool slvk_spare;
+// points: it stores the same values), or its grid was culled (packed grids are shaded
+// all the same; nothing reads their results).
+bool slvk_spare = false;
 bool slvk_in_grid = false;  // slvk_begin() found this invocation's grid
 uint slvk_sbase;  // the shaded instance's record
 uint slvk_obase;  // the primitive's object record
@@ -72,17 +76,25 @@ vec3 slvk_solar_axis = vec3(0.0);  // where light of solar() without a cone arri
 // grids that were culled are shaded with the others, since every lane must reach the
 // barriers; nothing reads what they store.
 bool slvk_begin() {
-  const uint slot = SLVK_GRID_SLOT == 0u ? gl_WorkGroupSize.x : SLVK_GRID_SLOT;
-  const uint slots = gl_WorkGroupSize.x / slot;
-  uint gi = gl_WorkGroupID.x * slots + gl_LocalInvocationID.x / slot;
-  slvk_lp = gl_LocalInvocationID.x % slot;
+  uint g;
+  bool alone;
+  if (SLVK_GRID_PACKED != 0u) {
+    uint e = slvk_grids[slvk_pc.firstGrid + gl_WorkGroupID.x * gl_WorkGroupSize.x +
+                        gl_LocalInvocationID.x];
+    g = e & 0xffffu;
+    slvk_lp = (e >> 16) & 0xffu;
+    alone = (e >> 24) != 0u;
+  } else {
+    g = slvk_pc.firstGrid + gl_WorkGroupID.x;
+    slvk_lp = gl_LocalInvocationID.x;
+    alone = true;
+  }
   slvk_xbase = gl_LocalInvocationID.x - slvk_lp;
-  uint g = min(gi, slvk_pc.gridCount - 1u) + slvk_pc.firstGrid;
   slvk_rec = g * slvk_pc.gridWords;
   bool culled = (slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u;
-  if (slots == 1u && culled) return false;
+  if (alone && culled) return false;
   slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
-  slvk_spare = gi >= slvk_pc.gridCount || slvk_lp >= slvk_npts || culled;
+  slvk_spare = slvk_lp >= slvk_npts || culled;
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
   slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(slvk_lp, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
@@ -109,7 +121,11 @@ float slvk_load1(uint plane) { return slvk_var[plane * slvk_pc.stride + slvk_pt]
 vec3 slvk_load3(uint plane) {
   return vec3(slvk_load1(plane), slvk_load1(plane + 1u), slvk_load1(plane + 2u));
 }
-void slvk_store1(uint plane, float x) { slvk_var[plane * slvk_pc.stride + slvk_pt] = x; }
+// Spare lanes store nothing: they run after the lane of the point they repeat, and an
+// atmosphere reads and writes Ci in place (it would be applied twice).
+void slvk_store1(uint plane, float x) {
+  if (!slvk_spare) slvk_var[plane * slvk_pc.stride + slvk_pt] = x;
+}
 void slvk_store3(uint plane, vec3 x) {
   slvk_store1(plane, x.x);
   slvk_store1(plane + 1u, x.y);

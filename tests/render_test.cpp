@@ -171,6 +171,24 @@ TEST(Render, AtmosphereAndImager) {
   EXPECT_NEAR(k[3], 1.0, 1e-6);
 }
 
+TEST(Render, AnAtmosphereIsAppliedOncePerPoint) {
+  // Fog over a plane at depth 5, seen orthographically: every point is 5 from the eye,
+  // so every pixel is exp(-5/5) of white. The grids' point counts are no multiples of
+  // the lanes a workgroup runs at once; lanes past a grid's points that wrote the point
+  // they repeat applied the fog to it a second time.
+  auto f = slvk::test::renderRib(
+      "Format 61 47 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\n"
+      "PixelSamples 2 2\nPixelFilter \"box\" 1 1\nQuantize \"rgba\" 0 0 0 0\n"
+      "Translate 0 0 5\nWorldBegin\nColor [1 1 1]\nSurface \"constant\"\n"
+      "Atmosphere \"fog\" \"distance\" [5] \"background\" [0 0 0]\n"
+      "Patch \"bilinear\" \"P\" [-2 -2 0  2 -2 0  -2 2 0  2 2 0]\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1) << f.allMessages();
+  double worst = 0;
+  for (size_t i = 0; i < f.image.rgba.size(); i += 4)
+    worst = std::max(worst, std::abs(f.image.rgba[i + 1] - std::exp(-1.0)));
+  EXPECT_LT(worst, 1e-4);
+}
+
 }  // namespace
 
 namespace {

@@ -13,7 +13,9 @@ GridBatch::Slot::Slot(vk::Context& ctx, uint32_t gridCount, uint32_t points, uin
                       uint32_t planes)
     : gridCapacity(gridCount),
       pointCapacity(points),
-      grids(ctx, static_cast<VkDeviceSize>(gridCount) * gridWords * 4),
+      grids(ctx,
+            (static_cast<VkDeviceSize>(gridCount) * gridWords + laneTableWords(gridCount, points)) *
+                4),
       var(ctx, static_cast<VkDeviceSize>(planes) * points * 4),
       mpEntries(ctx, (static_cast<VkDeviceSize>(points) + 256) * 4),
       cull(ctx, static_cast<VkDeviceSize>(gridCount) * abi::kCullEntryWords * 4),
@@ -86,7 +88,9 @@ std::unique_ptr<GridBatch::Slot> GridBatch::makeSlot(uint32_t grids) const {
     for (auto it = spares_->begin(); it != spares_->end(); ++it) {
       const Slot& s = **it;
       if (s.gridCapacity >= grids && s.pointCapacity >= points &&
-          s.grids.size() == static_cast<VkDeviceSize>(s.gridCapacity) * gridWords_ * 4 &&
+          s.grids.size() == (static_cast<VkDeviceSize>(s.gridCapacity) * gridWords_ +
+                             laneTableWords(s.gridCapacity, s.pointCapacity)) *
+                                4 &&
           s.var.size() == static_cast<VkDeviceSize>(s.pointCapacity) * planes_ * 4 &&
           (best == spares_->end() || s.pointCapacity < (*best)->pointCapacity))
         best = it;
@@ -119,12 +123,10 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, Hider& hider) {
   };
   std::vector<Range>& ranges = sl.ranges;
   auto run = std::find_if(ranges.rbegin(), ranges.rend(), sameRun);
-  Range& range =
-      run != ranges.rend()
-          ? *run
-          : ranges.emplace_back(Range{j.pipeline, push, displace, atmos, j.kernel, 0, {}});
+  Range& range = run != ranges.rend()
+                     ? *run
+                     : ranges.emplace_back(Range{j.pipeline, push, displace, atmos, {}});
   range.members.push_back(sl.used);
-  range.maxPoints = std::max(range.maxPoints, ref.spec.nu * ref.spec.nv);
 
   const Attributes& a = *prim.attrs;
   geom::DiceAttributes da;
@@ -199,10 +201,13 @@ void GridBatch::layOut(Slot& s) {
   uint32_t* mps = s.mpEntries.as<uint32_t>();
   uint32_t* cull = s.cull.as<uint32_t>();
   uint32_t next = 0, micropolygons = 0;
+  uint32_t lanes = s.gridCapacity * gridWords_;  // the lane table follows the records
   s.order.clear();
   for (Range& r : s.ranges) {
-    r.push.firstGrid = next;
-    r.push.gridCount = static_cast<uint32_t>(r.members.size());
+    uint32_t workgroups = packLanes(s, r, next, lanes);
+    r.push.firstGrid = lanes;
+    r.push.gridCount = workgroups;
+    lanes += workgroups * abi::kGridMaxPoints;
     for (uint32_t m : r.members) {
       const Added& ad = s.added[m];
       writeGridRecord(grids + static_cast<size_t>(next) * gridWords_, ad.record);
@@ -230,6 +235,55 @@ void GridBatch::layOut(Slot& s) {
     std::memcpy(s.trims->as<float>(), s.trimData.data(), bytes);
     s.trimData.clear();
   }
+}
+
+uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t lanes) {
+  constexpr uint32_t kLanes = abi::kGridMaxPoints;
+  // Largest first, each into the workgroup it leaves the least room in (withRoom[f]: the
+  // workgroups with f lanes free).
+  thread_local std::vector<uint32_t> order;
+  order.resize(r.members.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto points = [&](uint32_t i) { return s.added[r.members[i]].record.pointCount; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return points(a) > points(b); });
+  struct Group {
+    uint32_t used = 0, grids = 0, lastGrid = 0, lastStart = 0;
+  };
+  thread_local std::vector<Group> groups;
+  thread_local std::vector<std::vector<uint32_t>> withRoom(kLanes + 1);
+  groups.clear();
+  for (auto& w : withRoom) w.clear();
+  uint32_t* table = s.grids.as<uint32_t>() + lanes;
+  for (uint32_t i : order) {
+    uint32_t n = std::clamp(points(i), 1u, kLanes);
+    uint32_t room = n;
+    while (room <= kLanes && withRoom[room].empty()) ++room;
+    uint32_t w;
+    if (room > kLanes) {
+      w = static_cast<uint32_t>(groups.size());
+      groups.emplace_back();
+    } else {
+      w = withRoom[room].back();
+      withRoom[room].pop_back();
+    }
+    Group& gr = groups[w];
+    uint32_t grid = first + i;  // records are laid out in member order
+    for (uint32_t lp = 0; lp < n; ++lp) table[w * kLanes + gr.used + lp] = grid | lp << 16;
+    gr.lastGrid = grid, gr.lastStart = gr.used;
+    gr.used += n;
+    ++gr.grids;
+    withRoom[kLanes - gr.used].push_back(w);
+  }
+  for (uint32_t w = 0; w < groups.size(); ++w) {
+    const Group& gr = groups[w];
+    uint32_t* lane = table + w * kLanes;
+    // The lanes after the last grid carry it, past its points (spare lanes).
+    for (uint32_t l = gr.used; l < kLanes; ++l) lane[l] = gr.lastGrid | (l - gr.lastStart) << 16;
+    if (gr.grids == 1)
+      for (uint32_t l = 0; l < kLanes; ++l) lane[l] |= 1u << 24;
+  }
+  return static_cast<uint32_t>(groups.size());
 }
 
 void GridBatch::account(Slot& s, FrameStats& stats) {

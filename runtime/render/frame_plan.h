@@ -50,7 +50,6 @@ struct Shading {
   bool readsDPdtime = false;    // a shader or a display reads it: still grids write zeros
   // Set when the kernels are bound (null: the job's kernels could not be built).
   vk::ComputePipeline *pipeline = nullptr, *displacePipe = nullptr, *atmosPipe = nullptr;
-  KernelCache::Kernel* kernel = nullptr;  // the surface kernel, for its packed pipelines
   uint32_t kernelId = 0;
   // Its primitives' variables give it values (a uniform one overrides a parameter),
   // so another primitive cannot share it.

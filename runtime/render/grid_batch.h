@@ -50,7 +50,8 @@ class GridBatch {
   ~GridBatch();
   bool full() const {
     const Slot* s = slots_[current_].get();
-    return s && (s->used == limit_ || s->points + abi::kGridMaxPoints > s->pointCapacity);
+    return s && (s->used == limit_ || s->points + abi::kGridMaxPoints > s->pointCapacity ||
+                 s->ranges.size() == kMaxRanges);
   }
   // A new bucket (or the same again: then the grids kept are not of one bucket each,
   // and cannot be replayed): batches start small.
@@ -92,26 +93,25 @@ class GridBatch {
   // A run of grids shaded by one dispatch: same kernels and same instances. Grids join
   // their run in any order (they come front to back); flush() lays the records out
   // run by run.
+  // Its grids share workgroups of kGridMaxPoints lanes, packed by layOut into the
+  // range's part of the slot's lane table (prelude.glsl's SLVK_GRID_PACKED): then the
+  // push constants' firstGrid is where that part starts, and gridCount its workgroups.
   struct Range {
-    vk::ComputePipeline* pipeline;  // the kernel's full-width pipeline
+    vk::ComputePipeline* pipeline;  // the surface kernel
     abi::ShadePush push;
     Stage displace, atmos;
-    KernelCache::Kernel* kernel = nullptr;  // for its packed pipelines
-    int maxPoints = 0;                      // the largest grid of the range
-    std::vector<uint32_t> members;          // the slot's grids (Slot::added), in order
-    // What the range dispatches: small grids packed several to a workgroup, by the
-    // largest of the range (chosen per range, so that grids of mixed sizes do not split
-    // dispatches).
-    vk::ComputePipeline& shading(vk::Context& ctx) const {
-      return kernel ? kernel->forPoints(ctx, maxPoints) : *pipeline;
-    }
-    // Its workgroups in that dispatch.
-    uint32_t workgroups() const {
-      uint32_t perGroup =
-          kernel ? abi::kGridMaxPoints / KernelCache::Kernel::slotLanes(maxPoints) : 1;
-      return (push.gridCount + perGroup - 1) / perGroup;
-    }
+    std::vector<uint32_t> members;  // the slot's grids (Slot::added), in order
   };
+  // Ranges in one batch, at most: each has a dispatch, and a workgroup of lanes its
+  // packing may leave part empty (the lane table's room, laneTableWords).
+  static constexpr size_t kMaxRanges = 256;
+  // Lane table words of a slot: best-fit decreasing packing leaves at most one
+  // workgroup of a range less than half full, so a range of n points takes at most
+  // 2n + 256 lanes.
+  static uint32_t laneTableWords(uint32_t grids, uint32_t points) {
+    return 2 * points +
+           abi::kGridMaxPoints * static_cast<uint32_t>(std::min<size_t>(grids, kMaxRanges));
+  }
   // A grid diced into a slot: its record, and what counts it once the batch ran.
   struct Added {
     GridRecord record;
@@ -162,8 +162,12 @@ class GridBatch {
   // Whether each batch completes before the next is recorded (printf, pooled sets).
   bool oneAtATime(const KernelCache& kernels) const;
   // Writes the records run by run (and the hider's micropolygon starts and the cull
-  // entries in the same order).
+  // entries in the same order), and packs each run's grids into the lane table.
   void layOut(Slot& s);
+  // Packs the range's grids (records from `first` on, in member order) into workgroups,
+  // best fit, largest first, writing their lanes at `lanes` of the slot's grid buffer;
+  // returns the workgroups.
+  uint32_t packLanes(Slot& s, const Range& r, uint32_t first, uint32_t lanes);
   // Counts what the batch shaded and culled, once it has run.
   void account(Slot& s, FrameStats& stats);
   std::vector<const vk::Buffer*> buffers(const Slot& s) const;  // a shading dispatch's

@@ -1,6 +1,5 @@
 #include "render/kernel_cache.h"
 
-#include <bit>
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -30,29 +29,12 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   slc::KernelSource src = slc::emitKernel(shader, lights, strings_, variant);
   auto k = std::make_unique<Kernel>();
   k->pipeline = buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", kShadeBuffers,
-                              sizeof(abi::ShadePush));
+                              sizeof(abi::ShadePush), /*packed grids*/ 1);
   k->prints = src.prints;
-  k->glsl_ = std::move(src.glsl);
-  k->what_ = "the " + shader.name + " kernel";
   k->id = static_cast<uint32_t>(kernels_.size());
   compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++built;
   return *(kernels_[key] = std::move(k));
-}
-
-uint32_t KernelCache::Kernel::slotLanes(int points) {
-  uint32_t slot = 4;
-  while (slot < abi::kGridMaxPoints && static_cast<int>(slot) < points) slot *= 2;
-  return slot;
-}
-
-vk::ComputePipeline& KernelCache::Kernel::forPoints(vk::Context& ctx, int points) {
-  uint32_t slot = slotLanes(points);
-  if (slot == abi::kGridMaxPoints) return *pipeline;
-  auto& p = packed_[std::countr_zero(slot) - 2];  // 4 lanes first
-  if (!p)  // the SPIR-V is in the disk cache by now: only the pipeline is new
-    p = buildPipeline(ctx, glsl_, what_, kShadeBuffers, sizeof(abi::ShadePush), slot);
-  return *p;
 }
 
 std::vector<const std::vector<slc::PrintSite>*> KernelCache::printSites() const {

@@ -23,20 +23,11 @@ constexpr uint32_t kShadeBuffers = 6;
 class KernelCache {
  public:
   struct Kernel {
-    std::unique_ptr<vk::ComputePipeline> pipeline;  // workgroups of kGridMaxPoints
+    // Workgroups of kGridMaxPoints lanes, which find their grids in a batch's lane table
+    // (prelude.glsl's SLVK_GRID_PACKED: grids of any sizes share workgroups).
+    std::unique_ptr<vk::ComputePipeline> pipeline;
     std::vector<slc::PrintSite> prints;
     uint32_t id = 0;  // tags its printf records
-    // Grids of at most `points` points share a workgroup of kGridMaxPoints lanes in
-    // slots of this many lanes, a power of two from 4 up (on lavapipe a workgroup costs
-    // ~30 us of dispatch, as much as shading 256 points of plastic).
-    static uint32_t slotLanes(int points);
-    // The pipeline for that packing; the packed ones are built when first asked for.
-    vk::ComputePipeline& forPoints(vk::Context& ctx, int points);
-
-   private:
-    friend class KernelCache;
-    std::string glsl_, what_;
-    std::unique_ptr<vk::ComputePipeline> packed_[6];  // slots of 4, 8, ..., 128 lanes
   };
   KernelCache(vk::Context& ctx, slc::StringTable& strings) : ctx_(ctx), strings_(strings) {}
   // Throws when the combination cannot be built (a limitation the message names).

@@ -28,7 +28,7 @@ std::string GridBatch::complete(Slot& s, const KernelCache& kernels, slc::String
   await(s, *s.stats);
   // Without push descriptors the pipelines' pooled sets are free only now.
   for (const Range& r : s.ranges) {
-    r.shading(ctx_).resetDescriptors();
+    r.pipeline->resetDescriptors();
     for (const Stage* st : {&r.displace, &r.atmos})
       if (st->pipeline) st->pipeline->resetDescriptors();
   }
@@ -86,8 +86,7 @@ bool GridBatch::oneAtATime(const KernelCache& kernels) const {
 
 void GridBatch::recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider,
                                    uint32_t micropolygons, uint32_t tag, FrameStats& stats) {
-  for (const Range& r : s.ranges)
-    r.shading(ctx_).dispatch(cmd, buffers(s), &r.push, r.workgroups());
+  for (const Range& r : s.ranges) r.pipeline->dispatch(cmd, buffers(s), &r.push, r.push.gridCount);
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);

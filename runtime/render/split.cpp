@@ -115,7 +115,6 @@ void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>
     for (Job& job : jobs) {
       Shading& j = *job.shading;  // shared by the jobs of a mesh: set again, the same
       j.pipeline = kern->pipeline.get();
-      j.kernel = kern;
       j.kernelId = kern->id;
       j.displacePipe = displacePipe;
       j.atmosPipe = atmosPipe;

@@ -10,7 +10,8 @@
 
 namespace slvk {
 
-// `gridSlot`, when not 0, specialises a shading kernel's lanes per grid (constant 0);
+// `gridSlot`, when not 0, specialises how a shading kernel's lanes find their grids
+// (constant 0, prelude.glsl's SLVK_GRID_PACKED);
 // `texelFormats` makes bindings uniform texel buffers (vk::ComputePipeline).
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,

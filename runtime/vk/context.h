@@ -57,8 +57,8 @@ class Buffer {
 // branch per lane from a storage buffer, and a vector gather from a texel buffer.
 class ComputePipeline {
  public:
-  // `gridSlot`, when not 0, specialises constant 0 (a shading kernel's lanes per grid:
-  // prelude.glsl's SLVK_GRID_SLOT).
+  // `gridSlot`, when not 0, specialises constant 0 (how a shading kernel's lanes find
+  // their grids: prelude.glsl's SLVK_GRID_PACKED).
   ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
                   uint32_t pushBytes, uint32_t gridSlot = 0,
                   const std::vector<VkFormat>& texelFormats = {});

@@ -126,14 +126,17 @@ int main(int argc, char** argv) {
   std::printf("{\"device\": \"%s\", \"startup_s\": %.4f}\n", ctx.deviceName().c_str(), startup);
   for (const std::string& path : scenes) {
     Runs r;
-    double cold = 0, kernel = 0;
+    double cold = 0, kernel = 0, peakRss = 0;
     for (int k = 0; k <= runs; ++k) {
       slvk::Scene scene(shaders,
                         [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
       scene.setRenderer([&](const slvk::Scene& s) {
         renderer.render(s, "");
         // (the scene's primitives are gone after WorldEnd)
-        if (k == runs) kernel = kernelRate(ctx, shaders, s);
+        if (k == runs) {
+          peakRss = peakRssMb();  // before the kernel's buffers of a million points
+          kernel = kernelRate(ctx, shaders, s);
+        }
       });
       if (path == "demo")
         slvk::buildDemoScene(scene, "");
@@ -165,7 +168,8 @@ int main(int argc, char** argv) {
         median(r.filter), s.points, s.micropolygons, s.grids, s.gridsReshaded, s.gridsCulled,
         s.gridsCulledOnDevice, s.buckets, s.bucketWidth, s.bucketHeight, shadeRate, hideRate,
         kernel, kernel > 0 ? shadeRate / kernel : 0.0,
-        static_cast<double>(s.points) / std::max(median(r.dice), 1e-9), peakRssMb());
+        static_cast<double>(s.points) / std::max(median(r.dice), 1e-9),
+        peakRss > 0 ? peakRss : peakRssMb());
     std::fflush(stdout);
   }
   return 0;
