@@ -221,11 +221,12 @@ namespace {
 
 TEST(PackedGrids, DerivativesStayInsideEachGridOfAWorkgroup) {
   // Grids of at most 16 points (Option "limits" "gridsize"): sixteen of them share a
-  // workgroup, each in its own slot of the derivative exchange. Du(x*x) = 2x Du(x)
-  // exactly, so red equals green (x) at every pixel; a slot reading another's points
-  // would not. Grids of 256 points, one to a workgroup, give the same image.
+  // workgroup, each in its own part of the derivative exchange. Du(x*x) = 2x Du(x)
+  // exactly, so red equals green (x) at every pixel; a grid reading another's points
+  // would not. At most 50 or 100 points, grids of several sizes are packed best fit at
+  // lanes that are no multiple of their size; of 256 points, one to a workgroup.
   const std::string square = std::string("Surface \"dudu\"\n") + kPatch + "\n";
-  for (int gridsize : {16, 256}) {
+  for (int gridsize : {16, 50, 100, 256}) {
     Frame f = render(square, "Option \"limits\" \"gridsize\" [" + std::to_string(gridsize) + "]\n");
     ASSERT_EQ(f.frames, 1);
     for (size_t p = 0; p < f.image.rgba.size() / 4; ++p) {
