@@ -411,16 +411,25 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
 // its point's colour. Every sample of the strata its square reaches is tested against
 // the circle; HIT as for a triangle whose corners are all the point. Under depth of
 // field each sample sees the disc moved by its lens point (k: the centre's lensShift).
-// `reach`: how far from c the disc reaches through any lens point.
+// `reach`: how far from c the disc reaches through any lens point. Under motion blur
+// (`timed`, motion kernels only) a sample sees the disc at its own time, if that lies in
+// the grid's stretch of the shutter (window), moved along m (raster x, y and depth) by
+// the fraction of the stretch gone by then.
+const bool kDiscsMove = SLVK_HIDE_MOTION != 0;
 #define RASTER_DISC(NAME, HIT)                                                                 \
-  void NAME(vec2 c, float r, float reach, float z, float k, uint hitId) {                      \
+  void NAME(vec2 c, float r, float reach, float z, float k, uint hitId, bool timed, vec3 m,    \
+            vec2 window) {                                                                     \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                      \
     uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                 \
     vec2 scale = vec2(pc.toRaster[0][0], pc.toRaster[1][1]);                                   \
-    ivec2 s0 =                                                                                 \
-        max(ivec2(floor((c - reach) * vec2(sx, sy))), ivec2(rx0 * int(sx), ry0 * int(sy)));    \
-    ivec2 s1 = min(ivec2(floor((c + reach) * vec2(sx, sy))),                                   \
+    timed = kDiscsMove && timed;                                                               \
+    vec2 end = timed ? c + m.xy : c;                                                           \
+    SlvkTimeStrata strata = slvk_time_strata(timed ? sx * sy : 1u);                            \
+    float span = max(window.y - window.x, 1e-6);                                               \
+    ivec2 s0 = max(ivec2(floor((min(c, end) - reach) * vec2(sx, sy))),                         \
+                   ivec2(rx0 * int(sx), ry0 * int(sy)));                                       \
+    ivec2 s1 = min(ivec2(floor((max(c, end) + reach) * vec2(sx, sy))),                         \
                    ivec2((rx0 + rw) * int(sx) - 1, (ry0 + rh) * int(sy) - 1));                 \
     float r2 = r * r;                                                                          \
     int py = s0.y / int(sy);                                                                   \
@@ -431,11 +440,23 @@ float lensShift(float z) { return pc.lensRadius * (pc.invFocus - 1.0 / z); }
       for (int X = s0.x; X <= s1.x; ++X) {                                                     \
         uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);                    \
         vec2 p = slvk_sample_pos_from(rowHash, uint(px), uint(py), sa, sb, sx, sy);            \
-        vec2 d = p - c;                                                                        \
-        if (k != 0.0) d -= k * slvk_lens_pos(uint(px), uint(py), sa, sb, sx, pc.seed) * scale; \
-        if (dot(d, d) <= r2) {                                                                 \
+        vec2 at = c;                                                                           \
+        float depth = z, shift = k;                                                            \
+        bool seen = true;                                                                      \
+        if (timed) {                                                                           \
+          float t = slvk_sample_time(strata, uint(px), uint(py), sb * sx + sa, pc.seed);       \
+          float f = (t - window.x) / span;                                                     \
+          seen = t >= window.x && t < window.y;                                                \
+          at += f * m.xy;                                                                      \
+          depth += f * m.z;                                                                    \
+          shift = k != 0.0 ? lensShift(depth) : 0.0;                                           \
+        }                                                                                      \
+        vec2 d = p - at;                                                                       \
+        if (shift != 0.0)                                                                      \
+          d -= shift * slvk_lens_pos(uint(px), uint(py), sa, sb, sx, pc.seed) * scale;         \
+        if (seen && dot(d, d) <= r2) {                                                         \
           uint s = (uint((py - ry0) * rw + (px - rx0)) * sy + sb) * sx + sa;                   \
-          HIT(s, z, vec3(1.0, 0.0, 0.0), hitId);                                               \
+          HIT(s, depth, vec3(1.0, 0.0, 0.0), hitId);                                           \
         }                                                                                      \
         bool wrap = ++sa == sx;                                                                \
         sa = wrap ? 0u : sa;                                                                   \
@@ -453,32 +474,51 @@ RASTER_DISC(discTransparent, transparentHit)
 RASTER_DISC(discWrite, writeHit)
 #endif
 
-// The particle of point k: where its disc lies on the screen (its dPdu is across it,
-// diameter long), then the samples it covers.
-void hideParticle(uint k, uint hitId) {
+// The particle of point k of the grid at record rec: where its disc lies on the screen
+// (its dPdu is across it, diameter long), and with motion where it goes over the grid's
+// stretch of the shutter (P + dPdtime over it), then the samples it covers.
+void hideParticle(uint rec, uint k, uint hitId) {
   vec3 C = load3(SLVK_PLANE_P, k);
   if (C.z < pc.near) return;
   vec4 hc = pc.toRaster * vec4(C, 1.0);
   vec4 he = pc.toRaster * vec4(C + 0.5 * load3(SLVK_PLANE_D_PDU, k), 1.0);
   vec2 c = hc.xy / hc.w;
   float r = length(he.xy / he.w - c);
+  bool timed = false;
+  vec3 m = vec3(0.0);
+  vec2 window = vec2(0.0, 1.0);
+  float far = C.z;
+#if SLVK_HIDE_MOTION
+  if ((gFlags & SLVK_GRID_FLAG_MOVING) != 0u && pc.shutterLength > 0.0) {
+    window = vec2(uintBitsToFloat(grids(rec + SLVK_GRID_TIME_FROM)),
+                  uintBitsToFloat(grids(rec + SLVK_GRID_TIME_TO)));
+    vec3 C1 = C + pc.shutterLength * (window.y - window.x) * load3(SLVK_PLANE_D_PDTIME, k);
+    if (C1.z < pc.near) return;
+    vec4 h1 = pc.toRaster * vec4(C1, 1.0);
+    m = vec3(h1.xy / h1.w - c, C1.z - C.z);
+    far = C1.z;
+    timed = true;
+  }
+#endif
   float shift = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(C.z) : 0.0;
-  float reach = r + abs(shift) * max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
+  float shiftEnd = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(far) : 0.0;
+  float reach = r + max(abs(shift), abs(shiftEnd)) *
+                        max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
   gSolid = 0u;
   loadCorners(k, k, k);
   bool write = (pc.passTag & SLVK_HIDE_PASS_WRITE) != 0u;
 #if SLVK_HIDE_OPAQUE
   if (gOpaque)
-    discOpaque(c, r, reach, C.z, shift, hitId);
+    discOpaque(c, r, reach, C.z, shift, hitId, timed, m, window);
   else
     atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
 #else
   if (write)
-    discWrite(c, r, reach, C.z, shift, hitId);
+    discWrite(c, r, reach, C.z, shift, hitId, timed, m, window);
   else if (gOpaque)
-    discOpaque(c, r, reach, C.z, shift, hitId);
+    discOpaque(c, r, reach, C.z, shift, hitId, timed, m, window);
   else
-    discTransparent(c, r, reach, C.z, shift, hitId);
+    discTransparent(c, r, reach, C.z, shift, hitId, timed, m, window);
 #endif
 }
 #endif  // SLVK_HIDE_PARTICLES
@@ -657,7 +697,7 @@ void main() {
                (k00 << 1);
 #if SLVK_HIDE_PARTICLES
   if ((gFlags & SLVK_GRID_FLAG_PARTICLES) != 0u) {
-    hideParticle(k00, hitId);  // (moving points are diced discs: these follow no shutter)
+    hideParticle(rec, k00, hitId);
     return;
   }
 #else

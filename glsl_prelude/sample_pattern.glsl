@@ -38,12 +38,13 @@ vec2 slvk_lens_pos(uint px, uint py, uint a, uint b, uint sx, uint seed) {
 // and o an offset of the pixel's, jittered inside the stratum. The hider goes through
 // the strata and asks which sample of a pixel has stratum k: i = (k - o) / stride mod n.
 struct SlvkTimeStrata {
-  uint n, inverse;  // the samples per pixel, and 1 / stride (mod n)
+  uint n, inverse, stride;  // the samples per pixel, 1 / stride (mod n), and stride
 };
 SlvkTimeStrata slvk_time_strata(uint n) {
   SlvkTimeStrata st;
   st.n = max(n, 1u);
   st.inverse = 1u;
+  st.stride = 1u;
   uint s = max(uint(float(st.n) * 0.381966 + 0.5), 1u);
   for (uint tries = 0u; tries < 64u; ++tries, ++s) {
     // Extended Euclid: gcd(s, n) and s's inverse modulo n.
@@ -54,6 +55,7 @@ SlvkTimeStrata slvk_time_strata(uint n) {
     }
     if (r0 == 1 || st.n == 1u) {
       st.inverse = uint((t0 % int(st.n) + int(st.n)) % int(st.n));
+      st.stride = s % st.n;
       return st;
     }
   }
@@ -81,4 +83,12 @@ uint slvk_sample_in_stratum(SlvkTimeStrata st, uint px, uint py, uint k, uint se
   uint i = slvk_mod(d * st.inverse, st.n);
   t = (float(k) + float(slvk_mix32(h ^ (i * 0x9E3779B9u)) >> 8) / 16777216.0) / float(st.n);
   return i;
+}
+
+// The time of sample i of pixel (px, py): slvk_sample_in_stratum the other way round
+// (its stratum k = i * stride + o mod n, jittered the same).
+float slvk_sample_time(SlvkTimeStrata st, uint px, uint py, uint i, uint seed) {
+  uint h = slvk_pixel_time_hash(px, py, seed);
+  uint k = slvk_mod(i * st.stride + slvk_mod(h >> 8, st.n), st.n);
+  return (float(k) + float(slvk_mix32(h ^ (i * 0x9E3779B9u)) >> 8) / 16777216.0) / float(st.n);
 }

@@ -188,19 +188,43 @@ TEST(Points, ParticlesBlurThroughTheLens) {
   EXPECT_GT(partial(blurred), 2 * partial(sharp));
 }
 
-TEST(Points, MovingPointsAreDiscsDicedAtTheirTimes) {
-  // The hider's discs stand still and see through a pinhole: under motion blur (or
-  // depth of field) points are discs diced per point, and keep their area.
+TEST(Points, MovingParticlesSweepAlongTheirMotion) {
+  // A moving placement: each particle is still shaded once, and its disc follows the
+  // shutter in the hider, keeping its area.
   const double area = 400 * 3.14159265358979 / 4 * 0.06 * 0.06;
-  Frame f = slvk::test::renderRib(
+  const std::string head =
       "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -1 1 -1 1\nShutter 0 1\n"
       "PixelSamples 4 4\nPixelFilter \"box\" 1 1\nShadingRate 0.5\nWorldBegin\n"
-      "Translate 0 0 5\nSurface \"constant\"\nMotionBegin [0 1]\nTranslate -0.05 0 0\n"
-      "Translate 0.05 0 0\nMotionEnd\n" +
-      pointLattice(20, 0.06f) + "WorldEnd\n");
+      "Translate 0 0 5\nSurface \"constant\"\n";
+  Frame f = slvk::test::renderRib(head +
+                                  "MotionBegin [0 1]\nTranslate -0.05 0 0\n"
+                                  "Translate 0.05 0 0\nMotionEnd\n" +
+                                  pointLattice(20, 0.06f) + "WorldEnd\n");
   ASSERT_TRUE(f.messages.empty()) << f.allMessages();
-  EXPECT_GT(f.stats.points, 400 * 8);
+  EXPECT_EQ(f.stats.points, 400);
   EXPECT_NEAR(f.coverage() / kPixelsPerArea, area, 0.04 * area);
+  // One disc of radius 0.1 going from x = -0.5 to 0.5: a point of its path is covered
+  // for 2r / L = 0.2 of the shutter, and nothing lies past the ends' discs.
+  Frame one = slvk::test::renderRib(head +
+                                    "MotionBegin [0 1]\nTranslate -0.5 0 0\n"
+                                    "Translate 0.5 0 0\nMotionEnd\n"
+                                    "Points \"P\" [0 0 0] \"constantwidth\" [0.2]\nWorldEnd\n");
+  ASSERT_TRUE(one.messages.empty()) << one.allMessages();
+  EXPECT_NEAR(one.coverage() / kPixelsPerArea, 3.14159265 * 0.01, 0.05 * 3.14159265 * 0.01);
+  double middle = 0;
+  for (int x = 24; x < 40; ++x)  // pixel centres from x = -0.23 to 0.23, on the path
+    middle += (one.image.rgba[(31 * 64 + x) * 4 + 3] + one.image.rgba[(32 * 64 + x) * 4 + 3]) / 32;
+  EXPECT_NEAR(middle, 0.2, 0.02);
+  for (int y = 0; y < 64; ++y)
+    for (int x : {0, 1, 2, 61, 62, 63}) EXPECT_EQ(one.image.rgba[(y * 64 + x) * 4 + 3], 0.f);
+  // Points that deform (a motion block around Points) are discs diced at their times.
+  Frame deformed = slvk::test::renderRib(
+      head +
+      "MotionBegin [0 1]\nPoints \"P\" [-0.5 0 0] \"constantwidth\" [0.2]\n"
+      "Points \"P\" [0.5 0 0] \"constantwidth\" [0.2]\nMotionEnd\nWorldEnd\n");
+  ASSERT_TRUE(deformed.messages.empty()) << deformed.allMessages();
+  EXPECT_GT(deformed.stats.points, 8);
+  EXPECT_NEAR(deformed.coverage() / kPixelsPerArea, 3.14159265 * 0.01, 0.05 * 3.14159265 * 0.01);
 }
 
 TEST(Points, ADiscFacesTheEyeFromAnyTransform) {

@@ -1186,9 +1186,10 @@ void Scene::particles(const ParamList& params) {
     kept.push_back(static_cast<int>(i));
   }
   if (centres.empty()) return;
-  // Particles, shaded once each and drawn as discs by the hider (through the lens too); a
-  // disc diced per point where they move, which the hider's discs do not follow.
-  if (!motion_ && ctmClose_ == ctm_ && ctmInner_.empty()) {
+  // Particles, shaded once each and drawn as discs by the hider (through the lens, and
+  // along their motion where their placement moves); a disc diced per point inside a
+  // motion block (deforming points), whose sets would not match particle for particle.
+  if (!motion_) {
     auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing);
     particles_ = true;  // (kept past WorldEnd: an object may hold it)
     addPrimitive(set, particleVars(vars, kept, set->order()));
