@@ -217,14 +217,32 @@ TEST(Points, MovingParticlesSweepAlongTheirMotion) {
   EXPECT_NEAR(middle, 0.2, 0.02);
   for (int y = 0; y < 64; ++y)
     for (int x : {0, 1, 2, 61, 62, 63}) EXPECT_EQ(one.image.rgba[(y * 64 + x) * 4 + 3], 0.f);
-  // Points that deform (a motion block around Points) are discs diced at their times.
-  Frame deformed = slvk::test::renderRib(
+  // Points that deform (a motion block around Points) are particles too: the same disc
+  // from the same start to the same end. Given at times 0 and 2 with the shutter open
+  // from 0 to 1, it is seen from -0.5 to 0 (their blend at the close).
+  for (const char* times : {"[0 1]", "[0 2]"}) {
+    Frame deformed = slvk::test::renderRib(
+        head + "MotionBegin " + times +
+        "\nPoints \"P\" [-0.5 0 0] \"constantwidth\" [0.2]\n"
+        "Points \"P\" [0.5 0 0] \"constantwidth\" [0.2]\nMotionEnd\nWorldEnd\n");
+    ASSERT_TRUE(deformed.messages.empty()) << deformed.allMessages();
+    EXPECT_EQ(deformed.stats.points, 1);
+    EXPECT_NEAR(deformed.coverage() / kPixelsPerArea, 3.14159265 * 0.01, 0.05 * 3.14159265 * 0.01);
+    bool half = std::string(times) == "[0 2]";
+    double right = 0;  // beyond x = 0.15: reached only when the disc goes past 0
+    for (int y = 0; y < 64; ++y)
+      for (int x = 37; x < 64; ++x) right += deformed.image.rgba[(y * 64 + x) * 4 + 3];
+    if (half)
+      EXPECT_EQ(right, 0.0);
+    else
+      EXPECT_GT(right / kPixelsPerArea, 0.3 * 3.14159265 * 0.01);
+  }
+  // Times that give different numbers of points do not match: drawn at the first time.
+  Frame odd = slvk::test::renderRib(
       head +
       "MotionBegin [0 1]\nPoints \"P\" [-0.5 0 0] \"constantwidth\" [0.2]\n"
-      "Points \"P\" [0.5 0 0] \"constantwidth\" [0.2]\nMotionEnd\nWorldEnd\n");
-  ASSERT_TRUE(deformed.messages.empty()) << deformed.allMessages();
-  EXPECT_GT(deformed.stats.points, 8);
-  EXPECT_NEAR(deformed.coverage() / kPixelsPerArea, 3.14159265 * 0.01, 0.05 * 3.14159265 * 0.01);
+      "Points \"P\" [0.5 0 0  0.6 0 0] \"constantwidth\" [0.2]\nMotionEnd\nWorldEnd\n");
+  EXPECT_NE(odd.allMessages().find("differ in shape"), std::string::npos) << odd.allMessages();
 }
 
 TEST(Points, ADiscFacesTheEyeFromAnyTransform) {

@@ -146,26 +146,4 @@ void CurveSegment::interpolate(const PrimVar& var, float u, float v, float* out)
   }
 }
 
-PointDisc::PointDisc(glm::vec3 centre, float width, const Facing& facing) : c_(centre) {
-  glm::vec3 toEye = facing.perspective ? facing.eye - centre : -facing.eye;
-  n_ = safeNormalize(toEye, glm::vec3(0, 0, -1));
-  float r = 0.5f * std::abs(width);
-  a_ = anyAcross(n_) * r;
-  b_ = glm::cross(n_, a_);  // r long; (a, b, n) right-handed
-}
-
-glm::vec3 PointDisc::position(float u, float v) const {
-  float x = 2 * u - 1, y = 2 * v - 1;
-  return c_ + x * std::sqrt(std::max(0.f, 1 - 0.5f * y * y)) * a_ +
-         y * std::sqrt(std::max(0.f, 1 - 0.5f * x * x)) * b_;
-}
-
-Bound PointDisc::bound() const {
-  float r = glm::length(a_);
-  Bound b;
-  b.add(c_ - glm::vec3(r));
-  b.add(c_ + glm::vec3(r));
-  return b;
-}
-
 }  // namespace slvk::geom

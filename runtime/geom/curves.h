@@ -56,23 +56,4 @@ class CurveSegment : public PositionSurface {
   Facing facing_;
 };
 
-// A particle of RenderMan's Points: a disc of diameter `width` about `centre`, facing
-// the eye. The unit square maps onto it (x sqrt(1 - y^2/2), y sqrt(1 - x^2/2)), so the
-// square's edges run round the rim: a grid of at least 3 x 3 points is an octagon,
-// and larger discs are diced into finer polygons by the shading rate.
-class PointDisc : public PositionSurface {
- public:
-  PointDisc(glm::vec3 centre, float width, const Facing& facing);
-  glm::vec3 position(float u, float v) const override;
-  Bound bound() const override;
-  bool constantNormal(glm::vec3& n) const override {
-    n = n_;
-    return true;
-  }
-  int minimumSegments() const override { return 2; }
-
- private:
-  glm::vec3 c_, a_, b_, n_;  // centre, the disc's axes (radius long), towards the eye
-};
-
 }  // namespace slvk::geom

@@ -310,7 +310,7 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
   const size_t n = static_cast<size_t>(g.nu) * g.nv;
   // Particles: each point is a disc of its own, at its centre's (u, v) = (0.5, 0.5), with
   // no neighbours to take derivatives across (du = dv = 0 makes them zero).
-  const bool particles = dynamic_cast<const ParticleSet*>(&s) != nullptr;
+  const bool particles = particlesOf(s) != nullptr;
   thread_local std::vector<SurfacePoint> points;
   points.resize(n);
   s.evaluateGrid(latticeOf(g), points.data());

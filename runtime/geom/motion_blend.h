@@ -29,6 +29,7 @@ class MotionBlend : public Surface {
   }
   int minimumSegments() const override;
   bool parameterRange(float r[4]) const override { return a_->parameterRange(r); }
+  const Surface& first() const { return *a_; }  // the surface at the earlier time
 
  private:
   std::shared_ptr<const Surface> a_, b_;

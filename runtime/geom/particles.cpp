@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "geom/motion_blend.h"
+
 namespace slvk::geom {
 
 namespace {
@@ -23,15 +25,11 @@ glm::vec3 across(const glm::vec3& n) {
   return glm::normalize(glm::cross(n, a));
 }
 
-}  // namespace
-
-ParticleSet::ParticleSet(const std::vector<glm::vec3>& centres, const std::vector<float>& widths,
-                         const Facing& facing)
-    : facing_(facing) {
+// The centres' order along a Z-order curve through their box: runs of it are compact.
+std::vector<uint32_t> zOrder(const std::vector<glm::vec3>& centres) {
   size_t n = centres.size();
   Bound centresBound;
   for (const glm::vec3& c : centres) centresBound.add(c);
-  // Along a Z-order curve through the centres' box: runs of it are compact.
   glm::vec3 extent = glm::max(centresBound.hi - centresBound.lo, glm::vec3(1e-30f));
   std::vector<uint32_t> code(n);
   for (size_t i = 0; i < n; ++i) {
@@ -39,10 +37,24 @@ ParticleSet::ParticleSet(const std::vector<glm::vec3>& centres, const std::vecto
     code[i] = spread(static_cast<uint32_t>(f.x)) | spread(static_cast<uint32_t>(f.y)) << 1 |
               spread(static_cast<uint32_t>(f.z)) << 2;
   }
-  order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0u);
-  std::stable_sort(order_.begin(), order_.end(),
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return code[a] < code[b]; });
+  return order;
+}
+
+}  // namespace
+
+ParticleSet::ParticleSet(const std::vector<glm::vec3>& centres, const std::vector<float>& widths,
+                         const Facing& facing, const std::vector<uint32_t>* order)
+    : facing_(facing) {
+  size_t n = centres.size();
+  if (order && order->size() == n) {
+    order_ = *order;
+  } else {
+    order_ = zOrder(centres);
+  }
   centre_.reserve(n);
   radius_.reserve(n);
   for (uint32_t i : order_) {
@@ -83,6 +95,13 @@ void ParticleSet::interpolate(const PrimVar& var, float u, float, float* out) co
   size_t comps = static_cast<size_t>(var.comps);
   size_t at = var.values.size() > comps ? index(u) * comps : 0;
   for (size_t c = 0; c < comps; ++c) out[c] = var.values[at + c];
+}
+
+const ParticleSet* particlesOf(const Surface& s) {
+  if (const auto* set = dynamic_cast<const ParticleSet*>(&s)) return set;
+  if (const auto* blend = dynamic_cast<const MotionBlend*>(&s))
+    return dynamic_cast<const ParticleSet*>(&blend->first());
+  return nullptr;
 }
 
 }  // namespace slvk::geom

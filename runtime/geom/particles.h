@@ -13,9 +13,11 @@ namespace slvk::geom {
 
 class ParticleSet : public Surface {
  public:
-  // Centres and diameters in object space, in the order given (every width > 0).
+  // Centres and diameters in object space, in the order given (every width > 0). The
+  // set's order is its own, or `order` (another set's of as many particles: the times of
+  // deforming points must match particle for particle).
   ParticleSet(const std::vector<glm::vec3>& centres, const std::vector<float>& widths,
-              const Facing& facing);
+              const Facing& facing, const std::vector<uint32_t>* order = nullptr);
   size_t size() const { return centre_.size(); }
   // order()[i]: the given index of the set's particle i.
   const std::vector<uint32_t>& order() const { return order_; }
@@ -42,5 +44,9 @@ class ParticleSet : public Surface {
   float maxRadius_ = 0;
   Bound bound_;
 };
+
+// The particles a surface draws: itself, or the first of the two sets a deforming one
+// blends between (MotionBlend); null for other surfaces.
+const ParticleSet* particlesOf(const Surface& s);
 
 }  // namespace slvk::geom

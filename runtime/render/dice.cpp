@@ -161,7 +161,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, Hider& hider) {
   rec.nv = static_cast<uint32_t>(g.nv);
   rec.surfaceBase = j.surfaceBase;
   rec.objectBase = ref.job->objectBase;
-  const bool particles = dynamic_cast<const geom::ParticleSet*>(prim.surface.get()) != nullptr;
+  const bool particles = geom::particlesOf(*prim.surface) != nullptr;
   rec.flags = j.flags | (ref.shaded ? abi::kGridFlagQuiet : 0u) |
               (moving ? abi::kGridFlagMoving : 0u) | (particles ? abi::kGridFlagParticles : 0u);
   if (moving) rec.timeFrom = prim.motion->timeWindow[0], rec.timeTo = prim.motion->timeWindow[1];

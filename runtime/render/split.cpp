@@ -142,7 +142,7 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
       if (a.detailRangeSet && !detailVisible(a, view.toRaster, opt)) continue;
       specs.clear();
       int maxPoints = std::min(opt.gridSize, static_cast<int>(abi::kGridMaxPoints));
-      const auto* particles = dynamic_cast<const geom::ParticleSet*>(&s);
+      const geom::ParticleSet* particles = geom::particlesOf(s);
       if (particles)
         particles->grids(maxPoints, specs);
       else

@@ -1187,21 +1187,18 @@ void Scene::particles(const ParamList& params) {
   }
   if (centres.empty()) return;
   // Particles, shaded once each and drawn as discs by the hider (through the lens, and
-  // along their motion where their placement moves); a disc diced per point inside a
-  // motion block (deforming points), whose sets would not match particle for particle.
-  if (!motion_) {
-    auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing);
-    particles_ = true;  // (kept past WorldEnd: an object may hold it)
-    addPrimitive(set, particleVars(vars, kept, set->order()));
-    return;
-  }
-  if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + kept.size());  // one growth
-  for (size_t i = 0; i < kept.size(); ++i) {
-    Corners corners;
-    corners.varying = corners.vertex = corners.faceVarying = {kept[i], kept[i], kept[i], kept[i]};
-    addPrimitive(std::make_shared<geom::PointDisc>(centres[i], widths[i], facing),
-                 pickCorners(vars, corners));
-  }
+  // along their motion). Deforming points (a later time of a motion block) take the
+  // order of the block's first time, so that their sets match particle for particle.
+  const std::vector<uint32_t>* order = nullptr;
+  if (motion_ && motion_->serial != requestSerial && !motion_->prims.empty() &&
+      !motion_->prims[0].empty())
+    if (const auto* first =
+            dynamic_cast<const geom::ParticleSet*>(motion_->prims[0][0].surface.get());
+        first && first->size() == centres.size())
+      order = &first->order();
+  auto set = std::make_shared<geom::ParticleSet>(centres, widths, facing, order);
+  particles_ = true;  // (kept past WorldEnd: an object may hold it)
+  addPrimitive(set, particleVars(vars, kept, set->order()));
 }
 
 VarCounts Scene::patchMeshCounts(const std::string& type, int nu, bool uper, int nv,

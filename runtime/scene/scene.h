@@ -319,7 +319,7 @@ class Scene {
   void blobby(int nleaf, const std::vector<int>& code, const std::vector<float>& floats,
               const std::vector<std::string>& strings, const ParamList& params);
   // RenderMan's Points: a disc per point of "P", of diameter "width" (varying) or
-  // "constantwidth" (1 by default), facing the eye (geom::PointDisc).
+  // "constantwidth" (1 by default), facing the eye (geom::ParticleSet).
   void particles(const ParamList& params);
   // How many values of each class a patch mesh takes under the current basis steps.
   VarCounts patchMeshCounts(const std::string& type, int nu, bool uperiodic, int nv,

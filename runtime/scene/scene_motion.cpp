@@ -4,6 +4,7 @@
 #include <typeinfo>
 
 #include "geom/motion_blend.h"
+#include "geom/particles.h"
 #include "scene/scene.h"
 
 namespace slvk {
@@ -140,8 +141,13 @@ void Scene::motionEnd() {
   const std::vector<Primitive>& first = b.prims[0];
   for (size_t k = 1; k < b.prims.size(); ++k) {
     bool same = b.prims[k].size() == first.size();
-    for (size_t i = 0; same && i < first.size(); ++i)
+    for (size_t i = 0; same && i < first.size(); ++i) {
       same = typeid(*b.prims[k][i].surface) == typeid(*first[i].surface);
+      // Deforming points: as many particles at every time.
+      if (const auto* set = dynamic_cast<const geom::ParticleSet*>(first[i].surface.get());
+          same && set)
+        same = static_cast<const geom::ParticleSet&>(*b.prims[k][i].surface).size() == set->size();
+    }
     if (!same) {
       error("the " + what + " requests of a motion block differ in shape (each time must " +
             "give the same primitive); drawn at its first time");
