@@ -5,8 +5,9 @@
 // kernel compilation and Mesa's JIT); "peak_rss_mb" is the process's, so the empty
 // scene's is the fixed footprint (Vulkan, lavapipe, LLVM, glslang, the hider).
 // "kernel_pts_per_s" is the scene's first surface with its lights, run by KernelRunner
-// over a flat buffer of 1 M points (the kernel benchmark's set-up) in the same process,
-// and "shade_vs_kernel" the frame's shading rate against it.
+// over a flat buffer of 1 M points (the kernel benchmark's set-up) after each measured
+// frame (the median), and "shade_vs_kernel" the frame's shading rate against it;
+// "peak_rss_mb" is taken before the first of those.
 //   slvk_frame_bench [runs] [scene.rib | demo | empty ...]
 #include <sys/resource.h>
 
@@ -126,17 +127,18 @@ int main(int argc, char** argv) {
   std::printf("{\"device\": \"%s\", \"startup_s\": %.4f}\n", ctx.deviceName().c_str(), startup);
   for (const std::string& path : scenes) {
     Runs r;
-    double cold = 0, kernel = 0, peakRss = 0;
+    double cold = 0, peakRss = 0;
+    std::vector<double> kernels;
     for (int k = 0; k <= runs; ++k) {
       slvk::Scene scene(shaders,
                         [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
       scene.setRenderer([&](const slvk::Scene& s) {
         renderer.render(s, "");
         // (the scene's primitives are gone after WorldEnd)
-        if (k == runs) {
-          peakRss = peakRssMb();  // before the kernel's buffers of a million points
-          kernel = kernelRate(ctx, shaders, s);
-        }
+        // After each measured frame, so that both rates come from the same minutes (this
+        // machine's speed drifts); the peak before the kernel's million points.
+        if (k == 1) peakRss = peakRssMb();
+        if (k >= 1) kernels.push_back(kernelRate(ctx, shaders, s));
       });
       if (path == "demo")
         slvk::buildDemoScene(scene, "");
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
         r.add(renderer.stats());
     }
     const slvk::FrameStats& s = r.last;
+    double kernel = median(kernels);
     double shadeRate = static_cast<double>(s.points) / std::max(median(r.shade), 1e-9);
     double hideRate = static_cast<double>(s.micropolygons) / std::max(median(r.hide), 1e-9);
     std::printf(
