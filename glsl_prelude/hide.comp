@@ -50,11 +50,11 @@ layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // first micropolygons took a chain of a dozen reads, and a division, per invocation.
 layout(set = 0, binding = 7) uniform usamplerBuffer micropolygonTexels;
 uint grids(uint i) { return texelFetch(gridTexels, int(i)).x; }
+float var(uint i) { return texelFetch(varTexels, int(i)).x; }
 // Coverage tiles of the region (SLVK_COVERAGE_TILE_SHIFT), non-zero where something may
 // have been hidden: the host marks them from the grids' bounds (Hider::reachTiles), and
 // displaced micropolygons, which may lie outside their grid's bound, mark their own.
 layout(std430, set = 0, binding = 8) buffer Touched { uint touched[]; };
-float var(uint i) { return texelFetch(varTexels, int(i)).x; }
 // Trim records of the batch's trimmed grids (SLVK_TRIM_HEADER_FLOATS, then segments).
 layout(set = 0, binding = 9) uniform samplerBuffer trimTexels;
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
@@ -487,7 +487,7 @@ void hideParticle(uint rec, uint k, uint hitId) {
   bool timed = false;
   vec3 m = vec3(0.0);
   vec2 window = vec2(0.0, 1.0);
-  float far = C.z;
+  float endZ = C.z;  // the depth at the stretch's end
 #if SLVK_HIDE_MOTION
   if ((gFlags & SLVK_GRID_FLAG_MOVING) != 0u && pc.shutterLength > 0.0) {
     window = vec2(uintBitsToFloat(grids(rec + SLVK_GRID_TIME_FROM)),
@@ -496,12 +496,12 @@ void hideParticle(uint rec, uint k, uint hitId) {
     if (C1.z < pc.near) return;
     vec4 h1 = pc.toRaster * vec4(C1, 1.0);
     m = vec3(h1.xy / h1.w - c, C1.z - C.z);
-    far = C1.z;
+    endZ = C1.z;
     timed = true;
   }
 #endif
   float shift = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(C.z) : 0.0;
-  float shiftEnd = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(far) : 0.0;
+  float shiftEnd = SLVK_HIDE_SAMPLED != 0 && pc.lensRadius > 0.0 ? lensShift(endZ) : 0.0;
   float reach = r + max(abs(shift), abs(shiftEnd)) *
                         max(abs(pc.toRaster[0][0]), abs(pc.toRaster[1][1]));
   gSolid = 0u;

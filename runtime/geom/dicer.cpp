@@ -347,8 +347,11 @@ void dice(const Surface& s, const GridSpec& g, const glm::mat4& objToCamera,
     closePoints.resize(n);
     attrs.closeSurface->positionGrid(latticeOf(g), closePoints.data());
     const float perTime = 1.f / attrs.shutterLength;
+    // The motion from the camera-space P written above.
+    const float *px = out.run(abi::kPlaneP), *py = out.run(abi::kPlaneP + 1),
+                *pz = out.run(abi::kPlaneP + 2);
     writeRuns3(out, abi::kPlaneDPdtime, n, [&](size_t k) {
-      glm::vec3 P = transformPoint(objToCamera, points[k].P);
+      glm::vec3 P(px[k], py[k], pz[k]);
       return (transformPoint(attrs.closeObjectToCamera, closePoints[k]) - P) * perTime;
     });
   } else if (attrs.timePlane) {
