@@ -12,14 +12,7 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(preprocess compile rib)
 
-if ! command -v clang++ >/dev/null; then
-  if [ "$(id -u)" -eq 0 ]; then
-    DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300 install -y -q clang
-  else
-    echo "fuzz.sh: needs clang (Debian's 'clang'); run as root to install it" >&2
-    exit 1
-  fi
-fi
+bash tools/need-clang.sh
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DSLVK_FUZZ=ON \
   -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 ninja -C build-fuzz -j2 $(printf 'fuzz_%s ' "${targets[@]}")

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The sanitiser build: clang with AddressSanitizer and UndefinedBehaviorSanitizer in
+# build-asan/, and the test suite under it on lavapipe with the validation layers on.
+# Any sanitiser report fails the test it comes from (UBSan halts on its first error).
+# usage: tools/sanitize.sh [ctest arguments, such as -R Hostile]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+bash tools/need-clang.sh
+cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DSLVK_SANITIZE=ON \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+ninja -C build-asan -j2
+
+icd=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+[ -f "$icd" ] && export VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
+export SLVK_VALIDATION=1
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# Leaks fail a test too (what the compiler interns stays reachable, so LSan is silent
+# about it), except in slview: GLFW unloads the X libraries it opened before the leak
+# check runs, and their own leaks (112 bytes, two callocs) are then of no known module.
+if [ $# -gt 0 ]; then
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir build-asan --output-on-failure -j2 "$@"
+  exit
+fi
+status=0
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir build-asan --output-on-failure -j2 \
+  -E '^Slview[.]' || status=1
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" ctest --test-dir build-asan --output-on-failure -j2 \
+  -R '^Slview[.]' || status=1
+exit $status
