@@ -1,8 +1,8 @@
 // The previewer's re-shading (Renderer::keepGrids): a frame that differs from a kept one
 // only in parameter values of surfaces and lights is shaded, hidden and filtered again
-// over the kept grids, and gives exactly what a fresh renderer gives for the edited
-// scene; every other change (transparency an edit brings, displacement, the camera)
-// renders in full, with the same result.
+// over the kept grids, one of a displacement's from displacement on, and gives exactly
+// what a fresh renderer gives for the edited scene; every other change (transparency an
+// edit brings, the camera) renders in full, with the same result.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,9 +86,10 @@ class KeptGrids : public ::testing::Test {
     ASSERT_GT(alpha, 100.f) << "the spheres and the floor cover the frame";
   }
   // Renders the edited scene with the keeping renderer; it must equal a fresh render.
-  void expectSameAsFresh(bool replayed, const char* what) {
+  void expectSameAsFresh(bool replayed, const char* what, bool redisplaced = false) {
     RenderedImage img = renderer.render(*kept.scene, "");
     EXPECT_EQ(renderer.stats().replayed, replayed) << what;
+    EXPECT_EQ(renderer.stats().redisplaced, redisplaced) << what;
     // Each frame's device times are its own (lavapipe has timestamps).
     EXPECT_GT(renderer.stats().device.shade, 0) << what;
     EXPECT_GT(renderer.stats().device.hide, 0) << what;
@@ -126,9 +127,25 @@ TEST_F(KeptGrids, AnEditThatBringsTransparencyRendersInFull) {
   expectSameAsFresh(false, "veil opacity");
 }
 
-TEST_F(KeptGrids, DisplacementAndCameraChangesRenderInFull) {
+TEST_F(KeptGrids, ADisplacementEditReplaysFromDisplacement) {
+  // A kept frame that culled nothing (a displacement edit may uncover what it culls).
+  kept.scene->options.occlusionCulling = false;
+  first = renderer.render(*kept.scene, "");
+  ASSERT_EQ(renderer.stats().gridsCulled + renderer.stats().gridsCulledOnDevice, 0);
   ASSERT_EQ(kept.edit("inflate", -1, "amount", {0.1f}), 1);
-  expectSameAsFresh(false, "displacement amount");
+  expectSameAsFresh(true, "displacement amount", true);
+  EXPECT_EQ(renderer.stats().diceSeconds, 0.0);
+  ASSERT_EQ(kept.edit("inflate", -1, "amount", {-0.04f}), 1);
+  expectSameAsFresh(true, "displacement amount, inwards", true);
+  // The planes hold the latest displacement: a surface edit shades over them.
+  ASSERT_EQ(kept.edit("plastic", -1, "Kd", {0.2f}), 1);
+  expectSameAsFresh(true, "plastic Kd after displacement edits");
+}
+
+TEST_F(KeptGrids, ADisplacementEditAfterCullingAndACameraMoveRenderInFull) {
+  ASSERT_GT(renderer.stats().gridsCulled + renderer.stats().gridsCulledOnDevice, 0);
+  ASSERT_EQ(kept.edit("inflate", -1, "amount", {0.1f}), 1);
+  expectSameAsFresh(false, "displacement amount, grids culled");
   glm::mat4 moved = kept.scene->worldToCamera();
   moved[3][0] += 0.3f;
   kept.scene->moveCamera(moved);

@@ -31,9 +31,11 @@ for t in "${targets[@]}"; do
       -exec cp -n {} "$corpus/" \;
   done
   echo "fuzz.sh: $t for ${secs}s" >&2
-  # ASan's leak check is off: the compiler interns strings for the process's life.
+  # ASan's leak check is off: the compiler interns strings for the process's life. A
+  # hang is an input that takes past 60 s (a mutated Blobby scene can take 18 s to read
+  # under the sanitisers: a slow unit, not a hang).
   if ! ASAN_OPTIONS=detect_leaks=0 "build-fuzz/tests/fuzz/fuzz_$t" "$corpus" -dict="$dict" \
-    -max_total_time="$secs" -timeout=20 -rss_limit_mb=3072 -max_len=16384 \
+    -max_total_time="$secs" -timeout=60 -rss_limit_mb=3072 -max_len=16384 \
     -artifact_prefix="$findings/" -print_final_stats=1 2>"build-fuzz/fuzz_$t.log"; then
     status=1
     echo "fuzz.sh: $t found something: $(ls "$findings")" >&2

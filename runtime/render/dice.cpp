@@ -58,6 +58,8 @@ GridBatch::~GridBatch() {
     s->used = s->points = s->micropolygons = 0;
     s->tileIds.clear();
     s->holdsBatch = false;
+    std::vector<uint32_t>().swap(s->undisplaced);
+    s->displacedPlanes.clear();
     spares_->push_back(std::move(s));
   };
   for (auto& bucket : kept_)
@@ -127,6 +129,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, Hider& hider) {
                      ? *run
                      : ranges.emplace_back(Range{j.pipeline, push, displace, atmos, {}});
   range.members.push_back(sl.used);
+  if (keep_ && j.displacement) markDisplacedPlanes(sl, j);
 
   const Attributes& a = *prim.attrs;
   geom::DiceAttributes da;

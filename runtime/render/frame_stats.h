@@ -42,6 +42,7 @@ struct FrameStats {
   // The frame was shaded, hidden and filtered again over the grids kept from an earlier
   // one (Renderer::keepGrids): the counts are that frame's, the times this one's.
   bool replayed = false;
+  bool redisplaced = false;  // and displacement ran again first (a displacement edit)
   // The texture cache (maps on the device): the paper's "texture on demand".
   struct Maps {
     int maps = 0, read = 0, levels = 0, levelsDropped = 0, probes = 0;

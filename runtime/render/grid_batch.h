@@ -72,10 +72,12 @@ class GridBatch {
   std::string drain(const KernelCache& kernels, slc::StringTable& strings);
   // With keepGrids: the batches of the bucket begun `bucket`-th, shaded again with the
   // instance records as the parameter buffer holds them now, then hidden, in the order
-  // they first ran. Displacement does not run again (its results are in the planes),
-  // nor does the cull pass (the grids it culled are marked in their records).
+  // they first ran. With `redisplace`, the planes of batches that displace start again
+  // as diced (Slot::undisplaced) and displacement runs first; else its results are in
+  // the planes. The cull pass does not run (the grids it culled are marked in their
+  // records).
   std::string replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
-                           slc::StringTable& strings, FrameStats& stats);
+                           slc::StringTable& strings, FrameStats& stats, bool redisplace);
   size_t keptBuckets() const { return kept_.size(); }
   // Shaders of grids where a loop ran out of its iteration budget (the guard's mark).
   const std::set<const slc::ShaderInterface*>& loopsStopped() const { return loopsStopped_; }
@@ -125,9 +127,14 @@ class GridBatch {
     uint32_t gridCapacity, pointCapacity;
     size_t bytes() const {
       return grids.size() + var.size() + mpEntries.size() + cull.size() + trims->size() +
-             (tileList ? tileList->size() : 0);
+             (tileList ? tileList->size() : 0) + undisplaced.size() * 4;
     }
     vk::Buffer grids, var;
+    // A kept batch that displaces: the planes its displacement shaders write (a flag
+    // per plane), and those planes' points as diced, before displacement ran, one after
+    // another (a displacement edit replays from them).
+    std::vector<uint8_t> displacedPlanes;
+    std::vector<uint32_t> undisplaced;
     // The hider's micropolygons (hide.comp): first point | grid << 17, to whole
     // workgroups of 256 with ~0u.
     vk::Buffer mpEntries;
@@ -155,6 +162,10 @@ class GridBatch {
   };
   Slot& slot() { return *slots_[current_]; }
   void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
+  // With keepGrids: marks the planes the grid's displacement writes, and saves or
+  // restores them (the points diced) around displacement.
+  void markDisplacedPlanes(Slot& s, const Shading& j) const;
+  void keepUndisplaced(Slot& s, bool restore) const;
   // Every run's surface kernel (lights compiled in), then atmospheres (Ci, Oi before the
   // hider), then the hider's passes over the batch's grids, each timed.
   void recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider, uint32_t micropolygons,

@@ -62,7 +62,7 @@ bool reshadeable(const FramePlan& plan) {
 
 bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& scene,
                      const HiderSettings& hider, const std::vector<PixelRect>& tiles,
-                     std::vector<KeptFrame::Span>& edited) {
+                     std::vector<KeptFrame::Span>& edited, bool& redisplace) {
   KeptFrame now;
   describePlan(plan, scene, now);
   if (now.primitivesVersion != kept.primitivesVersion ||
@@ -77,15 +77,19 @@ bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& 
     if (a.base != b.base || a.size != b.size || a.shader != b.shader) return false;
   }
   edited.clear();
-  // Words outside instance records (the frame's, the objects') must be the same; an
-  // instance record may differ unless its shader displaces (that moves the grids).
+  redisplace = false;
+  // Words outside instance records (the frame's, the objects') must be the same.
   size_t next = 0;  // the first instance record not below the word
   for (size_t w = 0; w < now.words.size(); ++w) {
     while (next < now.instances.size() && now.instances[next].base + now.instances[next].size <= w)
       ++next;
     if (now.words[w] == kept.words[w]) continue;
     bool inside = next < now.instances.size() && now.instances[next].base <= w;
-    if (!inside || now.instances[next].shader->cls == slc::ShaderClass::Displacement) return false;
+    if (!inside) return false;
+    if (now.instances[next].shader->cls == slc::ShaderClass::Displacement) {
+      if (kept.stats.gridsCulled != 0 || kept.stats.gridsCulledOnDevice != 0) return false;
+      redisplace = true;
+    }
     if (edited.empty() || edited.back().base != now.instances[next].base)
       edited.push_back(now.instances[next]);
   }

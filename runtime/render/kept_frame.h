@@ -3,9 +3,10 @@
 // the device, its parameter records, and what decides whether a later frame may be
 // shaded, hidden and filtered again over them instead of being planned, split and
 // diced. It may when the scene holds the same primitives and the new plan lays out the
-// same records with the same words, except inside instance records of surface,
-// atmosphere and light shaders: a parameter edit. A camera move, a light switched, a
-// shader reloaded or a displacement edit changes other words, kernels or grids.
+// same records with the same words, except inside instance records: a parameter edit.
+// An edit of a displacement's parameters replays from displacement (the batches that
+// displace keep their planes as diced); a camera move, a light switched or a shader
+// reloaded changes other words, kernels or grids.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,9 +50,11 @@ bool reshadeable(const FramePlan& plan);
 
 // The instance records of `plan` whose words differ from the kept frame's, when the
 // kept grids serve the plan (else false): the same primitives, options, groups and
-// records, but for words inside instance records of shaders other than displacement.
+// records, but for words inside instance records. `redisplace`: one of them is a
+// displacement's. That needs a kept frame that culled nothing: the edit may uncover
+// what the displaced surfaces hid, and culled grids are not in the kept batches.
 bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& scene,
                      const HiderSettings& hider, const std::vector<PixelRect>& tiles,
-                     std::vector<KeptFrame::Span>& edited);
+                     std::vector<KeptFrame::Span>& edited, bool& redisplace);
 
 }  // namespace slvk

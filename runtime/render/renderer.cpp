@@ -272,8 +272,9 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   HiderSettings hs = hiderSettings(scene, plan, out);
   std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
   std::vector<KeptFrame::Span> edited;
+  bool redisplace = false;
   auto it = std::find_if(kept_.begin(), kept_.end(), [&](const std::unique_ptr<KeptFrame>& k) {
-    return editedInstances(*k, plan, scene, hs, tiles, edited);
+    return editedInstances(*k, plan, scene, hs, tiles, edited, redisplace);
   });
   if (it == kept_.end()) return false;
   KeptFrame& k = **it;
@@ -294,7 +295,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
       scene, plan, hs, tiles, out, outputPath,
       [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
         hider.begin(region, tile);
-        print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(), stats_));
+        print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(), stats_, redisplace));
         return hider.poolHeld();  // false: an edit made something transparent
       });
   if (!whole) {
@@ -306,6 +307,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   FrameStats timed = stats_;
   stats_ = k.stats;
   stats_.replayed = true;
+  stats_.redisplaced = redisplace;
   stats_.device = timed.device;
   stats_.shadeSeconds = timed.shadeSeconds;
   stats_.filterSeconds = timed.filterSeconds;

@@ -1,7 +1,9 @@
 // The shade stage: the kernels of a batch's runs, in one submit with the hider's passes.
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
+#include "globals.h"
 #include "render/grid_batch.h"
 
 namespace slvk {
@@ -49,6 +51,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   if (hider.occlusion()) hider.recordCull(cmd, s.grids, s.cull, s.used, gridWords_);
   // Every run's displacement, then surfaces and atmospheres (recordShadeAndHide); a
   // barrier after each stage that ran.
+  if (keep_ && !s.displacedPlanes.empty()) keepUndisplaced(s, false);
   dispatchStage(cmd, s, &Range::displace);
   if (keep_) {
     s.holdsBatch = true;
@@ -74,6 +77,43 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   // The batch before this one, complete, is kept; the next is diced into a fresh slot.
   if (keep_) out += keepSlot(current_, kernels, strings);
   return out;
+}
+
+void GridBatch::markDisplacedPlanes(Slot& s, const Shading& j) const {
+  const slc::ShaderInterface& d = *j.displacement->shader;
+  s.displacedPlanes.resize(planes_);
+  auto mark = [&](int plane, int comps) {
+    for (int c = 0; c < comps && plane + c < static_cast<int>(planes_); ++c)
+      s.displacedPlanes[static_cast<size_t>(plane + c)] = 1;
+  };
+  for (int g = 0; g < slc::kGlobalCount; ++g) {
+    const slc::GlobalInfo& gi = slc::globalInfo(slc::Global(g));
+    if (((d.globalsWritten >> g) & 1u) && gi.plane >= 0)
+      mark(gi.plane, slc::componentCount(gi.type));
+  }
+  // Its output parameters that the frame samples (as glsl_emit stores them).
+  for (const auto& [name, plane] : j.variant.outputPlanes)
+    if (int i = d.paramIndex(name); i >= 0 && d.params[static_cast<size_t>(i)].output)
+      mark(plane, slc::componentCount(d.params[static_cast<size_t>(i)].type.base));
+}
+
+void GridBatch::keepUndisplaced(Slot& s, bool restore) const {
+  auto* var = static_cast<uint32_t*>(s.var.data());
+  size_t marked = static_cast<size_t>(
+      std::count(s.displacedPlanes.begin(), s.displacedPlanes.end(), uint8_t(1)));
+  // The batch's points (from 0 on, as diced); after the batch ran, s.points is 0 again.
+  size_t n = restore ? s.undisplaced.size() / std::max<size_t>(marked, 1) : s.points;
+  if (!restore) s.undisplaced.resize(marked * n);
+  size_t at = 0;
+  for (size_t p = 0; p < s.displacedPlanes.size(); ++p) {
+    if (!s.displacedPlanes[p]) continue;
+    uint32_t* plane = var + p * s.pointCapacity;
+    if (restore)
+      std::memcpy(plane, s.undisplaced.data() + at, n * 4);
+    else
+      std::memcpy(s.undisplaced.data() + at, plane, n * 4);
+    at += n;
+  }
 }
 
 bool GridBatch::oneAtATime(const KernelCache& kernels) const {
@@ -103,15 +143,21 @@ std::string GridBatch::keepSlot(int i, const KernelCache& kernels, slc::StringTa
 }
 
 std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
-                                    slc::StringTable& strings, FrameStats& stats) {
+                                    slc::StringTable& strings, FrameStats& stats, bool redisplace) {
   bool inOrder = oneAtATime(kernels);
   std::string out;
   for (auto& kept : kept_.at(bucket)) {
     Slot& s = *kept;
     hider.reachTiles(s.tileIds);
+    bool displace = redisplace && !s.undisplaced.empty();
+    if (displace) {
+      ctx_.wait(s.inFlight);  // (complete since its last replay; the planes are the host's)
+      keepUndisplaced(s, true);
+    }
     VkCommandBuffer cmd = ctx_.begin();
     vk::Context::computeBarrier(cmd);
     s.timer.start(cmd);
+    if (displace) dispatchStage(cmd, s, &Range::displace);
     recordShadeAndHide(cmd, s, hider, s.keptMicropolygons, s.tag, stats);
     s.inFlight = ctx_.submit(cmd);
     s.stats = &stats;

@@ -242,21 +242,24 @@ int main(int argc, char** argv) {
 
       if (bench) {
         // Edit to finished image, per kind of edit, through the same path as the panel.
-        const slvk::Instance* surf = nullptr;
-        for (const auto& p : view.scene().primitives())
+        const slvk::Instance *surf = nullptr, *disp = nullptr;
+        for (const auto& p : view.scene().primitives()) {
           if (p.attrs->surface) surf = p.attrs->surface.get();
-        std::string sname = surf ? surf->shader->name : "";
-        std::string sparam;
-        if (surf)
-          for (const auto& info : surf->shader->params)
-            if (info.type.base == slc::Base::Float && !info.type.isArray() && !info.output) {
-              sparam = info.name;
-              break;
-            }
+          if (p.attrs->displacement) disp = p.attrs->displacement.get();
+        }
+        auto firstFloat = [](const slvk::Instance* inst) {
+          if (inst)
+            for (const auto& info : inst->shader->params)
+              if (info.type.base == slc::Base::Float && !info.type.isArray() && !info.output)
+                return info.name;
+          return std::string();
+        };
+        std::string sname = surf ? surf->shader->name : "", sparam = firstFloat(surf);
+        std::string dname = disp ? disp->shader->name : "", dparam = firstFloat(disp);
         std::string light =
             view.scene().lights().empty() ? "" : std::to_string(view.scene().lights().back().id);
         finished(false);
-        Figure surfaceEdit, lightEdit, lightToggle, orbit;
+        Figure surfaceEdit, displacementEdit, lightEdit, lightToggle, orbit;
         // A run of edits of each kind (a look developer drags one slider, then another).
         const int runs = 7;
         auto timed = [&](Figure& f, const std::function<void(int)>& edit, bool preview) {
@@ -273,6 +276,14 @@ int main(int argc, char** argv) {
               surfaceEdit,
               [&](int r) {
                 view.apply({"surface", sname, sparam, r % 2 ? "0.3" : "0.6"});
+              },
+              false);
+        // (A scene with displacement: its first float parameter, small amounts.)
+        if (!dparam.empty())
+          timed(
+              displacementEdit,
+              [&](int r) {
+                view.apply({"displacement", dname, dparam, r % 2 ? "0.02" : "0.05"});
               },
               false);
         if (!light.empty()) {
@@ -297,11 +308,11 @@ int main(int argc, char** argv) {
             static_cast<double>(renderer.stats().hiderBytes + renderer.stats().maps.bytes);
         std::printf(
             "{\"device\": \"%s\", \"width\": %d, \"height\": %d, \"surface_edit_ms\": %s, "
-            "\"light_edit_ms\": %s, \"light_toggle_ms\": %s, \"orbit_ms\": %s, "
-            "\"orbit_fps\": %.1f, \"device_mb\": %.1f}\n",
+            "\"displacement_edit_ms\": %s, \"light_edit_ms\": %s, \"light_toggle_ms\": %s, "
+            "\"orbit_ms\": %s, \"orbit_fps\": %.1f, \"device_mb\": %.1f}\n",
             ctx.deviceName().c_str(), width, height, surfaceEdit.json().c_str(),
-            lightEdit.json().c_str(), lightToggle.json().c_str(), orbit.json().c_str(),
-            o.empty() ? 0.0 : 1e3 / o[o.size() / 2], device / 1048576.0);
+            displacementEdit.json().c_str(), lightEdit.json().c_str(), lightToggle.json().c_str(),
+            orbit.json().c_str(), o.empty() ? 0.0 : 1e3 / o[o.size() / 2], device / 1048576.0);
         quit = true;
       }
 
