@@ -467,7 +467,8 @@ std::string Preprocessor::tooManyTokens() {
 void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
   std::deque<Token> q(in.begin(), in.end());
   int steps = 0;
-  while (!q.empty()) {
+  // (Past a budget nothing more expands, in this call or the ones around it.)
+  while (!q.empty() && !overBudget_) {
     Token t = std::move(q.front());
     q.pop_front();
     auto it = t.kind == Tok::Ident ? macros_.find(t.text) : macros_.end();
@@ -568,6 +569,12 @@ void Preprocessor::expand(std::vector<Token> in, std::vector<Token>& out) {
         piece.erase(piece.begin());
       }
       for (auto& x : piece) res.push_back(std::move(x));
+    }
+    madeTokens_ += static_cast<long long>(res.size()) * static_cast<long long>(t.hide.size() + 2);
+    if (madeTokens_ > kMaxMadeTokens) {
+      overBudget(t.loc, "macro expansion makes more than " + std::to_string(kMaxMadeTokens) +
+                            " tokens (each counted with the macros it came through)");
+      return;
     }
     for (auto& r : res) {
       r.loc = t.loc;

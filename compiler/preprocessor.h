@@ -50,7 +50,12 @@ class Preprocessor {
   static constexpr long long kMaxSubstitutions = 1000000;
   static constexpr int kMaxIncludes = 10000;
   static constexpr size_t kMaxTokens = 4000000;
-  long long substitutions_ = 0;
+  // Tokens that substitutions make, each counted with the macros of its hide set: what
+  // expansion holds in memory, wherever the tokens wait (a queue, a macro's arguments),
+  // bounded by kMaxMadeTokens. (Counting substitutions and output tokens alone let an
+  // input grow past 3 GB: fuzz_preprocess, 2026-12-18.)
+  static constexpr long long kMaxMadeTokens = static_cast<long long>(kMaxTokens);
+  long long substitutions_ = 0, madeTokens_ = 0;
   int includes_ = 0;
   bool overBudget_ = false;
   void overBudget(SourceLoc loc, const std::string& what);

@@ -125,15 +125,21 @@ TEST(HostileInput, SourcesThatGrowWithoutEndStop) {
   EXPECT_GT(r.errors, 0);
   EXPECT_NE(r.diagnostics.find("more than 10000 #include files read"), std::string::npos)
       << r.diagnostics.substr(0, 2000);
-  // Macros that double at each level, used on many lines between directives: each
-  // expansion stays under its own guard, the run does not.
-  std::string text;
-  text += "#define A0 x\n";
-  for (int k = 1; k <= 12; ++k)
-    text += "#define A" + std::to_string(k) + " A" + std::to_string(k - 1) + " A" +
-            std::to_string(k - 1) + "\n";
-  text += "surface s() {\n" + repeat("A12\n#undef NOTHING\n", 200) + "}\n";
+  // A macro used on many lines between directives: each expansion stays under its own
+  // guard, the run does not (1.1 M substitutions of one token each).
+  std::string text = "#define X y\nsurface s() {\n" +
+                     repeat(repeat("X ", 1000) + "\n#undef NOTHING\n", 1100) + "}\n";
   expectError(text, "more than 1000000 macro substitutions");
+}
+
+TEST(HostileInput, MacroArgumentsThatGrowStopBeforeTheirMemoryDoes) {
+  // fuzz_preprocess found a source that took past 3 GB in few substitutions: tokens made
+  // inside arguments (expanded once per use) waited in queues no budget counted, each
+  // with the macros of its hide set. Here 2^16 uses of a 100-token macro through a
+  // doubling argument: 131 k substitutions, 6.5 M tokens of 17 hidden macros each.
+  std::string text = "#define W" + repeat(" a", 100) + "\n#define D(x) x x\n";
+  text += "surface s() {\n" + repeat("D(", 16) + "W" + repeat(")", 16) + "\n}\n";
+  expectError(text, "macro expansion makes more than 4000000 tokens");
 }
 
 }  // namespace
