@@ -32,6 +32,13 @@
 #ifndef SLVK_HIDE_OPAQUE
 #define SLVK_HIDE_OPAQUE 0
 #endif
+// With SLVK_HIDE_OPAQUE: the record pass of a kept frame instead of the depth pass (the
+// previewer's recolouring, runtime/render/recolour_map.h). After a batch's depth pass,
+// each micropolygon walks its samples again, and where its key is the one that won, it
+// writes which of its corners and weights made the sample's colour.
+#ifndef SLVK_HIDE_RECORD
+#define SLVK_HIDE_RECORD 0
+#endif
 #include_abi
 layout(local_size_x = 256) in;  // SLVK_GRID_MAX_POINTS
 
@@ -42,7 +49,13 @@ layout(set = 0, binding = 1) uniform samplerBuffer varTexels;
 layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 // Per sample: rgba (the winner's Ci and its kind, then the resolved colour), and the
 // output variables, one plane of samples per channel.
+#if SLVK_HIDE_RECORD
+// Per sample: k00 | nu << 17 | (triangle B) << 26 | (constant) << 27, the batch tag, and
+// the weights of the triangle's second and third corners (as float bits).
+layout(std430, set = 0, binding = 3) buffer Records { uvec4 records[]; };
+#else
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
+#endif
 layout(std430, set = 0, binding = 6) buffer Aovs { float aovs[]; };
 // The batch's micropolygons, one invocation each (not a workgroup per grid: grids of
 // fewer than 256 points would leave lanes idle): its first point | its grid << 17, laid
@@ -174,6 +187,7 @@ void transparentHit(uint s, float z, vec3 w, uint hitId) {
 
 uint gSamples;  // in the region
 
+#if !SLVK_HIDE_RECORD
 void writeHit(uint s, float z, vec3 w, uint hitId) {
   if (trimmedAway(w)) return;
   uint64_t key = (uint64_t(floatBitsToUint(max(z, 0.0))) << 32) | uint64_t(hitId);
@@ -188,6 +202,7 @@ void writeHit(uint s, float z, vec3 w, uint hitId) {
     }
   }
 }
+#endif
 
 // Edge function of p against the edge from v0 to v1. `precise`: the neighbouring
 // triangle evaluates the same edge reversed and must get exactly the negated value.
@@ -321,11 +336,22 @@ uint64_t quadKey(uint zbits, bool inA, vec3 w, uint hitId) {
   uint c = matte ? 0u : slvk_rgb9e5(quadCi(inA, w));
   return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
 }
+#if SLVK_HIDE_RECORD
+uint gRecord;  // the micropolygon's k00 | nu << 17 | constant << 27
+// The record pass: where the quad's key won (its batch's depth pass ran before), which
+// triangle and weights; a later batch that wins the sample writes its own.
+void quadOpaqueHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
+  if (zbits > gFarBits || keys[s] != quadKey(zbits, inA, w, hitId)) return;
+  records[s] = uvec4(gRecord | (inA ? 0u : 1u << 26), pc.passTag >> SLVK_HIDE_BATCH_SHIFT,
+                     floatBitsToUint(w.y), floatBitsToUint(w.z));
+}
+#else
 // A hit of an opaque quad: the nearest key per sample.
 void quadOpaqueHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
   if (zbits > gFarBits) return;
   atomicMin(keys[s], quadKey(zbits, inA, w, hitId));
 }
+#endif
 // A hit of a quad that some opacity below one or a solid makes fragments of.
 void quadFragmentHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
   if (zbits > gFarBits) return;
@@ -778,8 +804,11 @@ void main() {
   // frames with trim curves.)
   if (opaqueGrid && gTrim == 0u) {
     if (gPacked) loadQuad(k00, k10, k01, k11, false);
+#if SLVK_HIDE_RECORD
+    gRecord = k00 | (nu << 17) | ((gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u ? 1u << 27 : 0u);
+#endif
     rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, hitId);
-  } else
+  } else if (SLVK_HIDE_RECORD == 0)
     atomicAdd(pool[0], 1u);  // the host renders the bucket again with the general kernel
 #else
 #if !SLVK_HIDE_SAMPLED

@@ -15,7 +15,7 @@ endfunction()
 # Name-value parameter lists and declarations: what every front end and layer shares.
 slvk_layer(core SOURCES core/params.cpp core/declarations.cpp core/memory.cpp)
 # The Vulkan device, buffers and compute pipelines.
-slvk_layer(vk SOURCES vk/context.cpp vk/device_timer.cpp DEPS Vulkan::Vulkan)
+slvk_layer(vk SOURCES vk/context.cpp vk/device_timer.cpp DEPS slvk_core Vulkan::Vulkan)
 # Surfaces, splitting, dicing into grid planes, primitive variables.
 slvk_layer(geom SOURCES geom/surface.cpp geom/curves.cpp geom/particles.cpp geom/dicer.cpp geom/triangulate.cpp geom/primvars.cpp
   geom/subdivision.cpp geom/blobby.cpp geom/nurbs.cpp geom/motion_blend.cpp geom/trim.cpp
@@ -49,7 +49,7 @@ slvk_layer(texture SOURCES texture/map_store.cpp DEPS slvk_image slvk_vk)
 # A frame: its stages, from planning to the displays.
 slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kernel_cache.cpp
   render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp render/filter_kernel.cpp
-  render/imager.cpp render/frame_maps.cpp render/kept_frame.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
+  render/imager.cpp render/frame_maps.cpp render/kept_frame.cpp render/recolour_map.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
 # The front ends: RIB and the C binding.
 slvk_layer(ri SOURCES ri/requests.cpp ri/rib_reader.cpp ri/ri_api.cpp ri/procedural.cpp
   DEPS slvk_render ZLIB::ZLIB ${CMAKE_DL_LIBS})

@@ -66,6 +66,17 @@ float maxDifference(const RenderedImage& a, const RenderedImage& b) {
   return d;
 }
 
+// Peak signal to noise ratio of b against a, over rgba clamped to [0, 1].
+double psnr(const RenderedImage& a, const RenderedImage& b) {
+  double se = 0;
+  size_t n = std::min(a.rgba.size(), b.rgba.size());
+  for (size_t i = 0; i < n; ++i) {
+    double d = std::clamp(a.rgba[i], 0.f, 1.f) - std::clamp(b.rgba[i], 0.f, 1.f);
+    se += d * d;
+  }
+  return se == 0 ? 1e9 : 10 * std::log10(static_cast<double>(n) / se);
+}
+
 // What a renderer that keeps nothing gives for the scene as it is now.
 RenderedImage fresh(Kept& k) {
   slvk::Renderer r(slvk::test::context(), k.shaders);
@@ -150,6 +161,68 @@ TEST_F(KeptGrids, ADisplacementEditAfterCullingAndACameraMoveRenderInFull) {
   moved[3][0] += 0.3f;
   kept.scene->moveCamera(moved);
   expectSameAsFresh(false, "camera move");
+}
+
+// Recoloured edits (Renderer::recolourEdits): the first edit replays and records the
+// samples' winners; later ones only shade and sum. Their colours are not rounded to the
+// packed samples' RGB9E5 (2^-9 relative), so they match a fresh render within that;
+// coverage and depth exactly as the filter gives them.
+void expectRecolouredLikeFresh(slvk::Renderer& renderer, Kept& kept, bool recoloured,
+                               const char* what) {
+  RenderedImage img = renderer.render(*kept.scene, "");
+  EXPECT_TRUE(renderer.stats().replayed) << what;
+  EXPECT_EQ(renderer.stats().recoloured, recoloured) << what;
+  RenderedImage want = fresh(kept);
+  ASSERT_EQ(img.rgba.size(), want.rgba.size());
+  EXPECT_GE(psnr(want, img), 70.0) << what;
+  float colour = 0, alpha = 0;
+  for (size_t i = 0; i < img.rgba.size(); ++i)
+    (i % 4 == 3 ? alpha : colour) =
+        std::max(i % 4 == 3 ? alpha : colour, std::abs(img.rgba[i] - want.rgba[i]));
+  EXPECT_LE(colour, recoloured ? 4e-3f : 0.f) << what;
+  EXPECT_LE(alpha, recoloured ? 1e-5f : 0.f) << what;
+  EXPECT_EQ(img.z, want.z) << what;
+  for (const auto& m : renderer.messages) ADD_FAILURE() << what << ": " << m;
+}
+
+TEST_F(KeptGrids, EditsAfterTheFirstAreRecolouredFromItsRecord) {
+  renderer.recolourEdits = true;
+  ASSERT_EQ(kept.edit("plastic", -1, "Ks", {0.95f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, false, "plastic Ks, recording");
+  ASSERT_EQ(kept.edit("plastic", -1, "roughness", {0.02f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "plastic roughness");
+  EXPECT_EQ(renderer.stats().device.hide, 0.0) << "nothing hidden";
+  EXPECT_EQ(renderer.stats().device.filter, 0.0) << "nothing filtered";
+  ASSERT_EQ(kept.edit("", 1, "lightcolor", {0.2f, 0.4f, 1.f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "point light colour");
+  ASSERT_EQ(kept.edit("", 0, "intensity", {1.5f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "distant light intensity, past 1");
+}
+
+TEST_F(KeptGrids, ARecolouredEditThatBringsTransparencyRendersInFull) {
+  renderer.recolourEdits = true;
+  ASSERT_EQ(kept.edit("plastic", -1, "Ks", {0.95f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, false, "plastic Ks, recording");
+  // The veil's winners turn transparent: the map refuses, the replay meets the
+  // transparency and gives up, and the frame renders in full.
+  ASSERT_EQ(kept.edit("veil", -1, "opacity", {0.4f}), 1);
+  RenderedImage img = renderer.render(*kept.scene, "");
+  EXPECT_FALSE(renderer.stats().replayed);
+  EXPECT_FALSE(renderer.stats().recoloured);
+  EXPECT_EQ(maxDifference(img, fresh(kept)), 0.f);
+}
+
+TEST_F(KeptGrids, ADisplacementEditRecordsTheWinnersOfTheNewSurfaces) {
+  renderer.recolourEdits = true;
+  kept.scene->options.occlusionCulling = false;
+  first = renderer.render(*kept.scene, "");
+  ASSERT_EQ(kept.edit("plastic", -1, "Ks", {0.95f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, false, "plastic Ks, recording");
+  ASSERT_EQ(kept.edit("inflate", -1, "amount", {0.12f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, false, "displacement amount");
+  EXPECT_TRUE(renderer.stats().redisplaced);
+  ASSERT_EQ(kept.edit("plastic", -1, "Kd", {0.2f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "plastic Kd after the displacement edit");
 }
 
 TEST_F(KeptGrids, APreviewAndAFinalFrameAreBothKept) {

@@ -43,6 +43,9 @@ struct FrameStats {
   // one (Renderer::keepGrids): the counts are that frame's, the times this one's.
   bool replayed = false;
   bool redisplaced = false;  // and displacement ran again first (a displacement edit)
+  // Or only shaded again, and its pixels summed from the kept frame's record of the
+  // samples' winners (Renderer::recolourEdits): no hiding or filtering.
+  bool recoloured = false;
   // The texture cache (maps on the device): the paper's "texture on demand".
   struct Maps {
     int maps = 0, read = 0, levels = 0, levelsDropped = 0, probes = 0;

@@ -8,6 +8,7 @@
 // previewer) holds every batch's buffers after it ran, bucket by bucket, so that the
 // frame can be shaded, hidden and filtered again over them (replayBucket).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <set>
 #include <string>
@@ -78,6 +79,21 @@ class GridBatch {
   // records).
   std::string replayBucket(size_t bucket, Hider& hider, const KernelCache& kernels,
                            slc::StringTable& strings, FrameStats& stats, bool redisplace);
+  // With keepGrids: every bucket's batches shaded again as replayBucket shades them,
+  // not hidden (a recoloured edit, render/recolour_map.h), but for the grids `needed`
+  // says no to (batch: bucket by bucket, in order; the grid's first point and count);
+  // waits for them.
+  using GridFilter = std::function<bool(size_t batch, uint32_t firstPoint, uint32_t points)>;
+  std::string reshadeKept(const KernelCache& kernels, slc::StringTable& strings, FrameStats& stats,
+                          const GridFilter& needed);
+  // A kept batch's planes as the host reads them: the hider's tag of its hit records, and
+  // its varying planes, `stride` floats apart.
+  struct KeptPlanes {
+    uint32_t tag;
+    const float* var;
+    uint32_t stride;
+  };
+  std::vector<KeptPlanes> keptPlanes(size_t bucket) const;
   size_t keptBuckets() const { return kept_.size(); }
   // Shaders of grids where a loop ran out of its iteration budget (the guard's mark).
   const std::set<const slc::ShaderInterface*>& loopsStopped() const { return loopsStopped_; }
@@ -158,7 +174,7 @@ class GridBatch {
     // tag; `ranges` stay too. It belongs to the bucket begun last (drain() keeps both
     // slots before the next begins).
     bool holdsBatch = false;
-    uint32_t keptMicropolygons = 0, tag = 0;
+    uint32_t keptMicropolygons = 0, keptGrids = 0, tag = 0;
   };
   Slot& slot() { return *slots_[current_]; }
   void dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage);
@@ -170,6 +186,7 @@ class GridBatch {
   // hider), then the hider's passes over the batch's grids, each timed.
   void recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider, uint32_t micropolygons,
                           uint32_t tag, FrameStats& stats);
+  void recordShade(VkCommandBuffer cmd, Slot& s, FrameStats& stats);
   // Whether each batch completes before the next is recorded (printf, pooled sets).
   bool oneAtATime(const KernelCache& kernels) const;
   // Writes the records run by run (and the hider's micropolygon starts and the cull

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/memory.h"
 #include "globals.h"
 #include "prelude_sources.h"
 #include "shade/kernel_pipeline.h"
@@ -59,8 +60,9 @@ vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
 }
 
 vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t features) {
-  Lazy& h = hides_[static_cast<int>(which)][features & 3u];
+  Lazy& h = hides_[static_cast<int>(which)][features & 7u];
   bool trims = (features & kTrims) != 0, particles = (features & kParticles) != 0;
+  bool records = (features & kRecord) != 0;
   std::call_once(h.built, [&] {
     bool moving = which == Hide::Moving, sampled = moving || which == Hide::Sampled;
     bool opaque = which == Hide::Opaque;
@@ -70,11 +72,13 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t f
                                          (moving ? "1" : "0") + "\n#define SLVK_HIDE_OPAQUE " +
                                          (opaque ? "1" : "0") + "\n#define SLVK_HIDE_TRIM " +
                                          (trims ? "1" : "0") + "\n#define SLVK_HIDE_PARTICLES " +
-                                         (particles ? "1" : "0") + "\n");
+                                         (particles ? "1" : "0") + "\n#define SLVK_HIDE_RECORD " +
+                                         (records ? "1" : "0") + "\n");
     h.pipeline = buildPipeline(
         ctx, glsl,
         moving    ? "the motion-blur hider kernel"
         : sampled ? "the depth-of-field hider kernel"
+        : records ? "the hider's record kernel"
         : opaque  ? "the opaque hider kernel"
                   : "the hider kernel",
         10, sizeof(HidePush), 0,
@@ -327,6 +331,12 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
         .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
     vk::Context::computeBarrier(cmd);
   }
+  if (recordHits_) {
+    hp.passTag = abi::kHidePacked | (batchTag << abi::kHideBatchShift);
+    kernels_.hide(ctx_, HiderKernels::Hide::Opaque, HiderKernels::kRecord)
+        .dispatch(cmd, bufs, &hp, (micropolygons + 255) / 256);
+    vk::Context::computeBarrier(cmd);
+  }
   if (!settings_.occlusion) return;
   abi::TileDepthPush tp{pack16(region_.w, region_.h),
                         pack16(settings_.samplesX, settings_.samplesY),
@@ -377,8 +387,26 @@ void Hider::clearTouchedTiles() {
     }
 }
 
+bool Hider::canRecordHits() const {
+  return !settings_.fullFloat && settings_.aovPlanes.empty() &&
+         hideKernel() == HiderKernels::Hide::Opaque && hideFeatures() == 0;
+}
+
+void Hider::recordHits(bool on) {
+  recordHits_ = on && canRecordHits();
+  if (recordHits_ && colors_->size() < maxSamples_ * 16)
+    colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
+}
+
+Hider::Samples Hider::samples() const {
+  return {keys_->as<const uint64_t>(), recordHits_ ? colors_->as<const uint32_t>() : nullptr,
+          region_, tile_, &settings_};
+}
+
 void Hider::resetDescriptors() {
   kernels_.hide(ctx_, hideKernel(), hideFeatures()).resetDescriptors();
+  if (recordHits_)
+    kernels_.hide(ctx_, HiderKernels::Hide::Opaque, HiderKernels::kRecord).resetDescriptors();
   kernels_.cull->resetDescriptors();
   kernels_.tileDepth->resetDescriptors();
 }
@@ -445,6 +473,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
   if (resolve) kernels_.resolveKernel(ctx_).resetDescriptors();
   filter.resetDescriptors();
   size_t n = static_cast<size_t>(tile_.w) * tile_.h * (5 + aovs);
+  reserveFresh(tilePixels, n);
   tilePixels.assign(pixels_->as<float>(), pixels_->as<float>() + n);
 }
 

@@ -80,7 +80,8 @@ struct HiderKernels {
   // `features`: kTrims, the trim test in every hit (SLVK_HIDE_TRIM), for frames with
   // trim curves; kParticles, the discs of particles (SLVK_HIDE_PARTICLES). The kernels of
   // other frames do not carry that code (each slowed every sample's path).
-  static constexpr uint32_t kTrims = 1, kParticles = 2;
+  // kRecord (with Hide::Opaque): the record pass of a kept frame (SLVK_HIDE_RECORD).
+  static constexpr uint32_t kTrims = 1, kParticles = 2, kRecord = 4;
   vk::ComputePipeline& hide(vk::Context& ctx, Hide which, uint32_t features = 0);
   // The kernels every frame needs (on two threads).
   void build(vk::Context& ctx);
@@ -92,7 +93,7 @@ struct HiderKernels {
     std::once_flag built;
     std::unique_ptr<vk::ComputePipeline> pipeline;
   };
-  Lazy hides_[4][4];
+  Lazy hides_[4][8];
   std::unique_ptr<vk::ComputePipeline> resolve;
   std::mutex filterLock_;
   std::map<FilterVariant, std::unique_ptr<vk::ComputePipeline>> filters_;
@@ -169,6 +170,24 @@ class Hider {
   uint32_t hideFeatures() const;
   // Resolves and filters the bucket; per tile pixel: rgba, z, the output variables.
   void finish(std::vector<float>& tilePixels);
+
+  // The record pass (a kept frame's recolouring, render/recolour_map.h): after each
+  // batch's depth pass, the winner of every sample writes its record (hide.comp's
+  // SLVK_HIDE_RECORD) into the colour buffer. Only frames of packed, opaque samples
+  // through a pinhole, without output variables, trims or particles can record.
+  bool canRecordHits() const;
+  void recordHits(bool on);
+  bool recordingHits() const { return recordHits_; }
+  // The bucket's samples on the host, once its batches completed: keys (sample_keys.glsl,
+  // packed) and, when recorded, their records (4 words each); sample (a, b) of region
+  // pixel (x, y) is ((y * region.w + x) * samplesY + b) * samplesX + a.
+  struct Samples {
+    const uint64_t* keys;
+    const uint32_t* records;
+    PixelRect region, tile;
+    const HiderSettings* settings;
+  };
+  Samples samples() const;
   size_t deviceBytes() const;
   uint32_t fragmentsDropped() const { return dropped_; }
 
@@ -203,6 +222,7 @@ class Hider {
   // Every key and list head of the buffers is clear: finish() clears the bucket's
   // region behind its filter, so begin() need not.
   bool clean_ = false;
+  bool recordHits_ = false;
   uint32_t dropped_ = 0;
   // The frame's filter kernel without a resolve pass, built while the first bucket is
   // diced and shaded.

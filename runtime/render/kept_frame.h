@@ -17,6 +17,7 @@
 #include "render/frame_stats.h"
 #include "render/grid_batch.h"
 #include "render/hider.h"
+#include "render/recolour_map.h"
 
 namespace slvk {
 
@@ -38,6 +39,9 @@ struct KeptFrame {
   uint64_t primitivesVersion = 0;
   float shadingRateScale = 1, relativeDetail = 1, filterWidth[2] = {0, 0};
   int gridSize = 0;
+  // The pixels as sums of the batches' points (Renderer::recolourEdits), from the last
+  // replay that recorded them; none until then.
+  std::unique_ptr<RecolourMap> recolour;
 };
 
 // The plan's identity, as KeptFrame keeps it.

@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/memory.h"
 #include "image/write_image.h"
 #include "render/buckets.h"
 #include "render/frame_maps.h"
 #include "render/grid_batch.h"
 #include "render/imager.h"
 #include "render/kept_frame.h"
+#include "render/recolour_map.h"
 #include "shade/shader_library.h"
 
 namespace slvk {
@@ -160,6 +162,28 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
     stats_.bucketHeight = std::max(stats_.bucketHeight, t.h);
   }
 
+  beginImage(plan, crop, img);
+  std::vector<float> tilePixels;
+  for (size_t t = 0; t < tiles.size(); ++t) {
+    if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
+    if (!bucket(t, hider, regionOf(tiles[t], opt, hs), tiles[t])) return false;
+    auto tf = Clock::now();
+    hider.finish(tilePixels);
+    copyTile(tilePixels, tiles[t], crop, img);
+    stats_.filterSeconds += since(tf);
+    if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
+  }
+  stats_.hiderBytes = hider.deviceBytes();  // the colour buffer may have been added
+  stats_.fragmentsDropped = hider.fragmentsDropped();
+  if (stats_.fragmentsDropped > 0)
+    messages.push_back(std::to_string(stats_.fragmentsDropped) +
+                       " transparent fragments did not fit the hider's pool and were dropped; "
+                       "a smaller Option \"limits\" \"bucketsize\" lowers the layers per bucket");
+  finishImage(scene, img, outputPath);
+  return true;
+}
+
+void Renderer::beginImage(const FramePlan& plan, const PixelRect& crop, RenderedImage& img) {
   size_t pixels = static_cast<size_t>(crop.w) * crop.h;
   img.width = crop.w;
   {
@@ -172,19 +196,13 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
   img.height = crop.h;
   img.originX = crop.x0;
   img.originY = crop.y0;
-  img.rgba.assign(pixels * 4, 0.f);
-  img.z.assign(pixels, 0.f);
-  for (auto& c : img.aovs) c.data.assign(pixels * static_cast<size_t>(c.comps), 0.f);
-  std::vector<float> tilePixels;
-  for (size_t t = 0; t < tiles.size(); ++t) {
-    if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
-    if (!bucket(t, hider, regionOf(tiles[t], opt, hs), tiles[t])) return false;
-    auto tf = Clock::now();
-    hider.finish(tilePixels);
-    copyTile(tilePixels, tiles[t], crop, img);
-    stats_.filterSeconds += since(tf);
-    if (progress) progress(static_cast<double>(t + 1) / static_cast<double>(tiles.size()));
-  }
+  assignFresh(img.rgba, pixels * 4, 0.f);
+  assignFresh(img.z, pixels, 0.f);
+  for (auto& c : img.aovs) assignFresh(c.data, pixels * static_cast<size_t>(c.comps), 0.f);
+}
+
+void Renderer::finishImage(const Scene& scene, RenderedImage& img, const std::string& outputPath) {
+  const Options& opt = scene.options;
   // Nothing non-finite reaches a file: such channels are counted, said and made 0.
   auto finite = [&](std::vector<float>& values) {
     for (float& v : values)
@@ -205,17 +223,10 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
         float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         if (len > 0) n[0] /= len, n[1] /= len, n[2] /= len;
       }
-  stats_.hiderBytes = hider.deviceBytes();  // the colour buffer may have been added
-  stats_.fragmentsDropped = hider.fragmentsDropped();
-  if (stats_.fragmentsDropped > 0)
-    messages.push_back(std::to_string(stats_.fragmentsDropped) +
-                       " transparent fragments did not fit the hider's pool and were dropped; "
-                       "a smaller Option \"limits\" \"bucketsize\" lowers the layers per bucket");
   if (opt.imager)
     print(applyImager(ctx_, shaders_.strings(), *opt.imager, img, opt.xres, opt.yres, maps_,
                       messages));
   if (writeFiles) stats_.displaysNotWritten = writeDisplays(img, opt, outputPath, messages);
-  return true;
 }
 
 RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& outputPath) {
@@ -291,16 +302,34 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   instances_.run(*k.params, todo);
   stats_.elaborateSeconds = since(t0);
   stats_.instancesElaborated = static_cast<int>(todo.size());
-  bool whole = renderBuckets(
-      scene, plan, hs, tiles, out, outputPath,
-      [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
-        hider.begin(region, tile);
-        print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(), stats_, redisplace));
-        return hider.poolHeld();  // false: an edit made something transparent
-      });
-  if (!whole) {
-    kept_.erase(it);
-    return false;
+  bool recoloured =
+      recolourEdits && !redisplace && k.recolour && recolour(k, scene, plan, outputPath, out);
+  if (!recoloured) {
+    // Hidden and filtered again; with recolourEdits, the hider records the winners for
+    // the next edit's map (a displacement edit's too: the map follows the new surfaces).
+    k.recolour.reset();
+    PixelRect crop = cropRect(scene.options);
+    std::unique_ptr<RecolourMap> map;
+    if (recolourEdits) map = std::make_unique<RecolourMap>(crop.w, crop.h, crop.x0, crop.y0);
+    bool whole =
+        renderBuckets(scene, plan, hs, tiles, out, outputPath,
+                      [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
+                        hider.begin(region, tile);
+                        hider.recordHits(map != nullptr);
+                        print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(),
+                                                      stats_, redisplace));
+                        bool held = hider.poolHeld();  // false: an edit made something transparent
+                        if (map && !(held && hider.recordingHits() &&
+                                     map->addTile(hider.samples(), k.batches->keptPlanes(t))))
+                          map.reset();
+                        return held;
+                      });
+    hider_->recordHits(false);
+    if (!whole) {
+      kept_.erase(it);
+      return false;
+    }
+    k.recolour = std::move(map);
   }
   k.words = plan.records->words();
   // The counts of the frame the grids were kept from; this frame's times.
@@ -308,6 +337,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   stats_ = k.stats;
   stats_.replayed = true;
   stats_.redisplaced = redisplace;
+  stats_.recoloured = recoloured;
   stats_.device = timed.device;
   stats_.shadeSeconds = timed.shadeSeconds;
   stats_.filterSeconds = timed.filterSeconds;
@@ -319,6 +349,21 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   stats_.diceSeconds = 0;
   std::rotate(kept_.begin(), it, it + 1);  // the latest first
   img = std::move(out);
+  return true;
+}
+
+bool Renderer::recolour(KeptFrame& k, const Scene& scene, const FramePlan& plan,
+                        const std::string& outputPath, RenderedImage& img) {
+  const RecolourMap& map = *k.recolour;
+  print(k.batches->reshadeKept(kernels_, shaders_.strings(), stats_,
+                               [&](size_t batch, uint32_t first, uint32_t points) {
+                                 return map.needs(batch, first, points);
+                               }));
+  auto t0 = Clock::now();
+  beginImage(plan, cropRect(scene.options), img);
+  if (!k.recolour->apply(img)) return false;  // a winner turned transparent
+  stats_.filterSeconds = since(t0);
+  finishImage(scene, img, outputPath);
   return true;
 }
 

@@ -70,6 +70,12 @@ class Renderer {
   // shading, hiding and filtering those grids again: no planning of grids, splitting
   // or dicing (FrameStats::replayed). Anything else renders in full.
   bool keepGrids = false;
+  // With keepGrids, the previewer's fastest edits: a replayed frame records each
+  // sample's winner, and the next edit whose winners all stay opaque is the kept grids
+  // shaded again and summed into pixels by that record (render/recolour_map.h), with
+  // no hiding or filtering (FrameStats::recoloured). Colours are then not rounded to
+  // the packed samples' RGB9E5, so the image differs from a fresh render within that.
+  bool recolourEdits = false;
   // Read between grids and buckets (set from a signal handler, say): when true, the
   // frame stops with RenderStopped.
   const std::atomic<bool>* stop = nullptr;
@@ -91,8 +97,16 @@ class Renderer {
   bool renderBuckets(const Scene& scene, const FramePlan& plan, const HiderSettings& hs,
                      const std::vector<PixelRect>& tiles, RenderedImage& img,
                      const std::string& outputPath, const BucketFn& bucket);
+  // The image's size and camera, its channels cleared; and its last steps: non-finite
+  // values made 0, the imager, the displays.
+  void beginImage(const FramePlan& plan, const PixelRect& crop, RenderedImage& img);
+  void finishImage(const Scene& scene, RenderedImage& img, const std::string& outputPath);
   // A frame over kept grids; false when none serves the scene (or it met transparency).
   bool replay(const Scene& scene, const std::string& outputPath, RenderedImage& img);
+  // The kept grids shaded again and summed by the kept frame's map (recolourEdits);
+  // false when a winner turned transparent.
+  bool recolour(KeptFrame& k, const Scene& scene, const FramePlan& plan,
+                const std::string& outputPath, RenderedImage& img);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;

@@ -56,6 +56,7 @@ std::string GridBatch::flush(Hider& hider, const KernelCache& kernels, slc::Stri
   if (keep_) {
     s.holdsBatch = true;
     s.keptMicropolygons = s.micropolygons;
+    s.keptGrids = s.used;
     s.tag = batchTag_;
   }
   recordShadeAndHide(cmd, s, hider, s.micropolygons, batchTag_++, stats);
@@ -124,12 +125,16 @@ bool GridBatch::oneAtATime(const KernelCache& kernels) const {
   return printing || !ctx_.pushDescriptorSet();
 }
 
-void GridBatch::recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider,
-                                   uint32_t micropolygons, uint32_t tag, FrameStats& stats) {
+void GridBatch::recordShade(VkCommandBuffer cmd, Slot& s, FrameStats& stats) {
   for (const Range& r : s.ranges) r.pipeline->dispatch(cmd, buffers(s), &r.push, r.push.gridCount);
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
+}
+
+void GridBatch::recordShadeAndHide(VkCommandBuffer cmd, Slot& s, Hider& hider,
+                                   uint32_t micropolygons, uint32_t tag, FrameStats& stats) {
+  recordShade(cmd, s, stats);
   hider.record(cmd, s.grids, s.var, s.mpEntries, *s.trims, *s.tileList, micropolygons,
                s.pointCapacity, gridWords_, tag);
   s.timer.stamp(cmd, &stats.device.hide);
@@ -168,6 +173,49 @@ std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCac
   }
   for (auto& kept : kept_[bucket]) out += complete(*kept, kernels, strings);
   return out;
+}
+
+std::string GridBatch::reshadeKept(const KernelCache& kernels, slc::StringTable& strings,
+                                   FrameStats& stats, const GridFilter& needed) {
+  bool inOrder = oneAtATime(kernels);
+  std::string out;
+  // Grids not needed are marked culled for this pass (the shading kernels skip them),
+  // then given back their flags.
+  std::vector<std::pair<uint32_t*, uint32_t>> flagsBefore;
+  size_t batch = 0;
+  for (auto& bucket : kept_)
+    for (auto& kept : bucket) {
+      Slot& s = *kept;
+      auto* records = s.grids.as<uint32_t>();
+      for (uint32_t g = 0; g < s.keptGrids; ++g) {
+        uint32_t* rec = records + static_cast<size_t>(g) * gridWords_;
+        uint32_t& flags = rec[abi::kGridFlags];
+        if ((flags & abi::kGridFlagCulled) != 0 ||
+            needed(batch, rec[abi::kGridFirstPoint], rec[abi::kGridPointCount]))
+          continue;
+        flagsBefore.emplace_back(&flags, flags);
+        flags |= abi::kGridFlagCulled;
+      }
+      ++batch;
+      VkCommandBuffer cmd = ctx_.begin();
+      vk::Context::computeBarrier(cmd);
+      s.timer.start(cmd);
+      recordShade(cmd, s, stats);
+      s.inFlight = ctx_.submit(cmd);
+      s.stats = &stats;
+      if (inOrder) out += complete(s, kernels, strings);
+    }
+  for (auto& bucket : kept_)
+    for (auto& kept : bucket) out += complete(*kept, kernels, strings);
+  for (auto& [word, flags] : flagsBefore) *word = flags;
+  return out;
+}
+
+std::vector<GridBatch::KeptPlanes> GridBatch::keptPlanes(size_t bucket) const {
+  std::vector<KeptPlanes> planes;
+  for (const auto& kept : kept_.at(bucket))
+    planes.push_back({kept->tag, kept->var.as<const float>(), kept->pointCapacity});
+  return planes;
 }
 
 void GridBatch::await(Slot& s, FrameStats& stats) {

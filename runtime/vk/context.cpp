@@ -1,11 +1,11 @@
 #include "vk/context.h"
 
-#include <sys/mman.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#include "core/memory.h"
 
 namespace slvk::vk {
 
@@ -32,7 +32,6 @@ bool hasLayer(const char* name) {
   return false;
 }
 
-constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
 // Storage buffers of one kernel (push descriptors allow 32 on lavapipe, 32+ on GPUs).
 constexpr uint32_t kMaxBindings = 16;
 
@@ -304,11 +303,7 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   check(vkMapMemory(ctx.device(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
   // lavapipe's device memory is the process's own: ask for huge pages before the first
   // touch, or faulting in a bucket's sample buffers costs more than clearing them.
-  if (ctx.isCpu() && size >= kHugePage) {
-    auto start = (reinterpret_cast<uintptr_t>(mapped_) + kHugePage - 1) & ~(kHugePage - 1);
-    auto end = (reinterpret_cast<uintptr_t>(mapped_) + size) & ~(kHugePage - 1);
-    if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
-  }
+  if (ctx.isCpu()) adviseHugePages(mapped_, size);
 }
 
 Buffer::~Buffer() {

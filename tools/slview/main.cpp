@@ -5,7 +5,7 @@
 // pixel at four times the shading rate, then the RIB's own settings).
 //
 //   slview scene.rib | --demo [-s shaderdir] [--res WxH] [--set class:name:param=value]...
-//          [--screenshot out.png] [--window-shot out.png] [--quit] [--bench]
+//          [--screenshot out.png] [--window-shot out.png] [--quit] [--bench] [--exact-edits]
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -41,6 +41,7 @@ void usage() {
                "              [--set class:name:param=value]... [--screenshot out.png]\n"
                "              [--reload shader[:file.sl]]... [--window-shot out.png] [--quit]"
                " [--bench]\n"
+               "              [--exact-edits]: edits hide and filter again (no recolouring)\n"
                "  mouse: left drag orbits, middle or shift-left drag pans, right drag or wheel "
                "dollies; F frames all, R resets the camera, Esc quits\n";
 }
@@ -71,7 +72,7 @@ struct Figure {
 int main(int argc, char** argv) {
   std::string rib, screenshot, windowShot;
   std::vector<std::string> shaderDirs, sets, reloads;
-  bool demo = false, quit = false, bench = false;
+  bool demo = false, quit = false, bench = false, exactEdits = false;
   int resX = 0, resY = 0;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
       quit = true;
     else if (a == "--bench")
       bench = true;
+    else if (a == "--exact-edits")
+      exactEdits = true;
     else if (a == "--res") {
       std::string v = value();
       if (std::sscanf(v.c_str(), "%dx%d", &resX, &resY) != 2 || resX <= 0 || resY <= 0) {
@@ -178,6 +181,9 @@ int main(int argc, char** argv) {
       slvk::Renderer renderer(ctx, shaders);
       renderer.writeFiles = false;
       renderer.keepGrids = true;  // a parameter edit re-shades the grids of the last frame
+      // and, after the first edit of a frame, sums them into pixels by its record of the
+      // samples' winners (runtime/render/recolour_map.h), unless asked for exact edits.
+      renderer.recolourEdits = !exactEdits;
       slview::View view(renderer, std::move(kept));
       slview::PanelState state;
       for (const auto& e : edits)
