@@ -269,6 +269,13 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   return img;
 }
 
+size_t Renderer::recolourBytes() const {
+  size_t bytes = 0;
+  for (const auto& k : kept_)
+    if (k->recolour) bytes += k->recolour->bytes();
+  return bytes;
+}
+
 size_t Renderer::keptBytes() const {
   size_t bytes = GridBatch::slotBytes(spareSlots_);
   for (const auto& k : kept_) bytes += k->batches->deviceBytes();

@@ -58,6 +58,8 @@ class Renderer {
   const FrameStats& stats() const { return stats_; }
   // Device memory of the kept grids and their spare slots (keepGrids).
   size_t keptBytes() const;
+  // Host memory of the kept frames' recolouring maps (recolourEdits).
+  size_t recolourBytes() const;
   // Called with the fraction of primitives done, after each batch (for progress bars).
   std::function<void(double)> progress;
   // Where printf output goes (stdout unless replaced).

@@ -284,6 +284,8 @@ int main(int argc, char** argv) {
                 view.apply({"surface", sname, sparam, r % 2 ? "0.3" : "0.6"});
               },
               false);
+        // (The map the surface edits summed by: the orbit's frames have none yet.)
+        double recolourMb = static_cast<double>(renderer.recolourBytes()) / 1048576.0;
         // (A scene with displacement: its first float parameter, small amounts.)
         if (!dparam.empty())
           timed(
@@ -315,10 +317,12 @@ int main(int argc, char** argv) {
         std::printf(
             "{\"device\": \"%s\", \"width\": %d, \"height\": %d, \"surface_edit_ms\": %s, "
             "\"displacement_edit_ms\": %s, \"light_edit_ms\": %s, \"light_toggle_ms\": %s, "
-            "\"orbit_ms\": %s, \"orbit_fps\": %.1f, \"device_mb\": %.1f}\n",
+            "\"orbit_ms\": %s, \"orbit_fps\": %.1f, \"device_mb\": %.1f, \"kept_mb\": %.1f, "
+            "\"recolour_mb\": %.1f}\n",
             ctx.deviceName().c_str(), width, height, surfaceEdit.json().c_str(),
             displacementEdit.json().c_str(), lightEdit.json().c_str(), lightToggle.json().c_str(),
-            orbit.json().c_str(), o.empty() ? 0.0 : 1e3 / o[o.size() / 2], device / 1048576.0);
+            orbit.json().c_str(), o.empty() ? 0.0 : 1e3 / o[o.size() / 2], device / 1048576.0,
+            static_cast<double>(renderer.keptBytes()) / 1048576.0, recolourMb);
         quit = true;
       }
 
