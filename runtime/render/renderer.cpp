@@ -156,6 +156,7 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
                                      stats_.device);
   }
   Hider& hider = *hider_;
+  hider.recordHits(false);  // (a replay's buckets ask for the record pass themselves)
   stats_.buckets = static_cast<int>(tiles.size());
   for (const PixelRect& t : tiles) {
     stats_.bucketWidth = std::max(stats_.bucketWidth, t.w);
