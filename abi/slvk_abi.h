@@ -167,6 +167,11 @@
   X(HidePassWrite, 1)        /* the write pass (full-float colour and AOVs) */               \
   X(HidePacked, 2)           /* colour packed into the sample key (RGB9E5) */                \
   X(HideBatchShift, 2)                                                                     \
+  /* The record pass's first word (SLVK_HIDE_RECORD): the micropolygon's first point     */ \
+  /* (below MicropolygonGridShift bits) | its grid's nu << this | the flags below.       */ \
+  X(HideRecordNuShift, 17)                                                                 \
+  X(HideRecordTriangleB, 1u << 26) /* the hit is in triangle B (00, 11, 01), else A */     \
+  X(HideRecordConstant, 1u << 27)  /* ShadingInterpolation "constant" */                   \
   /* The hider's micropolygon entries: first point | grid << this (points < 2^17). */      \
   X(MicropolygonGridShift, 17)
 
@@ -263,6 +268,11 @@ SLVK_ABI_PUSH_STRUCTS(SLVK_ABI_STRUCT)
 constexpr uint32_t kMaxPushBytes = 128;
 static_assert(sizeof(ShadePush) == kMaxPushBytes, "the shading push constants fill 128 bytes");
 static_assert(sizeof(HidePush) <= kMaxPushBytes);
+// A record's first point takes the bits below nu, and nu (at most a grid's points) those
+// below the flags.
+static_assert(kHideRecordNuShift == kMicropolygonGridShift &&
+              (kGridMaxPoints << kHideRecordNuShift) < kHideRecordTriangleB &&
+              kHideRecordTriangleB < kHideRecordConstant);
 static_assert(sizeof(ResolvePush) <= kMaxPushBytes);
 static_assert(sizeof(FilterPush) <= kMaxPushBytes);
 static_assert(sizeof(ShadePush::lightBase) / 4 == kPushLights);

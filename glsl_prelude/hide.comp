@@ -50,8 +50,8 @@ layout(std430, set = 0, binding = 2) buffer Keys { uint64_t keys[]; };
 // Per sample: rgba (the winner's Ci and its kind, then the resolved colour), and the
 // output variables, one plane of samples per channel.
 #if SLVK_HIDE_RECORD
-// Per sample: k00 | nu << 17 | (triangle B) << 26 | (constant) << 27, the batch tag, and
-// the weights of the triangle's second and third corners (as float bits).
+// Per sample: k00 | nu << SLVK_HIDE_RECORD_NU_SHIFT | the SLVK_HIDE_RECORD_* flags, the
+// batch tag, and the weights of the triangle's second and third corners (as float bits).
 layout(std430, set = 0, binding = 3) buffer Records { uvec4 records[]; };
 #else
 layout(std430, set = 0, binding = 3) buffer Colors { vec4 colors[]; };
@@ -337,12 +337,13 @@ uint64_t quadKey(uint zbits, bool inA, vec3 w, uint hitId) {
   return (uint64_t(zbits) << 33) | (matte ? (uint64_t(1) << 32) : uint64_t(0)) | uint64_t(c);
 }
 #if SLVK_HIDE_RECORD
-uint gRecord;  // the micropolygon's k00 | nu << 17 | constant << 27
+uint gRecord;  // the record's first word, but for the triangle
 // The record pass: where the quad's key won (its batch's depth pass ran before), which
 // triangle and weights; a later batch that wins the sample writes its own.
 void quadOpaqueHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
   if (zbits > gFarBits || keys[s] != quadKey(zbits, inA, w, hitId)) return;
-  records[s] = uvec4(gRecord | (inA ? 0u : 1u << 26), pc.passTag >> SLVK_HIDE_BATCH_SHIFT,
+  records[s] = uvec4(gRecord | (inA ? 0u : SLVK_HIDE_RECORD_TRIANGLE_B),
+                     pc.passTag >> SLVK_HIDE_BATCH_SHIFT,
                      floatBitsToUint(w.y), floatBitsToUint(w.z));
 }
 #else
@@ -805,7 +806,8 @@ void main() {
   if (opaqueGrid && gTrim == 0u) {
     if (gPacked) loadQuad(k00, k10, k01, k11, false);
 #if SLVK_HIDE_RECORD
-    gRecord = k00 | (nu << 17) | ((gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u ? 1u << 27 : 0u);
+    gRecord = k00 | (nu << SLVK_HIDE_RECORD_NU_SHIFT) |
+              ((gFlags & SLVK_GRID_FLAG_CONSTANT) != 0u ? SLVK_HIDE_RECORD_CONSTANT : 0u);
 #endif
     rasterQuadOpaque(r[0], r[1], r[2], r[3], lo, hi, hitId);
   } else if (SLVK_HIDE_RECORD == 0)

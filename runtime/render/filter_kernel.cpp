@@ -21,14 +21,6 @@ std::string glslFloat(float f) {
   return s;
 }
 
-// As filter.comp's reaches(): can stratum a of offset d lie within h of block pixel i?
-bool reaches(int d, int a, int s, float h, int i) {
-  return float(d) + float(a + 1) / float(s) > float(i) + 0.5f - h &&
-         float(d) + float(a) / float(s) < float(i) + 0.5f + h;
-}
-
-int reachOf(float width) { return std::max(1, static_cast<int>(std::ceil(width * 0.5f))); }
-
 // filter.comp's columns of a row of samples: for each stratum a, a loop over the pixel
 // offsets d whose stratum can reach the block, with constant bounds. Listing every
 // (d, a) as a call folded "can it reach" per pixel but took Mesa's front end 0.13 s to
@@ -36,13 +28,13 @@ int reachOf(float width) { return std::max(1, static_cast<int>(std::ceil(width *
 std::string columnLoops(const FilterVariant& v) {
   const int B = kFilterBlock;
   float hx = v.width[0] * 0.5f;
-  int rx = reachOf(v.width[0]);
+  int rx = filterReach(v.width[0]);
   std::string loops;
   for (int a = 0; a < v.samplesX; ++a) {
     int lo = B, hi = -1;
     for (int d = -rx; d < B + rx; ++d)
-      if ((d >= 0 && d < B) || reaches(d, a, v.samplesX, hx, 0) ||
-          reaches(d, a, v.samplesX, hx, B - 1))
+      if ((d >= 0 && d < B) || filterStratumReaches(d, a, v.samplesX, hx, 0) ||
+          filterStratumReaches(d, a, v.samplesX, hx, B - 1))
         lo = std::min(lo, d), hi = std::max(hi, d);
     std::string sa = std::to_string(a);
     loops += " { uint row = rowHash(e, b, " + sa + "); for (int d = " + std::to_string(lo) +
@@ -52,6 +44,13 @@ std::string columnLoops(const FilterVariant& v) {
 }
 
 }  // namespace
+
+bool filterStratumReaches(int d, int a, int s, float h, int i) {
+  return float(d) + float(a + 1) / float(s) > float(i) + 0.5f - h &&
+         float(d) + float(a) / float(s) < float(i) + 0.5f + h;
+}
+
+int filterReach(float width) { return std::max(1, static_cast<int>(std::ceil(width * 0.5f))); }
 
 FilterVariant filterVariant(const HiderSettings& s, bool resolved) {
   FilterVariant v;
@@ -72,8 +71,8 @@ std::string filterKernelSource(const FilterVariant& v) {
   defines += "#define SLVK_FILTER_SY " + std::to_string(v.samplesY) + "\n";
   defines += "#define SLVK_FILTER_HX " + glslFloat(v.width[0] * 0.5f) + "\n";
   defines += "#define SLVK_FILTER_HY " + glslFloat(v.width[1] * 0.5f) + "\n";
-  defines += "#define SLVK_FILTER_RX " + std::to_string(reachOf(v.width[0])) + "\n";
-  defines += "#define SLVK_FILTER_RY " + std::to_string(reachOf(v.width[1])) + "\n";
+  defines += "#define SLVK_FILTER_RX " + std::to_string(filterReach(v.width[0])) + "\n";
+  defines += "#define SLVK_FILTER_RY " + std::to_string(filterReach(v.width[1])) + "\n";
   defines += std::string("#define SLVK_FILTER_KEY_COLOUR ") + (v.packed ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_DIRECT ") + (v.direct ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_AOVS ") + (v.aovs ? "1" : "0") + "\n";

@@ -25,6 +25,12 @@ struct FilterVariant {
 FilterVariant filterVariant(const HiderSettings& s, bool resolved);
 // Pixels per invocation in x and y (the kernel's BX, BY).
 inline constexpr int kFilterBlock = 2;
+// filter.comp's reaches(): whether stratum a (of s) of the pixel at offset d can lie
+// within h of the centre of pixel i (0 for the pixel itself); the others weigh 0.
+bool filterStratumReaches(int d, int a, int s, float h, int i = 0);
+// The pixels a filter of `width` reaches on each side of a pixel (RX, RY): ceil(width / 2),
+// at least 1.
+int filterReach(float width);
 // The kernel's GLSL for `v`.
 std::string filterKernelSource(const FilterVariant& v);
 // A name for diagnostics, such as "the gaussian 2x2 filter kernel (4x4 samples)".

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/memory.h"
+#include "render/filter_kernel.h"
 #include "render/sample_pattern.h"
 #include "slvk_abi.h"
 
@@ -79,21 +80,17 @@ class RecolourMap::TileBuilder {
     sx_ = static_cast<uint32_t>(s_.samplesX), sy_ = static_cast<uint32_t>(s_.samplesY);
     spp_ = sx_ * sy_;
     hx_ = s_.filterWidth[0] * 0.5f, hy_ = s_.filterWidth[1] * 0.5f;
-    rx_ = std::max(1, static_cast<int>(std::ceil(hx_)));
-    ry_ = std::max(1, static_cast<int>(std::ceil(hy_)));
-    // The strata of a pixel at offset d that can lie within h of the centre (as
-    // filter.comp's reaches()): the others' weights are 0.
-    auto reaches = [](int d, uint32_t a, uint32_t n, float h) {
-      float lo = static_cast<float>(d) + static_cast<float>(a) / static_cast<float>(n);
-      float hi = static_cast<float>(d) + static_cast<float>(a + 1) / static_cast<float>(n);
-      return hi > 0.5f - h && lo < 0.5f + h;
-    };
+    rx_ = filterReach(s_.filterWidth[0]);
+    ry_ = filterReach(s_.filterWidth[1]);
+    // Only the strata that can reach the pixel (the others' weights are 0).
     for (int d = -rx_; d <= rx_; ++d)
       for (uint32_t a = 0; a < sx_; ++a)
-        if (reaches(d, a, sx_, hx_)) columns_.push_back({d, a});
+        if (filterStratumReaches(d, static_cast<int>(a), s_.samplesX, hx_))
+          columns_.push_back({d, a});
     for (int e = -ry_; e <= ry_; ++e)
       for (uint32_t b = 0; b < sy_; ++b)
-        if (reaches(e, b, sy_, hy_)) strataRows_.push_back({e, b});
+        if (filterStratumReaches(e, static_cast<int>(b), s_.samplesY, hy_))
+          strataRows_.push_back({e, b});
     ring_.resize(static_cast<size_t>(2 * ry_ + 1));
     for (size_t b = firstBatch; b < map.batches_.size(); ++b)
       guards.emplace_back(map.batches_[b].stride / 64 + 1, 0ull);
@@ -174,8 +171,10 @@ class RecolourMap::TileBuilder {
       }
       lastTag_ = rec[1], lastBatch_ = it->second;
     }
-    uint32_t k00 = rec[0] & ((1u << kPointBits) - 1), nu = (rec[0] >> 17) & 0x1ffu;
-    bool triB = (rec[0] >> 26) & 1u, constant = (rec[0] >> 27) & 1u;
+    uint32_t k00 = rec[0] & ((1u << kPointBits) - 1);
+    uint32_t nu = (rec[0] & (abi::kHideRecordTriangleB - 1)) >> abi::kHideRecordNuShift;
+    bool triB = (rec[0] & abi::kHideRecordTriangleB) != 0;
+    bool constant = (rec[0] & abi::kHideRecordConstant) != 0;
     uint32_t k10 = k00 + 1, k01 = k00 + nu, k11 = k01 + 1;
     if (k11 >= map_.batches_[lastBatch_].stride) {
       broken = true;

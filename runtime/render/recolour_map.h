@@ -21,6 +21,7 @@
 #include "image/image.h"
 #include "render/grid_batch.h"
 #include "render/hider.h"
+#include "slvk_abi.h"
 
 namespace slvk {
 
@@ -43,7 +44,7 @@ class RecolourMap {
 
  private:
   // A point of a kept batch: batch << kPointBits | its index in the batch's planes.
-  static constexpr uint32_t kPointBits = 17;
+  static constexpr uint32_t kPointBits = abi::kMicropolygonGridShift;  // points < 2^17
   struct Entry {
     uint32_t point;
     float weight;

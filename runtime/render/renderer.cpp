@@ -369,7 +369,7 @@ bool Renderer::recolour(KeptFrame& k, const Scene& scene, const FramePlan& plan,
                                }));
   auto t0 = Clock::now();
   beginImage(plan, cropRect(scene.options), img);
-  if (!k.recolour->apply(img)) return false;  // a winner turned transparent
+  if (!map.apply(img)) return false;  // a winner turned transparent
   stats_.filterSeconds = since(t0);
   finishImage(scene, img, outputPath);
   return true;
