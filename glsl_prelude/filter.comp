@@ -10,11 +10,12 @@
 // SLVK_FILTER_HX/HY (half widths), SLVK_FILTER_RX/RY (their pixel reach, ceil(h)),
 // SLVK_FILTER_KEY_COLOUR (colour in the key), SLVK_FILTER_DIRECT (no transparent fragments:
 // the winners' colours as they are), SLVK_FILTER_AOVS (output variables to filter), and
-// SLVK_FILTER_COLUMNS, the columns of a row of samples that reach the block: a loop over
-// pixel offsets per stratum, with constant bounds.
+// SLVK_FILTER_BX/ROWS (the strip an invocation filters) and SLVK_FILTER_ROW, the walk over
+// one row of samples: the samples that reach the strip, each with the factors and sums
+// of only the pixels it reaches.
 // A per-sample branch on a setting costs lavapipe as much as the filter itself.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require  // sample_keys.glsl
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 1) in;
 
 // The hider's 64-bit keys as texels of two words (low, high): a texel fetch is a vector
 // gather on lavapipe, a storage buffer read a branch per lane (runtime/vk/context.h),
@@ -35,10 +36,14 @@ layout(push_constant) uniform Push { SLVK_FILTER_PUSH_MEMBERS } pc;
 const int SX = SLVK_FILTER_SX, SY = SLVK_FILTER_SY;
 const float HX = SLVK_FILTER_HX, HY = SLVK_FILTER_HY;
 const int RX = SLVK_FILTER_RX, RY = SLVK_FILTER_RY;
-// Each invocation filters a block of BX x BY pixels: a sample within reach of several
-// of them is hashed, read and decoded once (for a 2x2 filter at 4x4 samples, 36 reads
-// per pixel instead of 64, and the depth of the own samples comes with them).
-const int BX = 2, BY = 2;
+// Each invocation filters a strip of BX columns and ROWS rows, walking the rows of
+// samples that reach it from top to bottom: a sample is hashed, read and decoded once
+// per strip, not once per pixel it reaches (for a 2x2 filter at 4x4 samples, 21 reads
+// per pixel where blocks of 2x2 pixels took 36). The sums of the 2 RY + 1 rows
+// that the current row of samples reaches are kept, and a row is written when no later
+// sample can reach it.
+const int BX = SLVK_FILTER_BX, ROWS = SLVK_FILTER_ROWS;
+const int TR = 2 * RY + 1;  // the pixel rows a row of samples reaches, py - RY ... py + RY
 
 float catmullRom(float x) {
   x = abs(x);
@@ -79,10 +84,12 @@ bool reaches(int d, int a, int s, float h, int i) {
 
 int rx0, ry0, rw, rh;
 uint nsamp;
-ivec2 gBase;  // the block's first pixel
-vec4 gSum[BX * BY];
-float gWeight[BX * BY];
-uint gDepth[BX * BY];
+ivec2 gBase;  // the strip's first pixel
+// gSum[k * BX + i]: column i of the pixel row gBase.y + e - RY + k, where e is the row
+// of samples being walked.
+vec4 gSum[TR * BX];
+float gWeight[TR * BX];
+uint gDepth[BX];  // the walked row's own depths
 
 bool isEmpty(uvec2 key) { return (key.x & key.y) == 0xffffffffu; }
 
@@ -104,69 +111,111 @@ vec4 sampleColor(uint s, uvec2 key) {
 #endif
 }
 
-// The sample pattern's hash of stratum (a, b) in the block's row at offset e: the
-// same for every column of the row, so SLVK_FILTER_COLUMNS computes it once.
+// The sample pattern's hash of stratum (a, b) in the strip's row at offset e: the
+// same for every column of the row, so SLVK_FILTER_ROW computes it once.
 uint rowHash(int e, int b, int a) {
   return slvk_sample_row_hash(uint(gBase.y + e), uint(a), uint(b), uint(SX), pc.seed);
 }
 
-// Adds sample (a, b) of the pixel at offset (d, e) from the block to the sums of the
-// block pixels it reaches: rgba when c is ~0u (and the own pixels' depths), else
-// output variable channel c. `row` is rowHash(e, b, a).
-void visit(int e, int b, int d, int a, uint c, uint row) {
+// Sample (a, b) of the pixel at offset (d, e) from the strip: its premultiplied rgba
+// when c is ~0u, else output variable channel c (in x); its position from the centre
+// of the strip's first pixel in the sample's row; 1 if it lies in the region, else 0
+// (outside, it weighs nothing); its depth bits. `row` is rowHash(e, b, a).
+struct Sample {
+  vec4 v;
+  vec2 p;
+  float inside;
+  uint z;
+};
+Sample fetchSample(int e, int b, int d, int a, uint c, uint row) {
+  Sample q;
   int qx = gBase.x + d, qy = gBase.y + e;
   bool inside = qx >= rx0 && qx < rx0 + rw && qy >= ry0 && qy < ry0 + rh;
   uint s = inside ? (uint((qy - ry0) * rw + (qx - rx0)) * uint(SY) + uint(b)) * uint(SX) + uint(a)
                   : 0u;
   uvec2 key = texelFetch(keys, int(s)).xy;
-  vec4 v;
+  q.z = isEmpty(key) ? 0xffffffffu : keyDepth(key);
   if (c == ~0u) {
-    v = sampleColor(s, key);
-    // Constant indices (d and e are loop variables): an indexed array would live in
-    // memory, read and written lane by lane.
-    uint z = isEmpty(key) ? 0xffffffffu : keyDepth(key);
-    for (int k = 0; k < BX * BY; ++k)
-      if (d == k % BX && e == k / BX) gDepth[k] = min(gDepth[k], z);
+    q.v = sampleColor(s, key);
   } else {
 #if SLVK_FILTER_DIRECT
-    v = vec4(isEmpty(key) ? 0.0 : texelFetch(aovs, int(c * nsamp + s)).x);
+    q.v = vec4(isEmpty(key) ? 0.0 : texelFetch(aovs, int(c * nsamp + s)).x);
 #else
-    v = vec4(texelFetch(aovs, int(c * nsamp + s)).x);
+    q.v = vec4(texelFetch(aovs, int(c * nsamp + s)).x);
 #endif
   }
-  vec2 p = slvk_sample_pos_from(row, uint(qx), uint(qy), uint(a), uint(b), uint(SX), uint(SY)) -
-           (vec2(gBase) + 0.5);
-  float wx[BX], wy[BY];
-  for (int i = 0; i < BX; ++i) wx[i] = reaches(d, a, SX, HX, i) ? factor(p.x - float(i), HX) : 0.0;
-  for (int j = 0; j < BY; ++j) wy[j] = reaches(e, b, SY, HY, j) ? factor(p.y - float(j), HY) : 0.0;
-  for (int j = 0; j < BY; ++j)
-    for (int i = 0; i < BX; ++i) {
-      float w = inside ? wx[i] * wy[j] : 0.0;
-      gSum[j * BX + i] += w * v;
-      gWeight[j * BX + i] += w;
-    }
+  q.p = slvk_sample_pos_from(row, uint(qx), uint(qy), uint(a), uint(b), uint(SX), uint(SY)) -
+        (vec2(float(gBase.x), float(qy)) + 0.5);
+  q.inside = inside ? 1.0 : 0.0;
+  return q;
 }
 
-// Every sample within reach of the block, and every own sample of its pixels: rows in
-// a loop, columns as SLVK_FILTER_COLUMNS lists them (all of them unrolled took LLVM
-// seconds to compile).
-void visitAll(uint c) {
-  for (int k = 0; k < BX * BY; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
-  for (int e = -RY; e < BY + RY; ++e)
-    for (int b = 0; b < SY; ++b) {
-      bool own = e >= 0 && e < BY;
-      if (!own && !reaches(e, b, SY, HY, 0) && !reaches(e, b, SY, HY, BY - 1)) continue;
-      SLVK_FILTER_COLUMNS
+// Adds a sample's value v, weighed w, to the sums of slot k * BX + i.
+void add(int slot, float w, vec4 v) {
+  gSum[slot] += w * v;
+  gWeight[slot] += w;
+}
+
+// Writes channel c (~0u: rgba) of the pixels in sum row k, the strip's row y, where
+// they lie in the tile: each pass normalises by its own weights, which are the same.
+void emit(int k, int y, uint c, uint tw, uint th, uvec2 t0, uint stride) {
+  if (y < 0 || y >= ROWS || t0.y + uint(y) >= th) return;
+  for (int i = 0; i < BX; ++i) {
+    uvec2 t = t0 + uvec2(i, y);
+    if (t.x >= tw) continue;
+    float w = gWeight[k * BX + i];
+    float norm = w != 0.0 ? 1.0 / w : 0.0;
+    uint o = (t.y * tw + t.x) * stride;
+    if (c == ~0u) {
+      for (uint ch = 0u; ch < 4u; ++ch) pixels[o + ch] = gSum[k * BX + i][ch] * norm;
+    } else {
+      pixels[o + 5u + c] = gSum[k * BX + i].x * norm;
     }
+  }
+}
+
+// Whether the row of strata b at row offset e reaches any of the strip's rows.
+bool rowReaches(int e, int b, int rows) {
+  bool any = false;
+  for (int k = 0; k < TR; ++k)
+    any = any || (e + k - RY >= 0 && e + k - RY < rows && reaches(0, b, SY, HY, k - RY));
+  return any;
+}
+
+// The strip's rows of samples, top to bottom, each as SLVK_FILTER_ROW lists it
+// (its rows of strata in a loop: unrolled, they took Mesa's front end 0.4 s to compile,
+// for 10% less time here). Row e's samples reach the pixel
+// rows e - RY ... e + RY; once they are summed, row e - RY is complete.
+void walk(uint c, uint tw, uint th, uvec2 t0, uint stride) {
+  for (int k = 0; k < TR * BX; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
+  // The rows of the strip inside the tile; a bound that is not a constant also keeps
+  // Mesa from unrolling this loop (18 copies of the row took it 0.3 s to compile).
+  int rows = min(ROWS, int(th - t0.y));
+  for (int e = -RY; e < rows + RY; ++e) {
+    for (int i = 0; i < BX; ++i) gDepth[i] = 0xffffffffu;
+    SLVK_FILTER_ROW
+    if (c == ~0u && e >= 0 && e < ROWS && t0.y + uint(e) < th)
+      for (int i = 0; i < BX; ++i) {
+        uvec2 t = t0 + uvec2(i, e);
+        if (t.x < tw)
+          pixels[(t.y * tw + t.x) * stride + 4u] =
+              gDepth[i] == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(gDepth[i]);
+      }
+    emit(0, e - RY, c, tw, th, t0, stride);
+    for (int k = 0; k + 1 < TR; ++k)
+      for (int i = 0; i < BX; ++i)
+        gSum[k * BX + i] = gSum[(k + 1) * BX + i], gWeight[k * BX + i] = gWeight[(k + 1) * BX + i];
+    for (int i = 0; i < BX; ++i) gSum[(TR - 1) * BX + i] = vec4(0.0), gWeight[(TR - 1) * BX + i] = 0.0;
+  }
 }
 
 // Whether any coverage tile within the filter's reach of this workgroup's pixels was
 // marked (the same answer in every invocation of the workgroup).
 bool reached() {
   ivec2 first = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) +
-                ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) * ivec2(BX, BY);
+                ivec2(gl_WorkGroupID.xy * gl_WorkGroupSize.xy) * ivec2(BX, ROWS);
   ivec2 lo = max(first - ivec2(RX, RY), ivec2(rx0, ry0)) - ivec2(rx0, ry0);
-  ivec2 hi = min(first + ivec2(gl_WorkGroupSize.xy) * ivec2(BX, BY) - 1 + ivec2(RX, RY),
+  ivec2 hi = min(first + ivec2(gl_WorkGroupSize.xy) * ivec2(BX, ROWS) - 1 + ivec2(RX, RY),
                  ivec2(rx0 + rw - 1, ry0 + rh - 1)) -
              ivec2(rx0, ry0);
   int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
@@ -182,31 +231,15 @@ void main() {
   rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
   nsamp = uint(rw * rh * SX * SY);
   uint tw = pc.tileSize & 0xffffu, th = pc.tileSize >> 16;
-  uvec2 t0 = gl_GlobalInvocationID.xy * uvec2(BX, BY);  // the block in the tile
+  uvec2 t0 = gl_GlobalInvocationID.xy * uvec2(BX, ROWS);  // the strip in the tile
   if (t0.x >= tw || t0.y >= th) return;
   gBase = ivec2(int(pc.tileOrigin & 0xffffu), int(pc.tileOrigin >> 16)) + ivec2(t0);
   uint stride = 5u + pc.aovCount;
   // Nothing here: the host filled the pixels as empty (no colour, no coverage, no
   // depth) before the pass, which is cheaper than this pass's stores.
   if (!reached()) return;
-  for (int k = 0; k < BX * BY; ++k) gDepth[k] = 0xffffffffu;
-  visitAll(~0u);
-  float norm[BX * BY];
-  for (int k = 0; k < BX * BY; ++k) {
-    norm[k] = gWeight[k] != 0.0 ? 1.0 / gWeight[k] : 0.0;
-    uvec2 t = t0 + uvec2(k % BX, k / BX);
-    if (t.x >= tw || t.y >= th) continue;
-    uint o = (t.y * tw + t.x) * stride;
-    for (uint c = 0u; c < 4u; ++c) pixels[o + c] = gSum[k][c] * norm[k];
-    pixels[o + 4u] = gDepth[k] == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(gDepth[k]);
-  }
+  walk(~0u, tw, th, t0, stride);
 #if SLVK_FILTER_AOVS
-  for (uint c = 0u; c < pc.aovCount; ++c) {
-    visitAll(c);
-    for (int k = 0; k < BX * BY; ++k) {
-      uvec2 t = t0 + uvec2(k % BX, k / BX);
-      if (t.x < tw && t.y < th) pixels[(t.y * tw + t.x) * stride + 5u + c] = gSum[k].x * norm[k];
-    }
-  }
+  for (uint c = 0u; c < pc.aovCount; ++c) walk(c, tw, th, t0, stride);
 #endif
 }

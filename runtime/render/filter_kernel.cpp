@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/filters.h"
 #include "prelude_sources.h"
@@ -21,26 +22,62 @@ std::string glslFloat(float f) {
   return s;
 }
 
-// filter.comp's columns of a row of samples: for each stratum a, a loop over the pixel
-// offsets d whose stratum can reach the block, with constant bounds. Listing every
-// (d, a) as a call folded "can it reach" per pixel but took Mesa's front end 0.13 s to
-// compile at 4x4 samples (this takes 0.035 s) and ran no faster.
-std::string columnLoops(const FilterVariant& v) {
-  const int B = kFilterBlock;
+// filter.comp's walk over one row of samples (SLVK_FILTER_ROW): for each row of strata
+// b (a loop) and stratum a, the columns d whose samples can reach the strip, and for
+// each sample the factors and sums of the pixels it can reach. Strips of several
+// columns list each (a, d) as straight-line code with only the columns it reaches (a
+// loop over d computes every column's factor; Mesa's front end takes seconds to fold
+// the same code written with "can it reach" tests). Strips of one column, for filters
+// that reach further, loop over d so that the code stays small.
+std::string rowWalk(const FilterVariant& v) {
+  const int bx = filterStripColumns(v);
   float hx = v.width[0] * 0.5f;
-  int rx = filterReach(v.width[0]);
-  std::string loops;
+  int rx = filterReach(v.width[0]), ry = filterReach(v.width[1]);
+  auto num = [](int i) { return std::to_string(i); };
+  // One sample's sums, for column offset d (a constant or the loop's variable) and the
+  // strip columns it reaches (each reached when `reached` holds).
+  auto sample = [&](const std::string& d, int a, const std::vector<int>& columns,
+                    const std::string& depth, const std::string& reached) {
+    std::string code = " { Sample q = fetchSample(e, b, " + d + ", " + num(a) + ", c, row);";
+    code += depth;
+    for (int t = -ry; t <= ry; ++t)
+      code += " float y" + num(t + ry) + " = reaches(0, b, SY, HY, " + num(t) +
+              ") ? factor(q.p.y - " + num(t) + ".0, HY) : 0.0;";
+    for (int i : columns) {
+      code += " float x" + num(i) + " = " + reached + "q.inside * factor(q.p.x - " + num(i) +
+              ".0, HX);";
+      for (int t = -ry; t <= ry; ++t)
+        code +=
+            " add(" + num((t + ry) * bx + i) + ", x" + num(i) + " * y" + num(t + ry) + ", q.v);";
+    }
+    return code + " }";
+  };
+  std::string code = " for (int b = 0; b < SY; ++b) if (rowReaches(e, b, rows)) {";
   for (int a = 0; a < v.samplesX; ++a) {
-    int lo = B, hi = -1;
-    for (int d = -rx; d < B + rx; ++d)
-      if ((d >= 0 && d < B) || filterStratumReaches(d, a, v.samplesX, hx, 0) ||
-          filterStratumReaches(d, a, v.samplesX, hx, B - 1))
-        lo = std::min(lo, d), hi = std::max(hi, d);
-    std::string sa = std::to_string(a);
-    loops += " { uint row = rowHash(e, b, " + sa + "); for (int d = " + std::to_string(lo) +
-             "; d <= " + std::to_string(hi) + "; ++d) visit(e, b, d, " + sa + ", c, row); }";
+    code += " { uint row = rowHash(e, b, " + num(a) + ");";
+    if (bx == 1) {
+      int lo = 0, hi = 0;
+      for (int d = -rx; d <= rx; ++d)
+        if (filterStratumReaches(d, a, v.samplesX, hx, 0))
+          lo = std::min(lo, d), hi = std::max(hi, d);
+      code += " for (int d = " + num(lo) + "; d <= " + num(hi) + "; ++d)" +
+              sample("d", a, {0}, " if (d == 0) gDepth[0] = min(gDepth[0], q.z);",
+                     "!reaches(d, " + num(a) + ", SX, HX, 0) ? 0.0 : ");
+    } else {
+      for (int d = -rx; d < bx + rx; ++d) {
+        std::vector<int> columns;
+        for (int i = 0; i < bx; ++i)
+          if (filterStratumReaches(d, a, v.samplesX, hx, i)) columns.push_back(i);
+        bool own = d >= 0 && d < bx;
+        if (columns.empty() && !own) continue;
+        std::string depth =
+            own ? " gDepth[" + num(d) + "] = min(gDepth[" + num(d) + "], q.z);" : "";
+        code += sample(num(d), a, columns, depth, "");
+      }
+    }
+    code += " }";
   }
-  return loops;
+  return code + " }";
 }
 
 }  // namespace
@@ -48,6 +85,11 @@ std::string columnLoops(const FilterVariant& v) {
 bool filterStratumReaches(int d, int a, int s, float h, int i) {
   return float(d) + float(a + 1) / float(s) > float(i) + 0.5f - h &&
          float(d) + float(a) / float(s) < float(i) + 0.5f + h;
+}
+
+int filterStripColumns(const FilterVariant& v) {
+  int reach = std::max(filterReach(v.width[0]), filterReach(v.width[1]));
+  return reach <= 1 ? 4 : 1;
 }
 
 int filterReach(float width) { return std::max(1, static_cast<int>(std::ceil(width * 0.5f))); }
@@ -71,12 +113,14 @@ std::string filterKernelSource(const FilterVariant& v) {
   defines += "#define SLVK_FILTER_SY " + std::to_string(v.samplesY) + "\n";
   defines += "#define SLVK_FILTER_HX " + glslFloat(v.width[0] * 0.5f) + "\n";
   defines += "#define SLVK_FILTER_HY " + glslFloat(v.width[1] * 0.5f) + "\n";
+  defines += "#define SLVK_FILTER_BX " + std::to_string(filterStripColumns(v)) + "\n";
+  defines += "#define SLVK_FILTER_ROWS " + std::to_string(kFilterStripRows) + "\n";
   defines += "#define SLVK_FILTER_RX " + std::to_string(filterReach(v.width[0])) + "\n";
   defines += "#define SLVK_FILTER_RY " + std::to_string(filterReach(v.width[1])) + "\n";
   defines += std::string("#define SLVK_FILTER_KEY_COLOUR ") + (v.packed ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_DIRECT ") + (v.direct ? "1" : "0") + "\n";
   defines += std::string("#define SLVK_FILTER_AOVS ") + (v.aovs ? "1" : "0") + "\n";
-  defines += "#define SLVK_FILTER_COLUMNS" + columnLoops(v) + "\n";
+  defines += "#define SLVK_FILTER_ROW" + rowWalk(v) + "\n";
   std::string glsl = slc::prelude::filterKernel();
   glsl.insert(glsl.find('\n') + 1, defines);
   return glsl;

@@ -23,8 +23,12 @@ struct FilterVariant {
 
 // The variant of a frame's settings, with or without a resolve pass before it.
 FilterVariant filterVariant(const HiderSettings& s, bool resolved);
-// Pixels per invocation in x and y (the kernel's BX, BY).
-inline constexpr int kFilterBlock = 2;
+// The strip of pixels one invocation of `v`'s kernel filters, columns by rows (the
+// kernel's BX, ROWS): 4 x 16 for filters that reach one pixel each way, 1 x 16 for
+// wider ones (the kernel's code grows with the columns times the rows a sample
+// reaches). A workgroup is 8 strips side by side.
+int filterStripColumns(const FilterVariant& v);
+inline constexpr int kFilterStripRows = 16;
 // filter.comp's reaches(): whether stratum a (of s) of the pixel at offset d can lie
 // within h of the centre of pixel i (0 for the pixel itself); the others weigh 0.
 bool filterStratumReaches(int d, int a, int s, float h, int i = 0);

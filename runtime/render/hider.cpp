@@ -451,8 +451,11 @@ void Hider::finish(std::vector<float>& tilePixels) {
     std::fill(o, o + 5 + aovs, 0.f);
     o[4] = std::numeric_limits<float>::max();
   }
-  vk::ComputePipeline& filter = kernels_.filter(ctx_, filterVariant(settings_, resolve));
-  const uint32_t pixelsPerGroup = 8 * kFilterBlock;  // filter.comp: 8x8 blocks
+  FilterVariant variant = filterVariant(settings_, resolve);
+  vk::ComputePipeline& filter = kernels_.filter(ctx_, variant);
+  // filter.comp: 8 strips side by side
+  const uint32_t groupW = 8 * static_cast<uint32_t>(filterStripColumns(variant)),
+                 groupH = kFilterStripRows;
   ctx_.run([&](VkCommandBuffer cmd) {
     timer_.start(cmd);
     if (resolve) {
@@ -463,8 +466,8 @@ void Hider::finish(std::vector<float>& tilePixels) {
       timer_.stamp(cmd, &device_.resolve);
     }
     filter.dispatch(cmd, {keys_.get(), colors_.get(), pixels_.get(), aovs_.get(), touched_.get()},
-                    &fp, (static_cast<uint32_t>(tile_.w) + pixelsPerGroup - 1) / pixelsPerGroup,
-                    (static_cast<uint32_t>(tile_.h) + pixelsPerGroup - 1) / pixelsPerGroup);
+                    &fp, (static_cast<uint32_t>(tile_.w) + groupW - 1) / groupW,
+                    (static_cast<uint32_t>(tile_.h) + groupH - 1) / groupH);
     timer_.stamp(cmd, &device_.filter);
   });
   clearSamples(false);
