@@ -38,8 +38,8 @@ const float HX = SLVK_FILTER_HX, HY = SLVK_FILTER_HY;
 const int RX = SLVK_FILTER_RX, RY = SLVK_FILTER_RY;
 // Each invocation filters a strip of BX columns and ROWS rows, walking the rows of
 // samples that reach it from top to bottom: a sample is hashed, read and decoded once
-// per strip, not once per pixel it reaches (for a 2x2 filter at 4x4 samples, 21 reads
-// per pixel where blocks of 2x2 pixels took 36). The sums of the 2 RY + 1 rows
+// per strip, not once per pixel it reaches (for a 2x2 filter at 4x4 samples, strips of
+// 2x16 pixels read 25.5 samples per pixel where blocks of 2x2 pixels read 36). The sums of the 2 RY + 1 rows
 // that the current row of samples reaches are kept, and a row is written when no later
 // sample can reach it.
 const int BX = SLVK_FILTER_BX, ROWS = SLVK_FILTER_ROWS;

@@ -89,7 +89,7 @@ bool filterStratumReaches(int d, int a, int s, float h, int i) {
 
 int filterStripColumns(const FilterVariant& v) {
   int reach = std::max(filterReach(v.width[0]), filterReach(v.width[1]));
-  return reach <= 1 ? 4 : 1;
+  return reach <= 1 ? 2 : 1;
 }
 
 int filterReach(float width) { return std::max(1, static_cast<int>(std::ceil(width * 0.5f))); }
