@@ -40,9 +40,19 @@ std::string rowWalk(const FilterVariant& v) {
                     const std::string& depth, const std::string& reached) {
     std::string code = " { Sample q = fetchSample(e, b, " + d + ", " + num(a) + ", c, row);";
     code += depth;
-    for (int t = -ry; t <= ry; ++t)
-      code += " float y" + num(t + ry) + " = reaches(0, b, SY, HY, " + num(t) +
-              ") ? factor(q.p.y - " + num(t) + ".0, HY) : 0.0;";
+    if (ry == 1) {
+      // A sample lies within half a pixel of its own row's centre, so only the row on its
+      // side can be within a half width of 1 or less (the factors are even): two
+      // factors, not three.
+      code +=
+          " float y1 = reaches(0, b, SY, HY, 0) ? factor(q.p.y, HY) : 0.0;"
+          " float yf = factor(abs(q.p.y) - 1.0, HY);"
+          " float y0 = q.p.y < 0.0 ? yf : 0.0, y2 = q.p.y > 0.0 ? yf : 0.0;";
+    } else {
+      for (int t = -ry; t <= ry; ++t)
+        code += " float y" + num(t + ry) + " = reaches(0, b, SY, HY, " + num(t) +
+                ") ? factor(q.p.y - " + num(t) + ".0, HY) : 0.0;";
+    }
     for (int i : columns) {
       code += " float x" + num(i) + " = " + reached + "q.inside * factor(q.p.x - " + num(i) +
               ".0, HX);";
