@@ -366,7 +366,7 @@ size_t RecolourMap::bytes() const {
   size_t guards = 0;
   for (const auto& g : guards_) guards += g.size() * 8;
   size_t entries = 0;
-  for (const auto& c : chunks_) entries += c.capacity() * sizeof(Entry);
+  for (const auto& c : chunks_) entries += c.size() * sizeof(Entry);
   return entries + chunk_.size() * 4 + first_.size() * 4 + count_.size() * 4 + alpha_.size() * 4 +
          depth_.size() * 4 + guards;
 }

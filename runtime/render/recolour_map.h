@@ -37,6 +37,8 @@ class RecolourMap {
   // (the image untouched) when a corner of a micropolygon that won a sample is no longer
   // opaque. `img` has the map's size.
   bool apply(RenderedImage& img) const;
+  // The bytes its entries and per-pixel tables fill; a chunk's reserved tail, which
+  // nothing touched, takes no memory and is not counted.
   size_t bytes() const;
   // Whether any of points [first, first + count) of batch `batch` (in the order the
   // tiles added them) colours a pixel or decides visibility: its grid must be shaded.
