@@ -26,9 +26,9 @@ FilterVariant filterVariant(const HiderSettings& s, bool resolved);
 // The strip of pixels one invocation of `v`'s kernel filters, columns by rows (the
 // kernel's BX, ROWS): 2 x 16 for filters that reach one pixel each way, 1 x 16 for
 // wider ones. The kernel's code grows with the columns times the rows a sample reaches,
-// and Mesa's pipeline creation with the code, even when its disk cache holds the
-// result: 4 columns filtered 15-20% faster than 2 but took 0.1 s and 8 MB more to
-// create, in every process. A workgroup is 8 strips side by side.
+// and Mesa's front end with the code: 4 columns filtered 15-20% faster than 2 but cost
+// every process 0.1 s and 8 MB more (an empty frame, with Mesa's disk cache warm). A
+// workgroup is 8 strips side by side.
 int filterStripColumns(const FilterVariant& v);
 inline constexpr int kFilterStripRows = 16;
 // filter.comp's reaches(): whether stratum a (of s) of the pixel at offset d can lie
