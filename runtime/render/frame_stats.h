@@ -46,6 +46,9 @@ struct FrameStats {
   // Or only shaded again, and its pixels summed from the kept frame's record of the
   // samples' winners (Renderer::recolourEdits): no hiding or filtering.
   bool recoloured = false;
+  // The host's time building the map of a replay that records the winners for the next
+  // edit (RecolourMap::addTile, every bucket).
+  double recolourMapSeconds = 0;
   // The texture cache (maps on the device): the paper's "texture on demand".
   struct Maps {
     int maps = 0, read = 0, levels = 0, levelsDropped = 0, probes = 0;

@@ -327,9 +327,11 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
                         print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(),
                                                       stats_, redisplace));
                         bool held = hider.poolHeld();  // false: an edit made something transparent
+                        auto tm = Clock::now();
                         if (map && !(held && hider.recordingHits() &&
                                      map->addTile(hider.samples(), k.batches->keptPlanes(t))))
                           map.reset();
+                        stats_.recolourMapSeconds += since(tm);
                         return held;
                       });
     hider_->recordHits(false);
@@ -350,6 +352,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   stats_.shadeSeconds = timed.shadeSeconds;
   stats_.filterSeconds = timed.filterSeconds;
   stats_.elaborateSeconds = timed.elaborateSeconds;
+  stats_.recolourMapSeconds = timed.recolourMapSeconds;
   stats_.instancesElaborated = timed.instancesElaborated;
   stats_.maps = timed.maps;
   stats_.hiderBytes = timed.hiderBytes;

@@ -268,12 +268,16 @@ int main(int argc, char** argv) {
         Figure surfaceEdit, displacementEdit, lightEdit, lightToggle, orbit;
         // A run of edits of each kind (a look developer drags one slider, then another).
         const int runs = 7;
+        // The edits that built a recolour map (the first of a kept frame), and its time.
+        Figure mapBuild;
         auto timed = [&](Figure& f, const std::function<void(int)>& edit, bool preview) {
           for (int r = 0; r < runs; ++r) {
             auto t0 = Clock::now();
             edit(r);
             finished(preview);
             f.ms.push_back(since(t0) * 1e3);
+            if (renderer.stats().recolourMapSeconds > 0)
+              mapBuild.ms.push_back(renderer.stats().recolourMapSeconds * 1e3);
             presenter.frame([&] { slview::drawPanel(view, state); });
           }
         };
@@ -318,11 +322,12 @@ int main(int argc, char** argv) {
             "{\"device\": \"%s\", \"width\": %d, \"height\": %d, \"surface_edit_ms\": %s, "
             "\"displacement_edit_ms\": %s, \"light_edit_ms\": %s, \"light_toggle_ms\": %s, "
             "\"orbit_ms\": %s, \"orbit_fps\": %.1f, \"device_mb\": %.1f, \"kept_mb\": %.1f, "
-            "\"recolour_mb\": %.1f}\n",
+            "\"recolour_mb\": %.1f, \"map_build_ms\": %s}\n",
             ctx.deviceName().c_str(), width, height, surfaceEdit.json().c_str(),
             displacementEdit.json().c_str(), lightEdit.json().c_str(), lightToggle.json().c_str(),
             orbit.json().c_str(), o.empty() ? 0.0 : 1e3 / o[o.size() / 2], device / 1048576.0,
-            static_cast<double>(renderer.keptBytes()) / 1048576.0, recolourMb);
+            static_cast<double>(renderer.keptBytes()) / 1048576.0, recolourMb,
+            mapBuild.json().c_str());
         quit = true;
       }
 
