@@ -39,9 +39,9 @@ const int RX = SLVK_FILTER_RX, RY = SLVK_FILTER_RY;
 // Each invocation filters a strip of BX columns and ROWS rows, walking the rows of
 // samples that reach it from top to bottom: a sample is hashed, read and decoded once
 // per strip, not once per pixel it reaches (for a 2x2 filter at 4x4 samples, strips of
-// 2x16 pixels read 25.5 samples per pixel where blocks of 2x2 pixels read 36). The sums of the 2 RY + 1 rows
-// that the current row of samples reaches are kept, and a row is written when no later
-// sample can reach it.
+// 2x16 pixels read 25.5 samples per pixel where blocks of 2x2 pixels read 36). The sums
+// of the 2 RY + 1 rows that the current row of samples reaches are kept, and a row is
+// written when no later sample can reach it.
 const int BX = SLVK_FILTER_BX, ROWS = SLVK_FILTER_ROWS;
 const int TR = 2 * RY + 1;  // the pixel rows a row of samples reaches, py - RY ... py + RY
 
@@ -157,9 +157,10 @@ void add(int slot, float w, vec4 v) {
 }
 
 // Writes channel c (~0u: rgba) of the pixels in sum row k, the strip's row y, where
-// they lie in the tile: each pass normalises by its own weights, which are the same.
-void emit(int k, int y, uint c, uint tw, uint th, uvec2 t0, uint stride) {
-  if (y < 0 || y >= ROWS || t0.y + uint(y) >= th) return;
+// they lie in the tile (its first `rows` rows): each pass normalises by its own weights,
+// which are the same.
+void emit(int k, int y, uint c, int rows, uint tw, uvec2 t0, uint stride) {
+  if (y < 0 || y >= rows) return;
   for (int i = 0; i < BX; ++i) {
     uvec2 t = t0 + uvec2(i, y);
     if (t.x >= tw) continue;
@@ -182,10 +183,10 @@ bool rowReaches(int e, int b, int rows) {
   return any;
 }
 
-// The strip's rows of samples, top to bottom, each as SLVK_FILTER_ROW lists it
-// (its rows of strata in a loop: unrolled, they took Mesa's front end 0.4 s to compile,
-// for 10% less time here). Row e's samples reach the pixel
-// rows e - RY ... e + RY; once they are summed, row e - RY is complete.
+// The strip's rows of samples, top to bottom, each as SLVK_FILTER_ROW lists it (its rows
+// of strata in a loop: unrolled, they took Mesa's front end 0.4 s to compile, for 10%
+// less time here). Row e's samples reach the pixel rows e - RY ... e + RY; once they are
+// summed, row e - RY is complete.
 void walk(uint c, uint tw, uint th, uvec2 t0, uint stride) {
   for (int k = 0; k < TR * BX; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
   // The rows of the strip inside the tile; a bound that is not a constant also keeps
@@ -194,14 +195,14 @@ void walk(uint c, uint tw, uint th, uvec2 t0, uint stride) {
   for (int e = -RY; e < rows + RY; ++e) {
     for (int i = 0; i < BX; ++i) gDepth[i] = 0xffffffffu;
     SLVK_FILTER_ROW
-    if (c == ~0u && e >= 0 && e < ROWS && t0.y + uint(e) < th)
+    if (c == ~0u && e >= 0 && e < rows)
       for (int i = 0; i < BX; ++i) {
         uvec2 t = t0 + uvec2(i, e);
         if (t.x < tw)
           pixels[(t.y * tw + t.x) * stride + 4u] =
               gDepth[i] == 0xffffffffu ? 3.402823466e38 : uintBitsToFloat(gDepth[i]);
       }
-    emit(0, e - RY, c, tw, th, t0, stride);
+    emit(0, e - RY, c, rows, tw, t0, stride);
     for (int k = 0; k + 1 < TR; ++k)
       for (int i = 0; i < BX; ++i)
         gSum[k * BX + i] = gSum[(k + 1) * BX + i], gWeight[k * BX + i] = gWeight[(k + 1) * BX + i];

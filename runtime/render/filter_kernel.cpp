@@ -35,7 +35,8 @@ std::string rowWalk(const FilterVariant& v) {
   int rx = filterReach(v.width[0]), ry = filterReach(v.width[1]);
   auto num = [](int i) { return std::to_string(i); };
   // One sample's sums, for column offset d (a constant or the loop's variable) and the
-  // strip columns it reaches (each reached when `reached` holds).
+  // strip columns it reaches; `reached`, when not empty, is GLSL that zeroes the x factor
+  // of a column the loop's d cannot reach.
   auto sample = [&](const std::string& d, int a, const std::vector<int>& columns,
                     const std::string& depth, const std::string& reached) {
     std::string code = " { Sample q = fetchSample(e, b, " + d + ", " + num(a) + ", c, row);";

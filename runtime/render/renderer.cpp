@@ -327,11 +327,13 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
                         print(k.batches->replayBucket(t, hider, kernels_, shaders_.strings(),
                                                       stats_, redisplace));
                         bool held = hider.poolHeld();  // false: an edit made something transparent
-                        auto tm = Clock::now();
-                        if (map && !(held && hider.recordingHits() &&
-                                     map->addTile(hider.samples(), k.batches->keptPlanes(t))))
-                          map.reset();
-                        stats_.recolourMapSeconds += since(tm);
+                        if (map) {
+                          auto tm = Clock::now();
+                          if (!(held && hider.recordingHits() &&
+                                map->addTile(hider.samples(), k.batches->keptPlanes(t))))
+                            map.reset();
+                          stats_.recolourMapSeconds += since(tm);
+                        }
                         return held;
                       });
     hider_->recordHits(false);
