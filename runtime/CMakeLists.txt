@@ -29,7 +29,7 @@ slvk_layer(shade SOURCES shade/shader_library.cpp shade/instance_record.cpp
 target_compile_definitions(slvk_shade PRIVATE SLVK_BUILTIN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 # The scene: options, attributes, lights, primitives; the built-in demo.
 slvk_layer(scene SOURCES scene/scene.cpp scene/scene_edit.cpp scene/scene_subdivision.cpp scene/scene_blobby.cpp
-  scene/scene_nurbs.cpp scene/scene_motion.cpp scene/solids.cpp scene/demo_scene.cpp scene/teapot_data.cpp
+  scene/scene_nurbs.cpp scene/scene_motion.cpp scene/scene_procedural.cpp scene/solids.cpp scene/demo_scene.cpp scene/teapot_data.cpp
   DEPS slvk_geom slvk_shade)
 # Rendered images and their files.
 # OpenImageIO only in the image process, which the layer starts at run time, and in
@@ -49,7 +49,7 @@ slvk_layer(texture SOURCES texture/map_store.cpp DEPS slvk_image slvk_vk)
 # A frame: its stages, from planning to the displays.
 slvk_layer(render SOURCES render/renderer.cpp render/frame_plan.cpp render/kernel_cache.cpp
   render/split.cpp render/buckets.cpp render/dice.cpp render/shade.cpp render/hider.cpp render/filter_kernel.cpp
-  render/imager.cpp render/frame_maps.cpp render/kept_frame.cpp render/recolour_map.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
+  render/imager.cpp render/frame_maps.cpp render/kept_frame.cpp render/recolour_map.cpp render/procedurals.cpp DEPS slvk_scene slvk_image slvk_texture Threads::Threads)
 # The front ends: RIB and the C binding.
 slvk_layer(ri SOURCES ri/requests.cpp ri/rib_reader.cpp ri/ri_api.cpp ri/procedural.cpp
   DEPS slvk_render ZLIB::ZLIB ${CMAKE_DL_LIBS})

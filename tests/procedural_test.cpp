@@ -1,10 +1,12 @@
 // Procedural primitives from RIB: DelayedReadArchive, RunProgram (a helper program that
 // stays running) and DynamicLoad (a library of the tests' own, procedural_dso.cpp),
 // each in an attribute block of its own, given the bound's raster area as its detail,
-// and never run when the bound lies outside the frame.
+// run when a bucket first reaches the bound with nothing drawn in front of it, and
+// never when the bound lies outside the frame or behind what was drawn.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -34,8 +36,8 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-slvk::test::RibFrame render(const std::string& body) {
-  return slvk::test::renderOrtho64("Surface \"constant\"\n" + body);
+slvk::test::RibFrame render(const std::string& body, const std::string& head = "") {
+  return slvk::test::renderOrtho64("Surface \"constant\"\n" + body, head);
 }
 const float* pixel(const slvk::test::RibFrame& f, float x, float y) {
   return slvk::test::orthoPixel(f, x, y);
@@ -113,6 +115,67 @@ TEST(Procedural, DynamicLoadCallsTheLibrarysRiFunctions) {
   EXPECT_NE(missing.allMessages().find("cannot load"), std::string::npos) << missing.allMessages();
   auto unknown = render("Procedural \"Teleport\" [\"x\"] [-1 1 -1 1 -1 1]\n");
   EXPECT_NE(unknown.allMessages().find("unknown type \"Teleport\""), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(Procedural, WaitsForABucketAndNeverRunsBehindAWall) {
+  fs::path d = folder();
+  write(d / "red.rib", "Color [1 0 0]\nSphere 0.5 -0.5 0.5 360\n");
+  // The camera at z = -5: a wall over the whole frame at z = 0; in front of it, a red
+  // sphere's archive; behind it, an archive that does not exist, which is never read.
+  auto f = render(
+      "Polygon \"P\" [-3 -3 0  3 -3 0  3 3 0  -3 3 0]\n"
+      "AttributeBegin\nTranslate 0 0 -2\nProcedural \"DelayedReadArchive\" [\"" +
+          (d / "red.rib").string() +
+          "\"] [-0.5 0.5 -0.5 0.5 -0.5 0.5]\nAttributeEnd\n"
+          "AttributeBegin\nTranslate 0 0 2\nProcedural \"DelayedReadArchive\" [\"" +
+          (d / "none.rib").string() + "\"] [-1 1 -1 1 -1 1]\nAttributeEnd\n",
+      "Option \"limits\" \"bucketsize\" [32 32]\n");
+  EXPECT_EQ(f.allMessages(), "");
+  EXPECT_EQ(f.stats.buckets, 4);
+  // The red one once, in the first bucket (its bound reaches all four), which was then
+  // drawn again; the other never.
+  EXPECT_EQ(f.stats.proceduralsExpanded, 1);
+  EXPECT_EQ(f.stats.proceduralRounds, 1);
+  EXPECT_EQ(f.stats.proceduralsWaiting, 1);
+  EXPECT_NEAR(pixel(f, 0, 0)[0], 1, 1e-4);
+  EXPECT_NEAR(pixel(f, 0, 0)[1], 0, 1e-4);
+  EXPECT_NEAR(pixel(f, 1.5f, 1.5f)[1], 1, 1e-4);  // the wall
+  EXPECT_EQ(f.stats.byKind["Sphere"].primitives, 1);
+  fs::remove_all(d);
+}
+
+TEST(Procedural, NestedAcrossBucketsEqualsTheSameRequestsReadAtOnce) {
+  fs::path d = folder();
+  // An archive that draws a sphere and names another archive, itself a procedural: the
+  // second is expanded by the first bucket its bound reaches once the first has run.
+  write(d / "inner.rib", "Translate 1 0 0\nColor [0 0 1]\nSphere 0.3 -0.3 0.3 360\n");
+  write(d / "outer.rib",
+        "Color [0 1 0]\nSphere 0.4 -0.4 0.4 360\n"
+        "Procedural \"DelayedReadArchive\" [\"" +
+            (d / "inner.rib").string() + "\"] [0.7 1.3 -0.3 0.3 -0.3 0.3]\n");
+  const std::string head = "Option \"limits\" \"bucketsize\" [16 16]\n";
+  auto later = render("Translate -0.5 -0.5 0\nProcedural \"DelayedReadArchive\" [\"" +
+                          (d / "outer.rib").string() +
+                          "\"] [-0.4 1.3 -0.4 0.4 -0.4 0.4]\nSphere 0.2 -0.2 0.2 360\n",
+                      head);
+  auto now = render(
+      "Translate -0.5 -0.5 0\nAttributeBegin\nColor [0 1 0]\nSphere 0.4 -0.4 0.4 360\n"
+      "AttributeBegin\nTranslate 1 0 0\nColor [0 0 1]\nSphere 0.3 -0.3 0.3 360\nAttributeEnd\n"
+      "AttributeEnd\nSphere 0.2 -0.2 0.2 360\n",
+      head);
+  EXPECT_EQ(later.allMessages(), "");
+  EXPECT_EQ(later.stats.buckets, 16);
+  EXPECT_EQ(later.stats.proceduralsExpanded, 2);
+  EXPECT_EQ(later.stats.proceduralsWaiting, 0);
+  EXPECT_EQ(later.stats.byKind["Sphere"].primitives, 3);
+  ASSERT_EQ(later.image.rgba.size(), now.image.rgba.size());
+  float worst = 0;
+  for (size_t i = 0; i < now.image.rgba.size(); ++i)
+    worst = std::max(worst, std::abs(later.image.rgba[i] - now.image.rgba[i]));
+  EXPECT_LT(worst, 1e-5f);
+  // (the last sphere is inside the first)
+  EXPECT_NEAR(later.coverage(), kPi * (0.16 + 0.09) * 256, 10);
   fs::remove_all(d);
 }
 

@@ -102,6 +102,10 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       "Occlusion culling\n  %lld grids culled before dicing, %lld diced and culled before "
       "shading (%lld micropolygons)\n",
       st.gridsCulled, st.gridsCulledOnDevice, st.micropolygonsCulled);
+  std::printf(
+      "Procedurals\n  %d expanded when a bucket reached them (%d buckets drawn again, %.4f s "
+      "expanding), %d never reached or behind what was drawn\n",
+      st.proceduralsExpanded, st.proceduralRounds, st.proceduralSeconds, st.proceduralsWaiting);
   std::printf("Primitives\n  %-24s %12s %10s %14s\n", "request", "primitives", "grids",
               "micropolygons");
   for (const auto& [kind, k] : st.byKind)
@@ -127,12 +131,14 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       "\"kernels\": %d, \"buckets\": %d, \"bucket_size\": [%d, %d], \"bucket_retries\": %d, "
       "\"grids_reshaded\": %lld, "
       "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
+      "\"procedurals_expanded\": %d, \"procedurals_waiting\": %d, "
       "\"non_finite\": %lld, \"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f, "
       "\"by_request\": {%s}}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
       st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.gridsCulled,
-      st.gridsCulledOnDevice, st.nonFiniteValues, static_cast<double>(st.hiderBytes) / (1 << 20),
-      peakRssMb(), st.totalSeconds, byRequest.c_str());
+      st.gridsCulledOnDevice, st.proceduralsExpanded, st.proceduralsWaiting, st.nonFiniteValues,
+      static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(), st.totalSeconds,
+      byRequest.c_str());
   std::fflush(stdout);
 }
 

@@ -11,7 +11,7 @@ namespace slvk {
 
 // The hider's settings: samples, filter, lens, output variables (whose channels
 // `img` gets), full-float or packed colour.
-HiderSettings hiderSettings(const Scene& scene, const FramePlan& plan, RenderedImage& img);
+HiderSettings hiderSettings(const FrameScenes& scenes, const FramePlan& plan, RenderedImage& img);
 
 // Pixels x with ceil(xres * xmin) <= x < ceil(xres * xmax) (RI spec 3.2, CropWindow).
 PixelRect cropRect(const Options& o);

@@ -13,7 +13,8 @@
 
 namespace slvk {
 
-Camera cameraOf(const Scene& scene) {
+Camera cameraOf(const FrameScenes& scenes) {
+  const Scene& scene = *scenes.front();
   const Options& o = scene.options;
   glm::mat4 toScreen = cameraToScreen(o), sr = screenToRaster(o);
   glm::mat4 ndc(1.f);  // raster -> NDC
@@ -51,11 +52,12 @@ Camera cameraOf(const Scene& scene) {
     c.view.invFocus = 1.f / o.focalDistance;
   }
   if (o.shutter[1] > o.shutter[0])
-    for (const Primitive& p : scene.primitives())
-      if (p.moving()) {
-        c.view.shutterLength = o.shutter[1] - o.shutter[0];
-        break;
-      }
+    for (const Scene* s : scenes)
+      for (const Primitive& p : s->primitives())
+        if (p.moving()) {
+          c.view.shutterLength = o.shutter[1] - o.shutter[0];
+          break;
+        }
   return c;
 }
 
@@ -135,18 +137,19 @@ void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, 
 }
 
 // The output parameter `mode` names in some surface shader of the scene: its channels.
-int outputComps(const Scene& scene, const std::string& mode) {
-  for (const auto& p : scene.primitives()) {
-    const Instance* s = p.attrs->surface.get();
-    if (!s) continue;
-    int idx = s->shader->paramIndex(mode);
-    if (idx < 0) continue;
-    const slc::ParamInfo& pi = s->shader->params[static_cast<size_t>(idx)];
-    int comps = slc::componentCount(pi.type.base);
-    if (pi.output && !pi.type.isArray() && (comps == 1 || comps == 3) &&
-        pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix)
-      return comps;
-  }
+int outputComps(const FrameScenes& scenes, const std::string& mode) {
+  for (const Scene* scene : scenes)
+    for (const auto& p : scene->primitives()) {
+      const Instance* s = p.attrs->surface.get();
+      if (!s) continue;
+      int idx = s->shader->paramIndex(mode);
+      if (idx < 0) continue;
+      const slc::ParamInfo& pi = s->shader->params[static_cast<size_t>(idx)];
+      int comps = slc::componentCount(pi.type.base);
+      if (pi.output && !pi.type.isArray() && (comps == 1 || comps == 3) &&
+          pi.type.base != slc::Base::String && pi.type.base != slc::Base::Matrix)
+        return comps;
+    }
   return 0;
 }
 
@@ -162,11 +165,11 @@ std::string shaderKey(const char* tag, const Instance* inst) {
 
 }  // namespace
 
-FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
+FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
                     std::vector<std::string>& messages) {
   FramePlan plan;
-  const Options& opt = scene.options;
-  plan.camera = cameraOf(scene);
+  const Options& opt = scenes.front()->options;
+  plan.camera = cameraOf(scenes);
   plan.records = std::make_unique<ParamRecords>(plan.camera.spaces, shaders.strings());
   std::string err;
   auto fallback = shaders.find("defaultsurface", err);
@@ -185,7 +188,7 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     bool seen = false;
     for (const auto& o : plan.outputVars) seen |= o.name == d.mode;
     if (seen) continue;
-    OutputVar ov{d.mode, outputComps(scene, d.mode), -1};
+    OutputVar ov{d.mode, outputComps(scenes, d.mode), -1};
     if (ov.comps == 0) {
       messages.push_back("display mode '" + d.mode +
                          "' is neither a global variable nor an output parameter of a surface "
@@ -224,59 +227,60 @@ FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
     return (at->second + 1) << abi::kSolidTreeShift | static_cast<uint32_t>(p.solid->leaf)
                                                           << abi::kSolidLeafShift;
   };
-  for (const auto& p : scene.primitives()) {
-    if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
-        sameVariableNames(p.vars.get(), last->vars.get())) {
-      lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
-                            lastGroup->back().shading, solidWord(p)});
-      last = &p;
-      continue;
-    }
-    Shading& j = plan.shadings.emplace_back();
-    j.surface = p.attrs->surface ? p.attrs->surface.get() : plan.defaultSurface.get();
-    j.displacement = p.attrs->displacement.get();
-    j.atmosphere = p.attrs->atmosphere.get();
-    // Cs and Os come from the object record, unless a display samples their planes.
-    j.variant.uniformColors = !coloursDisplayed;
-    j.variant.ngIsN = true;
-    if (p.vars) bindPrimVars(*p.vars, j, userPlaneOf, plan.planes, plan.overridden);
-    const slc::ShaderInterface& surf = *j.surface->shader;
-    j.readsDPdtime = motionDisplayed;
-    for (const Instance* i : {j.surface, j.displacement, j.atmosphere})
-      if (i && (i->shader->globalsRead & slc::globalBit(slc::Global::dPdtime)))
-        j.readsDPdtime = true;
-    for (const OutputVar& ov : plan.outputVars) {
-      int idx = surf.paramIndex(ov.name);
-      bool has = idx >= 0 && surf.params[static_cast<size_t>(idx)].output &&
-                 slc::componentCount(surf.params[static_cast<size_t>(idx)].type.base) == ov.comps;
-      if (has)
-        j.variant.outputPlanes.emplace_back(ov.name, ov.plane);
-      else
-        for (int c = 0; c < ov.comps; ++c) j.zeroPlanes.push_back(ov.plane + c);
-    }
-    std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surf)) + "|" +
-                      variantKey(j.variant) + shaderKey("/d", j.displacement) +
-                      shaderKey("/a", j.atmosphere);
-    // Lights are compiled into the kernel only when the surface looks at them.
-    if (surf.usesIlluminance || surf.usesAmbient) {
-      for (int h : p.attrs->lightsOn) {
-        const Instance* li = scene.lights()[static_cast<size_t>(h)].instance.get();
-        if (!li) continue;
-        j.lights.push_back(li);
-        key += "," + std::to_string(reinterpret_cast<uintptr_t>(li->shader.get()));
+  for (const Scene* scene : scenes)
+    for (const auto& p : scene->primitives()) {
+      if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
+          sameVariableNames(p.vars.get(), last->vars.get())) {
+        lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
+                              lastGroup->back().shading, solidWord(p)});
+        last = &p;
+        continue;
       }
+      Shading& j = plan.shadings.emplace_back();
+      j.surface = p.attrs->surface ? p.attrs->surface.get() : plan.defaultSurface.get();
+      j.displacement = p.attrs->displacement.get();
+      j.atmosphere = p.attrs->atmosphere.get();
+      // Cs and Os come from the object record, unless a display samples their planes.
+      j.variant.uniformColors = !coloursDisplayed;
+      j.variant.ngIsN = true;
+      if (p.vars) bindPrimVars(*p.vars, j, userPlaneOf, plan.planes, plan.overridden);
+      const slc::ShaderInterface& surf = *j.surface->shader;
+      j.readsDPdtime = motionDisplayed;
+      for (const Instance* i : {j.surface, j.displacement, j.atmosphere})
+        if (i && (i->shader->globalsRead & slc::globalBit(slc::Global::dPdtime)))
+          j.readsDPdtime = true;
+      for (const OutputVar& ov : plan.outputVars) {
+        int idx = surf.paramIndex(ov.name);
+        bool has = idx >= 0 && surf.params[static_cast<size_t>(idx)].output &&
+                   slc::componentCount(surf.params[static_cast<size_t>(idx)].type.base) == ov.comps;
+        if (has)
+          j.variant.outputPlanes.emplace_back(ov.name, ov.plane);
+        else
+          for (int c = 0; c < ov.comps; ++c) j.zeroPlanes.push_back(ov.plane + c);
+      }
+      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&surf)) + "|" +
+                        variantKey(j.variant) + shaderKey("/d", j.displacement) +
+                        shaderKey("/a", j.atmosphere);
+      // Lights are compiled into the kernel only when the surface looks at them.
+      if (surf.usesIlluminance || surf.usesAmbient) {
+        for (int h : p.attrs->lightsOn) {
+          const Instance* li = scene->lights()[static_cast<size_t>(h)].instance.get();
+          if (!li) continue;
+          j.lights.push_back(li);
+          key += "," + std::to_string(reinterpret_cast<uintptr_t>(li->shader.get()));
+        }
+      }
+      plan.maxLights = std::max(plan.maxLights, j.lights.size());
+      j.surfaceBase = place(j.surface);
+      if (j.displacement) j.displacementBase = place(j.displacement);
+      if (j.atmosphere) j.atmosphereBase = place(j.atmosphere);
+      for (auto* l : j.lights) j.lightBases.push_back(place(l));
+      j.flags = gridFlags(*p.attrs) | (j.displacement ? abi::kGridFlagDisplaced : 0u);
+      lastGroup = &plan.groups[key];
+      lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
+                            &j, solidWord(p)});
+      last = &p;
     }
-    plan.maxLights = std::max(plan.maxLights, j.lights.size());
-    j.surfaceBase = place(j.surface);
-    if (j.displacement) j.displacementBase = place(j.displacement);
-    if (j.atmosphere) j.atmosphereBase = place(j.atmosphere);
-    for (auto* l : j.lights) j.lightBases.push_back(place(l));
-    j.flags = gridFlags(*p.attrs) | (j.displacement ? abi::kGridFlagDisplaced : 0u);
-    lastGroup = &plan.groups[key];
-    lastGroup->push_back(
-        {&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity), &j, solidWord(p)});
-    last = &p;
-  }
   return plan;
 }
 

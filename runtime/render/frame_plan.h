@@ -24,7 +24,10 @@ struct Camera {
   FrameSpaces spaces;
   geom::View view;
 };
-Camera cameraOf(const Scene& scene);
+// `scenes`: the frame's scene, then those its procedurals made (render/procedurals.h);
+// the first one's options and camera are the frame's.
+using FrameScenes = std::vector<const Scene*>;
+Camera cameraOf(const FrameScenes& scenes);
 
 // A display mode that names a surface shader's output parameter: a plane range, which
 // the shaders having it store into and the other primitives' grids leave at zero.
@@ -81,6 +84,11 @@ struct FramePlan {
   std::list<Instance> overridden;
 };
 
-FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders, std::vector<std::string>& messages);
+FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
+                    std::vector<std::string>& messages);
+inline FramePlan planFrame(const Scene& scene, ShaderLibrary& shaders,
+                           std::vector<std::string>& messages) {
+  return planFrame(FrameScenes{&scene}, shaders, messages);
+}
 
 }  // namespace slvk

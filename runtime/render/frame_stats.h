@@ -35,6 +35,11 @@ struct FrameStats {
   // Pixel channels that came out NaN or infinite (a shader's result, a degenerate
   // transform): written as 0, and said once per frame.
   long long nonFiniteValues = 0;
+  // Procedurals: expanded when a bucket reached them; still waiting at the frame's end
+  // (no bucket reached them, or only behind what was drawn); the times a bucket was
+  // planned and drawn again after expanding some, and the time spent running them.
+  int proceduralsExpanded = 0, proceduralsWaiting = 0, proceduralRounds = 0;
+  double proceduralSeconds = 0;
   int kernelsBuilt = 0, kernelProbes = 0;
   // The paper's elaborated instances: records completed on the device per frame.
   int instancesElaborated = 0;

@@ -158,6 +158,12 @@ void Hider::newFrame(const HiderSettings& s) {
   startFrame();
 }
 
+void Hider::changeSettings(const HiderSettings& s) {
+  uint32_t dropped = dropped_;
+  newFrame(s);
+  dropped_ = dropped;
+}
+
 void Hider::startFrame() {
   // Transparency expected: the list heads and a pool of a fragment per four samples
   // (more with solids, which the buckets' size allowed for).

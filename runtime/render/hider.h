@@ -111,6 +111,10 @@ class Hider {
   // is slow, see buckets.cpp).
   bool fits(const HiderSettings& s, int maxRegionW, int maxRegionH) const;
   void newFrame(const HiderSettings& s);
+  // Between buckets of a frame: settings that the primitives decide (a procedural's
+  // expansion brought trims, particles, solids, transparency or motion), on the same
+  // buffers and the same counts of the frame.
+  void changeSettings(const HiderSettings& s);
 
   // Pixel margins of a tile's region (the filter's reach).
   static int marginX(const HiderSettings& s);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <set>
 
 #include "core/memory.h"
 #include "image/write_image.h"
@@ -79,10 +80,11 @@ void Renderer::prepareMaps(const FramePlan& plan, const Scene& scene) {
       m.bytes, m.budgetBytes, m.readSeconds};
 }
 
-std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
+std::unique_ptr<PreparedFrame> Renderer::prepare(const FrameProcedurals& scenes) {
+  const Scene& scene = *scenes.scenes().front();
   auto f = std::make_unique<PreparedFrame>();
   f->scene = &scene;
-  f->plan = planFrame(scene, shaders_, messages);
+  f->plan = planFrame(scenes.scenes(), shaders_, messages);
   f->params = f->plan.records->upload(ctx_);
   // The maps the instances name, on the device before any kernel runs.
   prepareMaps(f->plan, scene);
@@ -92,8 +94,8 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
   for (const auto& [key, base] : f->plan.records->instances())
     todo.emplace_back(static_cast<const Instance*>(key)->shader.get(), base);
   instances_.run(*f->params, todo);
-  stats_.elaborateSeconds = since(t0);
-  stats_.instancesElaborated = static_cast<int>(todo.size());
+  stats_.elaborateSeconds += since(t0);
+  stats_.instancesElaborated += static_cast<int>(todo.size());
   // Kernels for every job, then the grids with their raster bounds.
   t0 = Clock::now();
   bindKernels(f->plan, kernels_, messages);
@@ -102,21 +104,46 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const Scene& scene) {
   std::stable_sort(f->grids.begin(), f->grids.end(), [](const GridRef& a, const GridRef& b) {
     return a.bound.nearZ < b.bound.nearZ;
   });
+  f->procedurals = scenes.waiting(f->plan.camera.view);
   stats_.diceSeconds += since(t0);
   return f;
 }
 
 void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider,
-                            const PixelRect& region, const PixelRect& tile, double done,
-                            double of) {
+                            const PixelRect& region, const PixelRect& tile, double done, double of,
+                            std::vector<FrameProcedurals::Waiting>& reached) {
   for (;;) {
     hider.begin(region, tile);
     batch.beginBucket();
+    reached.clear();
+    // The waiting procedurals meet the grids in their order, nearest first: one is
+    // reached when its bound reaches the region and is not behind what was drawn. What
+    // was drawn is finished on the device first, so that the test sees all of it: a
+    // procedural may read files or run programs, and one behind a wall never should.
+    size_t next = 0;
+    bool undrained = false;
+    auto reachProcedurals = [&](float nearZ) {
+      for (; next < frame.procedurals.size() && frame.procedurals[next].bound.nearZ <= nearZ;
+           ++next) {
+        const geom::RasterBound& b = frame.procedurals[next].bound;
+        if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1]) || hider.occluded(b)) continue;
+        if (undrained) {
+          print(batch.flush(hider, kernels_, shaders_.strings(), stats_));
+          print(batch.drain(kernels_, shaders_.strings()));
+          undrained = false;
+          if (hider.occluded(b)) continue;
+        }
+        reached.push_back(frame.procedurals[next]);
+      }
+    };
     size_t n = 0;
     for (GridRef& ref : frame.grids) {
       if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
       ++n;
       const geom::RasterBound& b = ref.bound;
+      // (Once one is reached, the bucket will be drawn again; its grids are drawn on
+      // all the same, so that the procedurals behind them are tested against them.)
+      reachProcedurals(b.nearZ);
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;
       if (hider.occluded(b)) {
         ++stats_.gridsCulled;
@@ -127,10 +154,12 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
         if (progress) progress((done + static_cast<double>(n) / frame.grids.size()) / of);
       }
       batch.add(ref, stats_, hider);
+      undrained = true;
     }
     print(batch.flush(hider, kernels_, shaders_.strings(), stats_));
     print(batch.drain(kernels_, shaders_.strings()));
-    if (hider.poolHeld()) return;
+    reachProcedurals(1e38f);
+    if (hider.poolHeld() || !reached.empty()) return;
     ++stats_.bucketRetries;  // more transparent layers than the pool held: once more
   }
 }
@@ -230,20 +259,42 @@ void Renderer::finishImage(const Scene& scene, RenderedImage& img, const std::st
   if (writeFiles) stats_.displaysNotWritten = writeDisplays(img, opt, outputPath, messages);
 }
 
-RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& outputPath) {
-  const Scene& scene = *frame.scene;
+RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
+                                       FrameProcedurals& scenes, const std::string& outputPath) {
+  const Scene& scene = *frame->scene;
   RenderedImage img;
-  HiderSettings hs = hiderSettings(scene, frame.plan, img);
+  HiderSettings hs = hiderSettings(scenes.scenes(), frame->plan, img);
   std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
-  auto batch = std::make_unique<GridBatch>(ctx_, frame.plan, *frame.params, prints_, maps_,
-                                           keepGrids, keepGrids ? &spareSlots_ : nullptr);
-  renderBuckets(scene, frame.plan, hs, tiles, img, outputPath,
+  auto newBatch = [&] {
+    return std::make_unique<GridBatch>(ctx_, frame->plan, *frame->params, prints_, maps_, keepGrids,
+                                       keepGrids ? &spareSlots_ : nullptr);
+  };
+  auto batch = newBatch();
+  std::vector<FrameProcedurals::Waiting> reached;
+  std::set<const slc::ShaderInterface*> loopsStopped;
+  renderBuckets(scene, frame->plan, hs, tiles, img, outputPath,
                 [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
-                  renderBucket(frame, *batch, hider, region, tile, static_cast<double>(t),
-                               static_cast<double>(tiles.size()));
-                  return true;
+                  for (;;) {
+                    renderBucket(*frame, *batch, hider, region, tile, static_cast<double>(t),
+                                 static_cast<double>(tiles.size()), reached);
+                    if (reached.empty()) return true;
+                    // Expanded, then the frame planned again with what they made, and the
+                    // bucket drawn again (the buckets before it never reached them).
+                    auto te = Clock::now();
+                    scenes.expand(reached);
+                    stats_.proceduralSeconds += since(te);
+                    ++stats_.proceduralRounds;
+                    loopsStopped.insert(batch->loopsStopped().begin(), batch->loopsStopped().end());
+                    batch.reset();
+                    frame = prepare(scenes);
+                    batch = newBatch();
+                    hider.changeSettings(hiderSettings(scenes.scenes(), frame->plan, img));
+                  }
                 });
-  for (const slc::ShaderInterface* sh : batch->loopsStopped()) {
+  loopsStopped.insert(batch->loopsStopped().begin(), batch->loopsStopped().end());
+  stats_.proceduralsExpanded = scenes.expanded();
+  stats_.proceduralsWaiting = scenes.waitingCount();
+  for (const slc::ShaderInterface* sh : loopsStopped) {
     std::string sites;
     for (const std::string& site : sh->loopSites) sites += (sites.empty() ? "" : ", ") + site;
     int budget = scene.options.shaderLoops > 0 ? scene.options.shaderLoops
@@ -255,14 +306,16 @@ RenderedImage Renderer::renderPrepared(PreparedFrame& frame, const std::string& 
   }
   // Kept when shading the grids again gives the same (no transparency: culling then
   // hides nothing a later edit could uncover, and a replay meeting transparency knows).
+  // (A frame with procedurals is not: what they make is not the scene's to replay.)
   if (keepGrids && stats_.bucketRetries == 0 && hider_->opaqueOnly() &&
-      batch->keptBuckets() == tiles.size() && reshadeable(frame.plan)) {
+      batch->keptBuckets() == tiles.size() && reshadeable(frame->plan) &&
+      scenes.scenes().size() == 1 && scenes.waitingCount() == 0) {
     auto k = std::make_unique<KeptFrame>();
-    k->params = frame.params;
+    k->params = frame->params;
     k->batches = std::move(batch);
     k->tiles = tiles;
     k->hider = hs;
-    describePlan(frame.plan, scene, *k);
+    describePlan(frame->plan, scene, *k);
     kept_.insert(kept_.begin(), std::move(k));
     if (kept_.size() > 2) kept_.pop_back();
     keptThisFrame_ = true;
@@ -288,7 +341,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   std::vector<std::string> planMessages;
   FramePlan plan = planFrame(scene, shaders_, planMessages);
   RenderedImage out;
-  HiderSettings hs = hiderSettings(scene, plan, out);
+  HiderSettings hs = hiderSettings(FrameScenes{&scene}, plan, out);
   std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
   std::vector<KeptFrame::Span> edited;
   bool redisplace = false;
@@ -388,14 +441,16 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
   double compile = kernels_.compileSeconds;
   RenderedImage img;
   keptThisFrame_ = false;
+  FrameProcedurals scenes(scene);
   if (!keepGrids || !replay(scene, outputPath, img)) {
     // A replay that gave up said what the full render will say again.
     stats_ = {};
     messages.clear();
-    auto frame = prepare(scene);
-    img = renderPrepared(*frame, outputPath);
+    auto frame = prepare(scenes);
+    img = renderPrepared(frame, scenes, outputPath);
   }
-  for (const Primitive& p : scene.primitives()) ++stats_.byKind[p.kind].primitives;
+  for (const Scene* s : scenes.scenes())
+    for (const Primitive& p : s->primitives()) ++stats_.byKind[p.kind].primitives;
   stats_.kernelProbes = kernels_.probes - probes;
   stats_.kernelsBuilt = kernels_.built - built;
   stats_.compileSeconds = kernels_.compileSeconds - compile;

@@ -19,6 +19,7 @@
 #include "render/grid_batch.h"
 #include "render/hider.h"
 #include "render/kernel_cache.h"
+#include "render/procedurals.h"
 #include "render/split.h"
 #include "scene/scene.h"
 #include "shade/instance_init.h"
@@ -34,6 +35,8 @@ struct PreparedFrame {
   FramePlan plan;
   std::shared_ptr<vk::Buffer> params;  // the parameter records, elaborated
   std::vector<GridRef> grids;
+  // The procedurals that wait for a bucket to reach them, nearest first.
+  std::vector<FrameProcedurals::Waiting> procedurals;
 };
 
 class GridBatch;
@@ -52,9 +55,11 @@ class Renderer {
   // Renders and returns the filtered image and writes the displays; `outputPath`, when
   // not empty, replaces the main display's file name.
   RenderedImage render(const Scene& scene, const std::string& outputPath);
-  // The stages up to the grids (plan, elaborate, split), and those after them.
-  std::unique_ptr<PreparedFrame> prepare(const Scene& scene);
-  RenderedImage renderPrepared(PreparedFrame& frame, const std::string& outputPath);
+  // The stages up to the grids (plan, elaborate, split) of the scenes so far, and those
+  // after them, which plan the frame again whenever a bucket expands procedurals.
+  std::unique_ptr<PreparedFrame> prepare(const FrameProcedurals& scenes);
+  RenderedImage renderPrepared(std::unique_ptr<PreparedFrame>& frame, FrameProcedurals& scenes,
+                               const std::string& outputPath);
   const FrameStats& stats() const { return stats_; }
   // Device memory of the kept grids and their spare slots (keepGrids).
   size_t keptBytes() const;
@@ -86,9 +91,12 @@ class Renderer {
 
  private:
   // Dices, shades and hides every grid reaching into the bucket's region, again with
-  // a larger fragment pool when its transparent layers overflowed.
+  // a larger fragment pool when its transparent layers overflowed. The waiting
+  // procedurals that the region reaches, with nothing drawn in front of them, go to
+  // `reached` (then the bucket is to be drawn again once they are expanded).
   void renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider, const PixelRect& region,
-                    const PixelRect& tile, double done, double of);
+                    const PixelRect& tile, double done, double of,
+                    std::vector<FrameProcedurals::Waiting>& reached);
   void print(const std::string& text);
   // The maps the plan's instances name, on the device.
   void prepareMaps(const FramePlan& plan, const Scene& scene);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -646,15 +647,18 @@ RtVoid RiTrimCurve(RtInt nloops, RtInt ncurves[], RtInt order[], RtFloat knot[],
 RtVoid RiProcedural(RtPointer data, RtBound bound, RtProcSubdivFunc subdivfunc,
                     RtProcFreeFunc freefunc) {
   auto* s = scene();
-  if (s && bound && subdivfunc) {
-    slvk::Scene::RasterBox box = s->rasterBox(bound);
-    if (box.visible(s->options)) {
-      RiAttributeBegin();
-      subdivfunc(data, box.area());
-      RiAttributeEnd();
-    }
-  }
-  if (freefunc) freefunc(data);
+  // The data is freed when the last holder of the procedural lets it go: at once when it
+  // is never expanded, else when the scene that keeps it waiting ends its world.
+  std::shared_ptr<void> held(data, [freefunc](void* d) {
+    if (freefunc) freefunc(d);
+  });
+  if (!s || !bound || !subdivfunc) return;
+  s->procedural(bound, [held, subdivfunc](slvk::Scene& into, float detail) {
+    // Expanded later, into a scene of its own: the binding's calls go there meanwhile.
+    std::optional<slvk::AttachedRi> attach;
+    if (RiFront* f = front(); !f || &into != f->scene) attach.emplace(into, true);
+    subdivfunc(held.get(), detail);
+  });
 }
 RtVoid RiProcDelayedReadArchive(RtPointer data, RtFloat) {
   auto* s = scene();
@@ -742,8 +746,10 @@ RtVoid RiCurvesV(RtToken type, RtInt ncurves, RtInt nvertices[], RtToken wrap, R
 
 namespace slvk {
 
-AttachedRi::AttachedRi(Scene& scene) : previous_(attached) {
+AttachedRi::AttachedRi(Scene& scene, bool keepHandles) : previous_(attached) {
   auto* f = new RiFront{&scene, &scene.shaderLibrary(), {}, {}, {}};
+  if (RiFront* now = front(); keepHandles && now)
+    f->lights = now->lights, f->objects = now->objects;
   front_ = f;
   attached = f;
 }

@@ -7,7 +7,9 @@ class Scene;
 
 class AttachedRi {
  public:
-  explicit AttachedRi(Scene& scene);
+  // With keepHandles, the light and object handles the binding gave out so far stay
+  // valid (a procedural of the binding's caller, expanded into a scene of its own).
+  explicit AttachedRi(Scene& scene, bool keepHandles = false);
   ~AttachedRi();
   AttachedRi(const AttachedRi&) = delete;
   AttachedRi& operator=(const AttachedRi&) = delete;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <glm/glm.hpp>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "core/numbers.h"
@@ -48,7 +49,8 @@ struct Arg {
 // against a wide fan-out.
 struct ArchiveReads {
   std::vector<std::string> files, inlines;
-  long long expansions = 0;
+  // Shared with the readers of the procedurals read here, however late they expand.
+  std::shared_ptr<long long> expansions = std::make_shared<long long>(0);
 };
 constexpr long long kMaxArchiveExpansions = 1000000;
 
@@ -455,15 +457,17 @@ class RibReader {
 
   // Counts an archive read against the budget; false (with the error) past it.
   bool oneMoreArchive(int line) {
-    if (++reads_->expansions <= kMaxArchiveExpansions) return true;
+    if (++*reads_->expansions <= kMaxArchiveExpansions) return true;
     error(line, "ReadArchive: more than " + std::to_string(kMaxArchiveExpansions) +
                     " archives read; skipped");
     return false;
   }
 
   // Procedural "DelayedReadArchive" [file] | "RunProgram" [program data] |
-  // "DynamicLoad" [library data], then its bound: expanded now in an attribute block of
-  // its own, unless the bound lies outside the frame.
+  // "DynamicLoad" [library data], then its bound: handed to the scene, which expands it
+  // now or when the renderer's buckets reach it (Scene::procedural). Then it runs in a
+  // reader of its own that keeps what this one knows: the file it is named in (for
+  // relative names and messages), the light ids, the depth and the archives open.
   void procedural(Call& c, int line) {
     std::string kind = c.str();
     RequestArgs strings;
@@ -485,16 +489,29 @@ class RibReader {
       error(line, "Procedural " + kind + " needs " + std::to_string(want) + " strings");
       return;
     }
-    Scene& s = scene_;
-    Scene::RasterBox box = s.rasterBox(b.data());
-    if (!box.visible(s.options)) return;  // it would reach no bucket
-    s.attributeBegin();
+    ArchiveReads open;  // the files open now, and the budget of expansions
+    open.files = reads_->files;
+    open.expansions = reads_->expansions;
+    scene_.procedural(b.data(), [name = name_, ids = lightIds_, depth = depth_, open, kind, args,
+                                 line](Scene& into, float detail) {
+      static const std::string kNoText;
+      ArchiveReads reads = open;
+      RibReader r(into, name, kNoText, &reads);
+      r.lightIds_ = ids;
+      r.depth_ = depth;
+      r.expand(kind, args, detail, line);
+    });
+  }
+
+  // A procedural's requests into this reader's scene.
+  void expand(const std::string& kind, const std::vector<std::string>& args, float detail,
+              int line) {
     if (kind == "DelayedReadArchive") {
       readArchive(args[0], line);
     } else if (kind == "RunProgram") {
       std::string rib, why;
       if (oneMoreArchive(line)) {
-        if (procedural::runProgram(args[0], box.area(), args[1], rib, why))
+        if (procedural::runProgram(args[0], detail, args[1], rib, why))
           readInner(args[0], rib);
         else
           error(line, "Procedural RunProgram: " + why);
@@ -505,11 +522,10 @@ class RibReader {
                          ? fs::path(args[0])
                          : fs::path(name_).parent_path() / args[0];
       std::string why;
-      if (!procedural::dynamicLoad(s, lib.string(), box.area(), args[1], why))
+      if (!procedural::dynamicLoad(scene_, lib.string(), detail, args[1], why))
         error(line, "Procedural DynamicLoad: " + why);
       scene_.where = name_ + ":" + std::to_string(line);
     }
-    s.attributeEnd();
   }
 
   // RIB text from elsewhere (an archive, a helper program's answer) read into this

@@ -354,6 +354,7 @@ void Scene::worldBegin() {
   worldToCameraClose_ = ctmClose_;  // a camera moving in a motion block blurs the world
   coordSys_["world"] = worldToCamera_;
   prims_.clear();
+  waiting_.clear();
   primitivesChanged();
 }
 
@@ -369,6 +370,7 @@ void Scene::worldEnd() {
   }
   if (render_ && !aborted_) render_(*this);
   prims_.clear();
+  waiting_.clear();  // (a procedural of the Ri binding is freed here)
   primitivesChanged();
   lights_.clear();
   attrStack_.resize(1);

@@ -318,6 +318,28 @@ class Scene {
   // varying and vertex values (one per leaf) blended by the leaves' fields.
   void blobby(int nleaf, const std::vector<int>& code, const std::vector<float>& floats,
               const std::vector<std::string>& strings, const ParamList& params);
+  // Procedural primitives (scene_procedural.cpp). `expand` adds the procedural's
+  // primitives to the scene it is given, in an attribute block of its own, with the
+  // bound's raster area as the detail. A bound outside the frame is never expanded. In
+  // the world, outside object definitions, motion blocks and solids, the procedural
+  // waits for the renderer (render/procedurals.h), which expands it into a scene of its
+  // own once a bucket reaches its bound with nothing drawn in front of it; elsewhere it
+  // is expanded now.
+  using ExpandProcedural = std::function<void(Scene& into, float detail)>;
+  void procedural(const float bound[6], ExpandProcedural expand);
+  struct WaitingProcedural {
+    glm::vec3 lo, hi;       // its object-space bound
+    glm::mat4 open, close;  // the transform at the shutter's opening and close
+    std::shared_ptr<const Attributes> attrs;
+    float detail = 0;
+    std::string where;  // the request, for messages
+    ExpandProcedural expand;
+  };
+  const std::vector<WaitingProcedural>& waitingProcedurals() const { return waiting_; }
+  // The waiting procedural `i` expanded into a scene of its own: this scene's options,
+  // lights, coordinate systems, declarations, objects and instances, in the world, with
+  // the attributes and transform the procedural was given.
+  std::unique_ptr<Scene> expandWaiting(size_t i) const;
   // RenderMan's Points: a disc per point of "P", of diameter "width" (varying) or
   // "constantwidth" (1 by default), facing the eye (geom::ParticleSet).
   void particles(const ParamList& params);
@@ -443,6 +465,7 @@ class Scene {
   void motionTime(bool transform);
   bool inWorld_ = false;
   std::vector<Primitive> prims_;
+  std::vector<WaitingProcedural> waiting_;
   uint64_t primitivesVersion_ = 0;
   void primitivesChanged();
   std::vector<Light> lights_;
