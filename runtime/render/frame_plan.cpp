@@ -138,8 +138,8 @@ void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, 
 
 // The output parameter `mode` names in some surface shader of the scene: its channels.
 int outputComps(const FrameScenes& scenes, const std::string& mode) {
-  for (const Scene* scene : scenes)
-    for (const auto& p : scene->primitives()) {
+  for (uint32_t si = 0; si < scenes.size(); ++si)
+    for (const Scene* scene = scenes[si]; const auto& p : scene->primitives()) {
       const Instance* s = p.attrs->surface.get();
       if (!s) continue;
       int idx = s->shader->paramIndex(mode);
@@ -227,12 +227,12 @@ FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
     return (at->second + 1) << abi::kSolidTreeShift | static_cast<uint32_t>(p.solid->leaf)
                                                           << abi::kSolidLeafShift;
   };
-  for (const Scene* scene : scenes)
-    for (const auto& p : scene->primitives()) {
+  for (uint32_t si = 0; si < scenes.size(); ++si)
+    for (const auto& p : scenes[si]->primitives()) {
       if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
           sameVariableNames(p.vars.get(), last->vars.get())) {
         lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
-                              lastGroup->back().shading, solidWord(p)});
+                              lastGroup->back().shading, solidWord(p), si});
         last = &p;
         continue;
       }
@@ -264,7 +264,7 @@ FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
       // Lights are compiled into the kernel only when the surface looks at them.
       if (surf.usesIlluminance || surf.usesAmbient) {
         for (int h : p.attrs->lightsOn) {
-          const Instance* li = scene->lights()[static_cast<size_t>(h)].instance.get();
+          const Instance* li = scenes[si]->lights()[static_cast<size_t>(h)].instance.get();
           if (!li) continue;
           j.lights.push_back(li);
           key += "," + std::to_string(reinterpret_cast<uintptr_t>(li->shader.get()));
@@ -278,7 +278,7 @@ FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
       j.flags = gridFlags(*p.attrs) | (j.displacement ? abi::kGridFlagDisplaced : 0u);
       lastGroup = &plan.groups[key];
       lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
-                            &j, solidWord(p)});
+                            &j, solidWord(p), si});
       last = &p;
     }
   return plan;

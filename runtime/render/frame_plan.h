@@ -65,6 +65,7 @@ struct Job {
   uint32_t objectBase = 0;
   Shading* shading = nullptr;  // owned by the plan
   uint32_t solid = 0;          // abi::kGridSolid of its grids
+  uint32_t scene = 0;          // its primitive's scene: an index into the FrameScenes
 };
 
 struct FramePlan {

@@ -66,6 +66,13 @@ struct HiderSettings {
   bool occlusion = true;
 };
 
+// Whether the settings that the primitives decide (trims, particles, solids, expected
+// transparency, motion) are the same: a bucket can go on with either.
+inline bool sameHiderKernels(const HiderSettings& a, const HiderSettings& b) {
+  return a.trimmed == b.trimmed && a.particles == b.particles && a.solids == b.solids &&
+         a.expectTransparency == b.expectTransparency && a.shutterLength == b.shutterLength;
+}
+
 // The hider's kernels, built once and shared by the frames of a renderer.
 struct HiderKernels {
   std::unique_ptr<vk::ComputePipeline> cull, tileDepth;
@@ -161,6 +168,7 @@ class Hider {
   void recordCull(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffer& entries,
                   uint32_t gridCount, uint32_t gridWords);
   bool occlusion() const { return settings_.occlusion; }
+  const HiderSettings& settings() const { return settings_; }
 
   // After the bucket's batches: false when transparent fragments overflowed the pool;
   // the pool has then grown (if it could) and the bucket must be rendered again.

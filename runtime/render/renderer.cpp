@@ -111,9 +111,9 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const FrameProcedurals& scenes)
 
 void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider,
                             const PixelRect& region, const PixelRect& tile, double done, double of,
-                            std::vector<FrameProcedurals::Waiting>& reached) {
+                            std::vector<FrameProcedurals::Waiting>& reached, uint32_t fromScene) {
   for (;;) {
-    hider.begin(region, tile);
+    if (fromScene == 0) hider.begin(region, tile);
     batch.beginBucket();
     reached.clear();
     // The waiting procedurals meet the grids in their order, nearest first: one is
@@ -144,6 +144,7 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
       // (Once one is reached, the bucket will be drawn again; its grids are drawn on
       // all the same, so that the procedurals behind them are tested against them.)
       reachProcedurals(b.nearZ);
+      if (ref.job->scene < fromScene) continue;  // drawn before the procedurals ran
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;
       if (hider.occluded(b)) {
         ++stats_.gridsCulled;
@@ -161,6 +162,7 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
     reachProcedurals(1e38f);
     if (hider.poolHeld() || !reached.empty()) return;
     ++stats_.bucketRetries;  // more transparent layers than the pool held: once more
+    fromScene = 0;           // (and every grid again)
   }
 }
 
@@ -274,13 +276,17 @@ RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
   std::set<const slc::ShaderInterface*> loopsStopped;
   renderBuckets(scene, frame->plan, hs, tiles, img, outputPath,
                 [&](size_t t, Hider& hider, const PixelRect& region, const PixelRect& tile) {
+                  uint32_t fromScene = 0;
                   for (;;) {
                     renderBucket(*frame, *batch, hider, region, tile, static_cast<double>(t),
-                                 static_cast<double>(tiles.size()), reached);
+                                 static_cast<double>(tiles.size()), reached, fromScene);
                     if (reached.empty()) return true;
-                    // Expanded, then the frame planned again with what they made, and the
-                    // bucket drawn again (the buckets before it never reached them).
+                    // Expanded, then the frame planned again with what they made, which
+                    // joins the bucket's samples (the buckets before it never reached
+                    // them). When it needs other hider kernels (trims, particles, solids,
+                    // transparency, motion), the bucket is drawn again from the start.
                     auto te = Clock::now();
+                    fromScene = static_cast<uint32_t>(scenes.scenes().size());
                     scenes.expand(reached);
                     stats_.proceduralSeconds += since(te);
                     ++stats_.proceduralRounds;
@@ -288,7 +294,11 @@ RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
                     batch.reset();
                     frame = prepare(scenes);
                     batch = newBatch();
-                    hider.changeSettings(hiderSettings(scenes.scenes(), frame->plan, img));
+                    HiderSettings now = hiderSettings(scenes.scenes(), frame->plan, img);
+                    if (!sameHiderKernels(now, hider.settings())) {
+                      hider.changeSettings(now);
+                      fromScene = 0;
+                    }
                   }
                 });
   loopsStopped.insert(batch->loopsStopped().begin(), batch->loopsStopped().end());

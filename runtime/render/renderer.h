@@ -93,10 +93,11 @@ class Renderer {
   // Dices, shades and hides every grid reaching into the bucket's region, again with
   // a larger fragment pool when its transparent layers overflowed. The waiting
   // procedurals that the region reaches, with nothing drawn in front of them, go to
-  // `reached` (then the bucket is to be drawn again once they are expanded).
+  // `reached`; once they are expanded, the bucket goes on with the grids of the scenes
+  // from `fromScene` on (what they made) over the samples it has.
   void renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider, const PixelRect& region,
                     const PixelRect& tile, double done, double of,
-                    std::vector<FrameProcedurals::Waiting>& reached);
+                    std::vector<FrameProcedurals::Waiting>& reached, uint32_t fromScene = 0);
   void print(const std::string& text);
   // The maps the plan's instances name, on the device.
   void prepareMaps(const FramePlan& plan, const Scene& scene);

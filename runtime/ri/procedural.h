@@ -1,7 +1,9 @@
 #pragma once
 // RenderMan's procedural primitives, as both front ends run them: a helper program
-// (RunProgram) and a shared library (DynamicLoad). Each is expanded when read, in its
-// own attribute block, unless its bound lies outside the frame (then it is never run).
+// (RunProgram) and a shared library (DynamicLoad). Each runs in its own attribute block
+// when the scene expands it (Scene::procedural: when a bucket reaches its bound, or at
+// once inside objects, motion blocks and solids), and never when its bound lies outside
+// the frame.
 #include <string>
 
 namespace slvk {

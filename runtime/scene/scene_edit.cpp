@@ -48,17 +48,20 @@ void Scene::remapInstances(const std::function<std::shared_ptr<const Instance>(
     lightsOff_[h] = map(lightsOff_[h], static_cast<int>(h));
   if (options.imager) options.imager = map(options.imager, -1);
   std::map<const Attributes*, std::shared_ptr<const Attributes>> attrs;
-  for (Primitive& p : prims_) {
-    auto& a = attrs[p.attrs.get()];
+  auto remapped = [&](const std::shared_ptr<const Attributes>& from) {
+    auto& a = attrs[from.get()];
     if (!a) {
-      auto copy = std::make_shared<Attributes>(*p.attrs);
+      auto copy = std::make_shared<Attributes>(*from);
       copy->surface = map(copy->surface, -1);
       copy->displacement = map(copy->displacement, -1);
       copy->atmosphere = map(copy->atmosphere, -1);
       a = copy;
     }
-    p.attrs = a;
-  }
+    return a;
+  };
+  for (Primitive& p : prims_) p.attrs = remapped(p.attrs);
+  // What the waiting procedurals will make starts from their attributes.
+  for (WaitingProcedural& w : waiting_) w.attrs = remapped(w.attrs);
 }
 
 void Scene::moveCamera(const glm::mat4& newWorldToCamera) {
@@ -72,6 +75,7 @@ void Scene::moveCamera(const glm::mat4& newWorldToCamera) {
       p.motion = std::move(m);
     }
   }
+  for (WaitingProcedural& w : waiting_) w.open = delta * w.open, w.close = delta * w.close;
   for (auto& [name, m] : coordSys_) m = delta * m;
   worldToCamera_ = newWorldToCamera;
   auto w = [&](const std::string& m) { warn(m); };

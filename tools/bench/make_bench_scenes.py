@@ -6,6 +6,11 @@ triangles as one PointsPolygons (N = 1000000: a 33 MB RIB, each triangle about a
 pixel), the many-small-primitives case; too large to keep in the repository.
 `make_bench_scenes.py --points N out.rib` writes N particles (one Points call) in a
 slab before the camera, each a couple of pixels across, lit and of random colours.
+`make_bench_scenes.py --crowd N dir` writes a crowd of N teapots, each a
+DelayedReadArchive of one archive, in rows before and behind a wall that hides all
+but the first rows: dir/crowd_lazy.rib, and dir/crowd_now.rib with the same archives
+read at once (ReadArchive), to compare procedurals that wait for a bucket with
+expanding them as the RIB is read.
 
 The teapot's patches are read from the renderer's own copy of Newell's data
 (runtime/scene/teapot_data.cpp), so the RIB and the demo scene share one source.
@@ -126,7 +131,48 @@ def particles(count):
     return "".join(out)
 
 
+def crowd(count, folder):
+    patches, points = teapot_data()
+    folder.mkdir(parents=True, exist_ok=True)
+    archive = ["# One teapot of the crowd (make_bench_scenes.py --crowd).\n",
+               'Basis "bezier" 3 "bezier" 3\nRotate -90 1 0 0\n']
+    for p in patches:
+        cps = " ".join(f"{c:g}" for i in p for c in points[i - 1])
+        archive.append(f'Patch "bicubic" "P" [{cps}]\n')
+    (folder / "teapot_archive.rib").write_text("".join(archive))
+    cols = 12
+    rows = max(1, count // cols)
+    for name, read in (("crowd_lazy", "lazy"), ("crowd_now", "now")):
+        out = [HEADER.format(name=name, fov=40)]
+        out.append("ShadingRate 1\nTranslate 0 -1 8\nRotate -12 1 0 0\nWorldBegin\n")
+        out.append('LightSource "ambientlight" 1 "intensity" [0.15]\n')
+        out.append('LightSource "distantlight" 2 "from" [-4 6 -8] "to" [0 0 0]\n')
+        # The wall, 2 units behind the first row: it hides every row after the second.
+        out.append('AttributeBegin\nSurface "matte"\nColor [0.5 0.55 0.6]\n'
+                   'Polygon "P" [-40 -1 4.5  40 -1 4.5  40 30 4.5  -40 30 4.5]\nAttributeEnd\n')
+        for k in range(rows * cols):
+            x = (k % cols - (cols - 1) / 2) * 1.1
+            z = (k // cols) * 2.2 + 1.0
+            hue = k / (rows * cols)
+            out.append("AttributeBegin\n")
+            out.append(f"Translate {x:.3f} 0 {z:.3f}\nScale 0.3 0.3 0.3\n")
+            out.append(f"Color [{0.5 + 0.4 * math.cos(6.283 * hue):.3f} 0.5 "
+                       f"{0.5 + 0.4 * math.sin(6.283 * hue):.3f}]\n")
+            out.append('Surface "plastic" "roughness" [0.1]\n')
+            if read == "lazy":
+                out.append('Procedural "DelayedReadArchive" ["teapot_archive.rib"] '
+                           "[-3.5 3.5 -2.5 2.5 0 3.5]\n")
+            else:
+                out.append('ReadArchive "teapot_archive.rib"\n')
+            out.append("AttributeEnd\n")
+        out.append("WorldEnd\n")
+        (folder / f"{name}.rib").write_text("".join(out))
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--crowd":
+        crowd(int(sys.argv[2]), pathlib.Path(sys.argv[3]))
+        return
     if len(sys.argv) == 4 and sys.argv[1] == "--mesh":
         pathlib.Path(sys.argv[3]).write_text(mesh(int(sys.argv[2])))
         return
