@@ -179,4 +179,26 @@ TEST(Procedural, NestedAcrossBucketsEqualsTheSameRequestsReadAtOnce) {
   fs::remove_all(d);
 }
 
+TEST(Procedural, ThatBringsTransparencyRedrawsItsBucketAsIfReadAtOnce) {
+  fs::path d = folder();
+  // What it makes needs the hider's fragments, which the frame before it did not: the
+  // bucket is drawn again from the start with them.
+  write(d / "glass.rib", "Opacity [0.5 0.5 0.5]\nColor [0 0 1]\nSphere 0.6 -0.6 0.6 360\n");
+  const std::string wall = "Polygon \"P\" [-3 -3 1  3 -3 1  3 3 1  -3 3 1]\n";
+  auto later = render(wall + "Procedural \"DelayedReadArchive\" [\"" + (d / "glass.rib").string() +
+                      "\"] [-0.6 0.6 -0.6 0.6 -0.6 0.6]\n");
+  auto now = render(wall + "ReadArchive \"" + (d / "glass.rib").string() + "\"\n");
+  EXPECT_EQ(later.allMessages(), "");
+  EXPECT_EQ(later.stats.proceduralsExpanded, 1);
+  ASSERT_EQ(later.image.rgba.size(), now.image.rgba.size());
+  float worst = 0;
+  for (size_t i = 0; i < now.image.rgba.size(); ++i)
+    worst = std::max(worst, std::abs(later.image.rgba[i] - now.image.rgba[i]));
+  EXPECT_LT(worst, 1e-5f);
+  // The white wall through both sides of the glass, a half each.
+  EXPECT_NEAR(pixel(later, 0, 0)[0], 0.25, 1e-3);
+  EXPECT_NEAR(pixel(later, 0, 0)[2], 1.0, 1e-3);
+  fs::remove_all(d);
+}
+
 }  // namespace
