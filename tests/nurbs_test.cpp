@@ -147,4 +147,27 @@ TEST(Nurbs, ClippedByTheParameterRangeWithKnotTextureCoordinates) {
   // (TrimCurve: trim_test.cpp.)
 }
 
+TEST(Nurbs, AQuadraticRationalCircleCoversTheDiscsArea) {
+  // u: the full circle of radius 1.5 as four rational quadratic arcs (9 points, corners
+  // of weight 1/sqrt(2), knots doubled at each quarter); v: a line from the centre to
+  // the rim. Rendered, it covers pi r^2 within 1%.
+  const float w = std::sqrt(0.5f), r = 1.5f;
+  const float ring[9][3] = {{1, 0, 1},   {1, 1, w},  {0, 1, 1},  {-1, 1, w}, {-1, 0, 1},
+                            {-1, -1, w}, {0, -1, 1}, {1, -1, w}, {1, 0, 1}};
+  std::string pw;
+  for (int v = 0; v < 2; ++v)
+    for (const auto& c : ring) {
+      float k = v == 0 ? 0.f : r;  // the centre row, then the rim
+      pw += std::to_string(c[0] * k * c[2]) + " " + std::to_string(c[1] * k * c[2]) + " 0 " +
+            std::to_string(c[2]) + " ";
+    }
+  auto f = render(
+      "Surface \"constant\"\nNuPatch 9 3 [0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1] 0 1 "
+      "2 2 [0 0 1 1] 0 1 \"Pw\" [" +
+      pw + "]\n");
+  EXPECT_EQ(f.allMessages(), "");
+  const double disc = 3.14159265358979 * r * r * 256;  // 16 pixels a unit
+  EXPECT_NEAR(f.coverage(), disc, 0.01 * disc);
+}
+
 }  // namespace
