@@ -42,6 +42,13 @@ CompileResult compileSource(const std::string& name, const std::string& text,
 
 // GLSL to SPIR-V through glslang (initialised once per process).
 bool glslToSpirv(const std::string& glsl, std::vector<uint32_t>& spirv, std::string& log);
+// The GLSL version of every kernel (the renderer's .comp files say the same). Not 450:
+// from 450 on glslang builds the built-in symbol tables of the ray tracing and mesh
+// stages too, which took 40% of a cold compile (0.18-0.25 s against 0.10-0.14 s for
+// plastic), and the kernels use nothing of 450 (the SPIR-V is the same but its
+// OpSource line).
+inline constexpr int kGlslVersion = 440;
+inline constexpr const char* kGlslVersionLine = "#version 440\n";
 // spirv-val's checks, in process.
 bool validateSpirv(const std::vector<uint32_t>& spirv, std::string& log);
 

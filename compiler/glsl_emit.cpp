@@ -79,7 +79,7 @@ static const CompiledShader& withSource(const ShaderInterface& s) {
 KernelSource emitInstanceInitKernel(const ShaderInterface& iface, StringTable& strings) {
   const CompiledShader& shader = withSource(iface);
   std::ostringstream o;
-  o << "#version 450\n// slvk instance initialisation for " << className(shader.cls) << " '"
+  o << kGlslVersionLine << "// slvk instance initialisation for " << className(shader.cls) << " '"
     << shader.name << "': evaluates parameter defaults once per instance\n";
   o << "layout(local_size_x = 1) in;\n#define SLVK_PARAMS_WRITABLE 1\n";
   o << prelude::glsl() << "\n";
@@ -133,7 +133,7 @@ KernelSource emitKernel(const ShaderInterface& iface,
   for (const ShaderInterface* l : lightIfaces) lights.push_back(&withSource(*l));
   KernelSource ks;
   std::ostringstream o;
-  o << "#version 450\n";
+  o << kGlslVersionLine;
   o << "// slvk kernel for " << className(shader.cls) << " '" << shader.name << "'";
   if (!lights.empty()) {
     o << " with lights";

@@ -26,7 +26,7 @@ bool glslToSpirv(const std::string& glsl, std::vector<uint32_t>& spirv, std::str
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_2);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_5);
   EShMessages msgs = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
-  if (!shader.parse(GetDefaultResources(), 450, false, msgs)) {
+  if (!shader.parse(GetDefaultResources(), kGlslVersion, false, msgs)) {
     log = shader.getInfoLog();
     return false;
   }

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Occlusion culling of a batch's grids, before they are displaced, shaded or hidden:
 // one invocation per grid. A grid whose nearest depth lies behind the farthest opaque
 // sample of every coverage tile its raster bound reaches (tile_depth.comp, from the

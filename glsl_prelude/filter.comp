@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Pixel filter over one bucket: each pixel of the tile sums the weighted, resolved
 // samples within the filter's half widths of its centre (the region holds them, a
 // margin around the tile). Empty samples count with colour 0 and alpha 0. Depth is

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // The hider: one invocation per micropolygon of a batch of shaded grids (per point of a
 // particle grid: a disc), split into two triangles and tested against the stratified,
 // jittered samples of the bucket's region (keys: sample_keys.glsl).

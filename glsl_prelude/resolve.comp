@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // Resolves each sample of a bucket's region: the transparent fragments in front of the
 // nearest opaque hit are sorted by depth and composited front to back over it
 // (Porter-Duff "over" with premultiplied Ci and per-channel Oi), so the result does not

@@ -1,4 +1,4 @@
-#version 450
+#version 440
 // The farthest opaque depth of each coverage tile a batch's hider pass reached (the
 // tiles it listed), as float bits: a sample without an opaque hit counts as infinitely
 // far. Depths only come nearer as batches are hidden, so a value read before the last

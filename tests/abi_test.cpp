@@ -21,7 +21,7 @@ namespace abi = slvk::abi;
 // words to out[]; returns them.
 std::vector<uint32_t> runKernel(const std::string& members, const std::string& body,
                                 const void* push, uint32_t pushBytes, size_t words) {
-  std::string glsl = std::string("#version 450\nlayout(local_size_x = 1) in;\n") +
+  std::string glsl = std::string("#version 440\nlayout(local_size_x = 1) in;\n") +
                      slc::prelude::abiGlsl() + "\nlayout(push_constant) uniform Push { " + members +
                      " } pc;\nlayout(std430, binding = 0) buffer Out { uint o[]; };\n"
                      "void main() {\n  uint w = 0u;\n" +

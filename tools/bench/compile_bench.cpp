@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   // glslang's one-time start-up is not a per-shader cost.
   std::vector<uint32_t> warm;
   std::string log;
-  slc::glslToSpirv("#version 450\nlayout(local_size_x = 1) in;\nvoid main() {}\n", warm, log);
+  slc::glslToSpirv("#version 440\nlayout(local_size_x = 1) in;\nvoid main() {}\n", warm, log);
   std::vector<double> front, total;
   int ok = 0;
   for (const auto& f : files) {
