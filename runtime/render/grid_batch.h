@@ -31,9 +31,11 @@ class GridBatch {
  public:
   // A batch holds up to kGrids grids and kPoints points, packed one after another:
   // small grids (a primitive of a few pixels is a grid of a few points) share a batch
-  // by the thousand, since each batch costs submits, barriers and waits.
+  // by the thousand, since each batch costs submits, barriers and waits. 128 grids of
+  // points: the two slots' planes took 25 MB more at 512 (a quarter of the bench
+  // scenes' peak) and the frames no less time; at 64 the frames took 3-5% longer.
   static constexpr uint32_t kGrids = 4096;
-  static constexpr uint32_t kPoints = 512 * abi::kGridMaxPoints;
+  static constexpr uint32_t kPoints = 128 * abi::kGridMaxPoints;
   static_assert(kPoints <= (1u << abi::kMicropolygonGridShift) &&
                     kGrids <= (1u << (32 - abi::kMicropolygonGridShift)),
                 "hide.comp's micropolygon entries: first point | grid << 17");
