@@ -201,4 +201,24 @@ TEST(Procedural, ThatBringsTransparencyRedrawsItsBucketAsIfReadAtOnce) {
   fs::remove_all(d);
 }
 
+TEST(Procedural, ABoundAroundTheEyeReachesEveryBucket) {
+  fs::path d = folder();
+  // Perspective, the bound holding the camera: its raster bound is the whole plane,
+  // and the sphere it makes in front of the eye is drawn in every bucket it covers.
+  write(d / "ahead.rib", "Translate 0 0 3\nSphere 1 -1 1 360\n");
+  auto f = slvk::test::renderRib(
+      "Format 64 64 1\nProjection \"perspective\" \"fov\" [60]\nPixelSamples 2 2\n"
+      "Option \"limits\" \"bucketsize\" [16 16]\nWorldBegin\nSurface \"constant\"\n"
+      "Procedural \"DelayedReadArchive\" [\"" +
+      (d / "ahead.rib").string() + "\"] [-5 5 -5 5 -5 5]\nWorldEnd\n");
+  EXPECT_EQ(f.allMessages(), "");
+  EXPECT_EQ(f.stats.proceduralsExpanded, 1);
+  // A sphere of radius 1 at distance 3 under a 60 degree field of view: its silhouette's
+  // half-angle is asin(1/3), so its disc on the screen has radius tan(asin(1/3)) /
+  // tan(30 deg) of the half-width (32 pixels).
+  double r = std::tan(std::asin(1.0 / 3)) / std::tan(kPi / 6) * 32;
+  EXPECT_NEAR(f.coverage(), kPi * r * r, 0.03 * kPi * r * r);
+  fs::remove_all(d);
+}
+
 }  // namespace
