@@ -95,7 +95,8 @@ std::string emitTransform(Emitter& em, const Expr& e) {  // transform, vtransfor
   Base kind = e.name == "transform"    ? Base::Point
               : e.name == "vtransform" ? Base::Vector
                                        : Base::Normal;
-  std::string v = em.expr(*e.kids.back());
+  // (A float argument stands for the point of three of it, as RSL promotes it.)
+  std::string v = em.argAs(e, e.kids.size() - 1, T(kind));
   std::string m;
   const Expr& a0 = *e.kids[0];
   if (e.kids.size() == 2) {
