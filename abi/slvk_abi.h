@@ -17,6 +17,7 @@
   /* Dispatch geometry. */                                                                   \
   X(GridMaxPoints, 256)      /* points per grid and workgroup size */                        \
   X(PushLights, 25)          /* light bases that fit a shading dispatch's push constants */  \
+  X(SplitCacheFloats, 9)     /* kept batches' planes for a split shader's cut values     */  \
   /* Coverage tiles: 8x8 pixels of a region, marked by the hider where a micropolygon's  */  \
   /* bound reaches; the filter and the clear pass skip the tiles nothing reached.        */  \
   X(CoverageTileShift, 3)                                                                    \

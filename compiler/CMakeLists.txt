@@ -18,7 +18,7 @@ add_custom_command(
 add_library(slc STATIC
   source.cpp ast_print.cpp lexer.cpp preprocessor.cpp parser.cpp types.cpp globals.cpp builtins.cpp
   string_table.cpp sema.cpp symtab.cpp check_decl.cpp check_stmt.cpp check_expr.cpp
-  check_call.cpp check_maps.cpp varying.cpp hoist.cpp fold.cpp glsl_emit.cpp emit_program.cpp emit_stmt.cpp emit_masked.cpp
+  check_call.cpp check_maps.cpp varying.cpp hoist.cpp fold.cpp split.cpp glsl_emit.cpp emit_program.cpp emit_stmt.cpp emit_masked.cpp
   emit_illuminance.cpp emit_expr.cpp emit_call.cpp emit_maps.cpp string_format.cpp compiler.cpp spirv.cpp spirv_cache.cpp shader_info.cpp ${PRELUDE_CPP})
 # The runtime sees the compiler through these headers alone (no syntax tree): they are
 # linked into build/compiler/public/. The compiler's tests and the tools that need its

@@ -70,7 +70,26 @@ std::string Emitter::combine(const std::string& a, const std::string& b) {
   return "(" + a + " * " + b + ")";
 }
 
+std::string Emitter::cutValue(const Expr& e, int first) {
+  std::string plane = std::to_string(splitPlane_ + first) + "u";
+  bool one = cutFloats(e.type) == 1, isBool = e.type.base == Base::Bool;
+  if (!splitRecord_) {
+    std::string v = std::string(one ? "slvk_load1(" : "slvk_load3(") + plane + ")";
+    return isBool ? "(" + v + " > 0.5)" : v;
+  }
+  inCut_ = true;
+  std::string v = expr(e);
+  inCut_ = false;
+  std::string t = tmp("cut");
+  line(glslType(e.type) + " " + t + " = " + v + ";");
+  line(std::string(one ? "slvk_store1(" : "slvk_store3(") + plane + ", " +
+       (isBool ? "(" + t + " ? 1.0 : 0.0)" : t) + ");");
+  return t;
+}
+
 std::string Emitter::expr(const Expr& e) {
+  if (split_ && !inCut_)
+    if (auto it = split_->cuts.find(&e); it != split_->cuts.end()) return cutValue(e, it->second);
   switch (e.kind) {
     case ExprKind::Number:
       if (e.type.base == Base::Bool) return e.number != 0 ? "true" : "false";  // folded

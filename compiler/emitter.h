@@ -23,6 +23,7 @@
 #include "prelude_sources.h"
 #include "sema.h"
 #include "slvk_abi.h"
+#include "split.h"
 
 namespace slc {
 
@@ -268,6 +269,16 @@ class Emitter {
   // Lights seen from P are evaluated once per kernel when P is never written: every
   // illuminance(P, ...) (diffuse, specular, ...) then reuses them.
   bool cacheLightsAtP_ = false;
+  // The split by an edited parameter (split.h): its cuts are stored from varying plane
+  // splitPlane_ on (record) or loaded from there (replay).
+  const ShaderSplit* split_ = nullptr;
+  bool splitRecord_ = false;
+  int splitPlane_ = 0;
+
+ private:
+  // A cut's value: computed and stored, or loaded.
+  std::string cutValue(const Expr& e, int first);
+  bool inCut_ = false;
 };
 
 }  // namespace slc

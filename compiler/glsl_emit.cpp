@@ -125,6 +125,13 @@ bool takesDerivatives(const Function& f, int depth = 0) {
 }
 }  // namespace
 
+int splitFloats(const ShaderInterface& iface, const std::vector<const ShaderInterface*>& lights,
+                const std::string& param, int maxFloats) {
+  for (const ShaderInterface* l : lights)
+    if (readsSurfaceParameters(withSource(*l))) return 0;
+  return splitShader(withSource(iface), param, maxFloats).floats;
+}
+
 KernelSource emitKernel(const ShaderInterface& iface,
                         const std::vector<const ShaderInterface*>& lightIfaces,
                         StringTable& strings, const KernelVariant& variant) {
@@ -224,6 +231,15 @@ KernelSource emitKernel(const ShaderInterface& iface,
   }
   // The emission of a light function needs its parameters' types; reuse that path.
   Emitter& em = surfaceEm;
+  ShaderSplit split;
+  if (variant.split != KernelVariant::Split::None) {
+    bool lightsReadSurface = false;
+    for (const CompiledShader* l : lights) lightsReadSurface |= readsSurfaceParameters(*l);
+    if (!lightsReadSurface) split = splitShader(shader, variant.splitParam, abi::kSplitCacheFloats);
+    em.split_ = &split;
+    em.splitRecord_ = variant.split == KernelVariant::Split::Record;
+    em.splitPlane_ = variant.splitPlane;
+  }
   // lightsource() reads light values after each light's own evaluation: no cache then.
   bool cacheLights = shader.usesIlluminance && !shader.usesLightsource &&
                      !(shader.globalsWritten & globalBit(Global::P));

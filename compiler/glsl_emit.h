@@ -54,9 +54,16 @@ struct KernelVariant {
   std::vector<std::pair<std::string, int>> paramPlanes;
   // Output parameters stored per point for the hider (arbitrary output variables).
   std::vector<std::pair<std::string, int>> outputPlanes;
+  // The previewer's split by one surface parameter (split.h): Record computes the
+  // values the parameter does not reach and stores them from varying plane splitPlane
+  // on; Replay loads them instead of computing them.
+  enum class Split { None, Record, Replay } split = Split::None;
+  std::string splitParam;
+  int splitPlane = 0;
   bool operator<(const KernelVariant& o) const {
-    return std::tie(uniformColors, ngIsN, paramPlanes, outputPlanes) <
-           std::tie(o.uniformColors, o.ngIsN, o.paramPlanes, o.outputPlanes);
+    return std::tie(uniformColors, ngIsN, paramPlanes, outputPlanes, split, splitParam,
+                    splitPlane) < std::tie(o.uniformColors, o.ngIsN, o.paramPlanes, o.outputPlanes,
+                                           o.split, o.splitParam, o.splitPlane);
   }
 };
 
@@ -65,6 +72,12 @@ struct KernelVariant {
 KernelSource emitKernel(const ShaderInterface& shader,
                         const std::vector<const ShaderInterface*>& lights, StringTable& strings,
                         const KernelVariant& variant = {});
+
+// The floats per point that splitting `shader`'s kernel with these lights by `param`
+// caches (KernelVariant::split), at most maxFloats; 0 when nothing is worth it (or a
+// light reads the surface's parameters).
+int splitFloats(const ShaderInterface& shader, const std::vector<const ShaderInterface*>& lights,
+                const std::string& param, int maxFloats);
 
 // A one-invocation kernel that evaluates the defaults of the parameters not given
 // (those the same for every point) into the instance record at push surfaceBase.

@@ -169,3 +169,111 @@ TEST(Compiler, RealStyleShadersCompile) {
 }
 
 }  // namespace
+
+TEST(Compiler, TransformsPromoteAFloatToAPoint) {
+  // Found by the fuzzer: transform("object", PI) emitted the float where GLSL wants a
+  // vec3. RSL promotes it, as everywhere else a point is taken.
+  auto r = compile(R"(
+    surface xf(float scale = 2;) {
+      point a = transform("object", PI) * scale;
+      vector b = vtransform("world", 1);
+      normal c = ntransform("object", "world", 0.5);
+      Ci = color (a + b + c);
+    }
+  )");
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  slc::StringTable st;
+  auto k = slc::emitKernel(*r.interface, {}, st);
+  std::vector<uint32_t> spv;
+  std::string log;
+  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;
+  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+}
+
+// The split of a shader by one parameter (split.h, the previewer's edits).
+namespace {
+std::string splitBody(const slc::ShaderInterface& sh,
+                      const std::vector<const slc::ShaderInterface*>& lights,
+                      const std::string& param, slc::KernelVariant::Split mode,
+                      slc::StringTable& st) {
+  slc::KernelVariant v;
+  v.split = mode;
+  v.splitParam = param;
+  v.splitPlane = 40;
+  auto k = slc::emitKernel(sh, lights, st, v);
+  std::vector<uint32_t> spv;
+  std::string log;
+  EXPECT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;
+  auto b = k.glsl.find("void slvk_body()");
+  return k.glsl.substr(b, k.glsl.find("\nvoid main()", b) - b);
+}
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST(Split, AnEditOfKsLoadsTheDiffuseAndSpecularTerms) {
+  slc::StringTable st;
+  auto plastic = slvk::test::standardShader("plastic", st);
+  auto dist = slvk::test::standardShader("distantlight", st);
+  EXPECT_EQ(slc::splitFloats(*plastic, {dist.get()}, "Ks", 6), 6);
+  std::string record =
+      splitBody(*plastic, {dist.get()}, "Ks", slc::KernelVariant::Split::Record, st);
+  std::string replay =
+      splitBody(*plastic, {dist.get()}, "Ks", slc::KernelVariant::Split::Replay, st);
+  // Record computes both terms and stores them; replay loads them and calls neither.
+  EXPECT_EQ(count(record, "slvk_store3(40u"), 1u) << record;
+  EXPECT_EQ(count(record, "slvk_store3(43u"), 1u) << record;
+  EXPECT_EQ(count(replay, "slvk_load3(4"), 2u) << replay;
+  EXPECT_EQ(count(replay, "fn_specular"), 0u) << replay;
+  EXPECT_EQ(count(replay, "fn_diffuse"), 0u) << replay;
+  EXPECT_EQ(count(replay, "_Ks"), 1u) << replay;
+  // roughness reaches the specular term: the diffuse term and the specular's normal
+  // Nf are cut (its weight, specularcolor * Ks, is parameters alone: as cheap to
+  // compute as to load); the budget of 6 floats leaves V computed.
+  std::string rough =
+      splitBody(*plastic, {dist.get()}, "roughness", slc::KernelVariant::Split::Replay, st);
+  EXPECT_EQ(slc::splitFloats(*plastic, {dist.get()}, "roughness", 6), 6) << rough;
+  EXPECT_EQ(slc::splitFloats(*plastic, {dist.get()}, "roughness", 3), 3) << rough;
+  EXPECT_EQ(count(rough, "fn_specular"), 1u) << rough;
+  EXPECT_EQ(count(rough, "fn_diffuse"), 0u) << rough;
+  EXPECT_EQ(slc::splitFloats(*plastic, {dist.get()}, "nosuch", 6), 0);
+}
+
+TEST(Split, ControlAndLoopsThatTheParameterReachesAreNotCut) {
+  slc::StringTable st;
+  auto r = compile(R"(
+    surface s(float K = 1; float J = 2;) {
+      float a = noise(P * J);      // not reached by K
+      float b = 0, i;
+      for (i = 0; i < 3; i += 1) b += K * noise(P * i);  // a loop: computed whole
+      if (K > 0.5)
+        Ci = color (a * J);        // under K: computed whole
+      else
+        Ci = color (b + a);
+      Ci += K * color (sin(a), cos(a), a);  // the colour of a is cut
+    }
+  )");
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  EXPECT_EQ(slc::splitFloats(*r.interface, {}, "K", 6), 3);
+  std::string replay = splitBody(*r.interface, {}, "K", slc::KernelVariant::Split::Replay, st);
+  EXPECT_EQ(count(replay, "slvk_load3(40u)"), 1u) << replay;
+  EXPECT_EQ(count(replay, "sin("), 0u) << replay;
+  // J reaches a and what uses it; the loop's b is not reached: cut where the else
+  // branch reads it (the condition does not depend on J).
+  EXPECT_EQ(slc::splitFloats(*r.interface, {}, "J", 6), 1);
+  std::string j = splitBody(*r.interface, {}, "J", slc::KernelVariant::Split::Replay, st);
+  EXPECT_EQ(count(j, "slvk_load1(40u)"), 1u) << j;
+  // A return under the parameter decides which points go on: no split.
+  auto ret = compile(R"(
+    surface s(float K = 1;) {
+      float a = noise(P);
+      if (K > 0.5) { Ci = 1; return; }
+      Ci = color (sin(a)) * K;
+    }
+  )");
+  ASSERT_TRUE(ret.interface) << ret.diagnostics;
+  EXPECT_EQ(slc::splitFloats(*ret.interface, {}, "K", 6), 0);
+}

@@ -199,6 +199,31 @@ TEST_F(KeptGrids, EditsAfterTheFirstAreRecolouredFromItsRecord) {
   expectRecolouredLikeFresh(renderer, kept, true, "distant light intensity, past 1");
 }
 
+TEST_F(KeptGrids, RepeatedEditsOfOneParameterReplayItsSplit) {
+  // The second edit of a surface parameter records what it does not reach (the split
+  // kernels' cuts); the ones after it load that, and still equal a fresh render.
+  renderer.recolourEdits = true;
+  ASSERT_EQ(kept.edit("plastic", -1, "Ks", {0.95f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, false, "plastic Ks, recording the map");
+  for (float ks : {0.2f, 0.7f, 0.05f}) {
+    ASSERT_EQ(kept.edit("plastic", -1, "Ks", {ks}), 1);
+    expectRecolouredLikeFresh(renderer, kept, true, "plastic Ks again");
+    EXPECT_EQ(renderer.stats().splitReplayed, ks != 0.2f) << ks;
+  }
+  // Another parameter records its own; a light edit in between shades whole.
+  for (float r : {0.3f, 0.01f}) {
+    ASSERT_EQ(kept.edit("plastic", -1, "roughness", {r}), 1);
+    expectRecolouredLikeFresh(renderer, kept, true, "plastic roughness");
+    EXPECT_EQ(renderer.stats().splitReplayed, r == 0.01f) << r;
+  }
+  ASSERT_EQ(kept.edit("", 0, "intensity", {1.3f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "distant light intensity");
+  EXPECT_FALSE(renderer.stats().splitReplayed);
+  ASSERT_EQ(kept.edit("plastic", -1, "roughness", {0.2f}), 1);
+  expectRecolouredLikeFresh(renderer, kept, true, "plastic roughness after the light");
+  EXPECT_FALSE(renderer.stats().splitReplayed) << "the light's edit made the cuts stale";
+}
+
 TEST_F(KeptGrids, ARecolouredEditThatBringsTransparencyRendersInFull) {
   renderer.recolourEdits = true;
   ASSERT_EQ(kept.edit("plastic", -1, "Ks", {0.95f}), 1);

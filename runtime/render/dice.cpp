@@ -29,7 +29,8 @@ GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params
       prints_(prints),
       maps_(maps),
       gridWords_(gridRecordWords(plan.maxLights)),
-      planes_(static_cast<uint32_t>(plan.planes)),
+      // Kept batches have room for a split's cuts past the frame's planes.
+      planes_(static_cast<uint32_t>(plan.planes) + (keepGrids ? abi::kSplitCacheFloats : 0u)),
       shutterLength_(plan.camera.view.shutterLength),
       keep_(keepGrids),
       spares_(spares) {

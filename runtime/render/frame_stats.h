@@ -51,6 +51,9 @@ struct FrameStats {
   // Or only shaded again, and its pixels summed from the kept frame's record of the
   // samples' winners (Renderer::recolourEdits): no hiding or filtering.
   bool recoloured = false;
+  // And with the edited parameter's split (slc::KernelVariant::Split): its kernels
+  // loaded what the parameter does not reach, cached by the edit before.
+  bool splitReplayed = false;
   // The host's time building the map of a replay that records the winners for the next
   // edit (RecolourMap::addTile, every bucket).
   double recolourMapSeconds = 0;

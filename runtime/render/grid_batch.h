@@ -9,6 +9,7 @@
 // frame can be shaded, hidden and filtered again over them (replayBucket).
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -85,9 +86,15 @@ class GridBatch {
   // not hidden (a recoloured edit, render/recolour_map.h), but for the grids `needed`
   // says no to (batch: bucket by bucket, in order; the grid's first point and count);
   // waits for them.
+  // `swap`, when given, runs other surface kernels in place of those the batches ran
+  // (the split of an edited parameter: the same kernel recording or replaying its cuts).
   using GridFilter = std::function<bool(size_t batch, uint32_t firstPoint, uint32_t points)>;
+  using PipelineSwap = std::map<const vk::ComputePipeline*, vk::ComputePipeline*>;
   std::string reshadeKept(const KernelCache& kernels, slc::StringTable& strings, FrameStats& stats,
-                          const GridFilter& needed);
+                          const GridFilter& needed, const PipelineSwap* swap = nullptr);
+  // The first varying plane a kept batch has for a split's cuts (abi::kSplitCacheFloats
+  // of them, past the frame's own).
+  uint32_t splitPlane() const { return planes_ - (keep_ ? abi::kSplitCacheFloats : 0u); }
   // A kept batch's planes as the host reads them: the hider's tag of its hit records, and
   // its varying planes, `stride` floats apart.
   struct KeptPlanes {
@@ -216,7 +223,8 @@ class GridBatch {
   PrintBuffer& prints_;
   const MapStore& maps_;
   uint32_t gridWords_, planes_;
-  float shutterLength_;  // motion blur: the grids of moving primitives carry dPdtime
+  const PipelineSwap* swap_ = nullptr;  // reshadeKept's, while it records
+  float shutterLength_;                 // motion blur: the grids of moving primitives carry dPdtime
   std::unique_ptr<Slot> slots_[2];
   bool keep_;
   std::vector<std::vector<std::unique_ptr<Slot>>> kept_;  // per bucket begun

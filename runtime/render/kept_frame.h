@@ -42,7 +42,19 @@ struct KeptFrame {
   // The pixels as sums of the batches' points (Renderer::recolourEdits), from the last
   // replay that recorded them; none until then.
   std::unique_ptr<RecolourMap> recolour;
+  // The surface shader and parameter whose split (slc::KernelVariant::Split) the last
+  // recoloured edit recorded or replayed: the kept batches' cache planes (from plane
+  // splitPlane on) hold its cuts. Empty: none.
+  const slc::ShaderInterface* splitShader = nullptr;
+  std::string splitParam;
 };
+
+// The one parameter of one surface shader that an edit changed, in every instance it
+// changed (the records against the kept frame's words), or "" when it changed anything
+// else: then `shader` is null.
+std::string editedSurfaceParameter(const KeptFrame& kept, const FramePlan& plan,
+                                   const std::vector<KeptFrame::Span>& edited,
+                                   const slc::ShaderInterface*& shader);
 
 // The plan's identity, as KeptFrame keeps it.
 void describePlan(const FramePlan& plan, const Scene& scene, KeptFrame& into);

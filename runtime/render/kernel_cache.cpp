@@ -13,6 +13,9 @@ std::string variantKey(const slc::KernelVariant& v) {
   std::string key = std::to_string(v.uniformColors) + std::to_string(v.ngIsN);
   for (const auto& [name, plane] : v.paramPlanes) key += "/" + name + "@" + std::to_string(plane);
   for (const auto& [name, plane] : v.outputPlanes) key += "/>" + name + "@" + std::to_string(plane);
+  if (v.split != slc::KernelVariant::Split::None)
+    key += std::string(v.split == slc::KernelVariant::Split::Record ? "/record:" : "/replay:") +
+           v.splitParam + "@" + std::to_string(v.splitPlane);
   return key;
 }
 

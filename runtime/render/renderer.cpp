@@ -373,9 +373,12 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   instances_.run(*k.params, todo);
   stats_.elaborateSeconds = since(t0);
   stats_.instancesElaborated = static_cast<int>(todo.size());
-  bool recoloured =
-      recolourEdits && !redisplace && k.recolour && recolour(k, scene, plan, outputPath, out);
+  const slc::ShaderInterface* splitShader = nullptr;
+  std::string splitParam = editedSurfaceParameter(k, plan, edited, splitShader);
+  bool recoloured = recolourEdits && !redisplace && k.recolour &&
+                    recolour(k, scene, plan, outputPath, out, splitShader, splitParam);
   if (!recoloured) {
+    k.splitShader = nullptr;  // the map (and the grids it names) are made again
     // Hidden and filtered again; with recolourEdits, the hider records the winners for
     // the next edit's map (a displacement edit's too: the map follows the new surfaces).
     k.recolour.reset();
@@ -413,6 +416,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   stats_.replayed = true;
   stats_.redisplaced = redisplace;
   stats_.recoloured = recoloured;
+  stats_.splitReplayed = timed.splitReplayed;
   stats_.device = timed.device;
   stats_.shadeSeconds = timed.shadeSeconds;
   stats_.filterSeconds = timed.filterSeconds;
@@ -428,13 +432,51 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
   return true;
 }
 
+GridBatch::PipelineSwap Renderer::splitKernels(const FramePlan& plan,
+                                               const slc::ShaderInterface& shader,
+                                               const std::string& param, bool record,
+                                               uint32_t plane) {
+  GridBatch::PipelineSwap swap;
+  for (const auto& [key, jobs] : plan.groups) {
+    const Shading& first = *jobs.front().shading;
+    if (first.surface->shader.get() != &shader) continue;
+    std::vector<const slc::ShaderInterface*> lights;
+    for (auto* l : first.lights) lights.push_back(l->shader.get());
+    try {
+      if (slc::splitFloats(shader, lights, param, abi::kSplitCacheFloats) == 0) return {};
+      KernelCache::Kernel& whole = kernels_.get(shader, lights, first.variant);
+      if (!whole.prints.empty()) return {};  // (printf's sites are the whole kernel's)
+      slc::KernelVariant v = first.variant;
+      v.split = record ? slc::KernelVariant::Split::Record : slc::KernelVariant::Split::Replay;
+      v.splitParam = param;
+      v.splitPlane = static_cast<int>(plane);
+      swap[whole.pipeline.get()] = kernels_.get(shader, lights, v).pipeline.get();
+    } catch (const std::exception&) {
+      return {};  // not split: shaded whole
+    }
+  }
+  return swap;
+}
+
 bool Renderer::recolour(KeptFrame& k, const Scene& scene, const FramePlan& plan,
-                        const std::string& outputPath, RenderedImage& img) {
+                        const std::string& outputPath, RenderedImage& img,
+                        const slc::ShaderInterface* splitShader, const std::string& splitParam) {
   const RecolourMap& map = *k.recolour;
-  print(k.batches->reshadeKept(kernels_, shaders_.strings(), stats_,
-                               [&](size_t batch, uint32_t first, uint32_t points) {
-                                 return map.needs(batch, first, points);
-                               }));
+  // An edit of one surface parameter shades the split kernels: the first records the
+  // values the parameter does not reach, the next edits of it load them.
+  GridBatch::PipelineSwap swap;
+  bool replaySplit = splitShader && splitShader == k.splitShader && splitParam == k.splitParam;
+  if (splitShader)
+    swap = splitKernels(plan, *splitShader, splitParam, !replaySplit, k.batches->splitPlane());
+  k.splitShader = swap.empty() ? nullptr : splitShader;
+  k.splitParam = swap.empty() ? "" : splitParam;
+  stats_.splitReplayed = !swap.empty() && replaySplit;
+  print(k.batches->reshadeKept(
+      kernels_, shaders_.strings(), stats_,
+      [&](size_t batch, uint32_t first, uint32_t points) {
+        return map.needs(batch, first, points);
+      },
+      swap.empty() ? nullptr : &swap));
   auto t0 = Clock::now();
   beginImage(plan, cropRect(scene.options), img);
   if (!map.apply(img)) return false;  // a winner turned transparent

@@ -117,7 +117,13 @@ class Renderer {
   // The kept grids shaded again and summed by the kept frame's map (recolourEdits);
   // false when a winner turned transparent.
   bool recolour(KeptFrame& k, const Scene& scene, const FramePlan& plan,
-                const std::string& outputPath, RenderedImage& img);
+                const std::string& outputPath, RenderedImage& img,
+                const slc::ShaderInterface* splitShader, const std::string& splitParam);
+  // The kernels of `shader`'s groups in `plan` split by `param` (recording or replaying
+  // its cuts from plane `plane` on), by the whole kernels they stand for; empty when the
+  // split caches nothing or cannot be built.
+  GridBatch::PipelineSwap splitKernels(const FramePlan& plan, const slc::ShaderInterface& shader,
+                                       const std::string& param, bool record, uint32_t plane);
 
   vk::Context& ctx_;
   ShaderLibrary& shaders_;

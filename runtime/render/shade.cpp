@@ -126,7 +126,12 @@ bool GridBatch::oneAtATime(const KernelCache& kernels) const {
 }
 
 void GridBatch::recordShade(VkCommandBuffer cmd, Slot& s, FrameStats& stats) {
-  for (const Range& r : s.ranges) r.pipeline->dispatch(cmd, buffers(s), &r.push, r.push.gridCount);
+  for (const Range& r : s.ranges) {
+    vk::ComputePipeline* p = r.pipeline;
+    if (swap_)
+      if (auto it = swap_->find(p); it != swap_->end()) p = it->second;
+    p->dispatch(cmd, buffers(s), &r.push, r.push.gridCount);
+  }
   vk::Context::computeBarrier(cmd);
   dispatchStage(cmd, s, &Range::atmos);
   s.timer.stamp(cmd, &stats.device.shade);
@@ -176,8 +181,10 @@ std::string GridBatch::replayBucket(size_t bucket, Hider& hider, const KernelCac
 }
 
 std::string GridBatch::reshadeKept(const KernelCache& kernels, slc::StringTable& strings,
-                                   FrameStats& stats, const GridFilter& needed) {
+                                   FrameStats& stats, const GridFilter& needed,
+                                   const PipelineSwap* swap) {
   bool inOrder = oneAtATime(kernels);
+  swap_ = swap;
   std::string out;
   // Grids not needed are marked culled for this pass (the shading kernels skip them),
   // then given back their flags.
@@ -208,6 +215,7 @@ std::string GridBatch::reshadeKept(const KernelCache& kernels, slc::StringTable&
   for (auto& bucket : kept_)
     for (auto& kept : bucket) out += complete(*kept, kernels, strings);
   for (auto& [word, flags] : flagsBefore) *word = flags;
+  swap_ = nullptr;
   return out;
 }
 
