@@ -16,6 +16,17 @@ slc::CompileResult compile(const std::string& text, slc::CompileOptions opts = {
   return slc::compileSource("test.sl", text, opts, st);
 }
 
+// The shader checked, and its kernel (no lights) compiles and validates.
+void expectKernelValidates(const slc::CompileResult& r) {
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  slc::StringTable st;
+  auto k = slc::emitKernel(*r.interface, {}, st);
+  std::vector<uint32_t> spv;
+  std::string log;
+  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log << k.glsl;
+  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+}
+
 // Every .sl file of the folder compiles, emits GLSL that glslang accepts and SPIR-V
 // that validates; returns how many there were.
 int expectFolderCompiles(const std::string& dir) {
@@ -138,13 +149,7 @@ TEST(Parser, ClassicStyleCodeParses) {
            + (dd > 100 ? color 0 : color (0, 0, 0)) + (Nf . V) * 0;
     }
   )");
-  ASSERT_TRUE(r.interface) << r.diagnostics;
-  slc::StringTable st;
-  auto k = slc::emitKernel(*r.interface, {}, st);
-  std::vector<uint32_t> spv;
-  std::string log;
-  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log << k.glsl;
-  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+  expectKernelValidates(r);
 }
 
 TEST(ShaderInfo, ParametersAndGlobals) {
@@ -181,13 +186,7 @@ TEST(Compiler, TransformsPromoteAFloatToAPoint) {
       Ci = color (a + b + c);
     }
   )");
-  ASSERT_TRUE(r.interface) << r.diagnostics;
-  slc::StringTable st;
-  auto k = slc::emitKernel(*r.interface, {}, st);
-  std::vector<uint32_t> spv;
-  std::string log;
-  ASSERT_TRUE(slc::glslToSpirv(k.glsl, spv, log)) << log;
-  EXPECT_TRUE(slc::validateSpirv(spv, log)) << log;
+  expectKernelValidates(r);
 }
 
 // The split of a shader by one parameter (split.h, the previewer's edits).
