@@ -75,8 +75,7 @@ void Checker::checkShader(Function& f) {
     info.offset = offset;
     fillDefault(info, p.init.get());
     cs_.paramSources.push_back({&p, s});
-    int n = componentCount(p.type.base) * std::max(1, p.type.arrayLen);
-    offset += static_cast<uint32_t>(n);
+    offset += static_cast<uint32_t>(recordWords(p.type));
     cs_.params.push_back(std::move(info));
     declare(s);
   }
@@ -142,8 +141,7 @@ void Checker::fillDefault(ParamInfo& info, const Expr* e) {
     return;
   }
   if (flatten(e)) {
-    int per = componentCount(info.type.base);
-    int n = per * std::max(1, info.type.arrayLen);
+    int n = recordWords(info.type);
     if (static_cast<int>(v.size()) == 1 && n > 1 && info.type.base != Base::Matrix)
       v.assign(static_cast<size_t>(n), v[0]);
     if (info.type.base == Base::Matrix && v.size() == 1) {

@@ -87,19 +87,16 @@ class Splitter {
     return e->kind == ExprKind::Ident ? e->sym : nullptr;
   }
 
-  uint32_t taintedGlobals() const {
-    uint32_t m = 0;
-    for (const Symbol* s : tainted_)
-      if (s && s->kind == SymKind::Global) m |= 1u << s->global;
-    return m;
-  }
-
   // Whether the value of `e` may depend on the parameter.
   bool dep(const Expr& e) {
-    if (e.kind == ExprKind::Ident) return e.sym && tainted_.count(e.sym);
+    if (e.kind == ExprKind::Ident) {
+      if (!e.sym) return false;
+      if (e.sym->kind == SymKind::Global) return (taintedGlobals_ >> e.sym->global) & 1u;
+      return tainted_.count(e.sym) != 0;
+    }
     if (e.kind == ExprKind::Call) {
-      if (e.builtin && (e.builtin->reads & taintedGlobals())) return true;
-      if (e.func && (effects(e.func).reads & taintedGlobals())) return true;
+      if (e.builtin && (e.builtin->reads & taintedGlobals_)) return true;
+      if (e.func && (effects(e.func).reads & taintedGlobals_)) return true;
     }
     for (const auto& k : e.kids)
       if (dep(*k)) return true;
@@ -107,7 +104,15 @@ class Splitter {
   }
 
   void taint(const Symbol* s) {
-    if (s && tainted_.insert(s).second) changed_ = true;
+    if (!s) return;
+    if (s->kind == SymKind::Global)
+      taintGlobals(1u << s->global);
+    else if (tainted_.insert(s).second)
+      changed_ = true;
+  }
+  void taintGlobals(uint32_t mask) {
+    if ((taintedGlobals_ | mask) != taintedGlobals_) changed_ = true;
+    taintedGlobals_ |= mask;
   }
 
   // Any condition inside that depends on the parameter (a loop's exits then do).
@@ -179,11 +184,7 @@ class Splitter {
                              : (e.func && i < e.func->params.size() && e.func->params[i].output);
         if (out) taint(root(*e.kids[i]));
       }
-      if (e.func) {
-        uint32_t w = effects(e.func).writes;
-        for (const Symbol& s : cs_.symbols)
-          if (s.kind == SymKind::Global && ((w >> s.global) & 1u)) taint(&s);
-      }
+      if (e.func) taintGlobals(effects(e.func).writes);
     }
   }
 
@@ -278,7 +279,8 @@ class Splitter {
   }
 
   const CompiledShader& cs_;
-  std::set<const Symbol*> tainted_;
+  std::set<const Symbol*> tainted_;  // locals and parameters
+  uint32_t taintedGlobals_ = 0;      // a bit per slc::Global
   std::map<const Function*, Effects> effects_;
   bool changed_ = false, returnsUnderTaint_ = false;
   int max_ = 0;

@@ -27,5 +27,9 @@ std::string glslType(const Type& t);  // element type for arrays
 // Can a value of type `from` be used where `to` is expected (assignment, argument)?
 bool convertible(const Type& from, const Type& to);
 int componentCount(Base b);  // words per element in parameter records
+// Words a value of the type takes in parameter records (every element of an array).
+inline int recordWords(const Type& t) {
+  return componentCount(t.base) * (t.arrayLen > 0 ? t.arrayLen : 1);
+}
 
 }  // namespace slc

@@ -37,15 +37,11 @@ HiderSettings hiderSettings(const FrameScenes& scenes, const FramePlan& plan, Re
   hs.lensRadius = plan.camera.view.lensRadius;
   hs.invFocus = plan.camera.view.invFocus;
   hs.shutterLength = plan.camera.view.shutterLength;
-  float range[4];
-  for (const Scene* scene : scenes) {
-    for (const Primitive& p : scene->primitives())
-      if (p.trimCurves(range)) {
-        hs.trimmed = true;
-        break;
-      }
-    hs.particles |= scene->hasParticles();
-  }
+  hs.trimmed = anyPrimitive(scenes, [](const Primitive& p) {
+    float range[4];
+    return p.trimCurves(range) != nullptr;
+  });
+  for (const Scene* scene : scenes) hs.particles |= scene->hasParticles();
   hs.occlusion = opt.occlusionCulling;
   hs.solids = plan.solidPrograms;
   if (!hs.solids.empty()) hs.expectTransparency = true;  // every solid's surface is a fragment
@@ -60,11 +56,11 @@ HiderSettings hiderSettings(const FrameScenes& scenes, const FramePlan& plan, Re
   // Colour packed into the sample keys is enough for 8-bit files; anything finer, and
   // output variables, take full-float samples.
   hs.fullFloat = !hs.aovPlanes.empty() || opt.quantOne <= 0 || opt.quantMax > 255;
-  for (const Scene* scene : scenes)
-    for (const auto& p : scene->primitives()) {
-      const glm::vec3& os = p.attrs->opacity;
-      if (os.r < 1 || os.g < 1 || os.b < 1) hs.expectTransparency = true;
-    }
+  if (anyPrimitive(scenes, [](const Primitive& p) {
+        const glm::vec3& os = p.attrs->opacity;
+        return os.r < 1 || os.g < 1 || os.b < 1;
+      }))
+    hs.expectTransparency = true;
   for (const auto& d : opt.displays) {
     if (d.mode.find('z') != std::string::npos) hs.fullFloat = true;  // a float file
     if (d.ownQuantize && (d.quantOne <= 0 || d.quantMax > 255)) hs.fullFloat = true;

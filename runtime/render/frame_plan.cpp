@@ -13,6 +13,13 @@
 
 namespace slvk {
 
+bool anyPrimitive(const FrameScenes& scenes, const std::function<bool(const Primitive&)>& is) {
+  for (const Scene* s : scenes)
+    for (const Primitive& p : s->primitives())
+      if (is(p)) return true;
+  return false;
+}
+
 Camera cameraOf(const FrameScenes& scenes) {
   const Scene& scene = *scenes.front();
   const Options& o = scene.options;
@@ -51,13 +58,9 @@ Camera cameraOf(const FrameScenes& scenes) {
     c.view.lensRadius = o.focalLength / (2.f * o.fstop);
     c.view.invFocus = 1.f / o.focalDistance;
   }
-  if (o.shutter[1] > o.shutter[0])
-    for (const Scene* s : scenes)
-      for (const Primitive& p : s->primitives())
-        if (p.moving()) {
-          c.view.shutterLength = o.shutter[1] - o.shutter[0];
-          break;
-        }
+  if (o.shutter[1] > o.shutter[0] &&
+      anyPrimitive(scenes, [](const Primitive& p) { return p.moving(); }))
+    c.view.shutterLength = o.shutter[1] - o.shutter[0];
   return c;
 }
 
@@ -138,8 +141,8 @@ void bindPrimVars(const geom::PrimVars& vars, Shading& j, std::map<std::string, 
 
 // The output parameter `mode` names in some surface shader of the scene: its channels.
 int outputComps(const FrameScenes& scenes, const std::string& mode) {
-  for (uint32_t si = 0; si < scenes.size(); ++si)
-    for (const Scene* scene = scenes[si]; const auto& p : scene->primitives()) {
+  for (const Scene* scene : scenes)
+    for (const auto& p : scene->primitives()) {
       const Instance* s = p.attrs->surface.get();
       if (!s) continue;
       int idx = s->shader->paramIndex(mode);

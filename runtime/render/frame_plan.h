@@ -3,6 +3,7 @@
 // objects, instances), the output variables' planes, and the primitives grouped by the
 // kernels that shade them (jobs). Nothing here touches the device.
 #include <deque>
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
@@ -27,6 +28,8 @@ struct Camera {
 // `scenes`: the frame's scene, then those its procedurals made (render/procedurals.h);
 // the first one's options and camera are the frame's.
 using FrameScenes = std::vector<const Scene*>;
+// Whether some primitive of the scenes is one `is` picks.
+bool anyPrimitive(const FrameScenes& scenes, const std::function<bool(const Primitive&)>& is);
 Camera cameraOf(const FrameScenes& scenes);
 
 // A display mode that names a surface shader's output parameter: a plane range, which

@@ -121,9 +121,8 @@ std::string editedSurfaceParameter(const KeptFrame& kept, const FramePlan& plan,
         continue;  // (checked below, once the parameter is known)
       const slc::ParamInfo* hit = nullptr;
       for (const slc::ParamInfo& p : s.shader->params) {
-        uint32_t words = static_cast<uint32_t>(slc::componentCount(p.type.base)) *
-                         static_cast<uint32_t>(std::max(1, p.type.arrayLen));
-        if (rel >= p.offset && rel < p.offset + words) hit = &p;
+        if (rel >= p.offset && rel < p.offset + static_cast<uint32_t>(slc::recordWords(p.type)))
+          hit = &p;
       }
       if (!hit || (!param.empty() && hit->name != param)) {
         shader = nullptr;

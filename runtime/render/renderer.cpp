@@ -141,8 +141,8 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
       if (stop && stop->load(std::memory_order_relaxed)) throw RenderStopped();
       ++n;
       const geom::RasterBound& b = ref.bound;
-      // (Once one is reached, the bucket will be drawn again; its grids are drawn on
-      // all the same, so that the procedurals behind them are tested against them.)
+      // (Once one is reached, the rest of the grids are drawn all the same, so that the
+      // procedurals behind them are tested against them.)
       reachProcedurals(b.nearZ);
       if (ref.job->scene < fromScene) continue;  // drawn before the procedurals ran
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;

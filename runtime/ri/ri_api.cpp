@@ -120,7 +120,7 @@ slvk::ParamList convert(RtInt n, RtToken tokens[], RtPointer values[], const Cou
     if (int idx = shader ? shader->paramIndex(p.name) : -1; idx >= 0) {
       const auto& info = shader->params[static_cast<size_t>(idx)];
       own.type = info.type.base == slc::Base::String ? D::Type::String : D::Type::Float;
-      own.arraySize = slc::componentCount(info.type.base) * std::max(1, info.type.arrayLen);
+      own.arraySize = slc::recordWords(info.type);
     }
     D d = front()->scene->declarations().lookup(p.name, p.decl, &own);
     if (!d.known()) {

@@ -26,7 +26,7 @@ std::vector<uint32_t> buildInstanceRecord(const slc::ShaderInterface& shader,
     }
     const slc::ParamInfo& info = shader.params[static_cast<size_t>(idx)];
     int per = slc::componentCount(info.type.base);
-    size_t n = static_cast<size_t>(per * std::max(1, info.type.arrayLen));
+    size_t n = static_cast<size_t>(slc::recordWords(info.type));
     if (info.type.base == slc::Base::String) {
       if (p.strings.size() != n) {
         warn("parameter '" + p.name + "' of '" + name + "' needs " + std::to_string(n) +
