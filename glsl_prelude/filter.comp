@@ -144,8 +144,12 @@ Sample fetchSample(int e, int b, int d, int a, uint c, uint row) {
     q.v = vec4(texelFetch(aovs, int(c * nsamp + s)).x);
 #endif
   }
-  q.p = slvk_sample_pos_from(row, uint(qx), uint(qy), uint(a), uint(b), uint(SX), uint(SY)) -
-        (vec2(float(gBase.x), float(qy)) + 0.5);
+  // slvk_sample_pos_from's position, from the centre of pixel (gBase.x, qy): the
+  // jitter scaled and a constant added.
+  uint h = slvk_mix32(uint(qx) * 0x9E3779B1u ^ row);
+  vec2 j = vec2(float(h & 0xffffu), float(h >> 16)) * (1.0 / 65536.0);
+  q.p = (vec2(float(a), float(b)) + j) * vec2(1.0 / float(SX), 1.0 / float(SY)) +
+        vec2(float(d) - 0.5, -0.5);
   q.inside = inside ? 1.0 : 0.0;
   return q;
 }
@@ -154,6 +158,23 @@ Sample fetchSample(int e, int b, int d, int a, uint c, uint row) {
 void add(int slot, float w, vec4 v) {
   gSum[slot] += w * v;
   gWeight[slot] += w;
+}
+
+// The sums of the strip's columns for the pixel row above or below the walked one
+// (SLVK_FILTER_ROW with an even count of strata rows and a reach of one row): the
+// samples of each half of a pixel's strata reach only the row on their side.
+vec4 gSideSum[BX];
+float gSideWeight[BX];
+void addSide(int i, float w, vec4 v) {
+  gSideSum[i] += w * v;
+  gSideWeight[i] += w;
+}
+// Adds them to sum row k (0: the row above, 2: below) and starts again.
+void endSide(int k) {
+  for (int i = 0; i < BX; ++i) {
+    gSum[k * BX + i] += gSideSum[i], gWeight[k * BX + i] += gSideWeight[i];
+    gSideSum[i] = vec4(0.0), gSideWeight[i] = 0.0;
+  }
 }
 
 // Writes channel c (~0u: rgba) of the pixels in sum row k, the strip's row y, where
@@ -189,6 +210,7 @@ bool rowReaches(int e, int b, int rows) {
 // summed, row e - RY is complete.
 void walk(uint c, uint tw, uint th, uvec2 t0, uint stride) {
   for (int k = 0; k < TR * BX; ++k) gSum[k] = vec4(0.0), gWeight[k] = 0.0;
+  for (int i = 0; i < BX; ++i) gSideSum[i] = vec4(0.0), gSideWeight[i] = 0.0;
   // The rows of the strip inside the tile; a bound that is not a constant also keeps
   // Mesa from unrolling this loop (18 copies of the row took it 0.3 s to compile).
   int rows = min(ROWS, int(th - t0.y));

@@ -34,6 +34,9 @@ std::string rowWalk(const FilterVariant& v) {
   float hx = v.width[0] * 0.5f;
   int rx = filterReach(v.width[0]), ry = filterReach(v.width[1]);
   auto num = [](int i) { return std::to_string(i); };
+  // With an even count of strata rows, the upper half's samples lie above their row's
+  // centre and the lower half's below it.
+  const bool sided = ry == 1 && v.samplesY % 2 == 0;
   // One sample's sums, for column offset d (a constant or the loop's variable) and the
   // strip columns it reaches; `reached`, when not empty, is GLSL that zeroes the x factor
   // of a column the loop's d cannot reach.
@@ -41,10 +44,22 @@ std::string rowWalk(const FilterVariant& v) {
                     const std::string& depth, const std::string& reached) {
     std::string code = " { Sample q = fetchSample(e, b, " + d + ", " + num(a) + ", c, row);";
     code += depth;
-    if (ry == 1) {
+    if (sided) {
       // A sample lies within half a pixel of its own row's centre, so only the row on its
-      // side can be within a half width of 1 or less (the factors are even): two
-      // factors, not three.
+      // side can be within a half width of 1 or less (the factors are even): its own
+      // row's factor and the side's, whose sums wait in gSide until the rows of strata
+      // on that side are done.
+      code +=
+          " float y1 = reaches(0, b, SY, HY, 0) ? factor(q.p.y, HY) : 0.0;"
+          " float ys = factor(abs(q.p.y) - 1.0, HY);";
+      for (int i : columns)
+        code += " float x" + num(i) + " = " + reached + "q.inside * factor(q.p.x - " + num(i) +
+                ".0, HX); add(" + num(bx + i) + ", x" + num(i) + " * y1, q.v); addSide(" + num(i) +
+                ", x" + num(i) + " * ys, q.v);";
+      return code + " }";
+    } else if (ry == 1) {
+      // As above, but a row of strata may straddle the centre (an odd count of them):
+      // both sides' factors, one of them zero.
       code +=
           " float y1 = reaches(0, b, SY, HY, 0) ? factor(q.p.y, HY) : 0.0;"
           " float yf = factor(abs(q.p.y) - 1.0, HY);"
@@ -63,7 +78,9 @@ std::string rowWalk(const FilterVariant& v) {
     }
     return code + " }";
   };
-  std::string code = " for (int b = 0; b < SY; ++b) if (rowReaches(e, b, rows)) {";
+  std::string code = " for (int b = 0; b < SY; ++b) {";
+  code += sided ? " if (b == SY / 2) endSide(0);" : "";
+  code += " if (rowReaches(e, b, rows)) {";
   for (int a = 0; a < v.samplesX; ++a) {
     code += " { uint row = rowHash(e, b, " + num(a) + ");";
     if (bx == 1) {
@@ -88,7 +105,7 @@ std::string rowWalk(const FilterVariant& v) {
     }
     code += " }";
   }
-  return code + " }";
+  return code + " } }" + (sided ? " endSide(2);" : "");
 }
 
 }  // namespace
