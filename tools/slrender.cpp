@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 
+#include "core/memory.h"
 #include "image/image_io.h"
 #include "image/tiff_file.h"
 #include "image/write_image.h"
@@ -151,6 +152,7 @@ void usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  slvk::restartWithHugePageHeap(argv);  // first: it may start this process again
   // First of all: a signal during start-up stops the first frame as well.
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);

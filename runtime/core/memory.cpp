@@ -5,6 +5,9 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 namespace slvk {
 
@@ -25,6 +28,32 @@ void adviseHugePages(void* p, size_t bytes) {
   auto end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(huge - 1);
   // Advice only: where the kernel has no huge pages, the memory is as it was.
   if (end > start) madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);
+}
+
+void restartWithHugePageHeap(char** argv) {
+  // The marker holds what GLIBC_TUNABLES was: "-" when unset, else "=" and its value.
+  const char* kMarker = "SLVK_HEAP_TUNABLES";
+  const char* kTunable = "glibc.malloc.hugetlb=1";
+  auto giveBack = [&](const char* was) {
+    if (was[0] == '=')
+      setenv("GLIBC_TUNABLES", was + 1, 1);
+    else
+      unsetenv("GLIBC_TUNABLES");
+    unsetenv(kMarker);
+  };
+  if (const char* was = std::getenv(kMarker)) {
+    std::string copy = was;
+    giveBack(copy.c_str());
+    return;
+  }
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (!argv || !argv[0] || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb"))) return;
+  std::string was = tunables ? std::string("=") + tunables : "-";
+  std::string asked = tunables && *tunables ? std::string(tunables) + ":" + kTunable : kTunable;
+  setenv(kMarker, was.c_str(), 1);
+  setenv("GLIBC_TUNABLES", asked.c_str(), 1);
+  execv("/proc/self/exe", argv);
+  giveBack(was.c_str());  // (it could not: on as it is)
 }
 
 size_t physicalBytes() {

@@ -17,6 +17,15 @@ size_t physicalBytes();
 // buffers and images would fault longer than the renderer fills them.
 void adviseHugePages(void* p, size_t bytes);
 
+// Starts this process again, at once, with glibc's malloc advising its heap and its
+// mapped chunks for huge pages (the tunable glibc.malloc.hugetlb, which glibc reads only
+// when a process starts): the allocations of a frame, of a scene read from a file and
+// of lavapipe's device memory then fault once per 2 MiB, not per 4 KiB. Call it first
+// in main; it returns at once in the process started again (which gives GLIBC_TUNABLES
+// back as it was, for the processes it starts), where GLIBC_TUNABLES already names the
+// tunable, or when the process cannot start itself again.
+void restartWithHugePageHeap(char** argv);
+
 // Room for n elements in v; memory it takes fresh is advised for huge pages. What v held
 // is kept only when it had the room already.
 template <class T>

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory.h"
 #include "globals.h"
 #include "render/renderer.h"
 #include "ri/rib_reader.h"
@@ -101,6 +102,7 @@ double kernelRate(slvk::vk::Context& ctx, slvk::ShaderLibrary& shaders, const sl
 }  // namespace
 
 int main(int argc, char** argv) {
+  slvk::restartWithHugePageHeap(argv);  // first: it may start this process again
   int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   std::vector<std::string> scenes;
   for (int i = 2; i < argc; ++i) scenes.push_back(argv[i]);

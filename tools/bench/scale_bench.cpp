@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory.h"
 #include "render/renderer.h"
 #include "shade/shader_library.h"
 #include "vk/context.h"
@@ -132,6 +133,7 @@ void buildPoints(slvk::Scene& s, long long count, int bucket) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  slvk::restartWithHugePageHeap(argv);  // first: it may start this process again
   long long target = argc > 1 ? std::atoll(argv[1]) : 1000000;
   int bucket = 0;
   std::string kind = "spheres";

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory.h"
 #include "image/image_io.h"
 #include "image/write_image.h"
 #include "panel.h"
@@ -70,6 +71,7 @@ struct Figure {
 }  // namespace
 
 int main(int argc, char** argv) {
+  slvk::restartWithHugePageHeap(argv);  // first: it may start this process again
   std::string rib, screenshot, windowShot;
   std::vector<std::string> shaderDirs, sets, reloads;
   bool demo = false, quit = false, bench = false, exactEdits = false;
