@@ -9,7 +9,8 @@
 //     constants (the same for every grid of a dispatch); the hider reads the rest.
 //   1 parameter words: the frame record at 0 (space matrices), object records,
 //     instance records (shader->current, current->shader, "given" bits, values).
-//   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
+//   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i];
+//     binding 6 is the same buffer as float texels, which the kernels read.
 
 #include_abi
 
@@ -34,6 +35,12 @@ void slvk_put16(uint w, mat4 m) {
 layout(std430, set = 0, binding = 1) readonly buffer SlvkParams { uint slvk_params[]; };
 #endif
 layout(std430, set = 0, binding = 2) buffer SlvkVarying { float slvk_var[]; };
+// The same planes as a uniform texel buffer, for the reads: on lavapipe (Mesa 22) a
+// storage-buffer read whose address differs per lane is a loop over the lanes with two
+// branches each, a texel fetch one vector gather. Nothing a kernel reads is written by
+// the same dispatch for another point (the derivatives trade through shared memory), so
+// the two views never disagree.
+layout(set = 0, binding = 6) uniform samplerBuffer slvk_var_texels;
 // Push constants carry the instance bases of the grids of one dispatch: values
 // derived from push constants are known to be uniform, so lavapipe reads parameters
 // with scalar loads instead of per-lane gathers (2.3x faster plastic with 4 lights).
@@ -117,7 +124,9 @@ void slvk_loop_stopped() {
     atomicOr(slvk_grids[slvk_rec + SLVK_GRID_FLAGS], SLVK_GRID_FLAG_LOOP_STOPPED);
 }
 
-float slvk_load1(uint plane) { return slvk_var[plane * slvk_pc.stride + slvk_pt]; }
+float slvk_load1(uint plane) {
+  return texelFetch(slvk_var_texels, int(plane * slvk_pc.stride + slvk_pt)).x;
+}
 vec3 slvk_load3(uint plane) {
   return vec3(slvk_load1(plane), slvk_load1(plane + 1u), slvk_load1(plane + 2u));
 }

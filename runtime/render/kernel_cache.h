@@ -16,10 +16,6 @@ namespace slvk {
 
 std::string variantKey(const slc::KernelVariant& v);
 
-// A shading kernel's buffers: grids, parameters, varying planes, printf records, map
-// texels and the map table (glsl_prelude/prelude.glsl and maps.glsl).
-constexpr uint32_t kShadeBuffers = 6;
-
 class KernelCache {
  public:
   struct Kernel {

@@ -9,7 +9,7 @@
 namespace slvk {
 
 std::vector<const vk::Buffer*> GridBatch::buffers(const Slot& s) const {
-  return {&s.grids, &params_, &s.var, &prints_.buffer(), &maps_.texels(), &maps_.table()};
+  return {&s.grids, &params_, &s.var, &prints_.buffer(), &maps_.texels(), &maps_.table(), &s.var};
 }
 
 void GridBatch::dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage) {

@@ -45,6 +45,12 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   return p;
 }
 
+std::vector<VkFormat> shadeBufferFormats() {
+  std::vector<VkFormat> formats(kShadeBuffers, VK_FORMAT_UNDEFINED);
+  formats.back() = VK_FORMAT_R32_SFLOAT;
+  return formats;
+}
+
 PipelineBuildStats pipelineBuildStats() {
   std::lock_guard<std::mutex> lock(statsMutex);
   return totals;

@@ -18,6 +18,13 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
                                                    uint32_t pushBytes, uint32_t gridSlot = 0,
                                                    const std::vector<VkFormat>& texelFormats = {});
 
+// A shading kernel's buffers: grids, parameters, varying planes, printf records, map
+// texels, the map table (glsl_prelude/prelude.glsl and maps.glsl), and the varying
+// planes again as float texels (what the kernel reads).
+inline constexpr uint32_t kShadeBuffers = 7;
+// Their formats for buildPipeline: storage buffers but the last.
+std::vector<VkFormat> shadeBufferFormats();
+
 // The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V
 // (glslang), and pipeline creation (SPIR-V to NIR to LLVM on lavapipe, or a hit in
 // Mesa's disk cache). Safe to read while pipelines build on other threads.

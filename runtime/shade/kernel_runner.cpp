@@ -42,8 +42,8 @@ KernelRunner::~KernelRunner() = default;
 
 void KernelRunner::setKernelSource(const std::string& glsl) {
   glsl_ = glsl;
-  pipe_ =
-      buildPipeline(ctx_, glsl_, "the kernel of '" + shader_.name + "'", 6, sizeof(abi::ShadePush));
+  pipe_ = buildPipeline(ctx_, glsl_, "the kernel of '" + shader_.name + "'", kShadeBuffers,
+                        sizeof(abi::ShadePush), 0, shadeBufferFormats());
 }
 
 void KernelRunner::setMaps(const vk::Buffer& texels, const vk::Buffer& table) {
@@ -113,9 +113,10 @@ double KernelRunner::run(int reps) {
   auto t0 = std::chrono::steady_clock::now();
   ctx_.run([&](VkCommandBuffer cmd) {
     for (int r = 0; r < reps; ++r) {
-      pipe_->dispatch(
-          cmd, {grid_.get(), params_.get(), var_.get(), &print_.buffer(), mapTexels_, mapTable_},
-          &push, grids_);
+      pipe_->dispatch(cmd,
+                      {grid_.get(), params_.get(), var_.get(), &print_.buffer(), mapTexels_,
+                       mapTable_, var_.get()},
+                      &push, grids_);
       vk::Context::computeBarrier(cmd);
     }
   });
