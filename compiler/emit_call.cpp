@@ -21,7 +21,7 @@ std::string Emitter::printfCall(const Expr& e) {
   for (size_t i = 1; i < e.kids.size(); ++i)
     h << (i > 1 ? ", " : "") << glslType(e.kids[i]->type) << " a" << i;
   h << ") {\n  if (slvk_spare) return;\n"
-    << "  if ((slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
+    << "  if ((slvk_grid(slvk_rec + SLVK_GRID_FLAGS) & SLVK_GRID_FLAG_QUIET) != 0u) return;\n"
     << "  uint r = atomicAdd(slvk_print_count, " << records << "u);\n"
     << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"
     << "  if (w + " << records

@@ -36,8 +36,8 @@ std::string Emitter::spaceMatrix(const Expr& space, bool toCurrent) {
       return toCurrent ? "slvk_pm(SLVK_FRAME_WORLD_TO_CURRENT)"
                        : "slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD)";
     if (n == "object")
-      return toCurrent ? "slvk_pm(slvk_obase + SLVK_OBJECT_TO_CURRENT)"
-                       : "slvk_pm(slvk_obase + SLVK_OBJECT_FROM_CURRENT)";
+      return toCurrent ? "slvk_opm(slvk_obase + SLVK_OBJECT_TO_CURRENT)"
+                       : "slvk_opm(slvk_obase + SLVK_OBJECT_FROM_CURRENT)";
     if (n == "shader")
       return toCurrent ? "slvk_pm(" + ibase_ + " + SLVK_INSTANCE_TO_CURRENT)"
                        : "slvk_pm(" + ibase_ + " + SLVK_INSTANCE_FROM_CURRENT)";

@@ -41,7 +41,7 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
     } else if ((!read || cs.cls == ShaderClass::Surface) && G == Global::Oi) {
       o << "  " << name << " = vec3(1.0);\n";
     } else if (variant.uniformColors && (G == Global::Cs || G == Global::Os)) {
-      o << "  " << name << " = slvk_pv(slvk_obase + "
+      o << "  " << name << " = slvk_opv(slvk_obase + "
         << (G == Global::Cs ? "SLVK_OBJECT_CS" : "SLVK_OBJECT_OS") << ");\n";
     } else if (variant.ngIsN && G == Global::Ng) {
       o << "  " << name << " = slvk_load3(" << globalInfo(Global::N).plane << "u);\n";

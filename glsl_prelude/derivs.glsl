@@ -6,8 +6,8 @@
 
 shared float slvk_xch[3u * SLVK_GRID_MAX_POINTS];
 
-uint slvk_gi() { return slvk_lp >= slvk_npts ? 0u : slvk_lp % slvk_grids[slvk_rec + SLVK_GRID_NU]; }
-uint slvk_gj() { return slvk_lp >= slvk_npts ? 0u : slvk_lp / slvk_grids[slvk_rec + SLVK_GRID_NU]; }
+uint slvk_gi() { return slvk_lp >= slvk_npts ? 0u : slvk_lp % slvk_grid(slvk_rec + SLVK_GRID_NU); }
+uint slvk_gj() { return slvk_lp >= slvk_npts ? 0u : slvk_lp / slvk_grid(slvk_rec + SLVK_GRID_NU); }
 
 // d/dk of component c at point k of a line of n points with stride s (in lattice steps),
 // in this grid's part of the exchange.
@@ -30,7 +30,7 @@ void slvk_exchange(vec3 x, uint comps, out vec3 ddu, out vec3 ddv) {
     slvk_xch[2u * SLVK_GRID_MAX_POINTS + l] = x.z;
   }
   barrier();
-  uint nu = slvk_grids[slvk_rec + SLVK_GRID_NU], nv = slvk_grids[slvk_rec + SLVK_GRID_NV];
+  uint nu = slvk_grid(slvk_rec + SLVK_GRID_NU), nv = slvk_grid(slvk_rec + SLVK_GRID_NV);
   uint i = slvk_gi(), j = slvk_gj(), k = j * nu + i;
   float du = slvk_load1(SLVK_PLANE_DU), dv = slvk_load1(SLVK_PLANE_DV);
   float su = du != 0.0 ? 1.0 / du : 0.0, sv = dv != 0.0 ? 1.0 / dv : 0.0;

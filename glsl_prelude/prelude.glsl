@@ -41,6 +41,20 @@ layout(std430, set = 0, binding = 2) buffer SlvkVarying { float slvk_var[]; };
 // the same dispatch for another point (the derivatives trade through shared memory), so
 // the two views never disagree.
 layout(set = 0, binding = 6) uniform samplerBuffer slvk_var_texels;
+#ifdef SLVK_PARAMS_WRITABLE
+// Instance initialisation has no grids and writes the parameters: plain reads.
+uint slvk_grid(uint w) { return slvk_grids[w]; }
+float slvk_opf(uint w) { return uintBitsToFloat(slvk_params[w]); }
+#else
+// Reads whose address differs per lane, as texels for the same reason: the grid
+// records (a lane's grid is its own in packed workgroups) and the object records (grids
+// of any objects share a dispatch). Reads at uniform addresses (the instance's
+// parameters, the frame record) stay scalar loads from the storage buffers.
+layout(set = 0, binding = 7) uniform usamplerBuffer slvk_grid_texels;
+layout(set = 0, binding = 8) uniform usamplerBuffer slvk_param_texels;
+uint slvk_grid(uint w) { return texelFetch(slvk_grid_texels, int(w)).x; }
+float slvk_opf(uint w) { return uintBitsToFloat(texelFetch(slvk_param_texels, int(w)).x); }
+#endif
 // Push constants carry the instance bases of the grids of one dispatch: values
 // derived from push constants are known to be uniform, so lavapipe reads parameters
 // with scalar loads instead of per-lane gathers (2.3x faster plastic with 4 lights).
@@ -86,8 +100,8 @@ bool slvk_begin() {
   uint g;
   bool alone;
   if (SLVK_GRID_PACKED != 0u) {
-    uint e = slvk_grids[slvk_pc.firstGrid + gl_WorkGroupID.x * gl_WorkGroupSize.x +
-                        gl_LocalInvocationID.x];
+    uint e = slvk_grid(slvk_pc.firstGrid + gl_WorkGroupID.x * gl_WorkGroupSize.x +
+                       gl_LocalInvocationID.x);
     g = e & 0xffffu;
     slvk_lp = (e >> 16) & 0xffu;
     alone = (e >> 24) != 0u;
@@ -98,14 +112,14 @@ bool slvk_begin() {
   }
   slvk_xbase = gl_LocalInvocationID.x - slvk_lp;
   slvk_rec = g * slvk_pc.gridWords;
-  bool culled = (slvk_grids[slvk_rec + SLVK_GRID_FLAGS] & SLVK_GRID_FLAG_CULLED) != 0u;
+  bool culled = (slvk_grid(slvk_rec + SLVK_GRID_FLAGS) & SLVK_GRID_FLAG_CULLED) != 0u;
   if (alone && culled) return false;
-  slvk_npts = max(slvk_grids[slvk_rec + SLVK_GRID_POINT_COUNT], 1u);
+  slvk_npts = max(slvk_grid(slvk_rec + SLVK_GRID_POINT_COUNT), 1u);
   slvk_spare = slvk_lp >= slvk_npts || culled;
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
-  slvk_pt = slvk_grids[slvk_rec + SLVK_GRID_FIRST_POINT] + min(slvk_lp, slvk_npts - 1u);
+  slvk_pt = slvk_grid(slvk_rec + SLVK_GRID_FIRST_POINT) + min(slvk_lp, slvk_npts - 1u);
   slvk_sbase = slvk_pc.surfaceBase;
-  slvk_obase = slvk_grids[slvk_rec + SLVK_GRID_OBJECT_BASE];  // grids of any object share a dispatch
+  slvk_obase = slvk_grid(slvk_rec + SLVK_GRID_OBJECT_BASE);  // grids of any object share a dispatch
   slvk_lbase = 0u;
   slvk_in_grid = true;
   return true;
@@ -144,6 +158,14 @@ void slvk_store3(uint plane, vec3 x) {
 float slvk_pf(uint w) { return uintBitsToFloat(slvk_params[w]); }
 vec3 slvk_pv(uint w) { return vec3(slvk_pf(w), slvk_pf(w + 1u), slvk_pf(w + 2u)); }
 uint slvk_ps(uint w) { return slvk_params[w]; }
+// An object record's values (slvk_obase + ...).
+vec3 slvk_opv(uint w) { return vec3(slvk_opf(w), slvk_opf(w + 1u), slvk_opf(w + 2u)); }
+mat4 slvk_opm(uint w) {
+  return mat4(slvk_opf(w), slvk_opf(w + 1u), slvk_opf(w + 2u), slvk_opf(w + 3u),
+              slvk_opf(w + 4u), slvk_opf(w + 5u), slvk_opf(w + 6u), slvk_opf(w + 7u),
+              slvk_opf(w + 8u), slvk_opf(w + 9u), slvk_opf(w + 10u), slvk_opf(w + 11u),
+              slvk_opf(w + 12u), slvk_opf(w + 13u), slvk_opf(w + 14u), slvk_opf(w + 15u));
+}
 mat4 slvk_pm(uint w) {
   return mat4(slvk_pf(w), slvk_pf(w + 1u), slvk_pf(w + 2u), slvk_pf(w + 3u),
               slvk_pf(w + 4u), slvk_pf(w + 5u), slvk_pf(w + 6u), slvk_pf(w + 7u),
@@ -156,7 +178,7 @@ bool slvk_given(uint base, uint index) {
 }
 #ifdef SLVK_LIGHTS_IN_GRID
 // More lights than the push constants hold: read the bases from the grid record.
-uint slvk_light_base(uint j) { return slvk_grids[slvk_rec + SLVK_GRID_LIGHT_BASES + j]; }
+uint slvk_light_base(uint j) { return slvk_grid(slvk_rec + SLVK_GRID_LIGHT_BASES + j); }
 #else
 uint slvk_light_base(uint j) { return slvk_pc.lightBase[j]; }
 #endif
@@ -175,7 +197,7 @@ mat4 slvk_named_space(uint id, bool toCurrent) {
 mat4 slvk_to_cur(uint id, uint ibase) {
   switch (id) {
     case 1u: case 5u: return mat4(1.0);
-    case 2u: return slvk_pm(slvk_obase + SLVK_OBJECT_TO_CURRENT);
+    case 2u: return slvk_opm(slvk_obase + SLVK_OBJECT_TO_CURRENT);
     case 3u: return slvk_pm(ibase + SLVK_INSTANCE_TO_CURRENT);
     case 4u: return slvk_pm(SLVK_FRAME_WORLD_TO_CURRENT);
     case 6u: return slvk_pm(SLVK_FRAME_SCREEN_TO_CURRENT);
@@ -187,7 +209,7 @@ mat4 slvk_to_cur(uint id, uint ibase) {
 mat4 slvk_from_cur(uint id, uint ibase) {
   switch (id) {
     case 1u: case 5u: return mat4(1.0);
-    case 2u: return slvk_pm(slvk_obase + SLVK_OBJECT_FROM_CURRENT);
+    case 2u: return slvk_opm(slvk_obase + SLVK_OBJECT_FROM_CURRENT);
     case 3u: return slvk_pm(ibase + SLVK_INSTANCE_FROM_CURRENT);
     case 4u: return slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD);
     case 6u: return slvk_pm(SLVK_FRAME_CURRENT_TO_SCREEN);

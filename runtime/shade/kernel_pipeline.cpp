@@ -47,7 +47,8 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
 
 std::vector<VkFormat> shadeBufferFormats() {
   std::vector<VkFormat> formats(kShadeBuffers, VK_FORMAT_UNDEFINED);
-  formats.back() = VK_FORMAT_R32_SFLOAT;
+  formats[6] = VK_FORMAT_R32_SFLOAT;
+  formats[7] = formats[8] = VK_FORMAT_R32_UINT;
   return formats;
 }
 

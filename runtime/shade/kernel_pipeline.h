@@ -19,10 +19,11 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
                                                    const std::vector<VkFormat>& texelFormats = {});
 
 // A shading kernel's buffers: grids, parameters, varying planes, printf records, map
-// texels, the map table (glsl_prelude/prelude.glsl and maps.glsl), and the varying
-// planes again as float texels (what the kernel reads).
-inline constexpr uint32_t kShadeBuffers = 7;
-// Their formats for buildPipeline: storage buffers but the last.
+// texels, the map table (glsl_prelude/prelude.glsl and maps.glsl), then as texels
+// (what the kernel reads where the address differs per lane) the varying planes, the
+// grids and the parameters.
+inline constexpr uint32_t kShadeBuffers = 9;
+// Their formats for buildPipeline: storage buffers, then the texels'.
 std::vector<VkFormat> shadeBufferFormats();
 
 // The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V

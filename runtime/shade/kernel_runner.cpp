@@ -115,7 +115,7 @@ double KernelRunner::run(int reps) {
     for (int r = 0; r < reps; ++r) {
       pipe_->dispatch(cmd,
                       {grid_.get(), params_.get(), var_.get(), &print_.buffer(), mapTexels_,
-                       mapTable_, var_.get()},
+                       mapTable_, var_.get(), grid_.get(), params_.get()},
                       &push, grids_);
       vk::Context::computeBarrier(cmd);
     }
