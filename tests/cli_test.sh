@@ -67,6 +67,22 @@ check "slrender writes a TIFF without the image writer" 'SLVK_IMAGE_WRITER=/none
 "$bin/slrender" "$tmp/s.rib" -o "$tmp/st.png" --stats > "$tmp/stats.txt" 2>/dev/null
 check "slrender --stats prints the life cycle and cache tables" 'grep -q "^Life cycle" "$tmp/stats.txt" && grep -q "^  evaluate + hide" "$tmp/stats.txt" && grep -q "^  bound instance" "$tmp/stats.txt"'
 check "slrender --stats splits cold start and device time" 'grep -q "^Cold start" "$tmp/stats.txt" && grep -q "^Device time" "$tmp/stats.txt"'
+# slrender starts itself again with glibc's huge-page heap (restartWithHugePageHeap); the
+# programs it runs see the environment it was given, without the tunable or the marker.
+cat > "$tmp/env_helper.sh" <<'SH'
+while read detail data; do
+  printf '%s|%s\n' "${GLIBC_TUNABLES-unset}" "${SLVK_HEAP_TUNABLES-unset}" > "$1"
+  printf '\377'
+done
+SH
+sed "s|^Surface \"plastic\"|Procedural \"RunProgram\" [\"sh $tmp/env_helper.sh $tmp/env_seen.txt\" \"\"] [-1 1 -1 1 -1 1]|" \
+  "$tmp/s.rib" > "$tmp/env.rib"
+GLIBC_TUNABLES=glibc.malloc.check=0 "$bin/slrender" "$tmp/env.rib" -o "$tmp/env1.tif" 2>/dev/null
+check "a program slrender runs sees GLIBC_TUNABLES as the caller set it" '[ "$(cat "$tmp/env_seen.txt")" = "glibc.malloc.check=0|unset" ]'
+rm -f "$tmp/env_seen.txt"
+env -u GLIBC_TUNABLES "$bin/slrender" "$tmp/env.rib" -o "$tmp/env2.tif" 2>/dev/null
+check "... and unset where the caller had not set it" '[ "$(cat "$tmp/env_seen.txt")" = "unset|unset" ]'
+
 # A two-frame RIB: the depth pass from the light, MakeShadow, the beauty pass. -o names
 # the picture, not the depth file.
 mkdir -p "$tmp/shadow" && (cd "$tmp/shadow" && "$bin/slrender" "$src/tests/scenes/shadowed_spot.rib" -o beauty.png --stats > stats.txt 2> err.txt)
