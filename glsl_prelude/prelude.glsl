@@ -9,8 +9,10 @@
 //     constants (the same for every grid of a dispatch); the hider reads the rest.
 //   1 parameter words: the frame record at 0 (space matrices), object records,
 //     instance records (shader->current, current->shader, "given" bits, values).
-//   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i];
-//     binding 6 is the same buffer as float texels, which the kernels read.
+//   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
+//   3 printf records, 4 and 5 map texels and the map table (maps.glsl).
+//   6, 7, 8 buffers 2, 0 and 1 again as texels, for the reads whose address differs
+//     per lane (below); stores, atomics and uniform reads use 0, 1 and 2.
 
 #include_abi
 
