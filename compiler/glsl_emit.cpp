@@ -125,11 +125,12 @@ bool takesDerivatives(const Function& f, int depth = 0) {
 }
 }  // namespace
 
-int splitFloats(const ShaderInterface& iface, const std::vector<const ShaderInterface*>& lights,
-                const std::string& param, int maxFloats) {
-  for (const ShaderInterface* l : lights)
-    if (readsSurfaceParameters(withSource(*l))) return 0;
-  return splitShader(withSource(iface), param, maxFloats).floats;
+int splitFloats(const ShaderInterface& iface,
+                const std::vector<const ShaderInterface*>& lightIfaces, const std::string& param,
+                int maxFloats) {
+  std::vector<const CompiledShader*> lights;
+  for (const ShaderInterface* l : lightIfaces) lights.push_back(&withSource(*l));
+  return splitShader(withSource(iface), lights, param, maxFloats).floats;
 }
 
 KernelSource emitKernel(const ShaderInterface& iface,
@@ -233,9 +234,7 @@ KernelSource emitKernel(const ShaderInterface& iface,
   Emitter& em = surfaceEm;
   ShaderSplit split;
   if (variant.split != KernelVariant::Split::None) {
-    bool lightsReadSurface = false;
-    for (const CompiledShader* l : lights) lightsReadSurface |= readsSurfaceParameters(*l);
-    if (!lightsReadSurface) split = splitShader(shader, variant.splitParam, abi::kSplitCacheFloats);
+    split = splitShader(shader, lights, variant.splitParam, abi::kSplitCacheFloats);
     em.split_ = &split;
     em.splitRecord_ = variant.split == KernelVariant::Split::Record;
     em.splitPlane_ = variant.splitPlane;

@@ -286,13 +286,7 @@ class Splitter {
   int max_ = 0;
 };
 
-}  // namespace
-
-ShaderSplit splitShader(const CompiledShader& shader, const std::string& param, int maxFloats) {
-  return Splitter(shader).run(param, maxFloats);
-}
-
-namespace {
+// Whether a light reads the surface's parameters (surface()).
 bool callsSurface(const Expr& e) {
   if (e.kind == ExprKind::Call && e.name == "surface") return true;
   for (const auto& k : e.kids)
@@ -308,8 +302,6 @@ bool callsSurface(const Stmt& s) {
     if (b && callsSurface(*b)) return true;
   return false;
 }
-}  // namespace
-
 bool readsSurfaceParameters(const CompiledShader& light) {
   if (light.program.shader && light.program.shader->body &&
       callsSurface(*light.program.shader->body))
@@ -317,6 +309,15 @@ bool readsSurfaceParameters(const CompiledShader& light) {
   for (const Function* f : light.usedFunctions)
     if (f && f->body && callsSurface(*f->body)) return true;
   return false;
+}
+}  // namespace
+
+ShaderSplit splitShader(const CompiledShader& shader,
+                        const std::vector<const CompiledShader*>& lights, const std::string& param,
+                        int maxFloats) {
+  for (const CompiledShader* l : lights)
+    if (readsSurfaceParameters(*l)) return {};
+  return Splitter(shader).run(param, maxFloats);
 }
 
 }  // namespace slc

@@ -10,6 +10,7 @@
 // bodies, predicated code, or under a condition that depends on the parameter).
 #include <map>
 #include <string>
+#include <vector>
 
 #include "shader.h"
 
@@ -20,13 +21,12 @@ struct ShaderSplit {
   int floats = 0;                   // of the cache, per point
 };
 
-// The cuts of `shader`'s body for `param`, at most `maxFloats` floats of them; none
-// when the parameter is unknown or nothing is worth caching.
-ShaderSplit splitShader(const CompiledShader& shader, const std::string& param, int maxFloats);
-
-// Whether a light shader reads the surface's parameters (surface()): then what it
-// lights depends on them, and a surface compiled with it is not split.
-bool readsSurfaceParameters(const CompiledShader& light);
+// The cuts of `shader`'s body, compiled with `lights`, for `param`: at most `maxFloats`
+// floats of them; none when the parameter is unknown, nothing is worth caching, or a
+// light reads the surface's parameters (surface(): what it lights depends on them).
+ShaderSplit splitShader(const CompiledShader& shader,
+                        const std::vector<const CompiledShader*>& lights, const std::string& param,
+                        int maxFloats);
 
 // Floats a cut of this type takes in the cache (0: not cached: strings, matrices, arrays).
 int cutFloats(const Type& t);

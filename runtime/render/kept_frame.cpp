@@ -96,20 +96,12 @@ bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& 
   return true;
 }
 
-}  // namespace slvk
-
-namespace slvk {
-
 std::string editedSurfaceParameter(const KeptFrame& kept, const FramePlan& plan,
                                    const std::vector<KeptFrame::Span>& edited,
                                    const slc::ShaderInterface*& shader) {
   shader = nullptr;
   std::string param;
   const std::vector<uint32_t>& now = plan.records->words();
-  // The "given" bits, a word per 32 parameters, before the parameters.
-  auto maskWords = [](const slc::ShaderInterface& sh) {
-    return static_cast<uint32_t>((sh.params.size() + 31) / 32);
-  };
   for (const KeptFrame::Span& s : edited) {
     if (s.shader->cls != slc::ShaderClass::Surface || (shader && s.shader != shader)) return "";
     shader = s.shader;
@@ -117,7 +109,7 @@ std::string editedSurfaceParameter(const KeptFrame& kept, const FramePlan& plan,
       if (now[w] == kept.words[w]) continue;
       uint32_t rel = w - s.base;
       // The mask of the parameters given: the bit of the edited one may change.
-      if (rel >= abi::kInstanceGivenMask && rel < abi::kInstanceGivenMask + maskWords(*s.shader))
+      if (rel >= abi::kInstanceGivenMask && rel < abi::kInstanceGivenMask + s.shader->maskWords)
         continue;  // (checked below, once the parameter is known)
       const slc::ParamInfo* hit = nullptr;
       for (const slc::ParamInfo& p : s.shader->params) {
@@ -138,7 +130,7 @@ std::string editedSurfaceParameter(const KeptFrame& kept, const FramePlan& plan,
   // Given-mask changes of other parameters than this one make it no single edit.
   int idx = shader->paramIndex(param);
   for (const KeptFrame::Span& s : edited)
-    for (uint32_t k = 0; k < maskWords(*s.shader); ++k) {
+    for (uint32_t k = 0; k < s.shader->maskWords; ++k) {
       uint32_t w = s.base + abi::kInstanceGivenMask + k;
       uint32_t diff = now[w] ^ kept.words[w];
       uint32_t own = static_cast<uint32_t>(idx) / 32 == k ? 1u << (idx % 32) : 0u;
