@@ -56,8 +56,8 @@ Emitter::IlluminanceHead Emitter::illuminanceHead(const Stmt& s) {
 
 std::string Emitter::categoryTest(const IlluminanceHead& h, int j) const {
   if (h.categoryMask.empty()) return "";
-  return "((slvk_params[slvk_light_base(" + std::to_string(j) + "u) + " +
-         std::to_string((*lights_)[j]->categoryWord) + "u] & " + h.categoryMask + ") " +
+  return "((slvk_pw(slvk_light_base(" + std::to_string(j) + "u) + " +
+         std::to_string((*lights_)[j]->categoryWord) + "u) & " + h.categoryMask + ") " +
          (h.exclude ? "== 0u)" : "!= 0u)");
 }
 

@@ -26,7 +26,7 @@ std::string loadGlobals(const CompiledShader& cs, const std::string& pre,
       o << "  " << name << " = vec3(0.0);\n";
     } else if (G == Global::I) {
       // Perspective: from the eye at the origin; orthographic: along the view axis.
-      o << "  " << name << " = slvk_params[SLVK_FRAME_PERSPECTIVE] != 0u ? " << pre
+      o << "  " << name << " = slvk_pw(SLVK_FRAME_PERSPECTIVE) != 0u ? " << pre
         << "P : vec3(0.0, 0.0, " << pre << "P.z);\n";
     } else if (G == Global::ncomps) {
       o << "  " << name << " = 3.0;\n";
@@ -199,7 +199,7 @@ KernelSource emitKernel(const ShaderInterface& iface,
       if (G == Global::P)
         o << "slvk_xpt(slvk_pm(base), vec3(0.0));\n";  // the light's origin
       else if (G == Global::I)  // the eye's direction to the lit point (an extension)
-        o << "slvk_params[SLVK_FRAME_PERSPECTIVE] != 0u ? Ps : vec3(0.0, 0.0, Ps.z);\n";
+        o << "slvk_pw(SLVK_FRAME_PERSPECTIVE) != 0u ? Ps : vec3(0.0, 0.0, Ps.z);\n";
       else if (G == Global::Ns)  // the lit point's normal, as diced or displaced
         o << "slvk_load3(" << globalInfo(Global::N).plane << "u);\n";
       else

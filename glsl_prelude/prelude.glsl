@@ -7,12 +7,16 @@
 //     surface instance base, object record base, light count, flags, then the
 //     instance bases of the lights. The kernels take the bases from the push
 //     constants (the same for every grid of a dispatch); the hider reads the rest.
-//   1 parameter words: the frame record at 0 (space matrices), object records,
-//     instance records (shader->current, current->shader, "given" bits, values).
+//   1 record words: the frame record at 0 (space matrices), then instance records
+//     (shader->current, current->shader, "given" bits, values).
 //   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
 //   3 printf records, 4 and 5 map texels and the map table (maps.glsl).
-//   6, 7, 8 buffers 2, 0 and 1 again as texels, for the reads whose address differs
-//     per lane (below); stores, atomics and uniform reads use 0, 1 and 2.
+//   6, 7 buffers 2 and 0 again as texels, 8 the object records (object->current,
+//     current->object, uniform Cs and Os) as texels: the reads whose address differs
+//     per lane (below).
+//   9 buffer 1 again as a uniform buffer: the reads at addresses the same for every
+//     lane (a dispatch's instances, the frame), where the records fit in it.
+//   Stores, atomics and the other reads use 0, 1 and 2.
 
 #include_abi
 
@@ -53,9 +57,27 @@ float slvk_opf(uint w) { return uintBitsToFloat(slvk_params[w]); }
 // of any objects share a dispatch). Reads at uniform addresses (the instance's
 // parameters, the frame record) stay scalar loads from the storage buffers.
 layout(set = 0, binding = 7) uniform usamplerBuffer slvk_grid_texels;
-layout(set = 0, binding = 8) uniform usamplerBuffer slvk_param_texels;
+layout(set = 0, binding = 8) uniform usamplerBuffer slvk_object_texels;
 uint slvk_grid(uint w) { return texelFetch(slvk_grid_texels, int(w)).x; }
-float slvk_opf(uint w) { return uintBitsToFloat(texelFetch(slvk_param_texels, int(w)).x); }
+float slvk_opf(uint w) { return uintBitsToFloat(texelFetch(slvk_object_texels, int(w)).x); }
+#endif
+
+// Record words (specialisation constant 1: whether the records fit in the uniform
+// buffer, ParamRecords::fitsUniform). lavapipe (Mesa 22) reads a storage buffer at an
+// address the same for every lane with one scalar load only outside control flow, and
+// everything after slvk_begin's return is inside it: there, each such read is a loop
+// over the lanes. A uniform buffer's read at such an address is a scalar load anywhere
+// (plastic with 4 lights: 1.7x the points per second), and one at addresses that differ
+// (the lights' bases from the grid records) a vector gather.
+#ifdef SLVK_PARAMS_WRITABLE
+uint slvk_pw(uint w) { return slvk_params[w]; }
+#else
+layout(constant_id = 1) const uint SLVK_RECORDS_UNIFORM = 0u;
+layout(std140, set = 0, binding = 9) uniform SlvkRecords { uvec4 slvk_records[4096]; };
+uint slvk_pw(uint w) {
+  if (SLVK_RECORDS_UNIFORM != 0u) return slvk_records[w >> 2u][w & 3u];
+  return slvk_params[w];
+}
 #endif
 // Push constants carry the instance bases of the grids of one dispatch: values
 // derived from push constants are known to be uniform, so lavapipe reads parameters
@@ -132,7 +154,7 @@ bool slvk_begin() {
 // its grid's record, which the host reports once per shader. Kernels without grids
 // (instance initialisation) stop such a loop silently.
 uint slvk_loop_budget() {
-  uint b = slvk_params[SLVK_FRAME_LOOP_BUDGET];
+  uint b = slvk_pw(SLVK_FRAME_LOOP_BUDGET);
   return b == 0u ? SLVK_DEFAULT_LOOP_BUDGET : b;
 }
 void slvk_loop_stopped() {
@@ -157,9 +179,9 @@ void slvk_store3(uint plane, vec3 x) {
   slvk_store1(plane + 2u, x.z);
 }
 
-float slvk_pf(uint w) { return uintBitsToFloat(slvk_params[w]); }
+float slvk_pf(uint w) { return uintBitsToFloat(slvk_pw(w)); }
 vec3 slvk_pv(uint w) { return vec3(slvk_pf(w), slvk_pf(w + 1u), slvk_pf(w + 2u)); }
-uint slvk_ps(uint w) { return slvk_params[w]; }
+uint slvk_ps(uint w) { return slvk_pw(w); }
 // An object record's values (slvk_obase + ...).
 vec3 slvk_opv(uint w) { return vec3(slvk_opf(w), slvk_opf(w + 1u), slvk_opf(w + 2u)); }
 mat4 slvk_opm(uint w) {
@@ -176,7 +198,7 @@ mat4 slvk_pm(uint w) {
 }
 // Was parameter `index` given for the instance at `base` (else its default applies)?
 bool slvk_given(uint base, uint index) {
-  return (slvk_params[base + SLVK_INSTANCE_GIVEN_MASK + index / 32u] & (1u << (index % 32u))) != 0u;
+  return (slvk_pw(base + SLVK_INSTANCE_GIVEN_MASK + index / 32u) & (1u << (index % 32u))) != 0u;
 }
 #ifdef SLVK_LIGHTS_IN_GRID
 // More lights than the push constants hold: read the bases from the grid record.
@@ -188,10 +210,10 @@ uint slvk_light_base(uint j) { return slvk_pc.lightBase[j]; }
 // Spaces: the frame record (SLVK_FRAME_*) holds the camera's space matrices, then the
 // named coordinate systems, each (id, system->current, current->system).
 mat4 slvk_named_space(uint id, bool toCurrent) {
-  uint n = slvk_params[SLVK_FRAME_COORD_SYS_COUNT];
+  uint n = slvk_pw(SLVK_FRAME_COORD_SYS_COUNT);
   for (uint k = 0u; k < n; ++k) {
     uint e = SLVK_FRAME_COORD_SYS_COUNT + 1u + k * SLVK_COORD_SYS_ENTRY_WORDS;
-    if (slvk_params[e] == id) return slvk_pm(e + (toCurrent ? SLVK_COORD_SYS_TO_CURRENT : SLVK_COORD_SYS_FROM_CURRENT));
+    if (slvk_pw(e) == id) return slvk_pm(e + (toCurrent ? SLVK_COORD_SYS_TO_CURRENT : SLVK_COORD_SYS_FROM_CURRENT));
   }
   return mat4(1.0);
 }

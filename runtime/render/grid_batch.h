@@ -48,8 +48,10 @@ class GridBatch {
   // Slots of batches no longer kept, for later batches to reuse: their memory is
   // touched already (fresh memory is slow, see buckets.cpp).
   using SpareSlots = std::vector<std::unique_ptr<Slot>>;
-  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, PrintBuffer& prints,
-            const MapStore& maps, bool keepGrids = false, SpareSlots* spares = nullptr);
+  // `params` and `objects`: the frame's record and object buffers (ParamRecords).
+  GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params, vk::Buffer& objects,
+            PrintBuffer& prints, const MapStore& maps, bool keepGrids = false,
+            SpareSlots* spares = nullptr);
   // Every slot goes to the spares (when given).
   ~GridBatch();
   bool full() const {
@@ -220,6 +222,7 @@ class GridBatch {
 
   vk::Context& ctx_;
   vk::Buffer& params_;
+  vk::Buffer& objects_;
   PrintBuffer& prints_;
   const MapStore& maps_;
   uint32_t gridWords_, planes_;

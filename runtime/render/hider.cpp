@@ -46,7 +46,7 @@ void HiderKernels::build(vk::Context& ctx) {
     cull = buildPipeline(ctx, slc::prelude::cullKernel(), "the occlusion-culling kernel", 3,
                          sizeof(abi::CullPush));
     tileDepth = buildPipeline(ctx, slc::prelude::tileDepthKernel(), "the tile-depth kernel", 3,
-                              sizeof(abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
+                              sizeof(abi::TileDepthPush), {}, {VK_FORMAT_R32G32_UINT});
   });
   hide(ctx, Hide::Opaque);
   culling.get();
@@ -81,7 +81,7 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t f
         : records ? "the hider's record kernel"
         : opaque  ? "the opaque hider kernel"
                   : "the hider kernel",
-        10, sizeof(HidePush), 0,
+        10, sizeof(HidePush), {},
         {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
          VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT,
          VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT});
@@ -93,7 +93,7 @@ vk::ComputePipeline& HiderKernels::filter(vk::Context& ctx, const FilterVariant&
   std::lock_guard<std::mutex> lock(filterLock_);
   auto& f = filters_[v];
   if (!f)
-    f = buildPipeline(ctx, filterKernelSource(v), filterKernelName(v), 5, sizeof(FilterPush), 0,
+    f = buildPipeline(ctx, filterKernelSource(v), filterKernelName(v), 5, sizeof(FilterPush), {},
                       {VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_UNDEFINED,
                        VK_FORMAT_R32_SFLOAT});
   return *f;

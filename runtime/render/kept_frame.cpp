@@ -31,6 +31,7 @@ bool sameTiles(const std::vector<PixelRect>& a, const std::vector<PixelRect>& b)
 
 void describePlan(const FramePlan& plan, const Scene& scene, KeptFrame& into) {
   into.words = plan.records->words();
+  into.objectWords = plan.records->objectWords();
   into.instances.clear();
   for (const auto& [key, base] : plan.records->instances()) {
     const auto* inst = static_cast<const Instance*>(key);
@@ -69,7 +70,8 @@ bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& 
       now.shadingRateScale != kept.shadingRateScale || now.relativeDetail != kept.relativeDetail ||
       now.filterWidth[0] != kept.filterWidth[0] || now.filterWidth[1] != kept.filterWidth[1] ||
       now.gridSize != kept.gridSize || now.groups != kept.groups ||
-      now.words.size() != kept.words.size() || now.instances.size() != kept.instances.size() ||
+      now.words.size() != kept.words.size() || now.objectWords != kept.objectWords ||
+      now.instances.size() != kept.instances.size() ||
       !sameHider(hider, kept.hider) || !sameTiles(tiles, kept.tiles) || !reshadeable(plan))
     return false;
   for (size_t i = 0; i < now.instances.size(); ++i) {
@@ -78,7 +80,7 @@ bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& 
   }
   edited.clear();
   redisplace = false;
-  // Words outside instance records (the frame's, the objects') must be the same.
+  // Words outside instance records (the frame's) must be the same.
   size_t next = 0;  // the first instance record not below the word
   for (size_t w = 0; w < now.words.size(); ++w) {
     while (next < now.instances.size() && now.instances[next].base + now.instances[next].size <= w)

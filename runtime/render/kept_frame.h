@@ -23,6 +23,7 @@ namespace slvk {
 
 struct KeptFrame {
   std::shared_ptr<vk::Buffer> params;  // elaborated: replays rewrite the edited records
+  std::shared_ptr<vk::Buffer> objects;
   std::unique_ptr<GridBatch> batches;  // per bucket, in the order of `tiles`
   std::vector<PixelRect> tiles;
   HiderSettings hider;
@@ -33,7 +34,7 @@ struct KeptFrame {
     uint32_t base = 0, size = 0;
     const slc::ShaderInterface* shader = nullptr;
   };
-  std::vector<uint32_t> words;
+  std::vector<uint32_t> words, objectWords;
   std::vector<Span> instances;  // by base
   std::vector<std::pair<std::string, size_t>> groups;
   uint64_t primitivesVersion = 0;

@@ -21,9 +21,9 @@ std::string variantKey(const slc::KernelVariant& v) {
 
 KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
                                       const std::vector<const slc::ShaderInterface*>& lights,
-                                      const slc::KernelVariant& variant) {
-  std::string key =
-      std::to_string(reinterpret_cast<uintptr_t>(&shader)) + ":" + variantKey(variant);
+                                      const slc::KernelVariant& variant, bool recordsUniform) {
+  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&shader)) + ":" +
+                    variantKey(variant) + (recordsUniform ? "/u" : "/s");
   for (auto* l : lights) key += "," + std::to_string(reinterpret_cast<uintptr_t>(l));
   ++probes;
   auto it = kernels_.find(key);
@@ -31,8 +31,10 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   auto t0 = std::chrono::steady_clock::now();
   slc::KernelSource src = slc::emitKernel(shader, lights, strings_, variant);
   auto k = std::make_unique<Kernel>();
-  k->pipeline = buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", kShadeBuffers,
-                              sizeof(abi::ShadePush), /*packed grids*/ 1, shadeBufferFormats());
+  k->pipeline =
+      buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", kShadeBuffers,
+                    sizeof(abi::ShadePush), shadeSpecialisation(/*packed grids*/ true, recordsUniform),
+                    shadeBindings());
   k->prints = src.prints;
   k->id = static_cast<uint32_t>(kernels_.size());
   compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -2,7 +2,8 @@
 // The shading kernels of a renderer, built on first use: pipelines are specialised by
 // the shader, the ordered light shaders and what the grids let the kernel assume
 // (uniform Cs and Os, N = Ng, parameters given per point), so new instances and
-// parameter values never need a new kernel.
+// parameter values never need a new kernel; and by whether the frame's records fit the
+// uniform buffer (ParamRecords::fitsUniform, a specialisation of the same code).
 #include <map>
 #include <memory>
 #include <string>
@@ -29,7 +30,7 @@ class KernelCache {
   // Throws when the combination cannot be built (a limitation the message names).
   Kernel& get(const slc::ShaderInterface& shader,
               const std::vector<const slc::ShaderInterface*>& lights,
-              const slc::KernelVariant& variant);
+              const slc::KernelVariant& variant, bool recordsUniform);
   // The printf sites of every kernel, by kernel id.
   std::vector<const std::vector<slc::PrintSite>*> printSites() const;
   int probes = 0, built = 0;

@@ -86,6 +86,7 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const FrameProcedurals& scenes)
   f->scene = &scene;
   f->plan = planFrame(scenes.scenes(), shaders_, messages);
   f->params = f->plan.records->upload(ctx_);
+  f->objects = f->plan.records->uploadObjects(ctx_);
   // The maps the instances name, on the device before any kernel runs.
   prepareMaps(f->plan, scene);
   // Elaborate the instances: defaults that were not given, once per instance.
@@ -268,7 +269,8 @@ RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
   HiderSettings hs = hiderSettings(scenes.scenes(), frame->plan, img);
   std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
   auto newBatch = [&] {
-    return std::make_unique<GridBatch>(ctx_, frame->plan, *frame->params, prints_, maps_, keepGrids,
+    return std::make_unique<GridBatch>(ctx_, frame->plan, *frame->params, *frame->objects, prints_,
+                                       maps_, keepGrids,
                                        keepGrids ? &spareSlots_ : nullptr);
   };
   auto batch = newBatch();
@@ -322,6 +324,7 @@ RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
       scenes.scenes().size() == 1 && scenes.waitingCount() == 0) {
     auto k = std::make_unique<KeptFrame>();
     k->params = frame->params;
+    k->objects = frame->objects;
     k->batches = std::move(batch);
     k->tiles = tiles;
     k->hider = hs;
@@ -410,6 +413,7 @@ bool Renderer::replay(const Scene& scene, const std::string& outputPath, Rendere
     k.recolour = std::move(map);
   }
   k.words = plan.records->words();
+  k.objectWords = plan.records->objectWords();
   // The counts of the frame the grids were kept from; this frame's times.
   FrameStats timed = stats_;
   stats_ = k.stats;
@@ -444,13 +448,14 @@ GridBatch::PipelineSwap Renderer::splitKernels(const FramePlan& plan,
     for (auto* l : first.lights) lights.push_back(l->shader.get());
     try {
       if (slc::splitFloats(shader, lights, param, abi::kSplitCacheFloats) == 0) return {};
-      KernelCache::Kernel& whole = kernels_.get(shader, lights, first.variant);
+      bool uniform = plan.records->fitsUniform();
+      KernelCache::Kernel& whole = kernels_.get(shader, lights, first.variant, uniform);
       if (!whole.prints.empty()) return {};  // (printf's sites are the whole kernel's)
       slc::KernelVariant v = first.variant;
       v.split = record ? slc::KernelVariant::Split::Record : slc::KernelVariant::Split::Replay;
       v.splitParam = param;
       v.splitPlane = static_cast<int>(plane);
-      swap[whole.pipeline.get()] = kernels_.get(shader, lights, v).pipeline.get();
+      swap[whole.pipeline.get()] = kernels_.get(shader, lights, v, uniform).pipeline.get();
     } catch (const std::exception&) {
       return {};  // not split: shaded whole
     }

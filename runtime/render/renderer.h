@@ -33,7 +33,8 @@ namespace slvk {
 struct PreparedFrame {
   const Scene* scene = nullptr;
   FramePlan plan;
-  std::shared_ptr<vk::Buffer> params;  // the parameter records, elaborated
+  std::shared_ptr<vk::Buffer> params;   // the frame's and instances' records, elaborated
+  std::shared_ptr<vk::Buffer> objects;  // the object records
   std::vector<GridRef> grids;
   // The procedurals that wait for a bucket to reach them, nearest first.
   std::vector<FrameProcedurals::Waiting> procedurals;

@@ -9,8 +9,8 @@
 namespace slvk {
 
 std::vector<const vk::Buffer*> GridBatch::buffers(const Slot& s) const {
-  return {&s.grids,       &params_, &s.var,   &prints_.buffer(), &maps_.texels(),
-          &maps_.table(), &s.var,   &s.grids, &params_};
+  return {&s.grids,       &params_, &s.var,    &prints_.buffer(), &maps_.texels(),
+          &maps_.table(), &s.var,   &s.grids, &objects_,         &params_};
 }
 
 void GridBatch::dispatchStage(VkCommandBuffer cmd, Slot& s, Stage Range::*stage) {

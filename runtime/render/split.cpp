@@ -101,12 +101,15 @@ void bindKernels(FramePlan& plan, KernelCache& kernels, std::vector<std::string>
     for (auto* l : first.lights) lightShaders.push_back(l->shader.get());
     KernelCache::Kernel* kern = nullptr;
     vk::ComputePipeline *displacePipe = nullptr, *atmosPipe = nullptr;
+    bool uniform = plan.records->fitsUniform();
     try {
-      kern = &kernels.get(surf, lightShaders, first.variant);
+      kern = &kernels.get(surf, lightShaders, first.variant, uniform);
       if (first.displacement)
-        displacePipe = kernels.get(*first.displacement->shader, {}, first.variant).pipeline.get();
+        displacePipe =
+            kernels.get(*first.displacement->shader, {}, first.variant, uniform).pipeline.get();
       if (first.atmosphere)
-        atmosPipe = kernels.get(*first.atmosphere->shader, {}, first.variant).pipeline.get();
+        atmosPipe =
+            kernels.get(*first.atmosphere->shader, {}, first.variant, uniform).pipeline.get();
     } catch (const std::exception& e) {
       // A combination slvk cannot build (a limitation it names): the rest renders.
       messages.push_back("'" + surf.name + "' with its lights is not rendered: " + e.what());

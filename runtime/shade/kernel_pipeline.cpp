@@ -21,8 +21,9 @@ double since(std::chrono::steady_clock::time_point t) {
 
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
-                                                   uint32_t pushBytes, uint32_t gridSlot,
-                                                   const std::vector<VkFormat>& texelFormats) {
+                                                   uint32_t pushBytes,
+                                                   const std::vector<uint32_t>& specConstants,
+                                                   const std::vector<vk::Binding>& bindings) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> spv;
   if (auto cached = slc::spirv_cache::load(glsl)) {
@@ -36,7 +37,7 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   double glslang = since(t0);
   t0 = std::chrono::steady_clock::now();
   auto p =
-      std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, gridSlot, texelFormats);
+      std::make_unique<vk::ComputePipeline>(ctx, spv, buffers, pushBytes, specConstants, bindings);
   double create = since(t0);
   std::lock_guard<std::mutex> lock(statsMutex);
   ++totals.pipelines;
@@ -45,11 +46,16 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
   return p;
 }
 
-std::vector<VkFormat> shadeBufferFormats() {
-  std::vector<VkFormat> formats(kShadeBuffers, VK_FORMAT_UNDEFINED);
-  formats[6] = VK_FORMAT_R32_SFLOAT;
-  formats[7] = formats[8] = VK_FORMAT_R32_UINT;
-  return formats;
+std::vector<vk::Binding> shadeBindings() {
+  std::vector<vk::Binding> b(kShadeBuffers);
+  b[6] = VK_FORMAT_R32_SFLOAT;
+  b[7] = b[8] = VK_FORMAT_R32_UINT;
+  b[9] = vk::Binding::uniform();
+  return b;
+}
+
+std::vector<uint32_t> shadeSpecialisation(bool packedGrids, bool recordsUniform) {
+  return {packedGrids ? 1u : 0u, recordsUniform ? 1u : 0u};
 }
 
 PipelineBuildStats pipelineBuildStats() {

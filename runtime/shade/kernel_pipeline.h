@@ -10,21 +10,25 @@
 
 namespace slvk {
 
-// `gridSlot`, when not 0, specialises how a shading kernel's lanes find their grids
-// (constant 0, prelude.glsl's SLVK_GRID_PACKED);
-// `texelFormats` makes bindings uniform texel buffers (vk::ComputePipeline).
+// `specConstants` and `bindings` as vk::ComputePipeline takes them.
 std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::string& glsl,
                                                    const std::string& what, uint32_t buffers,
-                                                   uint32_t pushBytes, uint32_t gridSlot = 0,
-                                                   const std::vector<VkFormat>& texelFormats = {});
+                                                   uint32_t pushBytes,
+                                                   const std::vector<uint32_t>& specConstants = {},
+                                                   const std::vector<vk::Binding>& bindings = {});
 
-// A shading kernel's buffers: grids, parameters, varying planes, printf records, map
-// texels, the map table (glsl_prelude/prelude.glsl and maps.glsl), then as texels
-// (what the kernel reads where the address differs per lane) the varying planes, the
-// grids and the parameters.
-inline constexpr uint32_t kShadeBuffers = 9;
-// Their formats for buildPipeline: storage buffers, then the texels'.
-std::vector<VkFormat> shadeBufferFormats();
+// A shading kernel's buffers: grids, records (the frame's and the instances'), varying
+// planes, printf records, map texels, the map table (glsl_prelude/prelude.glsl and
+// maps.glsl); then as texels (what the kernel reads where the address differs per lane)
+// the varying planes, the grids and the object records; then the records again as a
+// uniform buffer (its reads at addresses the same for every lane).
+inline constexpr uint32_t kShadeBuffers = 10;
+// Their bindings for buildPipeline.
+std::vector<vk::Binding> shadeBindings();
+// The specialisation of a shading kernel (prelude.glsl's constants): whether its lanes
+// find their grids in a lane table (SLVK_GRID_PACKED), and whether the records lie within
+// the uniform buffer's reach (SLVK_RECORDS_UNIFORM: ParamRecords::fitsUniform).
+std::vector<uint32_t> shadeSpecialisation(bool packedGrids, bool recordsUniform);
 
 // The cold-start cost of every pipeline built in this process so far: GLSL to SPIR-V
 // (glslang), and pipeline creation (SPIR-V to NIR to LLVM on lavapipe, or a hit in

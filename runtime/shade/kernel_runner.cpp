@@ -43,7 +43,13 @@ KernelRunner::~KernelRunner() = default;
 void KernelRunner::setKernelSource(const std::string& glsl) {
   glsl_ = glsl;
   pipe_ = buildPipeline(ctx_, glsl_, "the kernel of '" + shader_.name + "'", kShadeBuffers,
-                        sizeof(abi::ShadePush), 0, shadeBufferFormats());
+                        sizeof(abi::ShadePush), shadeSpecialisation(false, recordsUniform_),
+                        shadeBindings());
+}
+
+void KernelRunner::setRecordsUniform(bool uniform) {
+  recordsUniform_ = uniform;
+  setKernelSource(glsl_);
 }
 
 void KernelRunner::setMaps(const vk::Buffer& texels, const vk::Buffer& table) {
@@ -74,6 +80,7 @@ void KernelRunner::setInstances(const ParamList& shader, const std::vector<Param
     lightBases_.push_back(
         place(*lights_[i], i < lights.size() ? lights[i] : ParamList{}, &lights_[i]));
   params_ = records.upload(ctx_);
+  objects_ = records.uploadObjects(ctx_);
   std::vector<std::pair<const slc::ShaderInterface*, uint32_t>> todo{{&shader_, surfaceBase_}};
   for (size_t i = 0; i < lights_.size(); ++i) todo.emplace_back(lights_[i], lightBases_[i]);
   init_.run(*params_, todo);
@@ -104,7 +111,7 @@ bool KernelRunner::loopStopped() const {
 void KernelRunner::setUniformColors(const glm::vec3& Cs, const glm::vec3& Os) {
   Cs_ = Cs;
   Os_ = Os;
-  ParamRecords::setObjectColors(*params_, objectBase_, Cs_, Os_);
+  ParamRecords::setObjectColors(*objects_, objectBase_, Cs_, Os_);
 }
 
 double KernelRunner::run(int reps) {
@@ -115,7 +122,7 @@ double KernelRunner::run(int reps) {
     for (int r = 0; r < reps; ++r) {
       pipe_->dispatch(cmd,
                       {grid_.get(), params_.get(), var_.get(), &print_.buffer(), mapTexels_,
-                       mapTable_, var_.get(), grid_.get(), params_.get()},
+                       mapTable_, var_.get(), grid_.get(), objects_.get(), params_.get()},
                       &push, grids_);
       vk::Context::computeBarrier(cmd);
     }

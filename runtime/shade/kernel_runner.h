@@ -48,6 +48,10 @@ class KernelRunner {
   void setKernelSource(const std::string& glsl);
   // The maps its lookups read (a MapStore's buffers); none until set.
   void setMaps(const vk::Buffer& texels, const vk::Buffer& table);
+  // Whether the kernel reads the records as a uniform buffer (the renderer's choice
+  // while they fit it, as here; prelude.glsl's SLVK_RECORDS_UNIFORM) or as the storage
+  // buffer (a frame of more records). Rebuilds the kernel.
+  void setRecordsUniform(bool uniform);
 
  private:
   vk::Context& ctx_;
@@ -58,7 +62,8 @@ class KernelRunner {
   bool perspective_;
   std::string glsl_;
   std::unique_ptr<vk::ComputePipeline> pipe_;
-  std::unique_ptr<vk::Buffer> grid_, params_, var_;
+  bool recordsUniform_ = true;
+  std::unique_ptr<vk::Buffer> grid_, params_, objects_, var_;
   uint32_t surfaceBase_ = 0, objectBase_ = 0;
   glm::vec3 Cs_{1.f}, Os_{1.f};
   InstanceInitializer init_;

@@ -7,14 +7,14 @@ namespace slvk {
 
 ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
     : words_(abi::kFrameCoordSysCount + 1, 0u) {
-  putMatrix(abi::kFrameWorldToCurrent, f.worldToCurrent);
-  putMatrix(abi::kFrameCurrentToWorld, glm::inverse(f.worldToCurrent));
-  putMatrix(abi::kFrameCurrentToScreen, f.currentToScreen);
-  putMatrix(abi::kFrameScreenToCurrent, glm::inverse(f.currentToScreen));
-  putMatrix(abi::kFrameCurrentToRaster, f.currentToRaster);
-  putMatrix(abi::kFrameRasterToCurrent, glm::inverse(f.currentToRaster));
-  putMatrix(abi::kFrameCurrentToNdc, f.currentToNdc);
-  putMatrix(abi::kFrameNdcToCurrent, glm::inverse(f.currentToNdc));
+  putMatrix(words_, abi::kFrameWorldToCurrent, f.worldToCurrent);
+  putMatrix(words_, abi::kFrameCurrentToWorld, glm::inverse(f.worldToCurrent));
+  putMatrix(words_, abi::kFrameCurrentToScreen, f.currentToScreen);
+  putMatrix(words_, abi::kFrameScreenToCurrent, glm::inverse(f.currentToScreen));
+  putMatrix(words_, abi::kFrameCurrentToRaster, f.currentToRaster);
+  putMatrix(words_, abi::kFrameRasterToCurrent, glm::inverse(f.currentToRaster));
+  putMatrix(words_, abi::kFrameCurrentToNdc, f.currentToNdc);
+  putMatrix(words_, abi::kFrameNdcToCurrent, glm::inverse(f.currentToNdc));
   std::memcpy(&words_[abi::kFrameNear], &f.near, 4);
   std::memcpy(&words_[abi::kFrameFar], &f.far, 4);
   words_[abi::kFramePerspective] = f.perspective ? 1u : 0u;
@@ -34,14 +34,14 @@ ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
     uint32_t at = static_cast<uint32_t>(words_.size());
     words_.resize(at + abi::kCoordSysEntryWords, 0u);
     words_[at] = strings.intern(name);
-    putMatrix(at + abi::kCoordSysToCurrent, m);
-    putMatrix(at + abi::kCoordSysFromCurrent, glm::inverse(m));
+    putMatrix(words_, at + abi::kCoordSysToCurrent, m);
+    putMatrix(words_, at + abi::kCoordSysFromCurrent, glm::inverse(m));
   }
 }
 
-void ParamRecords::putMatrix(uint32_t at, const glm::mat4& m) {
-  if (words_.size() < at + 16) words_.resize(at + 16, 0u);
-  std::memcpy(&words_[at], &m[0][0], 64);
+void ParamRecords::putMatrix(std::vector<uint32_t>& into, uint32_t at, const glm::mat4& m) {
+  if (into.size() < at + 16) into.resize(at + 16, 0u);
+  std::memcpy(&into[at], &m[0][0], 64);
 }
 
 uint32_t ParamRecords::addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs,
@@ -51,14 +51,14 @@ uint32_t ParamRecords::addObject(const glm::mat4& objectToCurrent, const glm::ve
   std::memcpy(key.data(), &objectToCurrent[0][0], 64);
   std::memcpy(key.data() + 16, &Cs[0], 12);
   std::memcpy(key.data() + 19, &Os[0], 12);
-  auto [it, added] = objects_.try_emplace(key, static_cast<uint32_t>(words_.size()));
+  auto [it, added] = objects_.try_emplace(key, static_cast<uint32_t>(objectWords_.size()));
   if (!added) return it->second;
   uint32_t base = it->second;
-  words_.resize(base + abi::kObjectRecordWords, 0u);
-  putMatrix(base + abi::kObjectToCurrent, objectToCurrent);
-  putMatrix(base + abi::kObjectFromCurrent, glm::inverse(objectToCurrent));
-  std::memcpy(&words_[base + abi::kObjectCs], &Cs[0], 12);
-  std::memcpy(&words_[base + abi::kObjectOs], &Os[0], 12);
+  objectWords_.resize(base + abi::kObjectRecordWords, 0u);
+  putMatrix(objectWords_, base + abi::kObjectToCurrent, objectToCurrent);
+  putMatrix(objectWords_, base + abi::kObjectFromCurrent, glm::inverse(objectToCurrent));
+  std::memcpy(&objectWords_[base + abi::kObjectCs], &Cs[0], 12);
+  std::memcpy(&objectWords_[base + abi::kObjectOs], &Os[0], 12);
   return base;
 }
 
@@ -70,16 +70,30 @@ uint32_t ParamRecords::placeInstance(const void* key, const std::vector<uint32_t
   return instances_[key] = base;
 }
 
-std::unique_ptr<vk::Buffer> ParamRecords::upload(vk::Context& ctx) const {
-  auto buf = std::make_unique<vk::Buffer>(ctx, std::max<size_t>(words_.size(), 1) * 4);
-  std::memcpy(buf->data(), words_.data(), words_.size() * 4);
+bool ParamRecords::fitsUniform() const { return words_.size() * 4 <= vk::kUniformRange; }
+
+namespace {
+std::unique_ptr<vk::Buffer> uploadWords(vk::Context& ctx, const std::vector<uint32_t>& words,
+                                        size_t leastBytes) {
+  auto buf = std::make_unique<vk::Buffer>(ctx, std::max(words.size() * 4, leastBytes));
+  std::memset(buf->data(), 0, buf->size());
+  std::memcpy(buf->data(), words.data(), words.size() * 4);
   return buf;
 }
+}  // namespace
 
-void ParamRecords::setObjectColors(vk::Buffer& params, uint32_t objectBase, const glm::vec3& Cs,
+std::unique_ptr<vk::Buffer> ParamRecords::upload(vk::Context& ctx) const {
+  return uploadWords(ctx, words_, vk::kUniformRange);
+}
+
+std::unique_ptr<vk::Buffer> ParamRecords::uploadObjects(vk::Context& ctx) const {
+  return uploadWords(ctx, objectWords_, 4);
+}
+
+void ParamRecords::setObjectColors(vk::Buffer& objects, uint32_t objectBase, const glm::vec3& Cs,
                                    const glm::vec3& Os) {
-  std::memcpy(params.as<uint32_t>() + objectBase + abi::kObjectCs, &Cs[0], 12);
-  std::memcpy(params.as<uint32_t>() + objectBase + abi::kObjectOs, &Os[0], 12);
+  std::memcpy(objects.as<uint32_t>() + objectBase + abi::kObjectCs, &Cs[0], 12);
+  std::memcpy(objects.as<uint32_t>() + objectBase + abi::kObjectOs, &Os[0], 12);
 }
 
 uint32_t gridRecordWords(size_t lights) {

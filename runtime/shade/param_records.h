@@ -1,8 +1,13 @@
 #pragma once
 // The one writer of what the kernels read besides the varying planes (the layouts are
-// abi/slvk_abi.h's): the parameter buffer's frame record at word 0, then object and
-// instance records; grid records; the push constants of a shading dispatch. The
-// renderer and the kernel harness both write through it.
+// abi/slvk_abi.h's): the record buffer, with the frame record at word 0 and then the
+// instance records; the object buffer, of the object records; grid records; the push
+// constants of a shading dispatch. The renderer and the kernel harness both write
+// through it.
+//
+// The two buffers are apart because the kernels read them differently: a dispatch reads
+// its instances' records at addresses the same for every lane, which a uniform buffer
+// serves with scalar loads (prelude.glsl's slvk_pw), while each grid has its own object.
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -39,22 +44,31 @@ struct FrameSpaces {
 class ParamRecords {
  public:
   ParamRecords(const FrameSpaces& frame, slc::StringTable& strings);
-  // An object record: object->current and its inverse, the primitive's uniform Cs, Os.
+  // An object record: object->current and its inverse, the primitive's uniform Cs, Os;
+  // its base in the object buffer.
   uint32_t addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs, const glm::vec3& Os);
-  // An instance record, once per `key` (the same instance shared by many primitives).
+  // An instance record, once per `key` (the same instance shared by many primitives);
+  // its base in the record buffer.
   uint32_t placeInstance(const void* key, const std::vector<uint32_t>& record);
   uint32_t instanceBase(const void* key) const { return instances_.at(key); }
   const std::map<const void*, uint32_t>& instances() const { return instances_; }
-  const std::vector<uint32_t>& words() const { return words_; }
-  // The words in a new host-visible device buffer.
+  const std::vector<uint32_t>& words() const { return words_; }  // the frame's, instances'
+  const std::vector<uint32_t>& objectWords() const { return objectWords_; }
+  // Whether the kernels may read the records as a uniform buffer: they lie within its
+  // reach (vk::kUniformRange), which a few hundred instances fill.
+  bool fitsUniform() const;
+  // The record words in a new host-visible device buffer, of at least the uniform
+  // buffer's reach (the kernels bind that much).
   std::unique_ptr<vk::Buffer> upload(vk::Context& ctx) const;
-  // Rewrites an object's uniform colours in an uploaded buffer.
-  static void setObjectColors(vk::Buffer& params, uint32_t objectBase, const glm::vec3& Cs,
+  // The object words in a new buffer.
+  std::unique_ptr<vk::Buffer> uploadObjects(vk::Context& ctx) const;
+  // Rewrites an object's uniform colours in an uploaded object buffer.
+  static void setObjectColors(vk::Buffer& objects, uint32_t objectBase, const glm::vec3& Cs,
                               const glm::vec3& Os);
 
  private:
-  void putMatrix(uint32_t at, const glm::mat4& m);
-  std::vector<uint32_t> words_;
+  void putMatrix(std::vector<uint32_t>& into, uint32_t at, const glm::mat4& m);
+  std::vector<uint32_t> words_, objectWords_;
   std::map<const void*, uint32_t> instances_;
   std::map<std::array<float, 22>, uint32_t> objects_;  // by transform, Cs and Os
 };

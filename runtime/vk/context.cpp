@@ -274,7 +274,8 @@ void Context::computeBarrier(VkCommandBuffer cmd) {
   mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
   // Indirect dispatches read their counts from buffers that kernels write and reset.
   mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
-                     VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+                     VK_ACCESS_UNIFORM_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT |
+                     VK_ACCESS_TRANSFER_WRITE_BIT;
   VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
                                 VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
                                 VK_PIPELINE_STAGE_TRANSFER_BIT;
@@ -287,7 +288,7 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size) : ctx_(ctx), size_(size) {
   bci.size = size;
   bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
-              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer_), "vkCreateBuffer");
   VkMemoryRequirements req;
@@ -334,32 +335,37 @@ VkBufferView Buffer::texelView(VkFormat format) const {
 }
 
 namespace {
-VkDescriptorType descriptorType(VkFormat texelFormat) {
-  return texelFormat == VK_FORMAT_UNDEFINED ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                            : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+VkDescriptorType descriptorType(const Binding& b) {
+  switch (b.kind) {
+    case Binding::Kind::Texels: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    case Binding::Kind::Uniform: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case Binding::Kind::Storage: break;
+  }
+  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 }  // namespace
 
 ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv,
-                                 uint32_t bufferCount, uint32_t pushBytes, uint32_t gridSlot,
-                                 const std::vector<VkFormat>& texelFormats)
-    : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes), texelFormats_(texelFormats) {
+                                 uint32_t bufferCount, uint32_t pushBytes,
+                                 const std::vector<uint32_t>& specConstants,
+                                 const std::vector<Binding>& bindings)
+    : ctx_(ctx), bufferCount_(bufferCount), pushBytes_(pushBytes), bindings_(bindings) {
   if (bufferCount > kMaxBindings) throw std::runtime_error("internal: too many kernel bindings");
-  texelFormats_.resize(bufferCount, VK_FORMAT_UNDEFINED);
+  bindings_.resize(bufferCount);
   VkDevice dev = ctx.device();
-  std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
+  std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bufferCount);
   for (uint32_t i = 0; i < bufferCount; ++i) {
-    bindings[i] = {};
-    bindings[i].binding = i;
-    bindings[i].descriptorType = descriptorType(texelFormats_[i]);
-    bindings[i].descriptorCount = 1;
-    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    layoutBindings[i] = {};
+    layoutBindings[i].binding = i;
+    layoutBindings[i].descriptorType = descriptorType(bindings_[i]);
+    layoutBindings[i].descriptorCount = 1;
+    layoutBindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }
   VkDescriptorSetLayoutCreateInfo lci{};
   lci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
   if (ctx.pushDescriptorSet()) lci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   lci.bindingCount = bufferCount;
-  lci.pBindings = bindings.data();
+  lci.pBindings = layoutBindings.data();
   check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &setLayout_), "descriptor set layout");
   VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
   VkPipelineLayoutCreateInfo plci{};
@@ -381,20 +387,24 @@ ComputePipeline::ComputePipeline(Context& ctx, const std::vector<uint32_t>& spir
   cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   cpci.stage.module = module;
   cpci.stage.pName = "main";
-  VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
-  VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &gridSlot};
-  if (gridSlot) cpci.stage.pSpecializationInfo = &spec;
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < specConstants.size(); ++i)
+    entries.push_back({i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)});
+  VkSpecializationInfo spec{static_cast<uint32_t>(entries.size()), entries.data(),
+                            specConstants.size() * sizeof(uint32_t), specConstants.data()};
+  if (!specConstants.empty()) cpci.stage.pSpecializationInfo = &spec;
   cpci.layout = layout_;
   VkResult r = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_);
   vkDestroyShaderModule(dev, module, nullptr);
   check(r, "compute pipeline");
   if (ctx.pushDescriptorSet()) return;
-  VkDescriptorPoolSize ps[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount},
-                                {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256 * bufferCount}};
+  VkDescriptorPoolSize ps[3] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256 * bufferCount},
+                                {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256 * bufferCount},
+                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 256 * bufferCount}};
   VkDescriptorPoolCreateInfo dpci{};
   dpci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dpci.maxSets = 256;
-  dpci.poolSizeCount = 2;
+  dpci.poolSizeCount = 3;
   dpci.pPoolSizes = ps;
   check(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool_), "descriptor pool");
 }
@@ -430,14 +440,17 @@ void ComputePipeline::describe(const Buffer& buffer, uint32_t binding, VkDescrip
   write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
   write.dstBinding = binding;
   write.descriptorCount = 1;
-  write.descriptorType = descriptorType(texelFormats_[binding]);
-  if (texelFormats_[binding] != VK_FORMAT_UNDEFINED) {
-    view = buffer.texelView(texelFormats_[binding]);
+  const Binding& b = bindings_[binding];
+  write.descriptorType = descriptorType(b);
+  if (b.kind == Binding::Kind::Texels) {
+    view = buffer.texelView(b.format);
     write.pTexelBufferView = &view;
-  } else {
-    info = {buffer.handle(), 0, VK_WHOLE_SIZE};
-    write.pBufferInfo = &info;
+    return;
   }
+  if (b.kind == Binding::Kind::Uniform && buffer.size() < kUniformRange)
+    throw std::runtime_error("internal: a uniform binding's buffer is smaller than its range");
+  info = {buffer.handle(), 0, b.kind == Binding::Kind::Uniform ? kUniformRange : VK_WHOLE_SIZE};
+  write.pBufferInfo = &info;
 }
 
 void ComputePipeline::bind(VkCommandBuffer cmd, const std::vector<const Buffer*>& buffers,

@@ -25,7 +25,7 @@ struct ContextOptions {
 class Context;
 
 // A host-visible, persistently mapped storage buffer, also readable as a uniform texel
-// buffer.
+// buffer or a uniform buffer.
 class Buffer {
  public:
   Buffer(Context& ctx, VkDeviceSize size);
@@ -51,17 +51,39 @@ class Buffer {
   void* mapped_ = nullptr;
 };
 
-// A compute pipeline over N buffers (bindings 0..N-1) with push constants. Each binding
-// is a storage buffer, or a uniform texel buffer where `texelFormats` gives it a format
-// (VK_FORMAT_UNDEFINED: storage). Reads that differ per lane cost lavapipe (Mesa 22) a
-// branch per lane from a storage buffer, and a vector gather from a texel buffer.
+// How a pipeline's binding reads its buffer: as a storage buffer, as a uniform texel
+// buffer of a format, or as a uniform buffer over its first kUniformRange bytes. A
+// format converts to a binding (VK_FORMAT_UNDEFINED: storage), so lists of formats
+// describe pipelines without uniform buffers.
+struct Binding {
+  enum class Kind { Storage, Texels, Uniform } kind = Kind::Storage;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  Binding() = default;
+  Binding(VkFormat f)  // NOLINT(google-explicit-constructor): see above
+      : kind(f == VK_FORMAT_UNDEFINED ? Kind::Storage : Kind::Texels), format(f) {}
+  static Binding uniform() {
+    Binding b;
+    b.kind = Kind::Uniform;
+    return b;
+  }
+};
+// The bytes a uniform-buffer binding reaches: every device's maxUniformBufferRange is
+// at least this (the spec's least, and lavapipe's and NVIDIA's value).
+inline constexpr VkDeviceSize kUniformRange = 65536;
+
+// A compute pipeline over N buffers (bindings 0..N-1) with push constants, each bound as
+// `bindings` says (storage where it says nothing). On lavapipe (Mesa 22) a read whose
+// address differs per lane is a branch per lane from a storage buffer and a vector
+// gather from a texel or uniform buffer; a read at an address known to be the same for
+// every lane is one scalar load from a uniform buffer anywhere, but from a storage buffer
+// only outside control flow (inside, it is the loop over the lanes again).
 class ComputePipeline {
  public:
-  // `gridSlot`, when not 0, specialises constant 0 (how a shading kernel's lanes find
-  // their grids: prelude.glsl's SLVK_GRID_PACKED).
+  // `specConstants[i]` specialises constant i (the shading kernels': prelude.glsl's
+  // SLVK_GRID_PACKED and SLVK_RECORDS_UNIFORM).
   ComputePipeline(Context& ctx, const std::vector<uint32_t>& spirv, uint32_t bufferCount,
-                  uint32_t pushBytes, uint32_t gridSlot = 0,
-                  const std::vector<VkFormat>& texelFormats = {});
+                  uint32_t pushBytes, const std::vector<uint32_t>& specConstants = {},
+                  const std::vector<Binding>& bindings = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -85,7 +107,7 @@ class ComputePipeline {
   Context& ctx_;
   uint32_t bufferCount_;
   uint32_t pushBytes_;
-  std::vector<VkFormat> texelFormats_;  // per binding
+  std::vector<Binding> bindings_;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     v.samplesX = v.samplesY = 4;
     v.packed = packed;
     slvk::buildPipeline(ctx, slvk::filterKernelSource(v), "filter", 5,
-                        sizeof(slvk::abi::FilterPush), 0,
+                        sizeof(slvk::abi::FilterPush), {},
                         {VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_UNDEFINED,
                          VK_FORMAT_R32_SFLOAT});
   };
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       {"tile_depth",
        [&] {
          slvk::buildPipeline(ctx, slc::prelude::tileDepthKernel(), "tile depth", 3,
-                             sizeof(slvk::abi::TileDepthPush), 0, {VK_FORMAT_R32G32_UINT});
+                             sizeof(slvk::abi::TileDepthPush), {}, {VK_FORMAT_R32G32_UINT});
        }},
       {"resolve",
        [&] {
