@@ -22,7 +22,9 @@ slvk::ParamValue num(const std::string& n, std::vector<float> v) {
   return p;
 }
 
-void checkPlastic(int nlights) {
+// `recordsUniform`: the kernel reads the records as a uniform buffer (the renderer's
+// choice while they fit in it) or as the storage buffer.
+void checkPlastic(int nlights, bool recordsUniform = true) {
   slc::StringTable st;
   auto plastic = slvk::test::standardShader("plastic", st);
   auto amb = slvk::test::standardShader("ambientlight", st);
@@ -31,6 +33,7 @@ void checkPlastic(int nlights) {
   for (int i = 0; i < nlights; ++i) lights.push_back(pt.get());
   auto& ctx = slvk::test::context();
   slvk::KernelRunner run(ctx, st, *plastic, lights, 8);
+  if (!recordsUniform) run.setRecordsUniform(false);
   std::mt19937 rng(42 + nlights);
   std::uniform_real_distribution<float> U(-1, 1), C(0, 1);
   std::vector<slvk::ref::PointLight> refLights;
@@ -88,6 +91,7 @@ void checkPlastic(int nlights) {
 
 TEST(PlasticKernel, MatchesReferenceWithOnePointLight) { checkPlastic(1); }
 TEST(PlasticKernel, MatchesReferenceWithFourPointLights) { checkPlastic(4); }
+TEST(PlasticKernel, MatchesReferenceReadingTheRecordsAsAStorageBuffer) { checkPlastic(4, false); }
 
 TEST(LightKernel, SpotlightConeAndFalloff) {
   // The light alone: Cl at P, against the spotlight formula.

@@ -487,6 +487,44 @@ TEST(Render, OptionAnswersTheSpecsTable) {
 
 // The previewer's edits of a kept scene: two lights with the same values share one
 // instance (the scene's cache), and an edit of one leaves the other as it was.
+// A thousand instances' records pass the uniform buffer's reach: the kernels read them
+// as a storage buffer, and each square still shows its own instance's colour. Those
+// behind come first, so the visible squares' records lie past the reach.
+TEST(Render, InstancesPastTheUniformBuffersReachKeepTheirOwnParameters) {
+  auto dir = std::filesystem::temp_directory_path() / "slvk_records_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tinted.sl") << "surface tinted(color tint = 1) { Ci = tint; Oi = 1; }\n";
+  auto squares = [&](int hidden) {
+    std::string body;
+    for (int i = 0; i < hidden; ++i)
+      body += "AttributeBegin\nSurface \"tinted\" \"tint\" [" + std::to_string(i) +
+              " 1 1]\nPolygon \"P\" [-2 -2 2  2 -2 2  2 2 2  -2 2 2]\nAttributeEnd\n";
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) {
+        float x0 = -2.f + static_cast<float>(x), y0 = -2.f + static_cast<float>(y);
+        auto c = [](float v) { return std::to_string(v); };
+        body += "AttributeBegin\nSurface \"tinted\" \"tint\" [" + c(0.25f * x) + " " +
+                c(0.25f * y) + " 0.5]\nPolygon \"P\" [" + c(x0) + " " + c(y0) + " 0  " + c(x0 + 1) +
+                " " + c(y0) + " 0  " + c(x0 + 1) + " " + c(y0 + 1) + " 0  " + c(x0) + " " +
+                c(y0 + 1) + " 0]\nAttributeEnd\n";
+      }
+    return slvk::test::renderOrtho64(
+        body, "Option \"searchpath\" \"shader\" \"" + dir.string() + ":&\"\n");
+  };
+  for (int hidden : {0, 1000}) {
+    auto f = squares(hidden);
+    ASSERT_EQ(f.frames, 1) << f.allMessages();
+    EXPECT_EQ(f.stats.recordsUniform, hidden == 0) << f.stats.recordWords;
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) {
+        const float* px = slvk::test::orthoPixel(f, -1.5f + x, -1.5f + y);
+        EXPECT_NEAR(px[0], 0.25f * x, 1e-6) << hidden << " hidden, square " << x << "," << y;
+        EXPECT_NEAR(px[1], 0.25f * y, 1e-6) << hidden << " hidden, square " << x << "," << y;
+        EXPECT_NEAR(px[2], 0.5f, 1e-6) << hidden << " hidden, square " << x << "," << y;
+      }
+  }
+}
+
 TEST(Render, AnEditOfOneOfTwoAlikeLightsLeavesTheOther) {
   slvk::ShaderLibrary shaders;
   std::unique_ptr<slvk::Scene> kept;

@@ -99,6 +99,10 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       m.maps, m.probes, m.read, m.maps > 0 ? 100.0 * (m.maps - m.read) / m.maps : 0.0, m.levels,
       static_cast<double>(m.bytes) / 1048576.0, static_cast<double>(m.budgetBytes) / 1048576.0,
       m.levelsDropped, m.seconds);
+  std::printf("Records\n  %lld words of the frame's and instances' records, %s\n", st.recordWords,
+              st.recordsUniform ? "read by the kernels as a uniform buffer"
+                                : "past the uniform buffer's 64 KB: read as a storage buffer "
+                                  "(slower on lavapipe)");
   std::printf(
       "Occlusion culling\n  %lld grids culled before dicing, %lld diced and culled before "
       "shading (%lld micropolygons)\n",
@@ -130,14 +134,15 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
   std::printf(
       "{\"device\": \"%s\", \"grids\": %lld, \"points\": %lld, \"micropolygons\": %lld, "
       "\"kernels\": %d, \"buckets\": %d, \"bucket_size\": [%d, %d], \"bucket_retries\": %d, "
-      "\"grids_reshaded\": %lld, "
+      "\"grids_reshaded\": %lld, \"record_words\": %lld, \"records_uniform\": %s, "
       "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
       "\"procedurals_expanded\": %d, \"procedurals_waiting\": %d, "
       "\"non_finite\": %lld, \"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f, "
       "\"by_request\": {%s}}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
-      st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.gridsCulled,
-      st.gridsCulledOnDevice, st.proceduralsExpanded, st.proceduralsWaiting, st.nonFiniteValues,
+      st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.recordWords,
+      st.recordsUniform ? "true" : "false", st.gridsCulled, st.gridsCulledOnDevice,
+      st.proceduralsExpanded, st.proceduralsWaiting, st.nonFiniteValues,
       static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(), st.totalSeconds,
       byRequest.c_str());
   std::fflush(stdout);

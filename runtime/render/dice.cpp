@@ -23,8 +23,8 @@ GridBatch::Slot::Slot(vk::Context& ctx, uint32_t gridCount, uint32_t points, uin
       timer(ctx) {}
 
 GridBatch::GridBatch(vk::Context& ctx, const FramePlan& plan, vk::Buffer& params,
-                     vk::Buffer& objects, PrintBuffer& prints, const MapStore& maps,
-                     bool keepGrids, SpareSlots* spares)
+                     vk::Buffer& objects, PrintBuffer& prints, const MapStore& maps, bool keepGrids,
+                     SpareSlots* spares)
     : ctx_(ctx),
       params_(params),
       objects_(objects),

@@ -44,6 +44,10 @@ struct FrameStats {
   // The paper's elaborated instances: records completed on the device per frame.
   int instancesElaborated = 0;
   double elaborateSeconds = 0;
+  // The words of the frame's and instances' records, and whether the kernels read them
+  // as a uniform buffer (ParamRecords::fitsUniform; beyond it, slower storage reads).
+  long long recordWords = 0;
+  bool recordsUniform = false;
   // The frame was shaded, hidden and filtered again over the grids kept from an earlier
   // one (Renderer::keepGrids): the counts are that frame's, the times this one's.
   bool replayed = false;

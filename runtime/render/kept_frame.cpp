@@ -71,8 +71,8 @@ bool editedInstances(const KeptFrame& kept, const FramePlan& plan, const Scene& 
       now.filterWidth[0] != kept.filterWidth[0] || now.filterWidth[1] != kept.filterWidth[1] ||
       now.gridSize != kept.gridSize || now.groups != kept.groups ||
       now.words.size() != kept.words.size() || now.objectWords != kept.objectWords ||
-      now.instances.size() != kept.instances.size() ||
-      !sameHider(hider, kept.hider) || !sameTiles(tiles, kept.tiles) || !reshadeable(plan))
+      now.instances.size() != kept.instances.size() || !sameHider(hider, kept.hider) ||
+      !sameTiles(tiles, kept.tiles) || !reshadeable(plan))
     return false;
   for (size_t i = 0; i < now.instances.size(); ++i) {
     const KeptFrame::Span &a = now.instances[i], &b = kept.instances[i];

@@ -31,10 +31,9 @@ KernelCache::Kernel& KernelCache::get(const slc::ShaderInterface& shader,
   auto t0 = std::chrono::steady_clock::now();
   slc::KernelSource src = slc::emitKernel(shader, lights, strings_, variant);
   auto k = std::make_unique<Kernel>();
-  k->pipeline =
-      buildPipeline(ctx_, src.glsl, "the " + shader.name + " kernel", kShadeBuffers,
-                    sizeof(abi::ShadePush), shadeSpecialisation(/*packed grids*/ true, recordsUniform),
-                    shadeBindings());
+  k->pipeline = buildPipeline(
+      ctx_, src.glsl, "the " + shader.name + " kernel", kShadeBuffers, sizeof(abi::ShadePush),
+      shadeSpecialisation(/*packed grids*/ true, recordsUniform), shadeBindings());
   k->prints = src.prints;
   k->id = static_cast<uint32_t>(kernels_.size());
   compileSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -87,6 +87,8 @@ std::unique_ptr<PreparedFrame> Renderer::prepare(const FrameProcedurals& scenes)
   f->plan = planFrame(scenes.scenes(), shaders_, messages);
   f->params = f->plan.records->upload(ctx_);
   f->objects = f->plan.records->uploadObjects(ctx_);
+  stats_.recordWords = static_cast<long long>(f->plan.records->words().size());
+  stats_.recordsUniform = f->plan.records->fitsUniform();
   // The maps the instances name, on the device before any kernel runs.
   prepareMaps(f->plan, scene);
   // Elaborate the instances: defaults that were not given, once per instance.
@@ -270,8 +272,7 @@ RenderedImage Renderer::renderPrepared(std::unique_ptr<PreparedFrame>& frame,
   std::vector<PixelRect> tiles = planTiles(cropRect(scene.options), scene.options, hs);
   auto newBatch = [&] {
     return std::make_unique<GridBatch>(ctx_, frame->plan, *frame->params, *frame->objects, prints_,
-                                       maps_, keepGrids,
-                                       keepGrids ? &spareSlots_ : nullptr);
+                                       maps_, keepGrids, keepGrids ? &spareSlots_ : nullptr);
   };
   auto batch = newBatch();
   std::vector<FrameProcedurals::Waiting> reached;

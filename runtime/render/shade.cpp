@@ -9,7 +9,7 @@
 namespace slvk {
 
 std::vector<const vk::Buffer*> GridBatch::buffers(const Slot& s) const {
-  return {&s.grids,       &params_, &s.var,    &prints_.buffer(), &maps_.texels(),
+  return {&s.grids,       &params_, &s.var,   &prints_.buffer(), &maps_.texels(),
           &maps_.table(), &s.var,   &s.grids, &objects_,         &params_};
 }
 

@@ -337,9 +337,12 @@ VkBufferView Buffer::texelView(VkFormat format) const {
 namespace {
 VkDescriptorType descriptorType(const Binding& b) {
   switch (b.kind) {
-    case Binding::Kind::Texels: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-    case Binding::Kind::Uniform: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    case Binding::Kind::Storage: break;
+    case Binding::Kind::Texels:
+      return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    case Binding::Kind::Uniform:
+      return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case Binding::Kind::Storage:
+      break;
   }
   return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
