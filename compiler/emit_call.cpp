@@ -25,7 +25,8 @@ std::string Emitter::printfCall(const Expr& e) {
     << "  uint r = atomicAdd(slvk_print_count, " << records << "u);\n"
     << "  uint w = r * SLVK_PRINT_RECORD_WORDS;\n"
     << "  if (w + " << records
-    << "u * SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) return;\n"
+    << "u * SLVK_PRINT_RECORD_WORDS > uint(slvk_print_words.length())) {\n"
+    << "    atomicMin(slvk_print_unwritten, r);\n    return;\n  }\n"
     << "  uint seq = slvk_print_seq++;\n";
   for (uint32_t k = 0; k < records; ++k) {
     std::string at = "w + " + std::to_string(k * abi::kPrintRecordWords) + "u";

@@ -86,8 +86,12 @@ layout(push_constant) uniform SlvkPush { SLVK_SHADE_PUSH_MEMBERS } slvk_pc;
 
 #ifdef SLVK_PRINT
 // printf records of SLVK_PRINT_RECORD_WORDS: slot, kernel << 16 | site, sequence, arguments.
+// slvk_print_unwritten: the first record of an allocation that did not fit (records are
+// allocated in order, so every later one failed too and the records before it hold
+// writes: the host reads no stale ones, and never has to mark the buffer's records).
 layout(std430, set = 0, binding = 3) buffer SlvkPrint {
   uint slvk_print_count;
+  uint slvk_print_unwritten;
   uint slvk_print_words[];
 };
 uint slvk_print_seq = 0u;

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
+#include <sstream>
 
 #include "globals.h"
 #include "shade/kernel_runner.h"
+#include "shade/print_buffer.h"
 #include "test_util.h"
 
 namespace {
@@ -225,6 +228,76 @@ TEST(Language, PrintfReachesTheHostInPointOrder) {
     want += buf;
   }
   EXPECT_EQ(k.printed(), want);
+}
+
+// The host's side of the protocol, on a buffer of four records: an allocation of three
+// at record 2 did not fit (the kernel marked it), so records 2 and 3 hold nothing of this
+// batch, whatever an earlier one left there.
+TEST(Language, PrintfReadsNoRecordPastTheFirstThatDidNotFit) {
+  slc::StringTable st;
+  slvk::PrintBuffer prints(slvk::test::context(), 4);
+  std::vector<slc::PrintSite> sites{
+      {"x %.1f\n", {slc::Type{slc::Base::Float, 0}}},
+      {"nine points\n", std::vector<slc::Type>(9, {slc::Base::Point, 0})}};
+  auto* p = prints.buffer().as<uint32_t>();
+  auto record = [&](uint32_t i, uint32_t point, uint32_t site, float x) {
+    uint32_t* r = p + 2 + i * slvk::abi::kPrintRecordWords;
+    r[0] = point, r[1] = site, r[2] = 0;
+    std::memcpy(&r[3], &x, 4);
+  };
+  record(0, 0, 0, 1.f);
+  record(1, 1, 0, 2.f);
+  record(2, 2, 0, 99.f);  // stale: the batch's allocation there did not fit
+  p[0] = 7;               // x, x, nine points (3 records), x
+  p[1] = 2;
+  std::vector<const std::vector<slc::PrintSite>*> kernels{&sites};
+  EXPECT_EQ(prints.flush(kernels, st),
+            "x 1.0\nx 2.0\nslvk: 5 printf records did not fit and were dropped\n");
+  EXPECT_EQ(p[0], 0u);
+  EXPECT_EQ(p[1], ~0u);
+}
+
+// More records than the buffer holds (65536): what fits prints, the rest is counted, and
+// no line comes from a record nobody wrote (a two-record call can straddle the end).
+TEST(Language, PrintfPastTheBufferDropsAndCountsTheRest) {
+  slc::StringTable st;
+  auto s = compile(R"(
+    surface flood() {
+      float i;
+      for (i = 0; i < 40; i += 1) {
+        printf("a %.1f\n", i + 1000);
+        printf("b %p %p %p %p %p\n", P, P, P, P, P);
+      }
+      Ci = 0;
+      Oi = 1;
+    })",
+                   st);
+  ASSERT_TRUE(s);
+  slvk::KernelRunner k(slvk::test::context(), st, *s, {}, 8);  // 2048 points
+  for (uint32_t i = 0; i < k.points(); ++i) k.plane(plane(Global::P))[i] = 2000.f + i;
+  const long total = 2048L * 40 * 3;  // "a" takes a record, "b" two
+  for (int run = 0; run < 2; ++run) {
+    size_t from = k.printed().size();
+    k.run();
+    std::istringstream lines(k.printed().substr(from));
+    std::string line;
+    long records = 0, dropped = -1;
+    while (std::getline(lines, line)) {
+      if (line.rfind("slvk: ", 0) == 0) {
+        dropped = std::stol(line.substr(6));
+        EXPECT_NE(line.find("did not fit"), std::string::npos) << line;
+      } else if (line.rfind("a ", 0) == 0) {
+        EXPECT_GE(std::stof(line.substr(2)), 1000.f) << line;
+        records += 1;
+      } else {
+        ASSERT_EQ(line.rfind("b ", 0), 0u) << line;
+        EXPECT_GE(std::stof(line.substr(2)), 2000.f) << line;
+        records += 2;
+      }
+    }
+    EXPECT_GT(records, 60000) << "run " << run;
+    EXPECT_EQ(records + dropped, total) << "run " << run;
+  }
 }
 
 }  // namespace

@@ -7,16 +7,21 @@
 namespace slvk {
 
 namespace {
-// The site word of a record no kernel wrote since the last flush.
-constexpr uint32_t kUnwritten = 0xfffffffeu;
+// The buffer's header: the records allocated, and the first not written (prelude.glsl).
+constexpr size_t kHeaderWords = 2;
+void clearHeader(uint32_t* p) {
+  p[0] = 0;
+  p[1] = ~0u;
+}
 }  // namespace
 
+// Only the header is written: the records' pages are touched when a kernel prints (a
+// first touch costs this machine 2 ns a byte, and most frames print nothing).
 PrintBuffer::PrintBuffer(vk::Context& ctx, uint32_t records)
-    : buffer_(ctx, 4 + static_cast<VkDeviceSize>(records) * abi::kPrintRecordWords * 4),
+    : buffer_(ctx,
+              kHeaderWords * 4 + static_cast<VkDeviceSize>(records) * abi::kPrintRecordWords * 4),
       capacity_(records) {
-  std::memset(buffer_.data(), 0, 4);
-  for (uint32_t i = 0; i < records; ++i)
-    buffer_.as<uint32_t>()[1 + static_cast<size_t>(i) * abi::kPrintRecordWords + 1] = kUnwritten;
+  clearHeader(buffer_.as<uint32_t>());
 }
 
 std::string formatPrint(const slc::PrintSite& site, const uint32_t* words,
@@ -78,13 +83,16 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
   uint32_t* p = buffer_.as<uint32_t>();
   uint32_t count = p[0];
   if (count == 0) return {};
-  uint32_t n = std::min(count, capacity_);
+  // The records before the first allocation that did not fit are all written.
+  uint32_t n = std::min({count, capacity_, p[1]});
   dropped_ += count - n;
   // First records only; their continuations follow them (allocated together).
-  auto at = [&](uint32_t i) { return p + 1 + static_cast<size_t>(i) * abi::kPrintRecordWords; };
+  auto at = [&](uint32_t i) {
+    return p + kHeaderWords + static_cast<size_t>(i) * abi::kPrintRecordWords;
+  };
   std::vector<uint32_t> heads;
   for (uint32_t i = 0; i < n; ++i)
-    if (at(i)[1] != abi::kPrintContinuation && at(i)[1] != kUnwritten) heads.push_back(i);
+    if (at(i)[1] != abi::kPrintContinuation) heads.push_back(i);
   std::sort(heads.begin(), heads.end(), [&](uint32_t a, uint32_t b) {
     return at(a)[0] != at(b)[0] ? at(a)[0] < at(b)[0] : at(a)[2] < at(b)[2];
   });
@@ -103,12 +111,9 @@ std::string PrintBuffer::flush(const std::vector<const std::vector<slc::PrintSit
                    at(i + k) + abi::kPrintRecordWords);
     out += formatPrint(ps, words.data(), strings);
   }
-  // Records allocated past the buffer are not written: mark these as such, so that a
-  // later flush does not read what they held before.
-  for (uint32_t i = 0; i < n; ++i) at(i)[1] = kUnwritten;
   if (count > n)
     out += "slvk: " + std::to_string(count - n) + " printf records did not fit and were dropped\n";
-  p[0] = 0;
+  clearHeader(p);
   return out;
 }
 
