@@ -218,7 +218,7 @@ KernelSource emitKernel(const ShaderInterface& iface,
   std::string pre = isLight ? "l0_" : "g_";
   if (isLight) {
     // The light alone: evaluate it at each point's P.
-    o << "void main() {\n  if (!slvk_begin()) return;\n";
+    o << "void main() {\n  slvk_begin();\n";
     o << "  vec3 L, Cl, Ol;\n";
     o << "  bool lit = slvk_light_0(slvk_sbase, slvk_load3(" << globalInfo(Global::P).plane
       << "u), L, Cl, Ol);\n";
@@ -270,7 +270,7 @@ KernelSource emitKernel(const ShaderInterface& iface,
   std::string params = em.loadParams("slvk_sbase", false, &variant);
   o << em.functions();
   o << body;
-  o << "void main() {\n  if (!slvk_begin()) return;\n";
+  o << "void main() {\n  slvk_begin();\n";
   o << loadGlobals(shader, pre, variant);
   o << params;
   bool omni = false;

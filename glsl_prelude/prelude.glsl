@@ -101,9 +101,9 @@ uint slvk_print_seq = 0u;
 // push constant's firstGrid on (the kernel runner's, and instance initialisation). 1:
 // from the batch's lane table, which the renderer packs grids of any sizes into
 // (GridBatch::layOut): a word per lane, from word firstGrid of the grid buffer on,
-// gridCount workgroups of them; each holds the lane's grid | its index in the grid << 16
-// | 1 << 24 where the grid has the workgroup to itself. A grid's points are lanes in a
-// row; lanes after a workgroup's last grid carry it with indices past its points.
+// gridCount workgroups of them; each holds the lane's grid | its index in the grid << 16.
+// A grid's points are lanes in a row; lanes after a workgroup's last grid carry it with
+// indices past its points.
 layout(constant_id = 0) const uint SLVK_GRID_PACKED = 0u;
 uint slvk_rec;    // this grid's record
 uint slvk_pt;     // this point's slot
@@ -111,8 +111,7 @@ uint slvk_npts;   // points in this grid
 uint slvk_lp;     // this point's index in its grid: its lane past the grid's first
 uint slvk_xbase;  // the grid's first lane (derivatives.glsl's exchange)
 // The lane prints nothing: it repeats a point that another lane shades (past its grid's
-// points: it stores the same values), or its grid was culled (packed grids are shaded
-// all the same; nothing reads their results).
+// points: it stores the same values), or its grid was culled (slvk_begin).
 bool slvk_spare = false;
 bool slvk_in_grid = false;  // slvk_begin() found this invocation's grid
 uint slvk_sbase;  // the shaded instance's record
@@ -120,28 +119,26 @@ uint slvk_obase;  // the primitive's object record
 uint slvk_lbase;  // the light instance being evaluated
 vec3 slvk_solar_axis = vec3(0.0);  // where light of solar() without a cone arrives from
 
-// Sets up this invocation's grid and point; false for a grid that occlusion culling
-// flagged when it has the workgroup to itself (the whole workgroup returns). Packed
-// grids that were culled are shaded with the others, since every lane must reach the
-// barriers; nothing reads what they store.
-bool slvk_begin() {
+// Sets up this invocation's grid and point. A grid that occlusion culling flagged is
+// shaded all the same, its lanes spare: nothing reads what it would store. A return for
+// it would put the whole kernel inside control flow, where lavapipe (Mesa 22) runs every
+// store and every storage-buffer read as a loop over the lanes (plastic with 4 lights:
+// 1.3-1.45x the points per second without it), and the device culls few grids (the host
+// culls most before dicing them: 2 of the teapot's 3241).
+void slvk_begin() {
   uint g;
-  bool alone;
   if (SLVK_GRID_PACKED != 0u) {
     uint e = slvk_grid(slvk_pc.firstGrid + gl_WorkGroupID.x * gl_WorkGroupSize.x +
                        gl_LocalInvocationID.x);
     g = e & 0xffffu;
     slvk_lp = (e >> 16) & 0xffu;
-    alone = (e >> 24) != 0u;
   } else {
     g = slvk_pc.firstGrid + gl_WorkGroupID.x;
     slvk_lp = gl_LocalInvocationID.x;
-    alone = true;
   }
   slvk_xbase = gl_LocalInvocationID.x - slvk_lp;
   slvk_rec = g * slvk_pc.gridWords;
   bool culled = (slvk_grid(slvk_rec + SLVK_GRID_FLAGS) & SLVK_GRID_FLAG_CULLED) != 0u;
-  if (alone && culled) return false;
   slvk_npts = max(slvk_grid(slvk_rec + SLVK_GRID_POINT_COUNT), 1u);
   slvk_spare = slvk_lp >= slvk_npts || culled;
   // Lanes past the end repeat the last point (no early return: it costs 25% on lavapipe).
@@ -150,7 +147,6 @@ bool slvk_begin() {
   slvk_obase = slvk_grid(slvk_rec + SLVK_GRID_OBJECT_BASE);  // grids of any object share a dispatch
   slvk_lbase = 0u;
   slvk_in_grid = true;
-  return true;
 }
 
 // Loop guards (the compiler's, on every loop): the iterations a loop may run per point

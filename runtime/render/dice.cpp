@@ -254,7 +254,7 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
   std::stable_sort(order.begin(), order.end(),
                    [&](uint32_t a, uint32_t b) { return points(a) > points(b); });
   struct Group {
-    uint32_t used = 0, grids = 0, lastGrid = 0, lastStart = 0;
+    uint32_t used = 0, lastGrid = 0, lastStart = 0;
   };
   thread_local std::vector<Group> groups;
   thread_local std::vector<std::vector<uint32_t>> withRoom(kLanes + 1);
@@ -278,7 +278,6 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
     for (uint32_t lp = 0; lp < n; ++lp) table[w * kLanes + gr.used + lp] = grid | lp << 16;
     gr.lastGrid = grid, gr.lastStart = gr.used;
     gr.used += n;
-    ++gr.grids;
     withRoom[kLanes - gr.used].push_back(w);
   }
   for (uint32_t w = 0; w < groups.size(); ++w) {
@@ -286,8 +285,6 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
     uint32_t* lane = table + w * kLanes;
     // The lanes after the last grid carry it, past its points (spare lanes).
     for (uint32_t l = gr.used; l < kLanes; ++l) lane[l] = gr.lastGrid | (l - gr.lastStart) << 16;
-    if (gr.grids == 1)
-      for (uint32_t l = 0; l < kLanes; ++l) lane[l] |= 1u << 24;
   }
   return static_cast<uint32_t>(groups.size());
 }
