@@ -1,13 +1,18 @@
 // Map lookups: texture, environment, shadow and bump, filtered over the footprint the
 // shader's coordinates cover across the grid (the paper's section 3.8). Maps live in
-// two storage buffers (lavapipe has no dynamic indexing of sampled-image arrays): the
+// two buffers (lavapipe has no dynamic indexing of sampled-image arrays): the
 // table of binding 5 turns a map name's string id into a slot and holds each map's
 // header (SLVK_MAP_HEAD_*); binding 4 holds the texels of every level as floats. A
 // name resolves per point, so a varying map name needs nothing special, and adding a
 // map never makes a new kernel.
 #ifdef SLVK_MAPS
-layout(std430, set = 0, binding = 4) readonly buffer SlvkTexels { float slvk_texels[]; };
-layout(std430, set = 0, binding = 5) readonly buffer SlvkMapTable { uint slvk_maps[]; };
+// Read as texels: on lavapipe (Mesa 22) a storage-buffer read is a loop over the lanes
+// wherever the address differs per lane (the texels) or control flow surrounds it (every
+// lookup), a texel fetch one vector gather.
+layout(set = 0, binding = 4) uniform samplerBuffer slvk_texel_view;
+layout(set = 0, binding = 5) uniform usamplerBuffer slvk_map_view;
+float slvk_map_texel(uint i) { return texelFetch(slvk_texel_view, int(i)).x; }
+uint slvk_map_word(uint i) { return texelFetch(slvk_map_view, int(i)).x; }
 
 // The optional parameters of a lookup ("blur", "width", ...), with their defaults.
 struct SlvkMapOpts {
@@ -20,20 +25,20 @@ struct SlvkMapOpts {
 };
 
 uint slvk_map_slot(uint name) {
-  return name < slvk_maps[SLVK_MAP_TABLE_IDS] ? slvk_maps[SLVK_MAP_TABLE_FIRST_ID + name] : 0u;
+  return name < slvk_map_word(SLVK_MAP_TABLE_IDS) ? slvk_map_word(SLVK_MAP_TABLE_FIRST_ID + name) : 0u;
 }
 uint slvk_map_head(uint slot) {
-  return slvk_maps[SLVK_MAP_TABLE_HEADERS] + (slot - 1u) * SLVK_MAP_HEADER_WORDS;
+  return slvk_map_word(SLVK_MAP_TABLE_HEADERS) + (slot - 1u) * SLVK_MAP_HEADER_WORDS;
 }
 mat4 slvk_map_matrix(uint w) {
   mat4 m;
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) m[c][r] = uintBitsToFloat(slvk_maps[w + uint(c * 4 + r)]);
+    for (int r = 0; r < 4; ++r) m[c][r] = uintBitsToFloat(slvk_map_word(w + uint(c * 4 + r)));
   return m;
 }
 ivec3 slvk_map_level(uint h, uint level) {  // width, height, first texel
   uint li = h + SLVK_MAP_HEAD_LEVEL_INFO + level * SLVK_MAP_LEVEL_WORDS;
-  return ivec3(slvk_maps[li], slvk_maps[li + 1u], slvk_maps[li + 2u]);
+  return ivec3(slvk_map_word(li), slvk_map_word(li + 1u), slvk_map_word(li + 2u));
 }
 
 // Texel coordinate i of n under a wrap mode; -1 outside a black edge.
@@ -48,17 +53,17 @@ int slvk_wrap(int i, int n, uint mode) {
 vec3 slvk_texel(ivec3 lv, int x, int y, uint nch, uint ch, uint comps) {
   if (x < 0 || y < 0) return vec3(0.0);
   uint o = uint(lv.z) + (uint(y) * uint(lv.x) + uint(x)) * nch + ch;
-  vec3 r = vec3(slvk_texels[o], 0.0, 0.0);
-  if (comps > 1u && ch + 1u < nch) r.y = slvk_texels[o + 1u];
-  if (comps > 2u && ch + 2u < nch) r.z = slvk_texels[o + 2u];
+  vec3 r = vec3(slvk_map_texel(o), 0.0, 0.0);
+  if (comps > 1u && ch + 1u < nch) r.y = slvk_map_texel(o + 1u);
+  if (comps > 2u && ch + 2u < nch) r.z = slvk_map_texel(o + 2u);
   return r;
 }
 
 // Bilinear at one level; (s, t) = (0, 0) is the top left corner of the picture.
 vec3 slvk_bilerp(uint h, uint level, vec2 st, uint ch, uint comps) {
   ivec3 lv = slvk_map_level(h, level);
-  uint nch = slvk_maps[h + SLVK_MAP_HEAD_CHANNELS];
-  uint sm = slvk_maps[h + SLVK_MAP_HEAD_SMODE], tm = slvk_maps[h + SLVK_MAP_HEAD_TMODE];
+  uint nch = slvk_map_word(h + SLVK_MAP_HEAD_CHANNELS);
+  uint sm = slvk_map_word(h + SLVK_MAP_HEAD_SMODE), tm = slvk_map_word(h + SLVK_MAP_HEAD_TMODE);
   // Far outside, every mode gives what one texel past the edge gives (and the integer
   // conversions stay in range).
   st.x = sm == SLVK_MAP_WRAP_PERIODIC ? fract(st.x) : clamp(st.x, -1.0, 2.0);
@@ -78,7 +83,7 @@ vec3 slvk_bilerp(uint h, uint level, vec2 st, uint ch, uint comps) {
 // taps along the major axis (at most 16, so anisotropy past 16 blurs) filter the rest,
 // trilinear each, weighted by the filter.
 vec3 slvk_map_filter(uint h, vec2 st, vec2 ax, vec2 ay, SlvkMapOpts o, uint ch, uint comps) {
-  uint levels = slvk_maps[h + SLVK_MAP_HEAD_LEVELS];
+  uint levels = slvk_map_word(h + SLVK_MAP_HEAD_LEVELS);
   vec2 size = vec2(slvk_map_level(h, 0u).xy);
   vec2 A = ax * o.width * size, B = ay * o.width * size;
   float la = length(A), lb = length(B);
@@ -104,7 +109,7 @@ vec3 slvk_map_filter(uint h, vec2 st, vec2 ax, vec2 ay, SlvkMapOpts o, uint ch, 
     wsum += w;
   }
   vec3 r = sum / wsum;
-  uint nch = slvk_maps[h + SLVK_MAP_HEAD_CHANNELS];
+  uint nch = slvk_map_word(h + SLVK_MAP_HEAD_CHANNELS);
   for (uint c = 0u; c < 3u; ++c)
     if (ch + c >= nch) r[c] = o.fill;
   return r;
@@ -115,7 +120,7 @@ vec3 slvk_texture(uint name, uint ch, uint comps, vec2 st, vec2 ax, vec2 ay, Slv
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return vec3(0.0);
   uint h = slvk_map_head(slot);
-  if (ch >= slvk_maps[h + SLVK_MAP_HEAD_CHANNELS]) return vec3(o.fill);
+  if (ch >= slvk_map_word(h + SLVK_MAP_HEAD_CHANNELS)) return vec3(o.fill);
   return slvk_map_filter(h, st, ax, ay, o, ch, comps);
 }
 // One point: its footprint from its neighbours' (s, t), as Du and Dv take them.
@@ -146,7 +151,7 @@ vec3 slvk_environment(uint name, uint ch, uint comps, vec3 D, vec3 dDu, vec3 dDv
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return vec3(0.0);
   uint h = slvk_map_head(slot);
-  if (ch >= slvk_maps[h + SLVK_MAP_HEAD_CHANNELS]) return vec3(o.fill);
+  if (ch >= slvk_map_word(h + SLVK_MAP_HEAD_CHANNELS)) return vec3(o.fill);
   vec2 st = slvk_latlong(D);
   vec2 a = slvk_latlong(D + dDu) - st, b = slvk_latlong(D + dDv) - st;
   a.x -= round(a.x);  // across the seam at longitude 0
@@ -175,7 +180,7 @@ vec3 slvk_shadow_st(uint h, vec3 pw) {
 // The fraction of a depth map's texel (x, y) nearer than `depth` (outside: lit).
 float slvk_shadow_texel(ivec3 lv, int x, int y, float depth) {
   if (x < 0 || y < 0 || x >= lv.x || y >= lv.y) return 0.0;
-  return depth > slvk_texels[uint(lv.z) + uint(y) * uint(lv.x) + uint(x)] ? 1.0 : 0.0;
+  return depth > slvk_map_texel(uint(lv.z) + uint(y) * uint(lv.x) + uint(x)) ? 1.0 : 0.0;
 }
 // Percentage-closer filtering: `samples` jittered, stratified points over the footprint
 // (axes du, dv in current space) grown by blur; each compares the receiver's depth at
@@ -186,7 +191,7 @@ float slvk_shadow(uint name, vec3 P, vec3 du, vec3 dv, SlvkMapOpts o) {
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return 0.0;
   uint h = slvk_map_head(slot);
-  if (slvk_maps[h + SLVK_MAP_HEAD_MATRICES] == 0u) return 0.0;
+  if (slvk_map_word(h + SLVK_MAP_HEAD_MATRICES) == 0u) return 0.0;
   mat4 toWorld = slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD);
   vec3 c = slvk_shadow_st(h, slvk_xpt(toWorld, P));
   if (c.z <= 0.0) return 0.0;  // behind the light
@@ -203,7 +208,7 @@ float slvk_shadow(uint name, vec3 P, vec3 du, vec3 dv, SlvkMapOpts o) {
   float slopeBias = noArea ? abs(ca.z) + abs(cb.z)
                          : 1.5 * (abs(slope.x) / float(lv.x) + abs(slope.y) / float(lv.y));
   slopeBias = min(slopeBias, 0.05 * c.z);
-  float bias = o.bias + uintBitsToFloat(slvk_maps[SLVK_MAP_TABLE_BIAS]) + slopeBias + 1e-5 * c.z;
+  float bias = o.bias + uintBitsToFloat(slvk_map_word(SLVK_MAP_TABLE_BIAS)) + slopeBias + 1e-5 * c.z;
   vec2 A = ca.xy * o.width, B = cb.xy * o.width;
   int n = int(clamp(o.samples, 1.0, 256.0));
   int side = int(ceil(sqrt(float(n))));
@@ -281,13 +286,13 @@ float slvk_textureinfo_resolution(uint name, inout float r[2]) {
 float slvk_textureinfo_channels(uint name, inout float c) {
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return 0.0;
-  c = float(slvk_maps[slvk_map_head(slot) + SLVK_MAP_HEAD_CHANNELS]);
+  c = float(slvk_map_word(slvk_map_head(slot) + SLVK_MAP_HEAD_CHANNELS));
   return 1.0;
 }
 float slvk_textureinfo_type(uint name, uint texture, uint shadow, uint environment, inout uint t) {
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return 0.0;
-  uint k = slvk_maps[slvk_map_head(slot) + SLVK_MAP_HEAD_KIND];
+  uint k = slvk_map_word(slvk_map_head(slot) + SLVK_MAP_HEAD_KIND);
   t = k == SLVK_MAP_KIND_SHADOW ? shadow : k == SLVK_MAP_KIND_LAT_LONG ? environment : texture;
   return 1.0;
 }
@@ -296,7 +301,7 @@ float slvk_textureinfo_matrix(uint name, bool projection, inout mat4 m) {
   uint slot = slvk_map_slot(name);
   if (slot == 0u) return 0.0;
   uint h = slvk_map_head(slot);
-  if (slvk_maps[h + SLVK_MAP_HEAD_MATRICES] == 0u) return 0.0;
+  if (slvk_map_word(h + SLVK_MAP_HEAD_MATRICES) == 0u) return 0.0;
   uint w = h + (projection ? SLVK_MAP_HEAD_WORLD_TO_SCREEN : SLVK_MAP_HEAD_WORLD_TO_CAMERA);
   m = slvk_map_matrix(w) * slvk_pm(SLVK_FRAME_CURRENT_TO_WORLD);
   return 1.0;

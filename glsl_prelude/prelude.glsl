@@ -10,7 +10,7 @@
 //   1 record words: the frame record at 0 (space matrices), then instance records
 //     (shader->current, current->shader, "given" bits, values).
 //   2 varying planes: plane p of the point at slot i is slvk_var[p * stride + i].
-//   3 printf records, 4 and 5 map texels and the map table (maps.glsl).
+//   3 printf records, 4 and 5 map texels and the map table as texel views (maps.glsl).
 //   6, 7 buffers 2 and 0 again as texels, 8 the object records (object->current,
 //     current->object, uniform Cs and Os) as texels: the reads whose address differs
 //     per lane (below).

@@ -18,10 +18,11 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
                                                    const std::vector<vk::Binding>& bindings = {});
 
 // A shading kernel's buffers: grids, records (the frame's and the instances'), varying
-// planes, printf records, map texels, the map table (glsl_prelude/prelude.glsl and
-// maps.glsl); then as texels (what the kernel reads where the address differs per lane)
-// the varying planes, the grids and the object records; then the records again as a
-// uniform buffer (its reads at addresses the same for every lane).
+// planes, printf records, then as texels the map texels and the map table
+// (glsl_prelude/prelude.glsl and maps.glsl); as texels again (what the kernel reads where
+// the address differs per lane) the varying planes, the grids and the object records;
+// then the records again as a uniform buffer (its reads at addresses the same for every
+// lane).
 inline constexpr uint32_t kShadeBuffers = 10;
 // Their bindings for buildPipeline.
 std::vector<vk::Binding> shadeBindings();

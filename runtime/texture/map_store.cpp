@@ -12,7 +12,9 @@ namespace slvk {
 MapStore::MapStore(vk::Context& ctx) : ctx_(ctx) {
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(ctx.physicalDevice(), &props);
-  deviceLimit_ = props.limits.maxStorageBufferRange;
+  // The kernels read the texels through a texel view of 4-byte texels.
+  deviceLimit_ = std::min<size_t>(props.limits.maxStorageBufferRange,
+                                  static_cast<size_t>(props.limits.maxTexelBufferElements) * 4);
   table_ = std::make_unique<vk::Buffer>(ctx_, 64);
   texels_ = std::make_unique<vk::Buffer>(ctx_, 64);
   std::memset(table_->data(), 0, 64);
