@@ -55,7 +55,7 @@ float slvk_opf(uint w) { return uintBitsToFloat(slvk_params[w]); }
 // Reads whose address differs per lane, as texels for the same reason: the grid
 // records (a lane's grid is its own in packed workgroups) and the object records (grids
 // of any objects share a dispatch). Reads at uniform addresses (the instance's
-// parameters, the frame record) stay scalar loads from the storage buffers.
+// parameters, the frame record) go to the uniform buffer (slvk_pw, below).
 layout(set = 0, binding = 7) uniform usamplerBuffer slvk_grid_texels;
 layout(set = 0, binding = 8) uniform usamplerBuffer slvk_object_texels;
 uint slvk_grid(uint w) { return texelFetch(slvk_grid_texels, int(w)).x; }
@@ -64,11 +64,11 @@ float slvk_opf(uint w) { return uintBitsToFloat(texelFetch(slvk_object_texels, i
 
 // Record words (specialisation constant 1: whether the records fit in the uniform
 // buffer, ParamRecords::fitsUniform). lavapipe (Mesa 22) reads a storage buffer at an
-// address the same for every lane with one scalar load only outside control flow, and
-// everything after slvk_begin's return is inside it: there, each such read is a loop
-// over the lanes. A uniform buffer's read at such an address is a scalar load anywhere
-// (plastic with 4 lights: 1.7x the points per second), and one at addresses that differ
-// (the lights' bases from the grid records) a vector gather.
+// address the same for every lane with one scalar load only outside control flow:
+// inside an if or a loop (illuminance, a light's body, a guarded loop), each such read is
+// a loop over the lanes. A uniform buffer's read at such an address is a scalar load
+// anywhere (plastic with 4 lights: 1.7x the points per second), and one at addresses
+// that differ (the lights' bases from the grid records) a vector gather.
 #ifdef SLVK_PARAMS_WRITABLE
 uint slvk_pw(uint w) { return slvk_params[w]; }
 #else

@@ -77,7 +77,7 @@ std::unique_ptr<vk::Buffer> uploadWords(vk::Context& ctx, const std::vector<uint
                                         size_t leastBytes) {
   auto buf = std::make_unique<vk::Buffer>(ctx, std::max(words.size() * 4, leastBytes));
   std::memset(buf->data(), 0, buf->size());
-  std::memcpy(buf->data(), words.data(), words.size() * 4);
+  if (!words.empty()) std::memcpy(buf->data(), words.data(), words.size() * 4);  // (no null)
   return buf;
 }
 }  // namespace
