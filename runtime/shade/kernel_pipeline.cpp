@@ -49,8 +49,7 @@ std::unique_ptr<vk::ComputePipeline> buildPipeline(vk::Context& ctx, const std::
 std::vector<vk::Binding> shadeBindings() {
   std::vector<vk::Binding> b(kShadeBuffers);
   b[4] = b[6] = VK_FORMAT_R32_SFLOAT;
-  b[5] = VK_FORMAT_R32_UINT;
-  b[7] = b[8] = VK_FORMAT_R32_UINT;
+  b[5] = b[7] = b[8] = VK_FORMAT_R32_UINT;
   b[9] = vk::Binding::uniform();
   return b;
 }

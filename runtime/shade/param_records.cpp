@@ -5,6 +5,13 @@
 
 namespace slvk {
 
+namespace {
+void putMatrix(std::vector<uint32_t>& into, uint32_t at, const glm::mat4& m) {
+  if (into.size() < at + 16) into.resize(at + 16, 0u);
+  std::memcpy(&into[at], &m[0][0], 64);
+}
+}  // namespace
+
 ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
     : words_(abi::kFrameCoordSysCount + 1, 0u) {
   putMatrix(words_, abi::kFrameWorldToCurrent, f.worldToCurrent);
@@ -39,11 +46,6 @@ ParamRecords::ParamRecords(const FrameSpaces& f, slc::StringTable& strings)
   }
 }
 
-void ParamRecords::putMatrix(std::vector<uint32_t>& into, uint32_t at, const glm::mat4& m) {
-  if (into.size() < at + 16) into.resize(at + 16, 0u);
-  std::memcpy(&into[at], &m[0][0], 64);
-}
-
 uint32_t ParamRecords::addObject(const glm::mat4& objectToCurrent, const glm::vec3& Cs,
                                  const glm::vec3& Os) {
   // Primitives of one transform and colour (the polygons of a mesh) share a record.
@@ -76,8 +78,9 @@ namespace {
 std::unique_ptr<vk::Buffer> uploadWords(vk::Context& ctx, const std::vector<uint32_t>& words,
                                         size_t leastBytes) {
   auto buf = std::make_unique<vk::Buffer>(ctx, std::max(words.size() * 4, leastBytes));
-  std::memset(buf->data(), 0, buf->size());
-  if (!words.empty()) std::memcpy(buf->data(), words.data(), words.size() * 4);  // (no null)
+  auto* at = static_cast<uint8_t*>(buf->data());
+  if (!words.empty()) std::memcpy(at, words.data(), words.size() * 4);  // (no null)
+  std::memset(at + words.size() * 4, 0, buf->size() - words.size() * 4);
   return buf;
 }
 }  // namespace

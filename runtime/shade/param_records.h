@@ -67,7 +67,6 @@ class ParamRecords {
                               const glm::vec3& Os);
 
  private:
-  void putMatrix(std::vector<uint32_t>& into, uint32_t at, const glm::mat4& m);
   std::vector<uint32_t> words_, objectWords_;
   std::map<const void*, uint32_t> instances_;
   std::map<std::array<float, 22>, uint32_t> objects_;  // by transform, Cs and Os
