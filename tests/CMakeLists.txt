@@ -15,7 +15,7 @@ add_executable(slvk_tests
   ri_api_test.cpp ri_vforms_test.cpp front_end_test.cpp image_regression_test.cpp map_test.cpp shadow_test.cpp occlusion_test.cpp curves_test.cpp
   filter_test.cpp tiff_file_test.cpp hostile_rib_test.cpp kept_grids_test.cpp
   classic_idioms_test.cpp subdivision_test.cpp blobby_test.cpp procedural_test.cpp
-  nurbs_test.cpp motion_test.cpp trim_test.cpp solid_test.cpp
+  nurbs_test.cpp motion_test.cpp trim_test.cpp solid_test.cpp context_test.cpp
   test_util.cpp compile_util.cpp)
 # The tests read images with OpenImageIO themselves (the renderer writes them through
 # its plugin).

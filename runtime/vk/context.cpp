@@ -1,9 +1,12 @@
 #include "vk/context.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 #include "core/memory.h"
 
@@ -32,6 +35,22 @@ bool hasLayer(const char* name) {
   return false;
 }
 
+// lavapipe's threads (LP_NUM_THREADS), when the user has not chosen them: two per core.
+// llvmpipe (Mesa 22) splits each dispatch into one run of consecutive workgroups per
+// thread, each taken once, so that a dispatch lasts as long as its slowest run; with a
+// thread per core, a run that shares its core with the host's dicing, or that holds the
+// costlier part of the work, leaves the other core idle at the end. With more runs than
+// cores, a thread that is done takes the next run. On the project's 2-core machine, 4
+// threads against 2 (six rounds alternated): the hider's device time 0.80-0.95x,
+// frames 0.81-0.96x. 8 threads gained as much on frames but made the test suite (many
+// small dispatches, two processes at a time) 1.45x slower; 4 left it as it was. Read
+// when the driver creates its device, so set before the instance.
+void spreadLavapipeThreads() {
+  if (std::getenv("LP_NUM_THREADS")) return;
+  unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  setenv("LP_NUM_THREADS", std::to_string(2u * cores).c_str(), 0);  // (llvmpipe caps it)
+}
+
 // Storage buffers of one kernel (push descriptors allow 32 on lavapipe, 32+ on GPUs).
 constexpr uint32_t kMaxBindings = 16;
 
@@ -52,6 +71,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
 }
 
 Context::Context(const ContextOptions& opts) {
+  spreadLavapipeThreads();
   validation_ =
       (opts.validation || envOn("SLVK_VALIDATION")) && hasLayer("VK_LAYER_KHRONOS_validation");
   if ((opts.validation || envOn("SLVK_VALIDATION")) && !validation_)
