@@ -1,6 +1,7 @@
-// The Vulkan context's choices for the driver: lavapipe gets two threads per core
-// unless the user set LP_NUM_THREADS (runtime/vk/context.cpp), and the driver makes
-// that many (its rasteriser threads are named llvmpipe-N).
+// The Vulkan context's choices for the driver (runtime/vk/context.cpp): lavapipe gets
+// two threads per core unless the user set LP_NUM_THREADS, and the driver makes that
+// many (its rasteriser threads are named llvmpipe-N); its compute threads flush
+// denormal floats to zero, and the host's thread keeps them.
 #include "vk/context.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,10 @@
 #include <fstream>
 #include <string>
 #include <thread>
+
+#include "globals.h"
+#include "shade/kernel_runner.h"
+#include "test_util.h"
 
 namespace {
 
@@ -67,6 +72,26 @@ TEST(Context, LavapipeGetsTwoThreadsPerCoreUnlessTheUserChose) {
       EXPECT_EQ(llvmpipeThreads() - before, 3);
     }
   }
+}
+
+TEST(Context, KernelsFlushDenormalsAndTheHostKeepsThem) {
+#if defined(__x86_64__) || defined(__i386__)
+  slc::StringTable st;
+  auto r = slc::compileSource("denormal.sl", "surface d() { Ci = color(u * 1e-10, u, 0); Oi = 1; }",
+                              {}, st);
+  ASSERT_TRUE(r.interface) << r.diagnostics;
+  slvk::KernelRunner k(slvk::test::context(), st, *r.interface, {}, 1);
+  float* u = k.plane(slc::globalInfo(slc::Global::u).plane);
+  for (uint32_t i = 0; i < k.points(); ++i) u[i] = 1e-30f;
+  k.run();
+  const float* ci = k.plane(slc::globalInfo(slc::Global::Ci).plane);
+  EXPECT_EQ(ci[0], 0.f) << "1e-30 * 1e-10 is a denormal, which the kernels flush";
+  EXPECT_EQ(ci[k.points()], 1e-30f);  // (green: u itself, a normal float)
+  volatile float a = 1e-30f, b = 1e-10f;
+  EXPECT_GT(a * b, 0.f) << "the host's thread keeps denormals";
+#else
+  GTEST_SKIP() << "denormal flushing is set on x86 only";
+#endif
 }
 
 }  // namespace

@@ -10,6 +10,10 @@
 
 #include "core/memory.h"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <xmmintrin.h>
+#endif
+
 namespace slvk::vk {
 
 namespace {
@@ -51,6 +55,30 @@ void spreadLavapipeThreads() {
   setenv("LP_NUM_THREADS", std::to_string(2u * cores).c_str(), 0);  // (llvmpipe caps it)
 }
 
+// Denormal floats flushed to zero (MXCSR's FTZ and DAZ) on this thread while it makes
+// the instance and device, and as they were again after: llvmpipe starts its compute
+// threads then, they keep the flags they start with, and llvmpipe (Mesa 22) sets these
+// for its rasteriser threads only. A denormal operand or result can cost x86 a
+// microcode assist, and the compute threads' MXCSR showed the denormal-operand and
+// underflow flags set during frames. Vulkan leaves 32-bit denormals to the
+// implementation unless a shader asks to preserve them, and GPUs flush them. The bench
+// scenes' images are byte-identical; four rounds alternated: frames 0.85-0.90x, hiding
+// 0.87-0.92x, filter 0.80-0.90x, shading 0.89-0.92x.
+class DenormalsFlushedForNewThreads {
+ public:
+#if defined(__x86_64__) || defined(__i386__)
+  DenormalsFlushedForNewThreads() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFtzDaz); }
+  ~DenormalsFlushedForNewThreads() { restore(); }
+  void restore() { _mm_setcsr(saved_); }
+
+ private:
+  static constexpr unsigned kFtzDaz = 0x8040;  // flush to zero (bit 15), denormals are zero (6)
+  unsigned saved_;
+#else
+  void restore() {}
+#endif
+};
+
 // Storage buffers of one kernel (push descriptors allow 32 on lavapipe, 32+ on GPUs).
 constexpr uint32_t kMaxBindings = 16;
 
@@ -72,6 +100,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBits
 
 Context::Context(const ContextOptions& opts) {
   spreadLavapipeThreads();
+  // (Until the device exists: lavapipe's threads start with the flags of this one.)
+  DenormalsFlushedForNewThreads flushing;
   validation_ =
       (opts.validation || envOn("SLVK_VALIDATION")) && hasLayer("VK_LAYER_KHRONOS_validation");
   if ((opts.validation || envOn("SLVK_VALIDATION")) && !validation_)
@@ -201,6 +231,7 @@ Context::Context(const ContextOptions& opts) {
   dci2.enabledExtensionCount = static_cast<uint32_t>(enable.size());
   dci2.ppEnabledExtensionNames = enable.data();
   check(vkCreateDevice(physical_, &dci2, nullptr, &device_), "vkCreateDevice");
+  flushing.restore();
   if (pushDescriptors)
     pushDescriptorSet_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
         vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
