@@ -12,13 +12,13 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DSLVK_SANITIZE=O
 ninja -C build-asan -j2
 
 icd=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
-[ -f "$icd" ] && export VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
-# lavapipe (Mesa 22.3.6-1+deb12u2) keeps an allocation that only its own static data
-# points to. The Vulkan loader unloads the driver when the instance is destroyed, and
-# LeakSanitizer then reports that block as a leak of no known module in every test that
-# made a device. Preloading the driver keeps it mapped until exit, so the block stays
-# reachable, as it is; leaks of slvk's own stay unreachable and are reported.
 if [ -f "$icd" ]; then
+  export VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
+  # lavapipe (Mesa 22.3.6-1+deb12u2) keeps an allocation that only its own static data
+  # points to. The Vulkan loader unloads the driver when the instance is destroyed, and
+  # LeakSanitizer then reports that block as a leak of no known module in every test
+  # that made a device. Preloading the driver keeps it mapped until exit, so the block
+  # stays reachable, as it is; leaks of slvk's own stay unreachable and are reported.
   lvp="$(sed -n 's/.*"library_path": *"\([^"]*\)".*/\1/p' "$icd")"
   [ -f "$lvp" ] && export LD_PRELOAD="$lvp${LD_PRELOAD:+:$LD_PRELOAD}"
 fi
