@@ -66,8 +66,12 @@ float factor(float d, float h) {
 #elif SLVK_FILTER_TYPE == 2
   float f = catmullRom(d / h * 2.0);
 #elif SLVK_FILTER_TYPE == 3
-  float x = d / h;
-  float f = exp(-2.0 * x * x);
+  // exp(-2 x^2) for |x| < 1 as a polynomial in x^2 (Chebyshev, within 1.3e-6; the host's
+  // sample_pattern.h has the same): six multiply-adds where lavapipe's exp takes about
+  // fifteen operations, three or four times a sample.
+  float x = d / h, t = x * x;
+  float f = 0.999998748 + t * (-1.99987459 + t * (1.99793911 + t * (-1.32048893 +
+            t * (0.627797961 + t * (-0.20392254 + t * 0.0338866822)))));
 #else  // windowed sinc: one lobe per unit, a cosine window over the width
   float f = sinc(d) * (0.5 + 0.5 * cos(3.14159265 * d / h));
 #endif

@@ -295,21 +295,35 @@ vec4 triWeights(Tri t, vec2 p) {
   return !inside ? vec4(-1.0) : t.flip ? vec4(w0, w2, w1, z) : vec4(w0, w1, w2, z);
 }
 
-// The x extent of the part of triangle t inside the band y0 <= y <= y1: the union of
-// its edges' parts in the band (exact for a triangle); empty (lo > hi) when it misses.
-vec2 edgeSpan(vec2 p, vec2 q, float y0, float y1) {
-  float lo = max(y0, min(p.y, q.y)), hi = min(y1, max(p.y, q.y));
+// The x extent of a micropolygon's part inside a band y0 <= y <= y1: the union of its
+// five edges' parts in the band (the diagonal too: a folded micropolygon's triangles
+// lie on one side of it), which holds both triangles' parts (exact for a triangle);
+// empty (lo > hi) when it misses. An edge's slope dx / dy is taken once per
+// micropolygon, not divided out in every band.
+struct Edge {
+  vec2 p, q;
+  float slope;  // dx / dy, 0 when level (its x extent is then p.x to q.x)
+};
+Edge setupEdge(vec2 p, vec2 q) {
+  Edge e;
+  e.p = p;
+  e.q = q;
   float dy = q.y - p.y;
-  bool level = abs(dy) < 1e-12;
-  float ta = level ? 0.0 : (lo - p.y) / dy, tb = level ? 1.0 : (hi - p.y) / dy;
-  float xa = p.x + ta * (q.x - p.x), xb = p.x + tb * (q.x - p.x);
+  e.slope = abs(dy) < 1e-12 ? 0.0 : (q.x - p.x) / dy;
+  return e;
+}
+vec2 edgeSpan(Edge e, float y0, float y1) {
+  float lo = max(y0, min(e.p.y, e.q.y)), hi = min(y1, max(e.p.y, e.q.y));
+  bool level = e.slope == 0.0;
+  float xa = level ? e.p.x : e.p.x + (lo - e.p.y) * e.slope;
+  float xb = level ? e.q.x : e.p.x + (hi - e.p.y) * e.slope;
   return lo > hi ? vec2(1e30, -1e30) : vec2(min(xa, xb), max(xa, xb));
 }
-vec2 triSpan(Tri t, float y0, float y1) {
-  vec2 a = edgeSpan(t.a.xy, t.b.xy, y0, y1), b = edgeSpan(t.b.xy, t.c.xy, y0, y1);
-  vec2 c = edgeSpan(t.c.xy, t.a.xy, y0, y1);
-  vec2 s = vec2(min(a.x, min(b.x, c.x)), max(a.y, max(b.y, c.y)));
-  return t.inv == 0.0 ? vec2(1e30, -1e30) : s;
+vec2 quadSpan(Edge e0, Edge e1, Edge e2, Edge e3, Edge e4, float y0, float y1) {
+  vec2 a = edgeSpan(e0, y0, y1), b = edgeSpan(e1, y0, y1), c = edgeSpan(e2, y0, y1);
+  vec2 d = edgeSpan(e3, y0, y1), e = edgeSpan(e4, y0, y1);
+  return vec2(min(min(min(a.x, b.x), min(c.x, d.x)), e.x),
+              max(max(max(a.y, b.y), max(c.y, d.y)), e.y));
 }
 
 // The quad's corner values, loaded once (ShadingInterpolation "constant": the first
@@ -368,6 +382,9 @@ void quadFragmentHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
 #define RASTER_QUAD(NAME, HIT)                                                                     \
   void NAME(vec3 r0, vec3 r1, vec3 r2, vec3 r3, vec2 lo, vec2 hi, uint hitId) {                    \
     Tri A = setupTri(r0, r1, r3), B = setupTri(r0, r3, r2);                                        \
+    Edge e01 = setupEdge(r0.xy, r1.xy), e13 = setupEdge(r1.xy, r3.xy);                             \
+    Edge e32 = setupEdge(r3.xy, r2.xy), e20 = setupEdge(r2.xy, r0.xy);                             \
+    Edge e03 = setupEdge(r0.xy, r3.xy);                                                            \
     int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);                    \
     int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);                          \
     uint sx = pc.samplesXY & 0xffffu, sy = pc.samplesXY >> 16;                                     \
@@ -379,16 +396,17 @@ void quadFragmentHit(uint s, uint zbits, bool inA, vec3 w, uint hitId) {
     /* Pixel and stratum of the first cell by one division each; the loops step them (a     */   \
     /* vector integer division is a scalar one per lane on lavapipe).                         */   \
     int py = s0.y / int(sy);                                                                       \
+    float invSx = 1.0 / float(sx), invSy = 1.0 / float(sy);                                        \
     uint sb = uint(s0.y - py * int(sy));                                                           \
     for (int Y = s0.y; Y <= s1.y; ++Y) {                                                           \
       /* Only the strata of this row that the triangles' extent in its band reaches (with a */   \
       /* margin for rounding; the edge tests below decide).                                  */   \
-      float y0 = float(Y) / float(sy), y1 = float(Y + 1) / float(sy);                              \
-      vec2 spanA = triSpan(A, y0, y1), spanB = triSpan(B, y0, y1);                                 \
-      float xlo = min(spanA.x, spanB.x) - 1e-3, xhi = max(spanA.y, spanB.y) + 1e-3;                \
+      float y0 = float(Y) * invSy, y1 = float(Y + 1) * invSy;                                      \
+      vec2 span = quadSpan(e01, e13, e32, e20, e03, y0, y1);                                       \
+      float xlo = span.x - 1e-3, xhi = span.y + 1e-3;                                              \
       int xs = max(s0.x, int(floor(max(xlo, -1e9) * float(sx))));                                  \
       int xe = min(s1.x, int(floor(min(xhi, 1e9) * float(sx))));                                   \
-      int px = int(floor((float(xs) + 0.5) / float(sx)));                                          \
+      int px = int(floor((float(xs) + 0.5) * invSx));                                              \
       uint sa = uint(xs - px * int(sx));                                                           \
       for (int X = xs; X <= xe; ++X) {                                                             \
         uint rowHash = slvk_sample_row_hash(uint(py), sa, sb, sx, pc.seed);                        \

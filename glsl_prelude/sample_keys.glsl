@@ -12,12 +12,14 @@ uint slvk_rgb9e5(vec3 c) {
   c = mix(vec3(0.0), min(c, vec3(65408.0)), greaterThan(c, vec3(0.0)));
   float m = max(c.r, max(c.g, c.b));
   int e = max(-16, ((floatBitsToInt(max(m, 1e-30)) >> 23) & 255) - 127) + 16;  // biased
-  float scale = slvk_pow2(e - 24);
-  if (m / scale + 0.5 >= 512.0) {
-    scale *= 2.0;
+  // 1 / 2^(e - 24), a power of two: multiplying by it gives what dividing by the scale
+  // does, without four vector divisions in each of the hider's hits.
+  float invScale = slvk_pow2(24 - e);
+  if (m * invScale + 0.5 >= 512.0) {
+    invScale *= 0.5;
     e += 1;
   }
-  uvec3 q = uvec3(min(c / scale + 0.5, vec3(511.0)));
+  uvec3 q = uvec3(min(c * invScale + 0.5, vec3(511.0)));
   return q.r | (q.g << 9) | (q.b << 18) | (uint(e) << 27);
 }
 

@@ -9,7 +9,11 @@ uint slvk_sample_row_hash(uint py, uint a, uint b, uint sx, uint seed) {
 vec2 slvk_sample_pos_from(uint rowHash, uint px, uint py, uint a, uint b, uint sx, uint sy) {
   uint h = slvk_mix32(px * 0x9E3779B1u ^ rowHash);
   vec2 j = vec2(float(h & 0xffffu), float(h >> 16)) / 65536.0;
-  return vec2(float(px), float(py)) + (vec2(float(a), float(b)) + j) / vec2(float(sx), float(sy));
+  // Times the strata's widths (filter.comp's factors): a division per sample would cost
+  // the hider two vector divisions in its innermost loop, out of which the width's
+  // reciprocal is hoisted.
+  return vec2(float(px), float(py)) +
+         (vec2(float(a), float(b)) + j) * vec2(1.0 / float(sx), 1.0 / float(sy));
 }
 vec2 slvk_sample_pos(uint px, uint py, uint a, uint b, uint sx, uint sy, uint seed) {
   return slvk_sample_pos_from(slvk_sample_row_hash(py, a, b, sx, seed), px, py, a, b, sx, sy);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <glm/glm.hpp>
 
 #include "test_util.h"
 
@@ -104,6 +105,45 @@ TEST(Hider, TransparencyFromAShaderAloneIsComposited) {
   ASSERT_EQ(f.frames, 1);
   EXPECT_GE(f.stats.bucketRetries, 1);
   expectEverywhere(f.image, 1.f, 0.5f, 0.5f, 1.f, 1e-4f);
+}
+
+// Whether p lies in triangle (a, b, c), either winding.
+bool inTriangle(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+  auto edge = [&](glm::dvec2 u, glm::dvec2 v) {
+    return (v.x - u.x) * (p.y - u.y) - (v.y - u.y) * (p.x - u.x);
+  };
+  double e0 = edge(a, b), e1 = edge(b, c), e2 = edge(c, a);
+  return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
+}
+
+TEST(Hider, AFoldedMicropolygonCoversBothItsTriangles) {
+  // One micropolygon (a bilinear patch at a shading rate that dices it 1x1) whose
+  // triangles (P00, P10, P11) and (P00, P11, P01) lie on the same side of their shared
+  // diagonal, as a micropolygon folded over a silhouette does: the diagonal is the left
+  // boundary of both, and the hider's walk over each row's span must reach it. Its
+  // coverage is the area of the triangles' union (16 pixels a unit, so 256 per unit of
+  // area), in the packed 8-bit path and the full-float one.
+  const glm::dvec2 p00(0, -1), p10(1, 0.5), p01(1.5, -0.5), p11(0, 1);
+  const int n = 1000;
+  int in = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      glm::dvec2 p(-0.25 + 2.0 * (i + 0.5) / n, -1 + 2.0 * (j + 0.5) / n);
+      in += inTriangle(p, p00, p10, p11) || inTriangle(p, p00, p11, p01);
+    }
+  double area = 4.0 * in / (double(n) * n);
+  ASSERT_GT(area, 1.6);  // the union (1 and 1.5 with their overlap)
+  for (bool packed : {true, false}) {
+    // 8-bit output takes the packed keys; float output the keys and a write pass.
+    Frame f = render(std::string("Format 64 64 1\nProjection \"orthographic\"\n") +
+                     "ScreenWindow -2 2 -2 2\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\n" +
+                     (packed ? "" : "Quantize \"rgba\" 0 0 0 0\n") +
+                     "Translate 0 0 5\nWorldBegin\nShadingRate 1e6\nSurface \"constant\"\n"
+                     "Patch \"bilinear\" \"P\" [0 -1 0  1 0.5 0  1.5 -0.5 0  0 1 0]\nWorldEnd\n");
+    ASSERT_TRUE(f.messages.empty()) << f.allMessages();
+    EXPECT_EQ(f.stats.micropolygons, 1);
+    EXPECT_NEAR(f.coverage() / 256.0, area, 0.02 * area) << (packed ? "8-bit" : "float");
+  }
 }
 
 TEST(Hider, DepthOfATiltedPlaneFollowsItsEquation) {

@@ -22,8 +22,8 @@ inline void position(uint32_t px, uint32_t py, uint32_t a, uint32_t b, uint32_t 
   uint32_t row = mix32(py * 0x85EBCA77u ^ mix32((b * sx + a) ^ seed));
   uint32_t h = mix32(px * 0x9E3779B1u ^ row);
   float jx = static_cast<float>(h & 0xffffu) / 65536.f, jy = static_cast<float>(h >> 16) / 65536.f;
-  x = static_cast<float>(px) + (static_cast<float>(a) + jx) / static_cast<float>(sx);
-  y = static_cast<float>(py) + (static_cast<float>(b) + jy) / static_cast<float>(sy);
+  x = static_cast<float>(px) + (static_cast<float>(a) + jx) * (1.f / static_cast<float>(sx));
+  y = static_cast<float>(py) + (static_cast<float>(b) + jy) * (1.f / static_cast<float>(sy));
 }
 
 // Filter `type` (core/filters.h's index) at distance d from the pixel centre, half width
@@ -42,9 +42,13 @@ inline float filterFactor(uint32_t type, float d, float h) {
              : x < 2.f ? -0.5f * x * x * x + 2.5f * x * x - 4.f * x + 2.f
                        : 0.f;
     }
-    case 3: {
-      float x = d / h;
-      return std::exp(-2.f * x * x);
+    case 3: {  // filter.comp's polynomial for exp(-2 x^2)
+      float x = d / h, t = x * x;
+      return 0.999998748f +
+             t * (-1.99987459f +
+                  t * (1.99793911f +
+                       t * (-1.32048893f +
+                            t * (0.627797961f + t * (-0.20392254f + t * 0.0338866822f)))));
     }
     default: {
       float x = std::abs(d);
