@@ -302,7 +302,7 @@ vec4 triWeights(Tri t, vec2 p) {
 // micropolygon, not divided out in every band.
 struct Edge {
   vec2 p, q;
-  float slope;  // dx / dy, 0 when level (its x extent is then p.x to q.x)
+  float slope;  // dx / dy; 0 when level or upright (its x extent is then p.x to q.x)
 };
 Edge setupEdge(vec2 p, vec2 q) {
   Edge e;
