@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,15 @@ int llvmpipeThreads() {
     n += name.rfind("llvmpipe-", 0) == 0;
   }
   return n;
+}
+
+// llvmpipeThreads() once it is `expected`, or after 5 s: a new thread takes its name
+// only once it runs, and a context's threads leave /proc/self/task a little after the
+// context goes.
+int settledThreads(int expected) {
+  for (int i = 0; i < 500 && llvmpipeThreads() != expected; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return llvmpipeThreads();
 }
 
 // Restores LP_NUM_THREADS as the test found it.
@@ -53,23 +63,24 @@ TEST(Context, LavapipeGetsTwoThreadsPerCoreUnlessTheUserChose) {
   SavedThreads saved;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   unsetenv("LP_NUM_THREADS");
+  const int baseline = llvmpipeThreads();
   {
-    int before = llvmpipeThreads();
+    int before = baseline;
     slvk::vk::Context ctx;
     ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
     EXPECT_EQ(std::string(std::getenv("LP_NUM_THREADS")), std::to_string(2 * cores));
     // (llvmpipe makes at most 16.)
     if (onLavapipe(ctx) && 2 * cores <= 16) {
-      EXPECT_EQ(llvmpipeThreads() - before, 2 * cores);
+      EXPECT_EQ(settledThreads(before + 2 * cores) - before, 2 * cores);
     }
   }
   setenv("LP_NUM_THREADS", "3", 1);
   {
-    int before = llvmpipeThreads();
+    int before = settledThreads(baseline);
     slvk::vk::Context ctx;
     EXPECT_EQ(std::string(std::getenv("LP_NUM_THREADS")), "3");
     if (onLavapipe(ctx)) {
-      EXPECT_EQ(llvmpipeThreads() - before, 3);
+      EXPECT_EQ(settledThreads(before + 3) - before, 3);
     }
   }
 }
