@@ -122,9 +122,10 @@
   X(PrintRecordWords, 16)                                                                    \
   X(PrintHeaderWords, 3)                                                                     \
   X(PrintContinuation, 0xffffffffu)                                                          \
-  /* The hider's fragment pool: [0] appended, [1] capacity, then fragments of depth, next, */ \
-  /* Ci rgb, Oi rgb, solid (0, or the grid's GridSolid | entering: a front face). */          \
-  X(PoolHeaderWords, 2)                                                                      \
+  /* The hider's fragment pool: [0] appended, [1] capacity, [2] micropolygons the hider */   \
+  /* culled, then fragments of depth, next, Ci rgb, Oi rgb, solid (0, or the grid's     */   \
+  /* GridSolid | entering: a front face).                                               */   \
+  X(PoolHeaderWords, 3)                                                                      \
   X(FragmentWords, 9)                                                                        \
   /* Solids (scene/solids.h): a grid's solid word is 0, or (1 + its tree's first word in */ \
   /* the frame's solid programs) << SolidTreeShift | its leaf << SolidLeafShift. A tree is */ \

@@ -70,8 +70,11 @@ float var(uint i) { return texelFetch(varTexels, int(i)).x; }
 layout(std430, set = 0, binding = 8) buffer Touched { uint touched[]; };
 // Trim records of the batch's trimmed grids (SLVK_TRIM_HEADER_FLOATS, then segments).
 layout(set = 0, binding = 9) uniform samplerBuffer trimTexels;
+// The farthest opaque depth of each coverage tile, as float bits (tile_depth.comp).
+layout(set = 0, binding = 10) uniform usamplerBuffer tileDepthTexels;
 // Fragment pool: [0] fragments appended (may pass the capacity: the host warns),
-// [1] capacity, then SLVK_FRAGMENT_WORDS per fragment: depth, next, Ci rgb, Oi rgb, solid.
+// [1] capacity, [2] micropolygons culled (behindTiles), then SLVK_FRAGMENT_WORDS per
+// fragment: depth, next, Ci rgb, Oi rgb, solid.
 layout(std430, set = 0, binding = 4) buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 5) buffer Heads { uint heads[]; };
 layout(push_constant) uniform Push { SLVK_HIDE_PUSH_MEMBERS } pc;
@@ -446,6 +449,37 @@ void markTiles(vec2 lo, vec2 hi) {
       touched[ty * tilesX + tx] = 1u;
 }
 
+// Occlusion culling of single micropolygons (the cull pass culls whole grids): one whose
+// nearest corner lies behind the farthest opaque sample of every coverage tile its bound
+// reaches (tile_depth.comp, from the batches before this one) wins no sample, and none
+// of its fragments would be kept. The depth a hit takes is interpolated between its
+// corners', so it is no nearer than the nearest, but for rounding: the margin.
+// t0..t1: the coverage tiles of the bound, clipped to the region.
+bool behindTiles(ivec2 t0, ivec2 t1, float nearest) {
+  // At most two tiles each way (a micropolygon is mostly a pixel or two), read without a
+  // loop: a loop of as many reads as tiles is a branch lavapipe takes for every lane.
+  if (any(greaterThan(t1 - t0, ivec2(1)))) return false;
+  int rw = int(pc.regionSize & 0xffffu);
+  int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+  uint depth = floatBitsToUint(nearest * (1.0 - 1e-5));
+  uint far = max(max(texelFetch(tileDepthTexels, t0.y * tilesX + t0.x).x,
+                     texelFetch(tileDepthTexels, t0.y * tilesX + t1.x).x),
+                 max(texelFetch(tileDepthTexels, t1.y * tilesX + t0.x).x,
+                     texelFetch(tileDepthTexels, t1.y * tilesX + t1.x).x));
+  return far < depth;
+}
+// The coverage tiles of the raster bound lo..hi, clipped to the region; false when it
+// lies outside.
+bool boundTiles(vec2 lo, vec2 hi, out ivec2 t0, out ivec2 t1) {
+  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
+  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
+  ivec2 p0 = max(ivec2(floor(lo)), ivec2(rx0, ry0)) - ivec2(rx0, ry0);
+  ivec2 p1 = min(ivec2(floor(hi)), ivec2(rx0 + rw - 1, ry0 + rh - 1)) - ivec2(rx0, ry0);
+  t0 = p0 >> SLVK_COVERAGE_TILE_SHIFT;
+  t1 = p1 >> SLVK_COVERAGE_TILE_SHIFT;
+  return all(lessThanEqual(p0, p1));
+}
+
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
 // moves on the screen by L (1/focaldistance - 1/z); in raster units by that times the
 // projection's scale. Each sample has its own lens point, so every sample moves the
@@ -809,6 +843,15 @@ void main() {
     k = max(k, max(abs(lensShift(r[q].z)), abs(lensShift(r[q].z + m[q].z))));
   lo -= k * scale;
   hi += k * scale;
+#endif
+#if !SLVK_HIDE_SAMPLED
+  // (Under depth of field and motion the bound is the corners' reach; not culled there.)
+  ivec2 t0, t1;
+  if (!boundTiles(lo, hi, t0, t1)) return;  // (a grid that reaches into the region in part)
+  if (behindTiles(t0, t1, min(min(r[0].z, r[1].z), min(r[2].z, r[3].z)))) {
+    if ((pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u && SLVK_HIDE_RECORD == 0) atomicAdd(pool[2], 1u);
+    return;
+  }
 #endif
   if ((gFlags & SLVK_GRID_FLAG_DISPLACED) != 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u)
     markTiles(lo, hi);

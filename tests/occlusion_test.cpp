@@ -53,6 +53,7 @@ long long expectSameImage(const std::string& options, const std::string& wall,
   Frame off = slvk::test::renderRib(scene(options + "Option \"hider\" \"occlusion\" [0]\n", wall));
   EXPECT_TRUE(on.messages.empty()) << on.allMessages();
   EXPECT_EQ(culls(off), 0);
+  EXPECT_EQ(off.stats.micropolygonsCulledInHider, 0);
   EXPECT_EQ(maxDifference(on, off), 0.0);
   EXPECT_GT(on.coverage(), minCoverage);
   return culls(on);
@@ -67,6 +68,9 @@ TEST(Occlusion, AnOpaqueWallCullsWhatItHidesAndChangesNoPixel) {
       slvk::test::renderRib(scene("Option \"hider\" \"occlusion\" [0]\n", "Color [0.9 0.9 0.9]\n"));
   EXPECT_LT(on.stats.micropolygons, off.stats.micropolygons * 3 / 4)
       << on.stats.micropolygons << " of " << off.stats.micropolygons;
+  // The spheres' grids that reach out past the wall's edge are shaded, and their
+  // micropolygons behind it culled one by one in the hider.
+  EXPECT_GT(on.stats.micropolygonsCulledInHider, 0);
 }
 
 TEST(Occlusion, SmallBucketsCullPerBucket) {
@@ -83,6 +87,44 @@ TEST(Occlusion, ATransparentWallHidesNothing) {
 
 TEST(Occlusion, AMatteWallCullsAsAnOpaqueOne) {
   EXPECT_GT(expectSameImage("", "Matte 1\n", 50), 0);
+}
+
+// Micropolygons of several pixels, each across a range of depths, where the spheres cut
+// into the floor and pass behind the wall: the hider culls some of them one by one.
+TEST(Occlusion, MicropolygonsCulledInTheHiderChangeNoPixel) {
+  for (const char* rate : {"ShadingRate 16\n", "ShadingRate 64\n"}) {
+    Frame on = slvk::test::renderRib(scene(rate, ""));
+    EXPECT_GT(on.stats.micropolygonsCulledInHider, 0) << rate;
+    expectSameImage(rate, "", 100);
+  }
+}
+
+// Two planes that cross, sloped opposite ways, in micropolygons of 8x8 pixels (a grid
+// each), after 32 small squares that fill the first batch. Where the later plane's
+// micropolygons cross the earlier's farthest depth in a tile, their near corners are
+// seen: a micropolygon is culled only when its nearest corner lies behind the tiles
+// (culling it when its farthest did loses them).
+std::string crossingPlanes(const std::string& options) {
+  std::string s =
+      "Format 64 64 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\n"
+      "Projection \"orthographic\"\nScreenWindow -2 2 -2 2\n"
+      "Option \"limits\" \"gridsize\" [1]\nShadingRate 64\n" +
+      options + "WorldBegin\nSurface \"constant\"\nColor [0 0 1]\n";
+  for (int i = 0; i < 32; ++i) {
+    std::string x0 = std::to_string(1.8 + 0.004 * i), x1 = std::to_string(1.803 + 0.004 * i);
+    s += "Polygon \"P\" [" + x0 + " 1.8 1  " + x1 + " 1.8 1  " + x1 + " 1.9 1  " + x0 + " 1.9 1]\n";
+  }
+  s += "Color [1 0 0]\nPatch \"bilinear\" \"P\" [-2 -2 2  2 -2 6  -2 2 2  2 2 6]\n";
+  s += "Color [0 1 0]\nPatch \"bilinear\" \"P\" [-2 -2 5.1  2 -2 3.1  -2 2 5.1  2 2 3.1]\n";
+  return s + "WorldEnd\n";
+}
+
+TEST(Occlusion, AMicropolygonIsCulledOnlyWhenItsNearestCornerIsBehind) {
+  Frame on = slvk::test::renderRib(crossingPlanes(""));
+  Frame off = slvk::test::renderRib(crossingPlanes("Option \"hider\" \"occlusion\" [0]\n"));
+  EXPECT_TRUE(on.messages.empty()) << on.allMessages();
+  EXPECT_GT(on.stats.micropolygonsCulledInHider, 0);
+  EXPECT_EQ(maxDifference(on, off), 0.0);
 }
 
 TEST(Occlusion, DepthOfFieldBoundsStaySafe) { expectSameImage("DepthOfField 2.8 0.5 6\n", ""); }

@@ -105,8 +105,9 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
                                   "(slower on lavapipe)");
   std::printf(
       "Occlusion culling\n  %lld grids culled before dicing, %lld diced and culled before "
-      "shading (%lld micropolygons)\n",
-      st.gridsCulled, st.gridsCulledOnDevice, st.micropolygonsCulled);
+      "shading (%lld micropolygons), %lld shaded micropolygons culled by the hider\n",
+      st.gridsCulled, st.gridsCulledOnDevice, st.micropolygonsCulled,
+      st.micropolygonsCulledInHider);
   std::printf(
       "Procedurals\n  %d expanded when a bucket reached them (%d buckets drawn again, %.4f s "
       "expanding), %d never reached or behind what was drawn\n",
@@ -136,15 +137,16 @@ void printStats(const slvk::FrameStats& st, const slvk::ShaderLibrary& shaders,
       "\"kernels\": %d, \"buckets\": %d, \"bucket_size\": [%d, %d], \"bucket_retries\": %d, "
       "\"grids_reshaded\": %lld, \"record_words\": %lld, \"records_uniform\": %s, "
       "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
-      "\"procedurals_expanded\": %d, \"procedurals_waiting\": %d, "
+      "\"micropolygons_culled_in_hider\": %lld, \"procedurals_expanded\": %d, "
+      "\"procedurals_waiting\": %d, "
       "\"non_finite\": %lld, \"hider_mb\": %.1f, \"peak_rss_mb\": %.1f, \"frame_s\": %.4f, "
       "\"by_request\": {%s}}\n",
       device.c_str(), st.grids, st.points, st.micropolygons, st.kernelsBuilt, st.buckets,
       st.bucketWidth, st.bucketHeight, st.bucketRetries, st.gridsReshaded, st.recordWords,
       st.recordsUniform ? "true" : "false", st.gridsCulled, st.gridsCulledOnDevice,
-      st.proceduralsExpanded, st.proceduralsWaiting, st.nonFiniteValues,
-      static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(), st.totalSeconds,
-      byRequest.c_str());
+      st.micropolygonsCulledInHider, st.proceduralsExpanded, st.proceduralsWaiting,
+      st.nonFiniteValues, static_cast<double>(st.hiderBytes) / (1 << 20), peakRssMb(),
+      st.totalSeconds, byRequest.c_str());
   std::fflush(stdout);
 }
 

@@ -28,8 +28,10 @@ struct FrameStats {
   int displaysNotWritten = 0;  // displays whose file could not be written (the messages say why)
   long long gridsReshaded = 0;
   // Occlusion culling: grids behind what the bucket had drawn, found by the host before
-  // dicing or by the device before shading, and the micropolygons the device's saved.
+  // dicing or by the device before shading, and the micropolygons the device's saved;
+  // shaded micropolygons the hider culled one by one (hide.comp's behindTiles).
   long long gridsCulled = 0, gridsCulledOnDevice = 0, micropolygonsCulled = 0;
+  long long micropolygonsCulledInHider = 0;
   size_t hiderBytes = 0;  // device memory of the sample buffers
   uint32_t fragmentsDropped = 0;
   // Pixel channels that came out NaN or infinite (a shader's result, a degenerate

@@ -81,10 +81,10 @@ vk::ComputePipeline& HiderKernels::hide(vk::Context& ctx, Hide which, uint32_t f
         : records ? "the hider's record kernel"
         : opaque  ? "the opaque hider kernel"
                   : "the hider kernel",
-        10, sizeof(HidePush), {},
+        11, sizeof(HidePush), {},
         {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SFLOAT, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED,
          VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED, VK_FORMAT_R32_UINT,
-         VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT});
+         VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32_UINT});
   });
   return *h.pipeline;
 }
@@ -155,13 +155,15 @@ void Hider::newFrame(const HiderSettings& s) {
   settings_ = s;
   clean_ = false;  // whatever the last frame left (it may have stopped in a bucket)
   dropped_ = 0;
+  culled_ = 0;
   startFrame();
 }
 
 void Hider::changeSettings(const HiderSettings& s) {
   uint32_t dropped = dropped_;
+  long long culled = culled_;
   newFrame(s);
-  dropped_ = dropped;
+  dropped_ = dropped, culled_ = culled;
 }
 
 void Hider::startFrame() {
@@ -226,6 +228,7 @@ void Hider::begin(const PixelRect& region, const PixelRect& tile) {
   uint32_t* pool = pool_->as<uint32_t>();
   pool[0] = 0;
   pool[1] = poolCapacity_;
+  pool[2] = 0;
   if (!clean_) clearSamples(true);  // every sample, whatever region wrote them
   clean_ = false;
   // No coverage tile reached yet, none covered (host-visible memory; the device is
@@ -324,9 +327,9 @@ void Hider::record(VkCommandBuffer cmd, const vk::Buffer& grids, const vk::Buffe
   hp.far = settings_.far;
   for (size_t c = 0; c < settings_.aovPlanes.size(); ++c)
     hp.aovPlanes[c / 4] |= static_cast<uint32_t>(settings_.aovPlanes[c]) << (8 * (c % 4));
-  std::vector<const vk::Buffer*> bufs{&grids,         &var,         keys_.get(), colors_.get(),
-                                      pool_.get(),    heads_.get(), aovs_.get(), &mpEntries,
-                                      touched_.get(), &trims};
+  std::vector<const vk::Buffer*> bufs{&grids,         &var,         keys_.get(),     colors_.get(),
+                                      pool_.get(),    heads_.get(), aovs_.get(),     &mpEntries,
+                                      touched_.get(), &trims,       tileDepth_.get()};
   hp.lensRadius = settings_.lensRadius;
   hp.invFocus = settings_.invFocus;
   for (uint32_t pass = 0; pass < (settings_.fullFloat ? 2u : 1u); ++pass) {
@@ -447,6 +450,7 @@ void Hider::finish(std::vector<float>& tilePixels) {
                 aovs};
   // Without transparent fragments the filter reads the winning hits as they are.
   bool resolve = pool_->as<uint32_t>()[0] > 0;
+  culled_ += pool_->as<uint32_t>()[2];  // (the bucket's last drawing: a retry started again)
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
   if (filterReady_.valid()) filterReady_.get();  // rethrows what failed there

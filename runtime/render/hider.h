@@ -202,6 +202,9 @@ class Hider {
   Samples samples() const;
   size_t deviceBytes() const;
   uint32_t fragmentsDropped() const { return dropped_; }
+  // Micropolygons of the frame's buckets that the hider culled behind the coverage tiles'
+  // depths (hide.comp's behindTiles).
+  long long micropolygonsCulled() const { return culled_; }
 
  private:
   void allocatePool(uint32_t capacity);
@@ -236,6 +239,7 @@ class Hider {
   bool clean_ = false;
   bool recordHits_ = false;
   uint32_t dropped_ = 0;
+  long long culled_ = 0;
   // The frame's filter kernel without a resolve pass, built while the first bucket is
   // diced and shaded.
   std::future<void> filterReady_;

@@ -210,6 +210,7 @@ bool Renderer::renderBuckets(const Scene& scene, const FramePlan& plan, const Hi
   }
   stats_.hiderBytes = hider.deviceBytes();  // the colour buffer may have been added
   stats_.fragmentsDropped = hider.fragmentsDropped();
+  stats_.micropolygonsCulledInHider = hider.micropolygonsCulled();
   if (stats_.fragmentsDropped > 0)
     messages.push_back(std::to_string(stats_.fragmentsDropped) +
                        " transparent fragments did not fit the hider's pool and were dropped; "

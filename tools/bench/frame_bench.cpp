@@ -165,14 +165,15 @@ int main(int argc, char** argv) {
         "\"device_clear_s\": %.4f, \"device_resolve_s\": %.4f, \"device_filter_s\": %.4f, "
         "\"points\": %lld, \"micropolygons\": %lld, \"grids\": %lld, \"grids_reshaded\": %lld, "
         "\"grids_culled\": %lld, \"grids_culled_on_device\": %lld, "
-        "\"buckets\": %d, \"bucket_size\": [%d, %d], \"shade_points_per_s\": %.0f, "
+        "\"micropolygons_culled_in_hider\": %lld, \"buckets\": %d, \"bucket_size\": [%d, %d], "
+        "\"shade_points_per_s\": %.0f, "
         "\"hide_mp_per_s\": %.0f, \"kernel_pts_per_s\": %.0f, \"shade_vs_kernel\": %.3f, "
         "\"dice_points_per_s\": %.0f, \"peak_rss_mb\": %.1f}\n",
         std::filesystem::path(path).stem().c_str(), runs, cold, median(r.frame), median(r.dice),
         median(r.shadeHost), median(r.shade), median(r.hide), median(r.clear), median(r.resolve),
         median(r.filter), s.points, s.micropolygons, s.grids, s.gridsReshaded, s.gridsCulled,
-        s.gridsCulledOnDevice, s.buckets, s.bucketWidth, s.bucketHeight, shadeRate, hideRate,
-        kernel, kernel > 0 ? shadeRate / kernel : 0.0,
+        s.gridsCulledOnDevice, s.micropolygonsCulledInHider, s.buckets, s.bucketWidth,
+        s.bucketHeight, shadeRate, hideRate, kernel, kernel > 0 ? shadeRate / kernel : 0.0,
         static_cast<double>(s.points) / std::max(median(r.dice), 1e-9),
         peakRss > 0 ? peakRss : peakRssMb());
     std::fflush(stdout);
