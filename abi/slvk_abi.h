@@ -221,7 +221,9 @@
 #define SLVK_ABI_RESOLVE_PUSH(F, A)                                                          \
   F(u32, samples)      /* in the region */                                                   \
   F(u32, aovCount)     /* output variable channels after rgba */                             \
-  F(u32, packed)       /* the winner's colour is in its key (sample_keys.glsl) */
+  F(u32, packed)       /* the winner's colour is in its key (sample_keys.glsl) */            \
+  F(u32, regionSize)   /* w | h << 16 */                                                     \
+  F(u32, samplesPerPixel)
 
 // The pixel filter (filter.comp). The filter, its widths, the samples per pixel and how
 // colour is stored are constants of each kernel variant (render/filter_kernel.h).

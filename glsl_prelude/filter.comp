@@ -111,7 +111,8 @@ vec4 sampleColor(uint s, uvec2 key) {
   // Empty samples and matte hits: no colour, no coverage.
   return isEmpty(key) || c.a == 2.0 ? vec4(0.0) : vec4(c.rgb, 1.0);
 #else
-  return texelFetch(colors, int(s));
+  // Resolved, but only in the tiles the bucket reached: elsewhere the key is empty.
+  return isEmpty(key) ? vec4(0.0) : texelFetch(colors, int(s));
 #endif
 }
 
@@ -138,15 +139,13 @@ Sample fetchSample(int e, int b, int d, int a, uint c, uint row) {
   uint s = inside ? (uint((qy - ry0) * rw + (qx - rx0)) * uint(SY) + uint(b)) * uint(SX) + uint(a)
                   : 0u;
   uvec2 key = texelFetch(keys, int(s)).xy;
-  q.z = isEmpty(key) ? 0xffffffffu : keyDepth(key);
+  // (An empty key, or one of fragments alone: SLVK_RESOLVED_KEY. No hit's key has its
+  // high word all ones.)
+  q.z = key.y == 0xffffffffu ? 0xffffffffu : keyDepth(key);
   if (c == ~0u) {
     q.v = sampleColor(s, key);
   } else {
-#if SLVK_FILTER_DIRECT
     q.v = vec4(isEmpty(key) ? 0.0 : texelFetch(aovs, int(c * nsamp + s)).x);
-#else
-    q.v = vec4(texelFetch(aovs, int(c * nsamp + s)).x);
-#endif
   }
   // slvk_sample_pos_from's position, from the centre of pixel (gBase.x, qy): the
   // jitter scaled and a constant added.

@@ -8,8 +8,12 @@
 // solid's result: where crossing the surface changes whether the ray is inside it; the
 // nearest opaque one that does, nearer than the opaque hit, gives the sample its depth
 // (the key the filter takes z from: depth output and shadow maps see solids).
+// Only the coverage tiles the bucket reached are resolved, one workgroup each (a lane per
+// pixel), dispatched indirectly from the host's list: elsewhere no sample has a hit or
+// a fragment, its key is empty and the filter takes it as empty without its colour. A
+// sample of fragments alone gets SLVK_RESOLVED_KEY, so that the filter reads its colour.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
-layout(local_size_x = 256) in;
+layout(local_size_x = 8, local_size_y = 8) in;  // one coverage tile
 
 layout(std430, set = 0, binding = 0) buffer Keys { uint64_t keys[]; };
 layout(std430, set = 0, binding = 1) buffer Colors { vec4 colors[]; };
@@ -18,6 +22,7 @@ layout(std430, set = 0, binding = 2) readonly buffer Pool { uint pool[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Heads { uint heads[]; };
 // The frame's solids: per tree its op count, then its postfix ops (SLVK_SOLID_OP_*).
 layout(std430, set = 0, binding = 5) readonly buffer Solids { uint solids[]; };
+layout(std430, set = 0, binding = 6) readonly buffer TileList { uint tileList[]; };
 #include_abi
 layout(push_constant) uniform Push { SLVK_RESOLVE_PUSH_MEMBERS } pc;
 
@@ -85,9 +90,8 @@ bool boundsSolid(int i) {
   return insideSolid(tree - 1u, inside) != insideSolid(tree - 1u, after);
 }
 
-void main() {
-  uint s = gl_GlobalInvocationID.x;
-  if (s >= pc.samples) return;
+void resolveSample(uint s) {
+  n = 0;
   uint64_t key = keys[s];
   bool opaque = key != ~uint64_t(0);
   bool packed = pc.packed != 0u;
@@ -136,6 +140,17 @@ void main() {
   // A matte hit hides what is behind it and leaves no colour or coverage of its own.
   float alpha = 1.0 - (T.r + T.g + T.b) / 3.0;
   colors[s] = vec4(C, alpha);
+  if (!opaque && !solidDepth && n > 0) keys[s] = SLVK_RESOLVED_KEY;
   if (!opaque)
     for (uint c = 0u; c < pc.aovCount; ++c) aovs[c * pc.samples + s] = 0.0;
+}
+
+void main() {
+  uint rw = pc.regionSize & 0xffffu, rh = pc.regionSize >> 16;
+  uint tilesX = (rw + (1u << SLVK_COVERAGE_TILE_SHIFT) - 1u) >> SLVK_COVERAGE_TILE_SHIFT;
+  uint t = tileList[SLVK_TILE_LIST_HEADER_WORDS + gl_WorkGroupID.x];
+  uvec2 p = (uvec2(t % tilesX, t / tilesX) << SLVK_COVERAGE_TILE_SHIFT) + gl_LocalInvocationID.xy;
+  if (p.x >= rw || p.y >= rh) return;
+  uint s0 = (p.y * rw + p.x) * pc.samplesPerPixel;
+  for (uint k = 0u; k < pc.samplesPerPixel; ++k) resolveSample(s0 + k);
 }

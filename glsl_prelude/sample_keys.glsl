@@ -28,6 +28,11 @@ vec3 slvk_rgb9e5_decode(uint v) {
   return vec3(q) * slvk_pow2(int(v >> 27) - 24);
 }
 
+// The key resolve.comp leaves where a sample has fragments but no opaque hit: not empty
+// (the filter reads its resolved colour), its high word all ones, as an empty key's (no
+// hit's depth has those bits: they would be a NaN), so that it has no depth.
+#define SLVK_RESOLVED_KEY (~uint64_t(0) - uint64_t(1))
+
 uint slvk_key_depth(uint64_t key, bool packed) {
   return packed ? uint(key >> 33) : uint(key >> 32);
 }

@@ -80,6 +80,31 @@ TEST(Hider, HalfTransparentPlanesCompositeInEitherOrder) {
   expectEverywhere(f.image, 0.5f, 0.5f, 0.f, 1.f, 1e-3f);
 }
 
+TEST(Hider, OnlyTheTilesFragmentsReachAreResolved) {
+  // Buckets of 8x8 pixels, a half-transparent square over nothing in one corner and an
+  // opaque one in the other: the resolve pass covers the coverage tiles the buckets
+  // reached, and every sample elsewhere (colours left from other buckets, never
+  // resolved) must filter as empty.
+  std::string rib = std::string(kOrtho) +
+                    "Option \"limits\" \"bucketsize\" [8 8]\nWorldBegin\nSurface \"constant\"\n"
+                    "AttributeBegin\nColor [1 0 0]\nOpacity [0.5 0.5 0.5]\n"
+                    "Polygon \"P\" [-1 -1 2  -0.5 -1 2  -0.5 -0.5 2  -1 -0.5 2]\nAttributeEnd\n"
+                    "Color [0 0 1]\nPolygon \"P\" [0.5 0.5 2  1 0.5 2  1 1 2  0.5 1 2]\nWorldEnd\n";
+  Frame f = render(rib);
+  ASSERT_EQ(f.frames, 1);
+  const slvk::RenderedImage& img = f.image;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const float* p = &img.rgba[static_cast<size_t>(y * img.width + x) * 4];
+      bool transparent = x < 8 && y >= 24, opaque = x >= 24 && y < 8;  // (y down)
+      float r = transparent ? 0.5f : 0.f, b = opaque ? 1.f : 0.f;
+      float a = transparent ? 0.5f : opaque ? 1.f : 0.f;
+      EXPECT_NEAR(p[0], r, 1e-5f) << x << ", " << y;
+      EXPECT_NEAR(p[2], b, 1e-5f) << x << ", " << y;
+      EXPECT_NEAR(p[3], a, 1e-5f) << x << ", " << y;
+    }
+}
+
 TEST(Hider, ManyLayersGrowTheFragmentPool) {
   // Twelve planes of opacity 0.1 over every sample: 196608 fragments, three times the
   // first pool. The bucket is redone with a larger pool and composites all twelve.

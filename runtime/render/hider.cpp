@@ -54,7 +54,7 @@ void HiderKernels::build(vk::Context& ctx) {
 
 vk::ComputePipeline& HiderKernels::resolveKernel(vk::Context& ctx) {
   if (!resolve)
-    resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 6,
+    resolve = buildPipeline(ctx, slc::prelude::resolveKernel(), "the resolve kernel", 7,
                             sizeof(ResolvePush));
   return *resolve;
 }
@@ -439,9 +439,9 @@ bool Hider::poolCanGrow() const { return poolCapacity_ < kMaxPoolCapacity; }
 
 void Hider::finish(std::vector<float>& tilePixels) {
   uint32_t aovs = static_cast<uint32_t>(settings_.aovPlanes.size());
-  ResolvePush rp{
-      static_cast<uint32_t>(region_.w * region_.h * settings_.samplesX * settings_.samplesY), aovs,
-      settings_.fullFloat ? 0u : 1u};
+  uint32_t spp = static_cast<uint32_t>(settings_.samplesX * settings_.samplesY);
+  ResolvePush rp{static_cast<uint32_t>(region_.w * region_.h) * spp, aovs,
+                 settings_.fullFloat ? 0u : 1u, pack16(region_.w, region_.h), spp};
   FilterPush fp{pack16(region_.x0, region_.y0),
                 pack16(region_.w, region_.h),
                 pack16(tile_.x0, tile_.y0),
@@ -453,6 +453,14 @@ void Hider::finish(std::vector<float>& tilePixels) {
   culled_ += pool_->as<uint32_t>()[2];  // (the bucket's last drawing: a retry started again)
   if (resolve && colors_->size() < maxSamples_ * 16)
     colors_ = std::make_unique<vk::Buffer>(ctx_, maxSamples_ * 16);
+  if (resolve) {
+    // The coverage tiles the bucket reached: only they hold hits or fragments.
+    const uint32_t* touched = touched_->as<const uint32_t>();
+    resolveList_.clear();
+    for (uint32_t t = 0, n = static_cast<uint32_t>(tilesX_ * tilesAcross(region_.h)); t < n; ++t)
+      if (touched[t]) resolveList_.push_back(t);
+    listTiles(ctx_, resolveList_, resolveTiles_);
+  }
   if (filterReady_.valid()) filterReady_.get();  // rethrows what failed there
   // Pixels that no sample in reach covered stay as this (filter.comp skips them).
   float* px = pixels_->as<float>();
@@ -469,9 +477,11 @@ void Hider::finish(std::vector<float>& tilePixels) {
   ctx_.run([&](VkCommandBuffer cmd) {
     timer_.start(cmd);
     if (resolve) {
-      kernels_.resolveKernel(ctx_).dispatch(
-          cmd, {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get(), solids_.get()},
-          &rp, (rp.samples + 255) / 256);
+      kernels_.resolveKernel(ctx_).dispatchIndirect(
+          cmd,
+          {keys_.get(), colors_.get(), pool_.get(), heads_.get(), aovs_.get(), solids_.get(),
+           resolveTiles_.get()},
+          &rp, *resolveTiles_);
       vk::Context::computeBarrier(cmd);
       timer_.stamp(cmd, &device_.resolve);
     }

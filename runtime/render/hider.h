@@ -230,7 +230,11 @@ class Hider {
   std::unique_ptr<vk::Buffer> tileDepth_;
   std::vector<uint32_t> listedBy_;      // per tile: 1 + the last batch that listed it
   std::unique_ptr<vk::Buffer> solids_;  // settings_.solids, for the resolve pass
-  int tilesX_ = 0;                      // in the current region
+  // The tiles a bucket's resolve pass covers (the coverage tiles it reached), and their
+  // list as its indirect dispatch reads it.
+  std::vector<uint32_t> resolveList_;
+  std::unique_ptr<vk::Buffer> resolveTiles_;
+  int tilesX_ = 0;  // in the current region
   size_t maxSamples_ = 0;
   int maxRegionW_ = 0, maxRegionH_ = 0;
   uint32_t poolCapacity_ = 0;  // 0 until transparency is expected or met
