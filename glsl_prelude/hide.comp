@@ -457,7 +457,7 @@ void markTiles(vec2 lo, vec2 hi) {
 // t0..t1: the coverage tiles of the bound, clipped to the region.
 bool behindTiles(ivec2 t0, ivec2 t1, float nearest) {
   // At most two tiles each way (a micropolygon is mostly a pixel or two), read without a
-  // loop: a loop of as many reads as tiles is a branch lavapipe takes for every lane.
+  // loop: a loop of as many reads as tiles cost more than it saved at ShadingRate 0.25.
   if (any(greaterThan(t1 - t0, ivec2(1)))) return false;
   int rw = int(pc.regionSize & 0xffffu);
   int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
