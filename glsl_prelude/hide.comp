@@ -436,17 +436,27 @@ RASTER_QUAD(rasterQuadFragments, quadFragmentHit)
 
 #endif  // !SLVK_HIDE_SAMPLED
 
-// Marks the coverage tiles of the raster bound lo..hi, clipped to the region (a plain
-// store: every writer writes 1).
-void markTiles(vec2 lo, vec2 hi) {
+// The coverage tiles across the region.
+int regionTilesX() {
+  int rw = int(pc.regionSize & 0xffffu);
+  return (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+}
+// The coverage tiles of the raster bound lo..hi, clipped to the region; false when it
+// lies outside.
+bool boundTiles(vec2 lo, vec2 hi, out ivec2 t0, out ivec2 t1) {
   int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
   int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-  int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
-  int x0 = max(int(floor(lo.x)), rx0) - rx0, y0 = max(int(floor(lo.y)), ry0) - ry0;
-  int x1 = min(int(floor(hi.x)), rx0 + rw - 1) - rx0, y1 = min(int(floor(hi.y)), ry0 + rh - 1) - ry0;
-  for (int ty = y0 >> SLVK_COVERAGE_TILE_SHIFT; ty <= y1 >> SLVK_COVERAGE_TILE_SHIFT; ++ty)
-    for (int tx = x0 >> SLVK_COVERAGE_TILE_SHIFT; tx <= x1 >> SLVK_COVERAGE_TILE_SHIFT; ++tx)
-      touched[ty * tilesX + tx] = 1u;
+  ivec2 p0 = max(ivec2(floor(lo)), ivec2(rx0, ry0)) - ivec2(rx0, ry0);
+  ivec2 p1 = min(ivec2(floor(hi)), ivec2(rx0 + rw - 1, ry0 + rh - 1)) - ivec2(rx0, ry0);
+  t0 = p0 >> SLVK_COVERAGE_TILE_SHIFT;
+  t1 = p1 >> SLVK_COVERAGE_TILE_SHIFT;
+  return all(lessThanEqual(p0, p1));
+}
+// Marks the coverage tiles t0..t1 (boundTiles; a plain store: every writer writes 1).
+void markTiles(ivec2 t0, ivec2 t1) {
+  int tilesX = regionTilesX();
+  for (int ty = t0.y; ty <= t1.y; ++ty)
+    for (int tx = t0.x; tx <= t1.x; ++tx) touched[ty * tilesX + tx] = 1u;
 }
 
 // Occlusion culling of single micropolygons (the cull pass culls whole grids): one whose
@@ -459,25 +469,13 @@ bool behindTiles(ivec2 t0, ivec2 t1, float nearest) {
   // At most two tiles each way (a micropolygon is mostly a pixel or two), read without a
   // loop: a loop of as many reads as tiles cost more than it saved at ShadingRate 0.25.
   if (any(greaterThan(t1 - t0, ivec2(1)))) return false;
-  int rw = int(pc.regionSize & 0xffffu);
-  int tilesX = (rw + (1 << SLVK_COVERAGE_TILE_SHIFT) - 1) >> SLVK_COVERAGE_TILE_SHIFT;
+  int tilesX = regionTilesX();
   uint depth = floatBitsToUint(nearest * (1.0 - 1e-5));
   uint far = max(max(texelFetch(tileDepthTexels, t0.y * tilesX + t0.x).x,
                      texelFetch(tileDepthTexels, t0.y * tilesX + t1.x).x),
                  max(texelFetch(tileDepthTexels, t1.y * tilesX + t0.x).x,
                      texelFetch(tileDepthTexels, t1.y * tilesX + t1.x).x));
   return far < depth;
-}
-// The coverage tiles of the raster bound lo..hi, clipped to the region; false when it
-// lies outside.
-bool boundTiles(vec2 lo, vec2 hi, out ivec2 t0, out ivec2 t1) {
-  int rx0 = int(pc.regionOrigin & 0xffffu), ry0 = int(pc.regionOrigin >> 16);
-  int rw = int(pc.regionSize & 0xffffu), rh = int(pc.regionSize >> 16);
-  ivec2 p0 = max(ivec2(floor(lo)), ivec2(rx0, ry0)) - ivec2(rx0, ry0);
-  ivec2 p1 = min(ivec2(floor(hi)), ivec2(rx0 + rw - 1, ry0 + rh - 1)) - ivec2(rx0, ry0);
-  t0 = p0 >> SLVK_COVERAGE_TILE_SHIFT;
-  t1 = p1 >> SLVK_COVERAGE_TILE_SHIFT;
-  return all(lessThanEqual(p0, p1));
 }
 
 // Depth of field (thin lens): seen from lens point L (camera units), a point at depth z
@@ -844,17 +842,18 @@ void main() {
   lo -= k * scale;
   hi += k * scale;
 #endif
+  // (A micropolygon of a grid that reaches into the region in part may lie outside it.)
+  ivec2 t0, t1;
+  if (!boundTiles(lo, hi, t0, t1)) return;
 #if !SLVK_HIDE_SAMPLED
   // (Under depth of field and motion the bound is the corners' reach; not culled there.)
-  ivec2 t0, t1;
-  if (!boundTiles(lo, hi, t0, t1)) return;  // (a grid that reaches into the region in part)
   if (behindTiles(t0, t1, min(min(r[0].z, r[1].z), min(r[2].z, r[3].z)))) {
     if ((pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u && SLVK_HIDE_RECORD == 0) atomicAdd(pool[2], 1u);
     return;
   }
 #endif
   if ((gFlags & SLVK_GRID_FLAG_DISPLACED) != 0u && (pc.passTag & SLVK_HIDE_PASS_WRITE) == 0u)
-    markTiles(lo, hi);
+    markTiles(t0, t1);
   bool opaqueGrid =
       gSolid == 0u &&
       ((gFlags & SLVK_GRID_FLAG_MATTE) != 0u ||
