@@ -100,4 +100,22 @@ TEST(RibRequests, DetailRangePicksTheRepresentationBySize) {
   EXPECT_NEAR(d[1], 1.f, 1e-5f);
 }
 
+TEST(RibRequests, NumbersReadInEveryCSpelling) {
+  // Signs, bare points, exponents either case; past a float's range is infinite (and
+  // refused by the request), "+-" no number.
+  Frame f = render(std::string(kHead) +
+                   "WorldBegin\nSurface \"constant\"\nColor [+.5 2.5E-1 1.25e-1]\n"
+                   "Translate +0. -0 0\nDisk 0 +1 360\nSphere 1e39 -1 1 360\nWorldEnd\n");
+  ASSERT_EQ(f.frames, 1);
+  const float* c = &f.image.rgba[(32 * 64 + 32) * 4];
+  EXPECT_FLOAT_EQ(c[0], 0.5f);
+  EXPECT_FLOAT_EQ(c[1], 0.25f);
+  EXPECT_FLOAT_EQ(c[2], 0.125f);
+  ASSERT_EQ(f.messages.size(), 1u);
+  EXPECT_NE(f.messages[0].find("inf"), std::string::npos) << f.messages[0];
+  Frame bad = render(std::string(kHead) + "WorldBegin\nDisk 0 +-1 360\nWorldEnd\n");
+  ASSERT_FALSE(bad.messages.empty());
+  EXPECT_NE(bad.messages[0].find("unexpected character '+'"), std::string::npos) << bad.messages[0];
+}
+
 }  // namespace

@@ -30,6 +30,8 @@ class MotionBlend : public Surface {
   int minimumSegments() const override;
   bool parameterRange(float r[4]) const override { return a_->parameterRange(r); }
   const Surface& first() const { return *a_; }  // the surface at the earlier time
+  // A deforming set of particles draws the first time's (its order is both times').
+  const ParticleSet* particles() const override { return a_->particles(); }
 
  private:
   std::shared_ptr<const Surface> a_, b_;

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "geom/motion_blend.h"
-
 namespace slvk::geom {
 
 namespace {
@@ -95,13 +93,6 @@ void ParticleSet::interpolate(const PrimVar& var, float u, float, float* out) co
   size_t comps = static_cast<size_t>(var.comps);
   size_t at = var.values.size() > comps ? index(u) * comps : 0;
   for (size_t c = 0; c < comps; ++c) out[c] = var.values[at + c];
-}
-
-const ParticleSet* particlesOf(const Surface& s) {
-  if (const auto* set = dynamic_cast<const ParticleSet*>(&s)) return set;
-  if (const auto* blend = dynamic_cast<const MotionBlend*>(&s))
-    return dynamic_cast<const ParticleSet*>(&blend->first());
-  return nullptr;
 }
 
 }  // namespace slvk::geom

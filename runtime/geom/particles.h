@@ -25,6 +25,7 @@ class ParticleSet : public Surface {
   // index in the set).
   void grids(int maxPoints, std::vector<GridSpec>& out) const;
   float maxRadius() const { return maxRadius_; }
+  const ParticleSet* particles() const override { return this; }
 
   // Particle i = round(u): P its centre, dPdu and dPdv its disc's axes (diameter long,
   // across the direction to the eye), so dPdu x dPdv faces the eye.
@@ -47,6 +48,6 @@ class ParticleSet : public Surface {
 
 // The particles a surface draws: itself, or the first of the two sets a deforming one
 // blends between (MotionBlend); null for other surfaces.
-const ParticleSet* particlesOf(const Surface& s);
+inline const ParticleSet* particlesOf(const Surface& s) { return s.particles(); }
 
 }  // namespace slvk::geom

@@ -10,6 +10,8 @@
 
 namespace slvk::geom {
 
+class ParticleSet;
+
 struct SurfacePoint {
   glm::vec3 P;
   glm::vec3 dPdu;
@@ -69,6 +71,9 @@ class Surface {
   // Where (u, v) in [0,1]^2 lies in the primitive's own parameters (a NURBS span's
   // knot interval: u0 u1 v0 v1), which trim curves are given in; false for the others.
   virtual bool parameterRange(float[4]) const { return false; }
+  // The particles it draws (particles.h's particlesOf): a virtual call, where the
+  // dynamic_casts it replaces cost the dicing of a mesh's tiny grids 3%.
+  virtual const ParticleSet* particles() const { return nullptr; }
 };
 
 // RenderMan quadric: a sphere with zmin, zmax and thetamax sweeps (degrees).

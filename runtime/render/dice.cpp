@@ -247,12 +247,17 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
   constexpr uint32_t kLanes = abi::kGridMaxPoints;
   // Largest first, each into the workgroup it leaves the least room in (withRoom[f]: the
   // workgroups with f lanes free).
-  thread_local std::vector<uint32_t> order;
-  order.resize(r.members.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  // The order is a counting sort on the sizes, which are at most kLanes (ties in member
+  // order, as a stable sort leaves them; a mesh's thousands of tiny grids a batch made
+  // that sort 6% of the host's time).
   auto points = [&](uint32_t i) { return s.added[r.members[i]].record.pointCount; };
-  std::stable_sort(order.begin(), order.end(),
-                   [&](uint32_t a, uint32_t b) { return points(a) > points(b); });
+  thread_local std::vector<uint32_t> order, start;
+  order.resize(r.members.size());
+  start.assign(kLanes + 2, 0);
+  auto key = [&](uint32_t i) { return kLanes - std::min(points(i), kLanes); };  // largest first
+  for (uint32_t i = 0; i < order.size(); ++i) ++start[key(i) + 1];
+  for (uint32_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  for (uint32_t i = 0; i < order.size(); ++i) order[start[key(i)]++] = i;
   struct Group {
     uint32_t used = 0, lastGrid = 0, lastStart = 0;
   };
@@ -291,6 +296,10 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
 
 void GridBatch::account(Slot& s, FrameStats& stats) {
   const uint32_t* grids = s.grids.as<uint32_t>();
+  // The request kinds are string literals: a run of grids of one kind looks it up once
+  // (a mesh's million grids made a million map lookups).
+  const char* kindName = nullptr;
+  FrameStats::Kind* kind = nullptr;
   for (size_t i = 0; i < s.order.size(); ++i) {
     const Added& ad = s.added[s.order[i]];
     GridRef& ref = *ad.ref;
@@ -312,9 +321,10 @@ void GridBatch::account(Slot& s, FrameStats& stats) {
       ++stats.grids;
       stats.points += ad.record.pointCount;
       stats.micropolygons += ad.micropolygons;
-      FrameStats::Kind& kind = stats.byKind[ref.job->prim->kind];
-      ++kind.grids;
-      kind.micropolygons += ad.micropolygons;
+      if (const char* name = ref.job->prim->kind; name != kindName)
+        kindName = name, kind = &stats.byKind[name];
+      ++kind->grids;
+      kind->micropolygons += ad.micropolygons;
     }
   }
   s.order.clear();

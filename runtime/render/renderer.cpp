@@ -147,8 +147,9 @@ void Renderer::renderBucket(PreparedFrame& frame, GridBatch& batch, Hider& hider
       // (Once one is reached, the rest of the grids are drawn all the same, so that the
       // procedurals behind them are tested against them.)
       reachProcedurals(b.nearZ);
-      if (ref.job->scene < fromScene) continue;  // drawn before the procedurals ran
+      // (The bound first: it is in the GridRef, the job a pointer chase away.)
       if (!region.overlaps(b.lo[0], b.lo[1], b.hi[0], b.hi[1])) continue;
+      if (ref.job->scene < fromScene) continue;  // drawn before the procedurals ran
       if (hider.occluded(b)) {
         ++stats_.gridsCulled;
         continue;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -146,11 +147,20 @@ class RibReader {
     ++pos_;
     return true;
   }
+  // std::from_chars, not strtof: it reads a number as strtof does but for the locale
+  // and a leading '+' (taken here), several times faster (strtof was most of the time
+  // reading a mesh of a million triangles).
   bool readNumber(float& v) {
-    const char* s = text_.c_str() + pos_;
-    char* end = nullptr;
-    v = std::strtof(s, &end);
-    if (end == s) return false;
+    const char* s = text_.data() + pos_;
+    const char* last = text_.data() + text_.size();
+    const char* from = s < last && *s == '+' ? s + 1 : s;
+    if (from != s && from < last && *from == '-') return false;  // "+-1" is no number
+    auto [end, ec] = std::from_chars(from, last, v);
+    if (ec == std::errc::result_out_of_range) {
+      v = std::strtof(from, const_cast<char**>(&end));  // what strtof gives: +-inf or 0
+    } else if (ec != std::errc()) {
+      return false;
+    }
     pos_ += static_cast<size_t>(end - s);
     return true;
   }
