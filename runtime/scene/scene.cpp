@@ -722,12 +722,14 @@ void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int
   size_t at = 0;
   int face = 0;
   if (defining_ < 0 && inWorld_) prims_.reserve(prims_.size() + nverts.size());  // one growth
+  std::vector<glm::vec3> pts;  // a face's, reused (two allocations a face otherwise)
+  std::vector<int> vidx;
   for (int n : nverts) {
     if (n < 3 || at + static_cast<size_t>(n) > verts.size()) {
       warn("PointsPolygons: a face needs at least 3 vertices and nverts must match verts");
       return;
     }
-    std::vector<glm::vec3> pts;
+    pts.clear();
     for (int k = 0; k < n; ++k) {
       int idx = verts[at + static_cast<size_t>(k)];
       if (idx < 0 || static_cast<size_t>(idx) >= P.size()) {
@@ -736,8 +738,7 @@ void Scene::pointsPolygons(const std::vector<int>& nverts, const std::vector<int
       }
       pts.push_back(P[static_cast<size_t>(idx)]);
     }
-    std::vector<int> vidx(verts.begin() + static_cast<long>(at),
-                          verts.begin() + static_cast<long>(at) + n);
+    vidx.assign(verts.begin() + static_cast<long>(at), verts.begin() + static_cast<long>(at) + n);
     polygonPoints(pts, vars, vidx, static_cast<int>(at), face++);
     at += static_cast<size_t>(n);
   }
