@@ -157,7 +157,7 @@ void GridBatch::add(GridRef& ref, FrameStats& stats, Hider& hider) {
   }
   const geom::GridSpec& g = ref.spec;
   uint32_t first = sl.points;
-  geom::dice(*prim.surface, g, prim.objectToCamera, da,
+  geom::dice(*prim.surface, g, prim.objectToCamera(), da,
              geom::PlaneWriter{sl.var.as<float>(), sl.pointCapacity, first});
   Added& ad = sl.added.emplace_back();
   GridRecord& rec = ad.record;

@@ -234,7 +234,8 @@ FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
     for (const auto& p : scenes[si]->primitives()) {
       if (last && p.attrs == last->attrs && !lastGroup->back().shading->ownValues &&
           sameVariableNames(p.vars.get(), last->vars.get())) {
-        lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
+        lastGroup->push_back({&p,
+                              rec.addObject(p.objectToCamera(), p.attrs->color, p.attrs->opacity),
                               lastGroup->back().shading, solidWord(p), si});
         last = &p;
         continue;
@@ -280,7 +281,7 @@ FramePlan planFrame(const FrameScenes& scenes, ShaderLibrary& shaders,
       for (auto* l : j.lights) j.lightBases.push_back(place(l));
       j.flags = gridFlags(*p.attrs) | (j.displacement ? abi::kGridFlagDisplaced : 0u);
       lastGroup = &plan.groups[key];
-      lastGroup->push_back({&p, rec.addObject(p.objectToCamera, p.attrs->color, p.attrs->opacity),
+      lastGroup->push_back({&p, rec.addObject(p.objectToCamera(), p.attrs->color, p.attrs->opacity),
                             &j, solidWord(p), si});
       last = &p;
     }

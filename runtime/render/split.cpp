@@ -63,7 +63,7 @@ geom::Bound sweptCameraBound(const Primitive& p) {
       out.add(glm::vec3(m * c));
     }
   };
-  add(*p.surface, p.objectToCamera);
+  add(*p.surface, p.objectToCamera());
   add(*p.motion->closeSurface, p.motion->closeObjectToCamera);
   return out;
 }
@@ -140,7 +140,7 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
       const geom::Surface& s = *j.prim->surface;
       const bool moving = view.shutterLength > 0 && j.prim->moving();
       if (!moving &&
-          geom::culled(s.bound(), j.prim->objectToCamera, view, 2.f * opt.filterWidth[0]))
+          geom::culled(s.bound(), j.prim->objectToCamera(), view, 2.f * opt.filterWidth[0]))
         continue;
       if (moving &&
           geom::culled(sweptCameraBound(*j.prim), glm::mat4(1.f), view, 2.f * opt.filterWidth[0]))
@@ -152,24 +152,24 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
       if (particles)
         particles->grids(maxPoints, specs);
       else
-        geom::split(s, j.prim->objectToCamera, view, a.shadingRate * scene.options.shadingRateScale,
-                    maxPoints, specs);
-      float reach = j.shading->displacement ? cameraDisplacement(a, j.prim->objectToCamera,
+        geom::split(s, j.prim->objectToCamera(), view,
+                    a.shadingRate * scene.options.shadingRateScale, maxPoints, specs);
+      float reach = j.shading->displacement ? cameraDisplacement(a, j.prim->objectToCamera(),
                                                                  plan.camera.spaces.worldToCurrent)
                                             : 0.f;
       // A particle's disc reaches its radius (placed: the transform's largest scale) past
       // its centre, the point the bound is taken of.
       if (particles)
-        reach +=
-            particles->maxRadius() * std::max({glm::length(glm::vec3(j.prim->objectToCamera[0])),
-                                               glm::length(glm::vec3(j.prim->objectToCamera[1])),
-                                               glm::length(glm::vec3(j.prim->objectToCamera[2]))});
+        reach += particles->maxRadius() *
+                 std::max({glm::length(glm::vec3(j.prim->objectToCamera()[0])),
+                           glm::length(glm::vec3(j.prim->objectToCamera()[1])),
+                           glm::length(glm::vec3(j.prim->objectToCamera()[2]))});
       float knotRange[4];
       const geom::TrimCurves* trim = j.prim->trimCurves(knotRange);
       for (const auto& g : specs) {
         std::shared_ptr<const GridTrim> gridTrim;
         if (trim && !trimGrid(*trim, knotRange, g, gridTrim)) continue;
-        geom::RasterBound b = geom::rasterBound(s, g, j.prim->objectToCamera, view, reach);
+        geom::RasterBound b = geom::rasterBound(s, g, j.prim->objectToCamera(), view, reach);
         if (moving) {
           // Over the whole motion: the grid's points at the shutter's close too.
           geom::RasterBound c = geom::rasterBound(*j.prim->motion->closeSurface, g,

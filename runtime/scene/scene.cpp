@@ -620,10 +620,15 @@ void Scene::basis(const geom::BasisMatrix& u, int ustep, const geom::BasisMatrix
   a.vstep = std::max(1, vstep);
 }
 
+std::shared_ptr<const glm::mat4> Scene::currentPlacement() {
+  if (!placement_ || *placement_ != ctm_) placement_ = std::make_shared<const glm::mat4>(ctm_);
+  return placement_;
+}
+
 void Scene::addPrimitive(std::shared_ptr<const geom::Surface> s,
                          std::shared_ptr<const geom::PrimVars> vars) {
   const char* kind = currentRequest ? currentRequest : "primitive";
-  Primitive p{std::move(s), ctm_, attrStack_.back(), std::move(vars), kind};
+  Primitive p{std::move(s), nullptr, attrStack_.back(), std::move(vars), kind};
   if (motion_) {
     motionTime(false);
     motion_->prims.back().push_back(std::move(p));
@@ -652,7 +657,7 @@ void Scene::placePrimitive(Primitive p, const ShapeAt& shapeAt,
     // Most primitives: one stretch, the whole shutter (no copies: a mesh makes many).
     std::shared_ptr<const geom::Surface> atClose = p.surface;
     if (shapeAt) p.surface = shapeAt(0.f), atClose = shapeAt(1.f);
-    p.objectToCamera = ctm_;
+    p.placement = currentPlacement();
     p.motion = nullptr;
     if (atClose != p.surface || ctmClose_ != ctm_)
       p.motion = std::make_shared<Primitive::Motion>(
@@ -671,7 +676,7 @@ void Scene::placePrimitive(Primitive p, const ShapeAt& shapeAt,
   for (size_t i = 0; i + 1 < cuts.size(); ++i) {
     Primitive q = p;
     q.surface = shape(cuts[i]);
-    q.objectToCamera = ctmAt(cuts[i]);
+    q.placement = std::make_shared<const glm::mat4>(ctmAt(cuts[i]));
     std::shared_ptr<const geom::Surface> closeShape = shape(cuts[i + 1]);
     glm::mat4 closePlace = ctmAt(cuts[i + 1]);
     // One of several stretches moves even where it stands still: it is seen only by the
@@ -883,12 +888,19 @@ void Scene::objectInstance(int id) {
       static_cast<uint32_t>(std::min<size_t>(it->second.prims.size(), 1u << 20));
   if (!memoryLeft()) return;
   std::shared_ptr<const SolidLeaf> solid = currentSolid();
+  std::map<const glm::mat4*, std::shared_ptr<const glm::mat4>> placed;
+  auto placedAt = [&](const std::shared_ptr<const glm::mat4>& from, const glm::mat4& by) {
+    auto& to = placed[from.get()];
+    if (!to) to = std::make_shared<const glm::mat4>(by * *from);
+    return to;
+  };
   for (const Primitive& p : it->second.prims) {
     Primitive q = p;
     q.solid = solid;
-    q.objectToCamera = rel * p.objectToCamera;
+    q.placement = placedAt(p.placement, rel);
     if (p.moving() || relClose != rel) {
-      Primitive::Motion m = p.moving() ? *p.motion : Primitive::Motion{p.surface, p.objectToCamera};
+      Primitive::Motion m =
+          p.moving() ? *p.motion : Primitive::Motion{p.surface, p.objectToCamera()};
       m.closeObjectToCamera = relClose * m.closeObjectToCamera;
       q.motion = std::make_shared<Primitive::Motion>(std::move(m));
     }

@@ -121,7 +121,10 @@ struct Attributes {
 
 struct Primitive {
   std::shared_ptr<const geom::Surface> surface;
-  glm::mat4 objectToCamera;
+  // Object to camera space, shared by the primitives placed under one transform (a
+  // mesh's million triangles held a matrix each: 64 MB of fresh memory).
+  std::shared_ptr<const glm::mat4> placement;
+  const glm::mat4& objectToCamera() const { return *placement; }
   std::shared_ptr<const Attributes> attrs;
   std::shared_ptr<const geom::PrimVars> vars;  // may be null
   const char* kind = "primitive";              // the request that made it ("Sphere", "Blobby", ...)
@@ -437,6 +440,8 @@ class Scene {
   };
   std::vector<Placement> xformStack_;
   glm::mat4 ctm_{1.f}, ctmClose_{1.f};
+  std::shared_ptr<const glm::mat4> placement_;  // ctm_ when it was last placed
+  std::shared_ptr<const glm::mat4> currentPlacement();
   glm::mat4 worldToCamera_{1.f}, worldToCameraClose_{1.f};
   // Times of the current transform strictly inside the shutter (0 its opening, 1 its
   // close), when a motion block of more than two times placed it; sorted.

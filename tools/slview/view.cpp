@@ -39,7 +39,7 @@ View::View(slvk::Renderer& renderer, std::unique_ptr<slvk::Scene> scene)
     if (b.lo.x > b.hi.x) continue;
     for (int k = 0; k < 8; ++k) {
       glm::vec3 c((k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z);
-      glm::vec3 w = glm::vec3(toWorld * p.objectToCamera * glm::vec4(c, 1.f));
+      glm::vec3 w = glm::vec3(toWorld * p.objectToCamera() * glm::vec4(c, 1.f));
       lo = glm::min(lo, w);
       hi = glm::max(hi, w);
     }
