@@ -129,9 +129,9 @@ std::vector<GridRef> splitPrimitives(const FramePlan& plan, const Scene& scene) 
   const Options& opt = scene.options;
   const geom::View& view = plan.camera.view;
   std::vector<GridRef> refs;
-  size_t jobs = 0;
-  for (const auto& [key, js] : plan.groups) jobs += js.size();
-  refs.reserve(jobs);  // (growing a million refs touched twice their memory, fresh)
+  size_t jobCount = 0;
+  for (const auto& [key, group] : plan.groups) jobCount += group.size();
+  refs.reserve(jobCount);  // (growing a million refs touched twice their memory, fresh)
   std::vector<geom::GridSpec> specs;
   for (const auto& [key, jobs] : plan.groups) {
     for (const Job& j : jobs) {

@@ -157,7 +157,7 @@ class RibReader {
     if (from != s && from < last && *from == '-') return false;  // "+-1" is no number
     auto [end, ec] = std::from_chars(from, last, v);
     if (ec == std::errc::result_out_of_range) {
-      v = std::strtof(from, const_cast<char**>(&end));  // what strtof gives: +-inf or 0
+      v = std::strtof(from, nullptr);  // what strtof makes of it, +-inf or 0 (end is past it)
     } else if (ec != std::errc()) {
       return false;
     }

@@ -122,7 +122,7 @@ struct Attributes {
 struct Primitive {
   std::shared_ptr<const geom::Surface> surface;
   // Object to camera space, shared by the primitives placed under one transform (a
-  // mesh's million triangles held a matrix each: 64 MB of fresh memory).
+  // mesh's million triangles held 64 bytes of matrix each, where the pointer is 16).
   std::shared_ptr<const glm::mat4> placement;
   const glm::mat4& objectToCamera() const { return *placement; }
   std::shared_ptr<const Attributes> attrs;
