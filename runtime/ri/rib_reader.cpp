@@ -147,9 +147,9 @@ class RibReader {
     ++pos_;
     return true;
   }
-  // std::from_chars, not strtof: it reads a number as strtof does but for the locale
-  // and a leading '+' (taken here), several times faster (strtof was most of the time
-  // reading a mesh of a million triangles).
+  // std::from_chars, not strtof: it reads a number as strtof does but for the locale,
+  // hexadecimal (which RIB does not have) and a leading '+' (taken here), several times
+  // faster (strtof was most of the time reading a mesh of a million triangles).
   bool readNumber(float& v) {
     const char* s = text_.data() + pos_;
     const char* last = text_.data() + text_.size();
