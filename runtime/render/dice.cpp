@@ -296,10 +296,7 @@ uint32_t GridBatch::packLanes(Slot& s, const Range& r, uint32_t first, uint32_t 
 
 void GridBatch::account(Slot& s, FrameStats& stats) {
   const uint32_t* grids = s.grids.as<uint32_t>();
-  // The request kinds are string literals: a run of grids of one kind looks it up once
-  // (a mesh's million grids made a million map lookups).
-  const char* kindName = nullptr;
-  FrameStats::Kind* kind = nullptr;
+  FrameStats::KindCounts byKind(stats);
   for (size_t i = 0; i < s.order.size(); ++i) {
     const Added& ad = s.added[s.order[i]];
     GridRef& ref = *ad.ref;
@@ -321,10 +318,9 @@ void GridBatch::account(Slot& s, FrameStats& stats) {
       ++stats.grids;
       stats.points += ad.record.pointCount;
       stats.micropolygons += ad.micropolygons;
-      if (const char* name = ref.job->prim->kind; name != kindName)
-        kindName = name, kind = &stats.byKind[name];
-      ++kind->grids;
-      kind->micropolygons += ad.micropolygons;
+      FrameStats::Kind& kind = byKind[ref.job->prim->kind];
+      ++kind.grids;
+      kind.micropolygons += ad.micropolygons;
     }
   }
   s.order.clear();

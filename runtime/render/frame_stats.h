@@ -22,6 +22,21 @@ struct FrameStats {
     long long primitives = 0, grids = 0, micropolygons = 0;
   };
   std::map<std::string, Kind> byKind;
+  // byKind's entry of a kind, looked up once for a run of it: the kinds are string
+  // literals (a mesh's million grids, or its primitives, made a million map lookups).
+  class KindCounts {
+   public:
+    explicit KindCounts(FrameStats& s) : stats_(s) {}
+    Kind& operator[](const char* name) {
+      if (name != name_) name_ = name, kind_ = &stats_.byKind[name];
+      return *kind_;
+    }
+
+   private:
+    FrameStats& stats_;
+    const char* name_ = nullptr;
+    Kind* kind_ = nullptr;
+  };
   // Buckets, and grids shaded again because they reach into more than one bucket.
   int buckets = 0, bucketRetries = 0;
   int bucketWidth = 0, bucketHeight = 0;  // the largest tile, as the renderer chose it

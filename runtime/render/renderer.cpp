@@ -509,14 +509,9 @@ RenderedImage Renderer::render(const Scene& scene, const std::string& outputPath
     auto frame = prepare(scenes);
     img = renderPrepared(frame, scenes, outputPath);
   }
-  // (Kinds are string literals: one lookup a run of primitives of one kind.)
-  const char* kindName = nullptr;
-  FrameStats::Kind* kind = nullptr;
+  FrameStats::KindCounts byKind(stats_);
   for (const Scene* s : scenes.scenes())
-    for (const Primitive& p : s->primitives()) {
-      if (p.kind != kindName) kindName = p.kind, kind = &stats_.byKind[p.kind];
-      ++kind->primitives;
-    }
+    for (const Primitive& p : s->primitives()) ++byKind[p.kind].primitives;
   stats_.kernelProbes = kernels_.probes - probes;
   stats_.kernelsBuilt = kernels_.built - built;
   stats_.compileSeconds = kernels_.compileSeconds - compile;

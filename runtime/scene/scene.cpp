@@ -888,16 +888,11 @@ void Scene::objectInstance(int id) {
       static_cast<uint32_t>(std::min<size_t>(it->second.prims.size(), 1u << 20));
   if (!memoryLeft()) return;
   std::shared_ptr<const SolidLeaf> solid = currentSolid();
-  std::map<const glm::mat4*, std::shared_ptr<const glm::mat4>> placed;
-  auto placedAt = [&](const std::shared_ptr<const glm::mat4>& from, const glm::mat4& by) {
-    auto& to = placed[from.get()];
-    if (!to) to = std::make_shared<const glm::mat4>(by * *from);
-    return to;
-  };
+  PlacementsMoved placed(rel);
   for (const Primitive& p : it->second.prims) {
     Primitive q = p;
     q.solid = solid;
-    q.placement = placedAt(p.placement, rel);
+    q.placement = placed(p.placement);
     if (p.moving() || relClose != rel) {
       Primitive::Motion m =
           p.moving() ? *p.motion : Primitive::Motion{p.surface, p.objectToCamera()};

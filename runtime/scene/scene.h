@@ -151,6 +151,22 @@ struct Primitive {
   std::shared_ptr<const SolidLeaf> solid = nullptr;
 };
 
+// Placements moved by one matrix, each shared placement once, so that the primitives
+// that shared one share the moved one (ObjectInstance, moveCamera).
+class PlacementsMoved {
+ public:
+  explicit PlacementsMoved(const glm::mat4& by) : by_(by) {}
+  std::shared_ptr<const glm::mat4> operator()(const std::shared_ptr<const glm::mat4>& from) {
+    auto& to = moved_[from.get()];
+    if (!to) to = std::make_shared<const glm::mat4>(by_ * *from);
+    return to;
+  }
+
+ private:
+  glm::mat4 by_;
+  std::map<const glm::mat4*, std::shared_ptr<const glm::mat4>> moved_;
+};
+
 struct Light {
   std::shared_ptr<const Instance> instance;
   int id = -1;  // the front end's handle (a RIB LightSource's number), else its index

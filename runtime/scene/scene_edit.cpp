@@ -67,11 +67,9 @@ void Scene::remapInstances(const std::function<std::shared_ptr<const Instance>(
 void Scene::moveCamera(const glm::mat4& newWorldToCamera) {
   // Old camera space to the new one.
   glm::mat4 delta = newWorldToCamera * glm::inverse(worldToCamera_);
-  std::map<const glm::mat4*, std::shared_ptr<const glm::mat4>> moved;
+  PlacementsMoved moved(delta);
   for (Primitive& p : prims_) {
-    auto& to = moved[p.placement.get()];
-    if (!to) to = std::make_shared<const glm::mat4>(delta * p.objectToCamera());
-    p.placement = to;
+    p.placement = moved(p.placement);
     if (p.motion) {
       auto m = std::make_shared<Primitive::Motion>(*p.motion);
       m->closeObjectToCamera = delta * m->closeObjectToCamera;
